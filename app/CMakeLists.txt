@@ -1,0 +1,16 @@
+# pera_app: scenarios, the runner, recording. The pera command is a thin CLI over it, so that
+# tests and benchmarks call the same library.
+add_library(pera_app
+  src/recorded_table.cpp
+  src/robot_model_dynamics.cpp
+  src/run_metrics.cpp
+  src/run_output.cpp
+  src/runner.cpp
+  src/scenario_loader.cpp
+  src/scenario_setup.cpp
+)
+target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pera_app PUBLIC pera_controller pera_plant yaml-cpp PRIVATE pera_warnings)
+
+add_executable(pera src/main.cpp)
+target_link_libraries(pera PRIVATE pera_app pera_warnings)

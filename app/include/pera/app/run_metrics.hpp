@@ -1,0 +1,52 @@
+// The deterministic figures of a run, accumulated at every control tick (not only at the
+// recorded ones): tracking errors after the settle time, torques against their limits, clamp
+// events, and the Lyapunov function's course.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "pera/controller/types.hpp"
+
+namespace pera::app {
+
+using control::kMaxDof;
+using control::Vector;
+
+struct RunMetrics {
+  long ticks = 0;                 ///< control ticks taken
+  double simulated_time = 0.0;    ///< time of the last tick [s]
+  double settle_time = 0.0;       ///< [s]
+  long ticks_after_settle = 0;
+  Vector max_abs_error;           ///< over the whole run [rad]
+  Vector max_abs_error_after_settle;  ///< [rad]
+  Vector rms_error_after_settle;      ///< [rad]
+  Vector max_abs_command;         ///< unclamped [N m]
+  Vector max_abs_torque;          ///< applied [N m]
+  Vector torque_limit;            ///< [N m]
+  std::array<long, kMaxDof> clamp_count{};  ///< ticks at which each joint was clamped
+  std::optional<double> first_clamp_time;   ///< [s]
+  std::optional<double> lyapunov_initial;   ///< H at the first tick [J]
+  std::optional<double> lyapunov_final;     ///< H at the last tick [J]
+  double lyapunov_max_rise = 0.0;  ///< largest H(t_k+1) - H(t_k) [J] (<= 0 when H never rose)
+  double lyapunov_max_rise_time = 0.0;  ///< t_k+1 of that rise [s]
+};
+
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(int dof, double settle_time, const Vector& torque_limit);
+  void add_tick(double t, const Vector& error, const Vector& command, const Vector& torque,
+                std::uint32_t clamped_joints, std::optional<double> lyapunov);
+  /// The figures so far (RMS computed from the running sums).
+  RunMetrics result() const;
+
+ private:
+  int n_;
+  RunMetrics m_;
+  Vector sum_sq_error_;
+  std::optional<double> last_lyapunov_;
+  bool first_rise_ = true;
+};
+
+}  // namespace pera::app

@@ -1,0 +1,134 @@
+#include "pera/app/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "pera/app/scenario_setup.hpp"
+
+namespace pera::app {
+
+std::vector<std::string> trajectory_columns(int n) {
+  std::vector<std::string> c{"t_s"};
+  auto group = [&](const char* stem, const char* unit) {
+    for (int i = 1; i <= n; ++i) c.push_back(std::string(stem) + std::to_string(i) + "_" + unit);
+  };
+  group("q", "rad");        // ground truth
+  group("q_meas", "rad");   // what the controller read
+  group("q_d", "rad");
+  group("e", "rad");        // q - q_d (ground truth)
+  group("q_dot", "rad_s");  // ground truth
+  group("q_d_dot", "rad_s");
+  group("u_cmd", "Nm");     // the law's torque before clamping
+  group("u", "Nm");         // applied
+  group("x_c", "rad");
+  group("clamped", "flag");
+  c.push_back("H_J");       // the controller's Lyapunov function (NaN if it has none)
+  return c;
+}
+
+namespace {
+
+std::string format_state_problem(const Vector& q, const Vector& v, double limit) {
+  std::ostringstream msg;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (!std::isfinite(q(i)) || !std::isfinite(v(i))) {
+      msg << "joint " << i + 1 << " state is not finite (q = " << q(i) << ", q_dot = " << v(i)
+          << ")";
+      return msg.str();
+    }
+  }
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (std::abs(v(i)) > limit) {
+      msg << "joint " << i + 1 << " speed " << std::abs(v(i)) << " rad/s exceeds " << limit
+          << " rad/s";
+      return msg.str();
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Result simulate(plant::Plant& plant, control::Controller& controller,
+                const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
+                const RunSettings& settings) {
+  const int n = plant.dof();
+  Result result;
+  result.trajectory = RecordedTable(trajectory_columns(n));
+  result.trajectory.reserve(static_cast<std::size_t>(settings.periods / settings.decimation + 1));
+  MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
+
+  plant.reset(q0, q_dot0);
+  controller.reset();
+  const double h = settings.control_period;
+  const auto start = std::chrono::steady_clock::now();
+
+  for (long k = 0; k <= settings.periods; ++k) {
+    // k * h rather than a running sum: tick times stay exact multiples of the period.
+    const double t = static_cast<double>(k) * h;
+    const Vector q_measured = plant.measured_positions();
+    const control::ControlOutput& out = controller.update(t, q_measured);
+    if (!out.command.allFinite()) {
+      result.status = {false, "the controller's command is not finite", t};
+      break;
+    }
+    const Vector& q = plant.positions();
+    const Vector& v = plant.velocities();
+    const control::TrajectorySample desired = trajectory.sample(t);
+    const Vector error = q - desired.q;
+    const std::optional<double> lyapunov = controller.lyapunov(q, v);
+    metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
+
+    if (k % settings.decimation == 0) {
+      const Vector x_c = controller.internal_state();
+      double* row = result.trajectory.append_row();
+      *row++ = t;
+      auto put = [&row](const Vector& x) {
+        for (Eigen::Index i = 0; i < x.size(); ++i) *row++ = x(i);
+      };
+      put(q);
+      put(q_measured);
+      put(desired.q);
+      put(error);
+      put(v);
+      put(desired.q_dot);
+      put(out.command);
+      put(out.torque);
+      put(x_c);
+      for (int i = 0; i < n; ++i) *row++ = (out.clamped_joints >> i) & 1u ? 1.0 : 0.0;
+      *row = lyapunov ? *lyapunov : std::nan("");
+    }
+
+    if (k == settings.periods) break;
+    plant.step(out.torque, h);
+    const std::string problem =
+        format_state_problem(plant.positions(), plant.velocities(), settings.divergence_speed);
+    if (!problem.empty()) {
+      result.status = {false, "diverged: " + problem, t + h};
+      break;
+    }
+  }
+
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.metrics = metrics.result();
+  return result;
+}
+
+Result run_scenario(const Scenario& scenario) {
+  const auto trajectory = make_trajectory(scenario);
+  const auto plant = make_plant(scenario);
+  const auto controller = make_controller(scenario, trajectory);
+  RunSettings settings;
+  settings.control_period = scenario.control_period;
+  settings.periods = scenario.periods();
+  settings.settle_time = scenario.settle_time;
+  settings.decimation = scenario.decimation;
+  settings.torque_limits = scenario.torque_limits;
+  Result r = simulate(*plant, *controller, *trajectory, scenario.q0, scenario.q_dot0, settings);
+  r.scenario_name = scenario.name;
+  return r;
+}
+
+}  // namespace pera::app

@@ -1,0 +1,45 @@
+// Port-Hamiltonian machinery of the seed paper: Psi(q), momentum coordinates P, the gyroscopic
+// matrix J(q, P) from Lie brackets of the columns of Psi, and the feedforward u_ff on a desired
+// trajectory.
+//
+// Conventions (DESIGN.md, "The control law"):
+//   Psi(q): lower Cholesky factor of M(q)^-1, so Psi Psi^T = M^-1;
+//   P = Psi^-1 q_dot (= Psi^T p, p = M q_dot);
+//   J_ij(q, P) = -P^T Psi^-1 [Psi_i, Psi_j],  [f, g] = (dg/dq) f - (df/dq) g,
+//     where Psi_i is column i of Psi seen as a vector field in q;
+//   u_ff = Psi^-T(q_d) [ d/dt(Psi^-1(q_d) q_d_dot) - J_d Psi^-1(q_d) q_d_dot ].
+// The feedforward equals M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (tests check it against
+// Christoffel symbols); with the opposite bracket sign it would be off by 50% on a rigid chain.
+#pragma once
+
+#include <array>
+
+#include "pera/controller/robot_model.hpp"
+
+namespace pera::control {
+
+/// Psi(q) and its exact partial derivatives, from one AutoDiff evaluation of M(q).
+struct PsiDerivatives {
+  Matrix psi;                               ///< Psi(q), lower triangular
+  Matrix psi_inverse;                       ///< Psi(q)^-1, lower triangular
+  std::array<Matrix, kMaxDof> dpsi;         ///< dPsi/dq_k, k < dof
+  std::array<Matrix, kMaxDof> dpsi_inverse; ///< d(Psi^-1)/dq_k, k < dof
+};
+
+/// Psi(q) alone.
+Matrix psi(const RobotModel& model, const Vector& q);
+
+/// Psi(q), Psi(q)^-1 and their derivatives with respect to every joint angle (exact: AutoDiff).
+PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q);
+
+/// The Lie bracket [Psi_i, Psi_j] of columns i and j of Psi, as vector fields in q.
+Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j);
+
+/// The gyroscopic matrix J(q, P), skew-symmetric.
+Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum);
+
+/// The feedforward torque u_ff of eq. (ud) on the desired trajectory (q_d, q_d_dot, q_d_ddot).
+Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
+                          const Vector& q_d_ddot);
+
+}  // namespace pera::control

@@ -1,0 +1,12 @@
+#include "pera/controller/types.hpp"
+
+namespace pera::control {
+
+AutoDiffVector seed_autodiff(const Vector& q) {
+  const Eigen::Index n = q.size();
+  AutoDiffVector x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x(i) = AutoDiff(q(i), n, i);
+  return x;
+}
+
+}  // namespace pera::control

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project needs (only the missing ones), then configures and
+# builds into build/. Safe to run again: a second run installs nothing and rebuilds incrementally.
+#
+#   tools/bootstrap.sh            install + configure + build (Release)
+#   BUILD_DIR=... tools/bootstrap.sh   build elsewhere
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${BUILD_DIR:-"$here/build"}
+
+# One package a line, with what needs it. The Bullet, rendering and plotting packages are for the
+# physics plant, the off-screen renderer and the figures.
+packages=(
+  build-essential cmake pkg-config git  # toolchain
+  libeigen3-dev                         # controller: linear algebra, AutoDiff
+  libyaml-cpp-dev                       # app: scenario files
+  libgtest-dev googletest               # tests
+  libbenchmark-dev                      # benchmarks
+  libbullet-dev                         # plant: Bullet multibody (double precision build)
+  libassimp-dev liburdfdom-dev          # plant: robot description, meshes
+  libosmesa6-dev libpng-dev             # app: off-screen rendering, PNG output
+  libfreetype-dev fonts-dejavu-core     # app: text in snapshots
+  python3-matplotlib                    # tools: figures
+  clang-format                          # formatting check
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "bootstrap: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "bootstrap: all packages present"
+fi
+
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
+cmake --build "$build_dir" --parallel "$(nproc)"
