@@ -1,0 +1,97 @@
+// A robot as its URDF describes it (parsed with urdfdom, meshes loaded with assimp): the
+// kinematic tree, inertials, joint limits and dynamics, visual and collision meshes. The one
+// source of truth for everything physical about a URDF robot: the Bullet plant, the
+// controller's rigid-body model (built by app/) and the renderer all read it.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pera/plant/types.hpp"
+
+namespace pera::plant {
+
+/// A bad or unsupported robot description; what() is one line naming the file and the problem.
+class DescriptionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A triangle mesh in its link's frame (origin and scale of the URDF element applied), metres.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3f> normals;  ///< one per vertex
+  std::vector<std::uint32_t> indices;    ///< three per triangle, counter-clockwise seen from outside
+};
+
+struct Geometry {
+  std::string mesh_file;  ///< absolute path of the mesh file
+  TriangleMesh mesh;      ///< already transformed into the link frame
+  Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};  ///< URDF material colour, if any
+};
+
+struct Inertial {
+  double mass = 0.0;                                  ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< in the link frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, link-frame axes [kg m^2]
+};
+
+struct Link {
+  std::string name;
+  std::optional<Inertial> inertial;
+  std::vector<Geometry> visuals;
+  std::vector<Geometry> collisions;
+  int parent_joint = -1;  ///< index into joints(), -1 for the root
+};
+
+enum class JointType { kRevolute, kContinuous, kFixed };
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kFixed;
+  int parent_link = -1;
+  int child_link = -1;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< parent link frame -> joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< unit, in the joint frame
+  double effort_limit = 0.0;    ///< [N m]; +inf for a continuous joint without <limit>
+  double lower = -1e300, upper = 1e300;  ///< position limits [rad]
+  double velocity_limit = 0.0;  ///< [rad/s]
+  double damping = 0.0;         ///< URDF <dynamics damping> [N m s/rad]
+  double friction = 0.0;        ///< URDF <dynamics friction> [N m]
+  int dof_index = -1;           ///< position in q for moving joints, -1 for fixed
+};
+
+class RobotDescription {
+ public:
+  /// Parses the URDF and loads its meshes (paths relative to the URDF file). Throws
+  /// DescriptionError for: a missing or unparsable file, a missing mesh, an unsupported joint
+  /// type (prismatic, floating, planar), a moving link without inertial, a tree that is not a
+  /// single serial chain of moving joints from a fixed root.
+  static RobotDescription load(const std::string& urdf_path);
+
+  const std::string& name() const { return name_; }
+  const std::string& source() const { return source_; }
+  const std::vector<Link>& links() const { return links_; }
+  const std::vector<Joint>& joints() const { return joints_; }
+  /// Indices into joints() of the moving joints, in q order (root to tip).
+  const std::vector<int>& moving_joints() const { return moving_joints_; }
+  int dof() const { return static_cast<int>(moving_joints_.size()); }
+  int link_index(const std::string& name) const;  ///< -1 if none
+
+  /// Effort limits of the moving joints, in q order [N m].
+  Vector effort_limits() const;
+  /// World pose of every link (index as links()) at joint angles q (q order).
+  std::vector<Eigen::Isometry3d> link_poses(const Vector& q) const;
+
+ private:
+  std::string name_, source_;
+  std::vector<Link> links_;
+  std::vector<Joint> joints_;
+  std::vector<int> moving_joints_;
+};
+
+}  // namespace pera::plant
