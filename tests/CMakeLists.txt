@@ -1,1 +1,25 @@
+# Test suites, one executable per module, run by ctest. Scenario files used by the tests are
+# read from the source tree (PERA_SOURCE_DIR), outputs go below the build tree.
+include(GoogleTest)
 
+function(pera_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pera_app GTest::gtest GTest::gtest_main pera_warnings)
+  target_compile_definitions(${name} PRIVATE
+    PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+    PERA_BINARY="$<TARGET_FILE:pera>")
+  # Long regression runs get a generous timeout: under the sanitizers they take several times
+  # longer than in Release.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pera_test(controller_tests
+  controller/passivity_controller_test.cpp
+  controller/port_hamiltonian_test.cpp
+  controller/trajectory_test.cpp
+)
+pera_test(plant_tests
+  plant/model_plant_test.cpp
+)

@@ -12,7 +12,7 @@ PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
   const int n = model.dof();
   // Psi^-1 is the reversed Cholesky factor of M (see cholesky.hpp): one factorization on
   // AutoDiff scalars gives Psi^-1 and all of its partial derivatives exactly.
-  const AutoDiffMatrix w = reversed_cholesky_lower<AutoDiff>(model.mass_matrix(seed_autodiff(q)));
+  const AutoDiffMatrix w = reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)));
   PsiDerivatives d;
   d.psi_inverse.resize(n, n);
   for (int i = 0; i < n; ++i)

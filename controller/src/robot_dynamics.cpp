@@ -4,7 +4,7 @@ namespace pera::control {
 
 Vector coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v) {
   const Eigen::Index n = q.size();
-  const AutoDiffMatrix m = model.mass_matrix(seed_autodiff(q));
+  const AutoDiffMatrix m = model.mass_matrix_autodiff(seed_autodiff(q));
   // dm[k](i, j) = dM_ij/dq_k.
   std::array<Matrix, kMaxDof> dm;
   for (Eigen::Index k = 0; k < n; ++k) {

@@ -25,22 +25,23 @@ class RobotModel {
 
   /// Joint-space inertia matrix M(q), symmetric positive definite.
   virtual Matrix mass_matrix(const Vector& q) const = 0;
-  /// M(q) with AutoDiff scalars: entry derivatives are dM/dq along the seeds of q.
-  virtual AutoDiffMatrix mass_matrix(const AutoDiffVector& q) const = 0;
+  /// M(q) with AutoDiff scalars: entry derivatives are dM/dq along the seeds of q. (A name of
+  /// its own: an overload of mass_matrix would make calls with Eigen expressions ambiguous.)
+  virtual AutoDiffMatrix mass_matrix_autodiff(const AutoDiffVector& q) const = 0;
   /// Potential energy V(q) [J].
   virtual double potential_energy(const Vector& q) const = 0;
   /// Gradient of the potential energy dV/dq(q) [N m]: the gravity torque to compensate.
   virtual Vector potential_gradient(const Vector& q) const = 0;
 };
 
-/// Implements the two mass_matrix overloads of RobotModel from one template
+/// Implements mass_matrix and mass_matrix_autodiff of RobotModel from one template
 /// `template <class S> MatrixX<S> Derived::mass_matrix_impl(const VectorX<S>&) const`, so a model
 /// writes its mass matrix once, over a scalar type (as Pinocchio does).
 template <typename Derived>
 class RobotModelBase : public RobotModel {
  public:
   Matrix mass_matrix(const Vector& q) const final { return derived().mass_matrix_impl(q); }
-  AutoDiffMatrix mass_matrix(const AutoDiffVector& q) const final {
+  AutoDiffMatrix mass_matrix_autodiff(const AutoDiffVector& q) const final {
     return derived().mass_matrix_impl(q);
   }
 

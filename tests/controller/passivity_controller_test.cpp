@@ -1,0 +1,168 @@
+// The control law's discrete-time behaviour, clamping and interface.
+#include "pera/controller/passivity_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <type_traits>
+
+#include "pera/controller/circle_trajectory.hpp"
+#include "pera/controller/constant_trajectory.hpp"
+#include "pera/controller/lyapunov.hpp"
+#include "pera/controller/paper_model.hpp"
+#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/controller/robot_dynamics.hpp"
+
+namespace pera::control {
+namespace {
+
+Vector vec3(double a, double b, double c) {
+  Vector v(3);
+  v << a, b, c;
+  return v;
+}
+
+PassivityGains paper_gains() {
+  PassivityGains g;
+  g.alpha = vec3(11, 1.7, 6);
+  g.beta = vec3(40, 30, 30);
+  g.k_c = vec3(1, 2, 0.1);
+  g.r_c = vec3(0.4, 0.11, 0.5);
+  return g;
+}
+
+Vector pera_limits() { return vec3(18.77, 3.32, 7.72); }
+
+// The signature is the guarantee that no velocity reaches the law: update(t, q) only.
+static_assert(std::is_same_v<decltype(&Controller::update),
+                             const ControlOutput& (Controller::*)(double, const Vector&)>);
+
+// At the first tick x_c = x_c0 and u = dV/dq(q) - alpha tanh(beta (q - q_d + x_c0)) + u_ff(t),
+// term by term from the paper's formula.
+TEST(PassivityController, FirstTickIsThePaperFormula) {
+  auto model = std::make_shared<PaperModel>();
+  auto circle = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  const PassivityGains g = paper_gains();
+  const Vector x_c0 = vec3(0.01, -0.02, 0.03);
+  PassivityController c(model, circle, g, pera_limits(), x_c0);
+  const Vector q = vec3(0.05, 0.1, 1.0);
+  const double t = 1.3;
+  const ControlOutput& out = c.update(t, q);
+  const TrajectorySample d = circle->sample(t);
+  const Vector expected_ff = model->mass_matrix(d.q) * d.q_ddot + coriolis_forces(*model, d.q, d.q_dot);
+  for (int i = 0; i < 3; ++i) {
+    const double z = q(i) - d.q(i) + x_c0(i);
+    const double expected =
+        model->potential_gradient(q)(i) - g.alpha(i) * std::tanh(g.beta(i) * z) + expected_ff(i);
+    EXPECT_NEAR(out.command(i), expected, 1e-12);
+  }
+  EXPECT_EQ(c.internal_state(), x_c0);
+}
+
+// Between ticks x_c follows x_c_dot = -R_c(alpha tanh(beta (e_k + x_c)) + K_c x_c) with the error
+// e_k of the previous tick held (DESIGN.md, "Sampling alignment"). Reference: the same scalar ODE
+// integrated with 10^5 explicit midpoint steps (a different method, global error ~1e-9 here).
+TEST(PassivityController, ControllerStateIntegratesWithTheErrorHeld) {
+  auto model = std::make_shared<PaperModel>();
+  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
+  const PassivityGains g = paper_gains();
+  PassivityController c(model, hold, g, pera_limits(), Vector::Zero(3));
+  const Vector q = vec3(0.02, -0.05, 1.1);
+  c.update(0.0, q);
+  const double period = 0.05;  // long, so that several RK4 substeps are taken
+  c.update(period, q + vec3(1, 1, 1));  // the new q must not affect x_c over the last period
+  const Vector e = q - vec3(0.0, 0.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    double x = 0.0;
+    const int steps = 100000;
+    const double h = period / steps;
+    auto f = [&](double xc) {
+      return -g.r_c(i) * (g.alpha(i) * std::tanh(g.beta(i) * (e(i) + xc)) + g.k_c(i) * xc);
+    };
+    for (int s = 0; s < steps; ++s) x += h * f(x + 0.5 * h * f(x));
+    // The controller's RK4 substeps keep h * rate <= 0.2, whose global error is about
+    // (h rate)^4 / 120 * (rate T) ~ 1e-5 of x at most (measured: 1e-6 on joint 3). Using the new
+    // q, or letting the error move inside the period, would be off by 100% of x.
+    EXPECT_NEAR(c.internal_state()(i), x, 1e-5 * std::abs(x)) << "joint " << i;
+    EXPECT_GT(std::abs(x), 1e-3);  // x_c did move, so the comparison means something
+  }
+}
+
+// The command is clamped per joint to its limit, reported with a flag, and the unclamped value
+// is kept.
+TEST(PassivityController, ClampsToThePerJointLimitsAndReportsIt) {
+  auto model = std::make_shared<PaperModel>();
+  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  PassivityGains g = paper_gains();
+  g.alpha = vec3(100, 1.0, 1.0);  // joint 1's feedback alone exceeds its 18.77 N m
+  const Vector limits = pera_limits();
+  PassivityController c(model, hold, g, limits, Vector::Zero(3));
+  const ControlOutput& out = c.update(0.0, vec3(0.5, 0.0, 0.0));
+  EXPECT_LT(out.command(0), -limits(0));
+  EXPECT_EQ(out.torque(0), -limits(0));
+  EXPECT_EQ(out.clamped_joints, 1u);
+  EXPECT_EQ(out.torque(1), out.command(1));
+  EXPECT_EQ(out.torque(2), out.command(2));
+}
+
+// The saturated feedback can never exceed alpha, whatever the error: |u - dV/dq - u_ff| < alpha.
+TEST(PassivityController, SaturatedFeedbackIsBoundedByAlpha) {
+  auto model = std::make_shared<PaperModel>();
+  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  const PassivityGains g = paper_gains();
+  const double inf = std::numeric_limits<double>::infinity();
+  PassivityController c(model, hold, g, vec3(inf, inf, inf), Vector::Zero(3));
+  const Vector q = vec3(3.0, -2.0, 2.5);
+  const ControlOutput& out = c.update(0.0, q);
+  const Vector feedback = out.command - model->potential_gradient(q);  // u_ff = 0 when holding
+  for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(feedback(i)), g.alpha(i));
+  EXPECT_EQ(out.clamped_joints, 0u);
+}
+
+TEST(PassivityController, RejectsBadConfigurationAndTimeGoingBack) {
+  auto model = std::make_shared<PaperModel>();
+  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  PassivityGains g = paper_gains();
+  g.k_c = vec3(1, 0, 1);
+  EXPECT_THROW(PassivityController(model, hold, g, pera_limits(), Vector::Zero(3)),
+               std::invalid_argument);
+  g = paper_gains();
+  g.alpha = Vector::Ones(2);
+  EXPECT_THROW(PassivityController(model, hold, g, pera_limits(), Vector::Zero(3)),
+               std::invalid_argument);
+  PassivityController c(model, hold, paper_gains(), pera_limits(), Vector::Zero(3));
+  c.update(1.0, Vector::Zero(3));
+  EXPECT_THROW(c.update(0.5, Vector::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(c.update(2.0, Vector::Zero(2)), std::invalid_argument);
+}
+
+// Reset brings back the first-tick behaviour exactly (sweeps reuse controllers).
+TEST(PassivityController, ResetRestoresTheInitialState) {
+  auto model = std::make_shared<PaperModel>();
+  auto circle = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  PassivityController c(model, circle, paper_gains(), pera_limits(), Vector::Zero(3));
+  const Vector first = c.update(0.0, vec3(0.1, 0.2, 0.3)).command;
+  c.update(0.001, vec3(0.1, 0.2, 0.3));
+  c.reset();
+  EXPECT_EQ(c.update(0.0, vec3(0.1, 0.2, 0.3)).command, first);
+  EXPECT_EQ(c.internal_state(), Vector::Zero(3));
+}
+
+// H_sat's kinetic part 1/2 Pt^T Pt with Pt = Psi^-1 e_dot equals 1/2 e_dot^T M e_dot.
+TEST(Lyapunov, MomentumErrorEnergyIsTheKineticEnergyOfTheVelocityError) {
+  const PaperModel model;
+  const Vector q = vec3(0.7, -0.3, 1.9), e_dot = vec3(0.4, -1.1, 0.8);
+  EXPECT_NEAR(momentum_error_energy(model, q, e_dot), kinetic_energy(model, q, e_dot), 1e-14);
+}
+
+TEST(Lyapunov, LogCoshIsExactAndDoesNotOverflow) {
+  for (double x : {-3.0, -0.5, 0.0, 1e-8, 0.7, 12.0}) {
+    EXPECT_NEAR(log_cosh(x), std::log(std::cosh(x)), 1e-15 * (1.0 + std::abs(x)));
+  }
+  EXPECT_NEAR(log_cosh(1000.0), 1000.0 - std::log(2.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace pera::control
