@@ -23,3 +23,17 @@ pera_test(controller_tests
 pera_test(plant_tests
   plant/model_plant_test.cpp
 )
+pera_test(app_tests
+  app/cli_test.cpp
+  app/determinism_test.cpp
+  app/paper_regression_test.cpp
+  app/runner_test.cpp
+  app/scenario_loader_test.cpp
+)
+
+if(PERA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(pera_bench benchmarks/pera_bench.cpp)
+  target_link_libraries(pera_bench PRIVATE pera_app benchmark::benchmark pera_warnings)
+  target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

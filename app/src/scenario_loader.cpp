@@ -5,7 +5,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +51,14 @@ struct Context {
   }
 };
 
+// Six significant digits: for values computed from the input, where round-off digits would
+// only distract ("1000.5 periods", not "1000.4999999999999").
+std::string format_short(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
@@ -61,6 +71,22 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Null: return "nothing";
     default: return "an undefined value";
   }
+}
+
+// Levenshtein distance, for "did you mean" hints on short keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
 }
 
 // Reads the keys of one YAML mapping, remembering which ones the schema knows, so that
@@ -89,7 +115,17 @@ class MapReader {
   }
 
   YAML::Node at(const std::string& key) {
-    if (!has(key)) ctx_.fail(join(path_, key), node_, "missing (required)");
+    if (!has(key)) {
+      // A misspelt key would otherwise surface as "missing" with no hint: name it.
+      for (const auto& kv : node_) {
+        const std::string other = kv.first.Scalar();
+        if (edit_distance(other, key) <= 2) {
+          ctx_.fail(join(path_, key), kv.first,
+                    "missing (required); is '" + other + "' a misspelling of it?");
+        }
+      }
+      ctx_.fail(join(path_, key), node_, "missing (required)");
+    }
     return node_[key];
   }
 
@@ -254,7 +290,7 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
   const double ticks = s.duration / s.control_period;
   if (std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
     ctx.fail("duration", root["duration"],
-             "must be a whole number of control periods (" + format_number(ticks) + " here)");
+             "must be a whole number of control periods (" + format_short(ticks) + " here)");
   }
   if (ticks > 1e9) ctx.fail("control_period", root["control_period"], "too small: over 1e9 ticks");
 
@@ -264,10 +300,6 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
     s.plant.type = read_word(p.at("type"), "plant.type", ctx, {"model"});
     s.plant.model = read_model(p, ctx);
     if (p.has("substep")) s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
-    if (s.plant.substep > s.control_period) {
-      ctx.fail("plant.substep", p.node()["substep"],
-               "must not exceed the control period (" + format_number(s.control_period) + " s)");
-    }
     p.finish();
   }
   const int n = kPaperDof;

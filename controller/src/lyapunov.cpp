@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/controller/cholesky.hpp"
 
 namespace pera::control {
 
@@ -15,9 +15,10 @@ double log_cosh(double x) {
 
 double momentum_error_energy(const RobotModel& model, const Vector& q,
                              const Vector& velocity_error) {
-  const Matrix psi_q = psi(model, q);
-  // Pt = Psi^-1 e_dot; Psi is lower triangular, so solve rather than invert.
-  const Vector pt = psi_q.triangularView<Eigen::Lower>().solve(velocity_error);
+  // Pt = Psi^-1 e_dot, and Psi^-1 is the reversed Cholesky factor of M: no inverse needed.
+  const Vector pt =
+      reversed_cholesky_lower<double>(model.mass_matrix(q)).triangularView<Eigen::Lower>() *
+      velocity_error;
   return 0.5 * pt.squaredNorm();
 }
 

@@ -86,6 +86,7 @@ void PassivityController::reset() {
   out_.torque = Vector::Zero(n_);
   out_.error = Vector::Zero(n_);
   out_.clamped_joints = 0;
+  last_phi_ = Vector::Zero(n_);
 }
 
 double PassivityController::phi(int i, double z) const {
@@ -106,7 +107,8 @@ void PassivityController::integrate_controller_state(double dt) {
     auto f = [&](double x) { return -r * (phi(i, e + x) + k * x); };
     double x = x_c_(i);
     for (int s = 0; s < steps; ++s) {
-      const double k1 = f(x);
+      // The first stage's phi(e + x_c) is the one the command of the last tick used.
+      const double k1 = s == 0 ? -r * (last_phi_(i) + k * x) : f(x);
       const double k2 = f(x + 0.5 * h * k1);
       const double k3 = f(x + 0.5 * h * k2);
       const double k4 = f(x + h * k3);
@@ -139,7 +141,8 @@ const ControlOutput& PassivityController::update(double t, const Vector& q_measu
   out_.command = model_->potential_gradient(q_measured) + u_ff;
   out_.clamped_joints = 0;
   for (int i = 0; i < n_; ++i) {
-    out_.command(i) -= phi(i, out_.error(i) + x_c_(i));
+    last_phi_(i) = phi(i, out_.error(i) + x_c_(i));
+    out_.command(i) -= last_phi_(i);
     const double limit = torque_limit_(i);
     const double u = out_.command(i);
     out_.torque(i) = std::clamp(u, -limit, limit);

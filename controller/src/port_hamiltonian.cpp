@@ -10,9 +10,8 @@ Matrix psi(const RobotModel& model, const Vector& q) {
 
 PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
   const int n = model.dof();
-  // Psi^-1 is the reversed Cholesky factor of M (see cholesky.hpp): one factorization on
-  // AutoDiff scalars gives Psi^-1 and all of its partial derivatives exactly.
-  const AutoDiffMatrix w = reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)));
+  const AutoDiffMatrix w =
+      reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)));
   PsiDerivatives d;
   d.psi_inverse.resize(n, n);
   for (int i = 0; i < n; ++i)
@@ -28,38 +27,47 @@ PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
         const auto& der = w(i, j).derivatives();
         dw(i, j) = der.size() > 0 ? der(k) : 0.0;
       }
-    // d(Psi) = -Psi d(Psi^-1) Psi.
-    d.dpsi[static_cast<std::size_t>(k)] = -d.psi * dw * d.psi;
   }
   return d;
 }
 
-namespace {
-// Column j of G_i is (dPsi_j/dq) Psi_i: the derivative of column j along the vector field Psi_i.
-Matrix directional_derivative_of_columns(const PsiDerivatives& d, int i) {
-  const Eigen::Index n = d.psi.rows();
-  Matrix g = Matrix::Zero(n, n);
-  for (Eigen::Index k = 0; k < n; ++k) g += d.dpsi[static_cast<std::size_t>(k)] * d.psi(k, i);
-  return g;
+Matrix psi_partial(const PsiDerivatives& d, int k) {
+  return -d.psi * d.dpsi_inverse[static_cast<std::size_t>(k)] * d.psi;
 }
+
+namespace {
+
+// H_i = sum_k d(Psi^-1)/dq_k Psi_ki: the derivative of Psi^-1 along the vector field Psi_i.
+// Since dPsi = -Psi d(Psi^-1) Psi, the matrix whose column j is (dPsi_j/dq) Psi_i is
+// G_i = -Psi H_i Psi; working with H_i avoids forming the n derivatives of Psi.
+Matrix derivative_of_psi_inverse_along_column(const PsiDerivatives& d, int i) {
+  const Eigen::Index n = d.psi.rows();
+  Matrix h = Matrix::Zero(n, n);
+  for (Eigen::Index k = i; k < n; ++k) {  // Psi is lower triangular: Psi_ki = 0 for k < i
+    h += d.dpsi_inverse[static_cast<std::size_t>(k)] * d.psi(k, i);
+  }
+  return h;
+}
+
 }  // namespace
 
 Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j) {
-  // [f, g] = (dg/dq) f - (df/dq) g with f = Psi_i, g = Psi_j.
-  return directional_derivative_of_columns(d, i).col(j) -
-         directional_derivative_of_columns(d, j).col(i);
+  // [f, g] = (dg/dq) f - (df/dq) g with f = Psi_i, g = Psi_j; (dPsi_j/dq) Psi_i = G_i.col(j).
+  const Matrix gi = -d.psi * derivative_of_psi_inverse_along_column(d, i) * d.psi;
+  const Matrix gj = -d.psi * derivative_of_psi_inverse_along_column(d, j) * d.psi;
+  return gi.col(j) - gj.col(i);
 }
 
 Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum) {
   const Eigen::Index n = d.psi.rows();
-  // J_ij = -P^T Psi^-1 [Psi_i, Psi_j] = -w^T (G_i.col(j) - G_j.col(i)), w = Psi^-T P.
-  // With A_ij = w^T G_i.col(j), J = -(A - A^T): skew-symmetric by construction.
-  const Vector w = d.psi_inverse.transpose() * momentum;
-  Matrix a(n, n);
+  // J_ij = -P^T Psi^-1 [Psi_i, Psi_j] = -(A_ij - A_ji) with A_ij = P^T Psi^-1 G_i.col(j).
+  // With G_i = -Psi H_i Psi this is A_ij = -P^T H_i Psi_j, so row i of A is -(P^T H_i) Psi.
+  Matrix b(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    a.row(i) = w.transpose() * directional_derivative_of_columns(d, static_cast<int>(i));
+    b.row(i) = momentum.transpose() * derivative_of_psi_inverse_along_column(d, static_cast<int>(i));
   }
-  return -(a - a.transpose());
+  const Matrix a = -b * d.psi;
+  return a.transpose() - a;
 }
 
 Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,

@@ -126,7 +126,7 @@ TEST(PortHamiltonian, ExactDerivativesAgreeWithCentralDifferences) {
         qp(k) += h;
         qm(k) -= h;
         const Matrix fd = (psi(*c.model, qp) - psi(*c.model, qm)) / (2.0 * h);
-        EXPECT_LE((d.dpsi[k] - fd).cwiseAbs().maxCoeff(), 1e-7) << c.label << " k=" << k;
+        EXPECT_LE((psi_partial(d, k) - fd).cwiseAbs().maxCoeff(), 1e-7) << c.label << " k=" << k;
         const Matrix fd_inv = (psi(*c.model, qp).inverse() - psi(*c.model, qm).inverse()) / (2 * h);
         EXPECT_LE((d.dpsi_inverse[k] - fd_inv).cwiseAbs().maxCoeff(), 1e-7) << c.label;
       }

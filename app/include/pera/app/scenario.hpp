@@ -22,7 +22,7 @@ struct ModelSpec {
 struct PlantSpec {
   std::string type = "model";  ///< "model": integrate a robot model with RK4
   ModelSpec model;
-  double substep = 1e-3;  ///< largest RK4 step [s]
+  double substep = 1e-3;  ///< largest RK4 step [s]; a control period takes ceil(period / substep)
 };
 
 struct TrajectorySpec {

@@ -10,43 +10,29 @@
 
 namespace pera::control {
 
-/// Lower-triangular L with positive diagonal and L L^T = A (A symmetric positive definite).
+/// Lower-triangular W with positive diagonal and W^T W = A: the "reversed" Cholesky factor
+/// (the ordinary one of A with rows and columns in reverse order, transposed back), computed
+/// directly from the last column to the first. For A = M(q) this is exactly Psi(q)^-1, since
+/// Psi^-T Psi^-1 = M (DESIGN.md): one factorization gives Psi^-1 and, on AutoDiff scalars, all
+/// its derivatives, with no matrix inverse on the way.
 /// Throws std::domain_error when A is not positive definite.
 template <typename Scalar>
-MatrixX<Scalar> cholesky_lower(const MatrixX<Scalar>& a) {
+MatrixX<Scalar> reversed_cholesky_lower(const MatrixX<Scalar>& a) {
   using std::sqrt;
   const Eigen::Index n = a.rows();
-  MatrixX<Scalar> l = MatrixX<Scalar>::Zero(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
+  MatrixX<Scalar> w = MatrixX<Scalar>::Zero(n, n);
+  // (W^T W)_ij = sum_{k >= j} W_ki W_kj for i <= j, so column j of W only needs rows k > j.
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
     Scalar d = a(j, j);
-    for (Eigen::Index k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    for (Eigen::Index k = j + 1; k < n; ++k) d -= w(k, j) * w(k, j);
     if (!(value_of(d) > 0.0)) throw std::domain_error("matrix is not positive definite");
-    l(j, j) = sqrt(d);
-    for (Eigen::Index i = j + 1; i < n; ++i) {
+    w(j, j) = sqrt(d);
+    for (Eigen::Index i = 0; i < j; ++i) {
       Scalar s = a(i, j);
-      for (Eigen::Index k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
-      l(i, j) = s / l(j, j);
+      for (Eigen::Index k = j + 1; k < n; ++k) s -= w(k, i) * w(k, j);
+      w(j, i) = s / w(j, j);
     }
   }
-  return l;
-}
-
-/// Lower-triangular W with positive diagonal and W^T W = A: the "reversed" Cholesky factor,
-/// obtained from the ordinary one of A with its rows and columns in reverse order.
-/// For A = M(q) this is exactly Psi(q)^-1, since Psi^-T Psi^-1 = M (DESIGN.md), with no matrix
-/// inverse on the way: one factorization gives Psi^-1 and, on AutoDiff scalars, its derivatives.
-template <typename Scalar>
-MatrixX<Scalar> reversed_cholesky_lower(const MatrixX<Scalar>& a) {
-  const Eigen::Index n = a.rows();
-  MatrixX<Scalar> reversed(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) reversed(i, j) = a(n - 1 - i, n - 1 - j);
-  // reversed = L L^T, so a = (E L E)(E L E)^T with E the exchange matrix; U = E L E is upper
-  // triangular and W = U^T is lower triangular with W^T W = a.
-  const MatrixX<Scalar> l = cholesky_lower(reversed);
-  MatrixX<Scalar> w(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) w(i, j) = l(n - 1 - j, n - 1 - i);
   return w;
 }
 

@@ -71,6 +71,7 @@ class PassivityController final : public Controller {
   bool has_previous_tick_ = false;
   double previous_t_ = 0.0;
   TrajectorySample desired_;  ///< q_d at the last tick
+  Vector last_phi_;           ///< phi(z) at the last tick
   ControlOutput out_;
 };
 

@@ -18,19 +18,22 @@
 
 namespace pera::control {
 
-/// Psi(q) and its exact partial derivatives, from one AutoDiff evaluation of M(q).
+/// Psi(q), its inverse and the exact partial derivatives of the inverse, from one AutoDiff
+/// evaluation of M(q) and one factorization (Psi^-1 is the reversed Cholesky factor of M).
 struct PsiDerivatives {
   Matrix psi;                               ///< Psi(q), lower triangular
   Matrix psi_inverse;                       ///< Psi(q)^-1, lower triangular
-  std::array<Matrix, kMaxDof> dpsi;         ///< dPsi/dq_k, k < dof
   std::array<Matrix, kMaxDof> dpsi_inverse; ///< d(Psi^-1)/dq_k, k < dof
 };
 
 /// Psi(q) alone.
 Matrix psi(const RobotModel& model, const Vector& q);
 
-/// Psi(q), Psi(q)^-1 and their derivatives with respect to every joint angle (exact: AutoDiff).
+/// Psi(q), Psi(q)^-1 and the derivatives of Psi^-1 with respect to every joint (exact: AutoDiff).
 PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q);
+
+/// dPsi/dq_k = -Psi d(Psi^-1)/dq_k Psi.
+Matrix psi_partial(const PsiDerivatives& d, int k);
 
 /// The Lie bracket [Psi_i, Psi_j] of columns i and j of Psi, as vector fields in q.
 Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j);

@@ -1,0 +1,130 @@
+// The pera command as a user meets it: exit codes, one-line errors, no output left behind by a
+// bad scenario, and the run folder of a good one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(PERA_TEST_OUTPUT_DIR) / "cli" / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+Outcome run_pera(const std::string& args, const std::string& tag) {
+  const fs::path dir = scratch(tag + ".streams");
+  fs::create_directories(dir);
+  const std::string cmd = std::string(PERA_BINARY) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+std::string first_line(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line.substr(std::string("# expect: ").size());
+}
+
+TEST(Cli, BadScenariosFailWithOneLineAndLeaveNoFolder) {
+  const fs::path bad = fs::path(PERA_SOURCE_DIR) / "tests/scenarios/bad";
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(bad)) {
+    const fs::path out = scratch("bad_" + e.path().stem().string());
+    const Outcome o = run_pera("run " + e.path().string() + " --out " + out.string(),
+                               "bad_" + e.path().stem().string());
+    EXPECT_EQ(o.exit_code, 1) << e.path();
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_EQ(o.err.rfind("pera: ", 0), 0u) << o.err;
+    EXPECT_NE(o.err.find(first_line(e.path().string())), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(out)) << out;
+    ++count;
+  }
+  EXPECT_GE(count, 15);
+}
+
+TEST(Cli, HelpAndUsageErrors) {
+  Outcome o = run_pera("--help", "help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.out.find("pera run SCENARIO.yaml"), std::string::npos);
+  o = run_pera("run --help", "run_help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.out.find("--set key.path=value"), std::string::npos);
+  o = run_pera("", "no_command");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("no command"), std::string::npos);
+  o = run_pera("fly configs/paper_simulation.yaml", "bad_command");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("unknown command 'fly'"), std::string::npos);
+  o = run_pera("run configs/paper_simulation.yaml --sett x=1", "bad_option");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("unknown option '--sett'"), std::string::npos);
+  o = run_pera("run configs/paper_simulation.yaml --set controller.alpha=[1,2]", "bad_set");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("--set controller.alpha=[1,2]: controller.alpha:"), std::string::npos);
+}
+
+TEST(Cli, RunWritesTheFourFilesCompletely) {
+  const fs::path out = scratch("short_run");
+  const Outcome o = run_pera(
+      "run configs/paper_simulation.yaml --set duration=2 --set metrics.settle_time=1 --out " +
+          out.string(),
+      "short_run");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* f : {"trajectory.csv", "summary.yaml", "timing.yaml", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  }
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << "temporary file left: " << e.path();
+  }
+  const std::string csv = slurp(out / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("t_s,q1_rad,q2_rad,q3_rad,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2001);  // header + 1 ms rows, 0..2 s
+  EXPECT_NE(slurp(out / "summary.yaml").find("status: completed"), std::string::npos);
+  // The scenario as run holds the override.
+  EXPECT_NE(slurp(out / "scenario.yaml").find("duration: 2"), std::string::npos);
+}
+
+// A numerically hopeless set-up: enormous gains, no torque limit to speak of, and one RK4 step of
+// 50 ms per period. It must stop with exit code 2, say when, and keep what it recorded.
+TEST(Cli, DivergenceStopsTheRunAndKeepsTheRecording) {
+  const fs::path out = scratch("diverge");
+  const Outcome o = run_pera(
+      "run configs/paper_simulation.yaml --set control_period=0.05 --set plant.substep=0.05 "
+      "--set controller.alpha=[1e6,1e6,1e6] --set controller.beta=[1e3,1e3,1e3] "
+      "--set torque_limits=[1e9,1e9,1e9] --out " + out.string(),
+      "diverge");
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find("run stopped at t = "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("diverged"), std::string::npos) << o.err;
+  const std::string summary = slurp(out / "summary.yaml");
+  EXPECT_NE(summary.find("status: failed"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("failure_time_s: "), std::string::npos);
+  const std::string csv = slurp(out / "trajectory.csv");
+  EXPECT_GE(std::count(csv.begin(), csv.end(), '\n'), 2);  // header and at least the first tick
+}
+
+}  // namespace

@@ -1,0 +1,127 @@
+// Where the time of a simulation goes. Built with the project (target pera_bench), not part of
+// ctest: speed is measured here, never asserted in tests.
+//
+//   build/tests/pera_bench                       all benchmarks
+//   build/tests/pera_bench --benchmark_filter=Tick
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "pera/app/robot_model_dynamics.hpp"
+#include "pera/app/run_output.hpp"
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/scenario_setup.hpp"
+#include "pera/controller/circle_trajectory.hpp"
+#include "pera/controller/paper_model.hpp"
+#include "pera/controller/passivity_controller.hpp"
+#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/plant/model_plant.hpp"
+
+namespace {
+
+using pera::control::Vector;
+
+const std::string kPaper = std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml";
+
+pera::app::Scenario paper_scenario(std::vector<pera::app::Override> overrides = {}) {
+  return pera::app::load_scenario(kPaper, overrides);
+}
+
+// The feedforward alone (AutoDiff Cholesky, brackets): the costliest part of an update.
+void BM_Feedforward(benchmark::State& state) {
+  const pera::control::PaperModel model;
+  const pera::control::CircleTrajectory circle(0.2, 10.0, 0.48);
+  double t = 0.0;
+  for (auto _ : state) {
+    const auto d = circle.sample(t);
+    benchmark::DoNotOptimize(pera::control::feedforward_torque(model, d.q, d.q_dot, d.q_ddot));
+    t += 1e-3;
+  }
+}
+BENCHMARK(BM_Feedforward);
+
+// One controller update at 1 kHz: x_c integration, trajectory, u_ff, gravity, clamping.
+void BM_ControllerUpdate(benchmark::State& state) {
+  const pera::app::Scenario s = paper_scenario();
+  auto controller = pera::app::make_controller(s, pera::app::make_trajectory(s));
+  Vector q(3);
+  q << 0.01, 0.02, 1.1;
+  long k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(controller->update(static_cast<double>(k++) * 1e-3, q));
+  }
+}
+BENCHMARK(BM_ControllerUpdate);
+
+// One 1 ms RK4 step of the paper-model plant (four evaluations of M, C v and gravity).
+void BM_ModelPlantStep(benchmark::State& state) {
+  auto plant = pera::app::make_plant(paper_scenario());
+  Vector q0(3), u(3);
+  q0 << 0.3, 0.2, 1.0;
+  u << 0.5, -0.1, 0.2;
+  plant->reset(q0, Vector::Zero(3));
+  for (auto _ : state) {
+    plant->step(u, 1e-3);
+    benchmark::DoNotOptimize(plant->positions());
+  }
+}
+BENCHMARK(BM_ModelPlantStep);
+
+// Whole closed-loop ticks with recording every tick: 1 s of the paper scenario per iteration,
+// reported per tick (controller + plant + metrics + Lyapunov + row).
+void BM_ClosedLoopTick(benchmark::State& state) {
+  const pera::app::Scenario s = paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}});
+  const auto trajectory = pera::app::make_trajectory(s);
+  auto plant = pera::app::make_plant(s);
+  auto controller = pera::app::make_controller(s, trajectory);
+  pera::app::RunSettings settings;
+  settings.control_period = s.control_period;
+  settings.periods = s.periods();
+  settings.decimation = 1;
+  settings.torque_limits = s.torque_limits;
+  long ticks = 0;
+  for (auto _ : state) {
+    const auto r = pera::app::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
+    ticks += r.metrics.ticks;
+    benchmark::DoNotOptimize(r.trajectory.rows());
+  }
+  state.counters["ns_per_tick"] = benchmark::Counter(
+      static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_tick"] = state.counters["ns_per_tick"] * 1e9;
+}
+BENCHMARK(BM_ClosedLoopTick)->Unit(benchmark::kMillisecond);
+
+// Formatting the recorded rows as CSV, per row (31 numbers at 3 joints).
+void BM_CsvFormatting(benchmark::State& state) {
+  const pera::app::Result r = pera::app::run_scenario(
+      paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pera::app::format_trajectory_csv(r.trajectory));
+  }
+  state.counters["ns_per_row"] = benchmark::Counter(
+      static_cast<double>(r.trajectory.rows()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_row"] = state.counters["ns_per_row"] * 1e9;
+}
+BENCHMARK(BM_CsvFormatting)->Unit(benchmark::kMillisecond);
+
+// The whole paper_simulation run (30 s simulated, 30001 ticks), loop only, and its
+// real-time factor.
+void BM_PaperSimulationRun(benchmark::State& state) {
+  const pera::app::Scenario s = paper_scenario();
+  double wall = 0.0;
+  for (auto _ : state) {
+    const auto r = pera::app::run_scenario(s);
+    wall += r.wall_time_s;
+    benchmark::DoNotOptimize(r.metrics.ticks);
+  }
+  state.counters["real_time_factor"] =
+      30.0 * static_cast<double>(state.iterations()) / wall;
+}
+BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,1 @@
+# expect: bad/empty.yaml: empty scenario
