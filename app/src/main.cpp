@@ -17,7 +17,8 @@ constexpr int kBadInput = 1;
 constexpr int kRunFailed = 2;
 constexpr int kOutputError = 3;
 
-const char* const kMainHelp = R"(pera: a simulation bench for the PERA arm and passivity-based tracking controllers
+const char* const kMainHelp =
+    R"(pera: a simulation bench for the PERA arm and passivity-based tracking controllers
 
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
@@ -116,8 +117,8 @@ std::string list(const pera::app::Vector& v, const char* fmt) {
 void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
                    const std::string& dir) {
   const auto& m = r.metrics;
-  std::printf("%s: %ld ticks, %.6g s simulated in %.3f s (real-time factor %.0f)\n",
-              s.name.c_str(), m.ticks, m.simulated_time, r.wall_time_s,
+  std::printf("%s: %ld ticks, %.6g s simulated in %.3f s (real-time factor %.0f)\n", s.name.c_str(),
+              m.ticks, m.simulated_time, r.wall_time_s,
               r.wall_time_s > 0 ? m.simulated_time / r.wall_time_s : 0.0);
   std::printf("  max |error| after %.6g s: %s rad\n", m.settle_time,
               list(m.max_abs_error_after_settle, "%.3g").c_str());

@@ -21,6 +21,12 @@ plant::Vector RobotModelDynamics::nonlinear_effects(const plant::Vector& q,
   return control::coriolis_forces(*model_, q, v) + model_->potential_gradient(q);
 }
 
+void RobotModelDynamics::evaluate(const plant::Vector& q, const plant::Vector& v, plant::Matrix& m,
+                                  plant::Vector& n) const {
+  control::mass_matrix_and_coriolis_forces(*model_, q, v, m, n);
+  n += model_->potential_gradient(q);
+}
+
 double RobotModelDynamics::energy(const plant::Vector& q, const plant::Vector& v) const {
   return control::kinetic_energy(*model_, q, v) + model_->potential_energy(q);
 }

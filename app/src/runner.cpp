@@ -13,39 +13,40 @@ std::vector<std::string> trajectory_columns(int n) {
   auto group = [&](const char* stem, const char* unit) {
     for (int i = 1; i <= n; ++i) c.push_back(std::string(stem) + std::to_string(i) + "_" + unit);
   };
-  group("q", "rad");        // ground truth
-  group("q_meas", "rad");   // what the controller read
+  group("q", "rad");       // ground truth
+  group("q_meas", "rad");  // what the controller read
   group("q_d", "rad");
   group("e", "rad");        // q - q_d (ground truth)
   group("q_dot", "rad_s");  // ground truth
   group("q_d_dot", "rad_s");
-  group("u_cmd", "Nm");     // the law's torque before clamping
-  group("u", "Nm");         // applied
+  group("u_cmd", "Nm");  // the law's torque before clamping
+  group("u", "Nm");      // applied
   group("x_c", "rad");
   group("clamped", "flag");
-  c.push_back("H_J");       // the controller's Lyapunov function (NaN if it has none)
+  c.push_back("H_J");  // the controller's Lyapunov function (NaN if it has none)
   return c;
 }
 
 namespace {
 
+// Empty when the state is fine. The check runs every tick: no stream is built unless it fails.
 std::string format_state_problem(const Vector& q, const Vector& v, double limit) {
+  const bool finite = q.allFinite() && v.allFinite();
+  if (finite && v.cwiseAbs().maxCoeff() <= limit) return {};
   std::ostringstream msg;
   for (Eigen::Index i = 0; i < q.size(); ++i) {
-    if (!std::isfinite(q(i)) || !std::isfinite(v(i))) {
+    if (!finite && (!std::isfinite(q(i)) || !std::isfinite(v(i)))) {
       msg << "joint " << i + 1 << " state is not finite (q = " << q(i) << ", q_dot = " << v(i)
           << ")";
       return msg.str();
     }
-  }
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (std::abs(v(i)) > limit) {
+    if (finite && std::abs(v(i)) > limit) {
       msg << "joint " << i + 1 << " speed " << std::abs(v(i)) << " rad/s exceeds " << limit
           << " rad/s";
       return msg.str();
     }
   }
-  return {};
+  return "state check failed";
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -65,11 +65,16 @@ std::string join(const std::string& path, const std::string& key) {
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Null:
+      return "nothing";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -146,8 +151,7 @@ class MapReader {
       if (!known) {
         std::string expected;
         for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
-        ctx_.fail(join(path_, key), kv.first,
-                  "unknown key (expected one of: " + expected + ")");
+        ctx_.fail(join(path_, key), kv.first, "unknown key (expected one of: " + expected + ")");
       }
     }
   }
@@ -299,7 +303,8 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
     MapReader p(top.at("plant"), "plant", ctx);
     s.plant.type = read_word(p.at("type"), "plant.type", ctx, {"model"});
     s.plant.model = read_model(p, ctx);
-    if (p.has("substep")) s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
+    if (p.has("substep"))
+      s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
     p.finish();
   }
   const int n = kPaperDof;

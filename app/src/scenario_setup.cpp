@@ -39,8 +39,8 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
 std::unique_ptr<control::Controller> make_controller(
     const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory) {
   return std::make_unique<control::PassivityController>(
-      make_robot_model(scenario.controller.model), std::move(trajectory),
-      scenario.controller.gains, scenario.torque_limits, scenario.controller.x_c0);
+      make_robot_model(scenario.controller.model), std::move(trajectory), scenario.controller.gains,
+      scenario.torque_limits, scenario.controller.x_c0);
 }
 
 }  // namespace pera::app

@@ -10,8 +10,7 @@ namespace {
 void require_positive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("paper model: ") + name +
-                                " must be positive and finite (not " + std::to_string(value) +
-                                ")");
+                                " must be positive and finite (not " + std::to_string(value) + ")");
   }
 }
 }  // namespace
@@ -30,7 +29,8 @@ PaperModel::PaperModel(const PaperModelParameters& parameters) : p_(parameters) 
 }
 
 double PaperModel::potential_energy(const Vector& q) const {
-  const double b = std::cos(q(1)) * std::sin(q(0)) * std::sin(q(2)) - std::cos(q(0)) * std::cos(q(2));
+  const double b =
+      std::cos(q(1)) * std::sin(q(0)) * std::sin(q(2)) - std::cos(q(0)) * std::cos(q(2));
   return -(p_.m1 / 3.0 + p_.m2) * p_.g * p_.L1 * std::cos(q(0)) + p_.m2 * p_.g * p_.L2 * b / 3.0;
 }
 

@@ -37,8 +37,8 @@ constexpr double kMaxStepTimesRate = 0.2;
 
 PassivityController::PassivityController(std::shared_ptr<const RobotModel> model,
                                          std::shared_ptr<const Trajectory> trajectory,
-                                         const PassivityGains& gains,
-                                         const Vector& torque_limit, const Vector& x_c0)
+                                         const PassivityGains& gains, const Vector& torque_limit,
+                                         const Vector& x_c0)
     : model_(std::move(model)),
       trajectory_(std::move(trajectory)),
       gains_(gains),
@@ -102,7 +102,8 @@ void PassivityController::integrate_controller_state(double dt) {
   for (int i = 0; i < n_; ++i) {
     const double e = out_.error(i);
     const double r = gains_.r_c(i), k = gains_.k_c(i);
-    const int steps = std::max(1, static_cast<int>(std::ceil(dt * rate_bound_(i) / kMaxStepTimesRate)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(dt * rate_bound_(i) / kMaxStepTimesRate)));
     const double h = dt / steps;
     auto f = [&](double x) { return -r * (phi(i, e + x) + k * x); };
     double x = x_c_(i);
@@ -120,9 +121,8 @@ void PassivityController::integrate_controller_state(double dt) {
 
 const ControlOutput& PassivityController::update(double t, const Vector& q_measured) {
   if (q_measured.size() != n_) {
-    throw std::invalid_argument("passivity controller: q has " +
-                                std::to_string(q_measured.size()) + " entries, expected " +
-                                std::to_string(n_));
+    throw std::invalid_argument("passivity controller: q has " + std::to_string(q_measured.size()) +
+                                " entries, expected " + std::to_string(n_));
   }
   if (has_previous_tick_) {
     if (!(t >= previous_t_)) {

@@ -64,7 +64,8 @@ Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum) {
   // With G_i = -Psi H_i Psi this is A_ij = -P^T H_i Psi_j, so row i of A is -(P^T H_i) Psi.
   Matrix b(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    b.row(i) = momentum.transpose() * derivative_of_psi_inverse_along_column(d, static_cast<int>(i));
+    b.row(i) =
+        momentum.transpose() * derivative_of_psi_inverse_along_column(d, static_cast<int>(i));
   }
   const Matrix a = -b * d.psi;
   return a.transpose() - a;

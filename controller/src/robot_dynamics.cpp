@@ -2,33 +2,35 @@
 
 namespace pera::control {
 
-Vector coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v) {
+void mass_matrix_and_coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v,
+                                     Matrix& mass_matrix, Vector& coriolis) {
   const Eigen::Index n = q.size();
   const AutoDiffMatrix m = model.mass_matrix_autodiff(seed_autodiff(q));
-  // dm[k](i, j) = dM_ij/dq_k.
-  std::array<Matrix, kMaxDof> dm;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    Matrix& dmk = dm[static_cast<std::size_t>(k)];
-    dmk.resize(n, n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const auto& der = m(i, j).derivatives();
-        dmk(i, j) = der.size() > 0 ? der(k) : 0.0;
-      }
-  }
-  // (C v)_i = sum_jk c_ijk v_j v_k with c_ijk = 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i).
-  Vector c = Vector::Zero(n);
+  // The derivative vector of entry (i, j) holds dM_ij/dq_k for k < n (zeros past n).
+  // (C v)_i = sum_jk c_ijk v_j v_k with c_ijk = 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i);
+  // the first two terms are equal after summing over j and k, so
+  //   (C v)_i = sum_j (dM_ij/dq . v) v_j - 1/2 sum_jk v_j v_k dM_jk/dq_i.
+  using Derivatives = AutoDiff::DerType;
+  Derivatives v_padded = Derivatives::Zero();
+  v_padded.head(n) = v;
+  Derivatives gradient_of_vmv = Derivatives::Zero();  // d(v^T M v)/dq
+  mass_matrix.resize(n, n);
+  coriolis = Vector::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const double christoffel =
-            0.5 * (dm[static_cast<std::size_t>(k)](i, j) + dm[static_cast<std::size_t>(j)](i, k) -
-                   dm[static_cast<std::size_t>(i)](j, k));
-        s += christoffel * v(j) * v(k);
-      }
-    c(i) = s;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Derivatives& dmij = m(i, j).derivatives();
+      mass_matrix(i, j) = m(i, j).value();
+      coriolis(i) += dmij.dot(v_padded) * v(j);
+      gradient_of_vmv += (v(i) * v(j)) * dmij;
+    }
   }
+  coriolis -= 0.5 * gradient_of_vmv.head(n);
+}
+
+Vector coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v) {
+  Matrix m;
+  Vector c;
+  mass_matrix_and_coriolis_forces(model, q, v, m, c);
   return c;
 }
 

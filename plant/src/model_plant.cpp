@@ -35,8 +35,10 @@ int ModelPlant::substeps_for(double dt) const {
 }
 
 Vector ModelPlant::acceleration(const Vector& q, const Vector& v, const Vector& u) const {
-  const Eigen::LLT<Matrix> llt(model_->mass_matrix(q));
-  return llt.solve(u - model_->nonlinear_effects(q, v));
+  Matrix m;
+  Vector n;
+  model_->evaluate(q, v, m, n);
+  return Eigen::LLT<Matrix>(m).solve(u - n);
 }
 
 void ModelPlant::step(const Vector& u, double dt) {

@@ -2,13 +2,13 @@
 // bad scenario, and the run folder of a good one.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -115,7 +115,8 @@ TEST(Cli, DivergenceStopsTheRunAndKeepsTheRecording) {
   const Outcome o = run_pera(
       "run configs/paper_simulation.yaml --set control_period=0.05 --set plant.substep=0.05 "
       "--set controller.alpha=[1e6,1e6,1e6] --set controller.beta=[1e3,1e3,1e3] "
-      "--set torque_limits=[1e9,1e9,1e9] --out " + out.string(),
+      "--set torque_limits=[1e9,1e9,1e9] --out " +
+          out.string(),
       "diverge");
   EXPECT_EQ(o.exit_code, 2) << o.err;
   EXPECT_NE(o.err.find("run stopped at t = "), std::string::npos) << o.err;

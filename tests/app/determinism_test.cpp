@@ -25,8 +25,9 @@ Bytes run_bytes(const Scenario& s) {
 std::vector<Scenario> scenarios() {
   const std::string dir = std::string(PERA_SOURCE_DIR) + "/configs/";
   // 10 s each keeps the test short; the swing-up, where any nondeterminism would show, is in it.
-  return {load_scenario(dir + "paper_simulation.yaml", {{"duration=10"}, {"metrics.settle_time=5"}}),
-          load_scenario(dir + "paper_prop1.yaml", {{"duration=10"}, {"metrics.settle_time=5"}})};
+  return {
+      load_scenario(dir + "paper_simulation.yaml", {{"duration=10"}, {"metrics.settle_time=5"}}),
+      load_scenario(dir + "paper_prop1.yaml", {{"duration=10"}, {"metrics.settle_time=5"}})};
 }
 
 TEST(Determinism, TwoRunsGiveIdenticalBytes) {

@@ -84,8 +84,8 @@ TEST(Runner, TicksRecordsAndMeasuresEveryTick) {
   ScriptedPlant plant(1e9);
   EchoController controller;
   const control::ConstantTrajectory zero(Vector::Zero(2));
-  const Result r = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
-                            settings(100, 7, 0.5));
+  const Result r =
+      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
   ASSERT_TRUE(r.status.completed);
   EXPECT_EQ(controller.ticks, 101);  // k = 0..100
   EXPECT_EQ(plant.steps, 100);       // no step after the last tick
@@ -116,8 +116,8 @@ TEST(Runner, NonFiniteStateStopsTheRunAndKeepsTheRecording) {
   ScriptedPlant plant(0.305);
   EchoController controller;
   const control::ConstantTrajectory zero(Vector::Zero(2));
-  const Result r = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
-                            settings(100, 1, 0.0));
+  const Result r =
+      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
   EXPECT_FALSE(r.status.completed);
   ASSERT_TRUE(r.status.failure_time.has_value());
   EXPECT_NEAR(*r.status.failure_time, 0.31, 1e-12);

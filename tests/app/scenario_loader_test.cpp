@@ -51,8 +51,8 @@ TEST(ScenarioLoader, EachBadFileGivesItsExpectedOneLineError) {
   for (const auto& file : bad_files()) {
     const std::string expected = expected_error(file);
     const std::string got = load_error(file);
-    EXPECT_NE(got.find(expected), std::string::npos) << file << "\n  expected: " << expected
-                                                     << "\n  got:      " << got;
+    EXPECT_NE(got.find(expected), std::string::npos)
+        << file << "\n  expected: " << expected << "\n  got:      " << got;
     EXPECT_EQ(got.find('\n'), std::string::npos) << "not one line: " << got;
   }
 }
@@ -97,8 +97,8 @@ TEST(ScenarioLoader, BadOverridesNameTheKeyPath) {
   EXPECT_EQ(load_error(kPaper, {{"duration"}}), "--set duration: expected key.path=value");
   EXPECT_EQ(load_error(kPaper, {{"plant.type.x=1"}}),
             "--set plant.type.x=1: plant.type: is not a mapping, cannot set a key inside it");
-  EXPECT_EQ(load_error(kPaper, {{"controller.beta=[1, 2"}}).rfind(
-                "--set controller.beta=[1, 2: controller.beta: value is not valid YAML", 0),
+  EXPECT_EQ(load_error(kPaper, {{"controller.beta=[1, 2"}})
+                .rfind("--set controller.beta=[1, 2: controller.beta: value is not valid YAML", 0),
             0u);
   // An error in the file, not in the override, still points into the file.
   const std::string e = load_error(kPaper, {{"duration=10"}});

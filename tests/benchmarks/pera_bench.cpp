@@ -87,23 +87,22 @@ void BM_ClosedLoopTick(benchmark::State& state) {
     ticks += r.metrics.ticks;
     benchmark::DoNotOptimize(r.trajectory.rows());
   }
-  state.counters["ns_per_tick"] = benchmark::Counter(
+  // Seconds per tick (printed with an SI prefix: 1.7u is 1.7 us).
+  state.counters["s_per_tick"] = benchmark::Counter(
       static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_tick"] = state.counters["ns_per_tick"] * 1e9;
 }
 BENCHMARK(BM_ClosedLoopTick)->Unit(benchmark::kMillisecond);
 
 // Formatting the recorded rows as CSV, per row (31 numbers at 3 joints).
 void BM_CsvFormatting(benchmark::State& state) {
-  const pera::app::Result r = pera::app::run_scenario(
-      paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
+  const pera::app::Result r =
+      pera::app::run_scenario(paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
   for (auto _ : state) {
     benchmark::DoNotOptimize(pera::app::format_trajectory_csv(r.trajectory));
   }
-  state.counters["ns_per_row"] = benchmark::Counter(
+  state.counters["s_per_row"] = benchmark::Counter(
       static_cast<double>(r.trajectory.rows()),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_row"] = state.counters["ns_per_row"] * 1e9;
 }
 BENCHMARK(BM_CsvFormatting)->Unit(benchmark::kMillisecond);
 
@@ -117,8 +116,7 @@ void BM_PaperSimulationRun(benchmark::State& state) {
     wall += r.wall_time_s;
     benchmark::DoNotOptimize(r.metrics.ticks);
   }
-  state.counters["real_time_factor"] =
-      30.0 * static_cast<double>(state.iterations()) / wall;
+  state.counters["real_time_factor"] = 30.0 * static_cast<double>(state.iterations()) / wall;
 }
 BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
 

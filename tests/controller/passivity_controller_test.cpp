@@ -51,7 +51,8 @@ TEST(PassivityController, FirstTickIsThePaperFormula) {
   const double t = 1.3;
   const ControlOutput& out = c.update(t, q);
   const TrajectorySample d = circle->sample(t);
-  const Vector expected_ff = model->mass_matrix(d.q) * d.q_ddot + coriolis_forces(*model, d.q, d.q_dot);
+  const Vector expected_ff =
+      model->mass_matrix(d.q) * d.q_ddot + coriolis_forces(*model, d.q, d.q_dot);
   for (int i = 0; i < 3; ++i) {
     const double z = q(i) - d.q(i) + x_c0(i);
     const double expected =
@@ -71,7 +72,7 @@ TEST(PassivityController, ControllerStateIntegratesWithTheErrorHeld) {
   PassivityController c(model, hold, g, pera_limits(), Vector::Zero(3));
   const Vector q = vec3(0.02, -0.05, 1.1);
   c.update(0.0, q);
-  const double period = 0.05;  // long, so that several RK4 substeps are taken
+  const double period = 0.05;           // long, so that several RK4 substeps are taken
   c.update(period, q + vec3(1, 1, 1));  // the new q must not affect x_c over the last period
   const Vector e = q - vec3(0.0, 0.0, 1.0);
   for (int i = 0; i < 3; ++i) {

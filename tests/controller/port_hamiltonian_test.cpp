@@ -159,8 +159,7 @@ TEST(RobotDynamics, MdotMinusTwoCIsSkewAlongTheMotion) {
   for (int trial = 0; trial < 20; ++trial) {
     const Vector q = random_vector(rng, 3, 2.0);
     const Vector v = random_vector(rng, 3, 2.0);
-    const Matrix mdot =
-        (model.mass_matrix(q + h * v) - model.mass_matrix(q - h * v)) / (2.0 * h);
+    const Matrix mdot = (model.mass_matrix(q + h * v) - model.mass_matrix(q - h * v)) / (2.0 * h);
     const double lhs = v.dot(mdot * v);
     const double rhs = 2.0 * v.dot(coriolis_forces(model, q, v));
     // Central difference with h = 1e-6: error ~1e-9 relative on entries of order 1-10.

@@ -21,6 +21,8 @@ class RobotModelDynamics final : public plant::EquationsOfMotion {
   int dof() const override { return model_->dof(); }
   plant::Matrix mass_matrix(const plant::Vector& q) const override;
   plant::Vector nonlinear_effects(const plant::Vector& q, const plant::Vector& v) const override;
+  void evaluate(const plant::Vector& q, const plant::Vector& v, plant::Matrix& m,
+                plant::Vector& n) const override;
   double energy(const plant::Vector& q, const plant::Vector& v) const override;
 
  private:

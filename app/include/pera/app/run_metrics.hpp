@@ -15,21 +15,21 @@ using control::kMaxDof;
 using control::Vector;
 
 struct RunMetrics {
-  long ticks = 0;                 ///< control ticks taken
-  double simulated_time = 0.0;    ///< time of the last tick [s]
-  double settle_time = 0.0;       ///< [s]
+  long ticks = 0;               ///< control ticks taken
+  double simulated_time = 0.0;  ///< time of the last tick [s]
+  double settle_time = 0.0;     ///< [s]
   long ticks_after_settle = 0;
-  Vector max_abs_error;           ///< over the whole run [rad]
-  Vector max_abs_error_after_settle;  ///< [rad]
-  Vector rms_error_after_settle;      ///< [rad]
-  Vector max_abs_command;         ///< unclamped [N m]
-  Vector max_abs_torque;          ///< applied [N m]
-  Vector torque_limit;            ///< [N m]
+  Vector max_abs_error;                     ///< over the whole run [rad]
+  Vector max_abs_error_after_settle;        ///< [rad]
+  Vector rms_error_after_settle;            ///< [rad]
+  Vector max_abs_command;                   ///< unclamped [N m]
+  Vector max_abs_torque;                    ///< applied [N m]
+  Vector torque_limit;                      ///< [N m]
   std::array<long, kMaxDof> clamp_count{};  ///< ticks at which each joint was clamped
   std::optional<double> first_clamp_time;   ///< [s]
   std::optional<double> lyapunov_initial;   ///< H at the first tick [J]
   std::optional<double> lyapunov_final;     ///< H at the last tick [J]
-  double lyapunov_max_rise = 0.0;  ///< largest H(t_k+1) - H(t_k) [J] (<= 0 when H never rose)
+  double lyapunov_max_rise = 0.0;       ///< largest H(t_k+1) - H(t_k) [J] (<= 0 when H never rose)
   double lyapunov_max_rise_time = 0.0;  ///< t_k+1 of that rise [s]
 };
 

@@ -30,8 +30,8 @@ struct RunSettings {
 
 struct RunStatus {
   bool completed = true;
-  std::string message;                ///< why the run stopped early
-  std::optional<double> failure_time; ///< [s]
+  std::string message;                 ///< why the run stopped early
+  std::optional<double> failure_time;  ///< [s]
 };
 
 struct Result {

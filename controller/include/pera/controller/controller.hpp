@@ -12,10 +12,10 @@
 namespace pera::control {
 
 struct ControlOutput {
-  Vector command;        ///< the law's torque before clamping [N m]
-  Vector torque;         ///< command clamped to the per-joint limits [N m]
+  Vector command;                    ///< the law's torque before clamping [N m]
+  Vector torque;                     ///< command clamped to the per-joint limits [N m]
   std::uint32_t clamped_joints = 0;  ///< bit i set: joint i was clamped at this tick
-  Vector error;          ///< q_measured - q_d(t) used by the law [rad]
+  Vector error;                      ///< q_measured - q_d(t) used by the law [rad]
 };
 
 class Controller {

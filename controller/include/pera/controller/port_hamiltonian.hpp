@@ -21,9 +21,9 @@ namespace pera::control {
 /// Psi(q), its inverse and the exact partial derivatives of the inverse, from one AutoDiff
 /// evaluation of M(q) and one factorization (Psi^-1 is the reversed Cholesky factor of M).
 struct PsiDerivatives {
-  Matrix psi;                               ///< Psi(q), lower triangular
-  Matrix psi_inverse;                       ///< Psi(q)^-1, lower triangular
-  std::array<Matrix, kMaxDof> dpsi_inverse; ///< d(Psi^-1)/dq_k, k < dof
+  Matrix psi;                                ///< Psi(q), lower triangular
+  Matrix psi_inverse;                        ///< Psi(q)^-1, lower triangular
+  std::array<Matrix, kMaxDof> dpsi_inverse;  ///< d(Psi^-1)/dq_k, k < dof
 };
 
 /// Psi(q) alone.

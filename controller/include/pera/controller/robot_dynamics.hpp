@@ -12,9 +12,13 @@ namespace pera::control {
 /// c_ijk = 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i).
 Vector coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v);
 
+/// M(q) and C(q, v) v from a single AutoDiff evaluation of M (a simulation needs both at every
+/// stage of an integrator step).
+void mass_matrix_and_coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v,
+                                     Matrix& mass_matrix, Vector& coriolis);
+
 /// M(q) a + C(q, v) v + dV/dq(q): the torque that produces acceleration a.
-Vector inverse_dynamics(const RobotModel& model, const Vector& q, const Vector& v,
-                        const Vector& a);
+Vector inverse_dynamics(const RobotModel& model, const Vector& q, const Vector& v, const Vector& a);
 
 /// 1/2 v^T M(q) v.
 double kinetic_energy(const RobotModel& model, const Vector& q, const Vector& v);

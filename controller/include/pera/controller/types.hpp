@@ -22,8 +22,10 @@ using MatrixX =
 using Vector = VectorX<double>;
 using Matrix = MatrixX<double>;
 
-/// Forward-mode AutoDiff scalar with up to kMaxDof directional derivatives (one per joint).
-using AutoDiff = Eigen::AutoDiffScalar<Vector>;
+/// Forward-mode AutoDiff scalar with kMaxDof directional derivatives (one per joint; those past
+/// the model's dof stay zero). A fixed size, rather than a run-time one bounded by kMaxDof: Eigen's
+/// AutoDiff then needs no size checks or resizing per operation, which made it 2-3x slower.
+using AutoDiff = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxDof, 1>>;
 using AutoDiffVector = VectorX<AutoDiff>;
 using AutoDiffMatrix = MatrixX<AutoDiff>;
 

@@ -15,6 +15,11 @@ class EquationsOfMotion {
   virtual Matrix mass_matrix(const Vector& q) const = 0;
   /// C(q, v) v + dV/dq(q) [N m].
   virtual Vector nonlinear_effects(const Vector& q, const Vector& v) const = 0;
+  /// Both of the above at once; models that can share work between them override this.
+  virtual void evaluate(const Vector& q, const Vector& v, Matrix& m, Vector& n) const {
+    m = mass_matrix(q);
+    n = nonlinear_effects(q, v);
+  }
   /// Kinetic plus potential energy [J], for conservation checks.
   virtual double energy(const Vector& q, const Vector& v) const = 0;
 };

@@ -25,12 +25,12 @@ class DescriptionError : public std::runtime_error {
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3f> normals;  ///< one per vertex
-  std::vector<std::uint32_t> indices;    ///< three per triangle, counter-clockwise seen from outside
+  std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
 };
 
 struct Geometry {
-  std::string mesh_file;  ///< absolute path of the mesh file
-  TriangleMesh mesh;      ///< already transformed into the link frame
+  std::string mesh_file;                         ///< absolute path of the mesh file
+  TriangleMesh mesh;                             ///< already transformed into the link frame
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};  ///< URDF material colour, if any
 };
 
@@ -57,12 +57,12 @@ struct Joint {
   int child_link = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< parent link frame -> joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< unit, in the joint frame
-  double effort_limit = 0.0;    ///< [N m]; +inf for a continuous joint without <limit>
+  double effort_limit = 0.0;             ///< [N m]; +inf for a continuous joint without <limit>
   double lower = -1e300, upper = 1e300;  ///< position limits [rad]
-  double velocity_limit = 0.0;  ///< [rad/s]
-  double damping = 0.0;         ///< URDF <dynamics damping> [N m s/rad]
-  double friction = 0.0;        ///< URDF <dynamics friction> [N m]
-  int dof_index = -1;           ///< position in q for moving joints, -1 for fixed
+  double velocity_limit = 0.0;           ///< [rad/s]
+  double damping = 0.0;                  ///< URDF <dynamics damping> [N m s/rad]
+  double friction = 0.0;                 ///< URDF <dynamics friction> [N m]
+  int dof_index = -1;                    ///< position in q for moving joints, -1 for fixed
 };
 
 class RobotDescription {
