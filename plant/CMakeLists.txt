@@ -1,7 +1,15 @@
-# pera_plant: the physics side. Depends on Eigen (and, for the Bullet plant, on Bullet, urdfdom
-# and assimp); never on the controller library.
+# pera_plant: the physics side. Depends on Eigen, Bullet, urdfdom and assimp; never on the
+# controller library. Third-party targets are IMPORTED, so their headers come in as SYSTEM
+# includes and their warnings do not break our -Werror build.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(assimp REQUIRED CONFIG)
+
 add_library(pera_plant
   src/model_plant.cpp
+  src/robot_description.cpp
 )
 target_include_directories(pera_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_plant PUBLIC Eigen3::Eigen PRIVATE pera_warnings)
+target_link_libraries(pera_plant
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::URDFDOM assimp::assimp pera_warnings)

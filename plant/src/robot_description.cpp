@@ -1,0 +1,458 @@
+#include "pera/plant/robot_description.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <numbers>
+
+namespace pera::plant {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& source, const std::string& message) {
+  throw DescriptionError(source + ": " + message);
+}
+
+// urdfdom reports why a file does not parse through console_bridge (to stderr), and returns
+// null. This handler keeps the first error so that our exception can say it in its one line.
+// console_bridge's handler is process-global, hence the mutex around every parse.
+class FirstErrorHandler final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) {
+      first_error = text;
+    }
+  }
+  std::string first_error;
+};
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source) {
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  FirstErrorHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDFFile(source);
+  } catch (const std::exception& e) {
+    handler.first_error = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    std::string why = handler.first_error.empty() ? "not a valid URDF" : handler.first_error;
+    for (char& c : why) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    fail(source, "cannot parse the URDF: " + why);
+  }
+  return model;
+}
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+// Appends a triangle mesh given in a local frame, mapped into the link frame by `to_link` after
+// the per-axis `scale`. A mirroring scale (odd number of negative factors) reverses the winding
+// so that triangles stay counter-clockwise seen from outside.
+class MeshBuilder {
+ public:
+  MeshBuilder(const Eigen::Isometry3d& to_link, const Eigen::Vector3d& scale)
+      : to_link_(to_link), scale_(scale) {
+    normal_map_ = to_link.linear() * scale.cwiseInverse().asDiagonal();
+    flip_ = scale.prod() < 0.0;
+  }
+
+  std::uint32_t add_vertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+    mesh_.vertices.push_back((to_link_ * scale_.cwiseProduct(p)).cast<float>());
+    Eigen::Vector3d nl = normal_map_ * n;
+    const double len = nl.norm();
+    if (len > 0.0) nl /= len;
+    mesh_.normals.push_back(nl.cast<float>());
+    return static_cast<std::uint32_t>(mesh_.vertices.size() - 1);
+  }
+
+  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh_.indices.insert(mesh_.indices.end(), {a, flip_ ? c : b, flip_ ? b : c});
+  }
+
+  TriangleMesh take() { return std::move(mesh_); }
+
+ private:
+  Eigen::Isometry3d to_link_;
+  Eigen::Vector3d scale_;
+  Eigen::Matrix3d normal_map_;  // inverse transpose of (rotation * scale), up to normalisation
+  bool flip_ = false;
+  TriangleMesh mesh_;
+};
+
+TriangleMesh load_mesh_file(const std::string& source, const std::string& path,
+                            const Eigen::Isometry3d& to_link, const Eigen::Vector3d& scale) {
+  if (!fs::is_regular_file(path)) fail(source, "mesh file not found: " + path);
+  Assimp::Importer importer;
+  // PreTransformVertices bakes the file's node transforms (and unit scale) into the vertices;
+  // GenNormals only adds normals where the file has none (STL has face normals, so flat facets
+  // stay flat); JoinIdenticalVertices shares a vertex only where position and normal agree.
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_GenNormals |
+                aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    fail(source, "cannot read mesh " + path + ": " + importer.GetErrorString());
+  }
+  MeshBuilder builder(to_link, scale);
+  std::size_t triangles = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
+    std::vector<std::uint32_t> index(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[v] : aiVector3D(0, 0, 0);
+      index[v] = builder.add_vertex({p.x, p.y, p.z}, {n.x, n.y, n.z});
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      builder.add_triangle(index[face.mIndices[0]], index[face.mIndices[1]],
+                           index[face.mIndices[2]]);
+      ++triangles;
+    }
+  }
+  if (triangles == 0) fail(source, "mesh has no triangles: " + path);
+  return builder.take();
+}
+
+// Primitive shapes are tessellated, so that every geometry is a triangle mesh for the
+// renderer and the colliders alike. Cylinders lie along z, centred, as URDF defines them.
+constexpr int kSegments = 32;
+
+TriangleMesh box_mesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& to_link) {
+  MeshBuilder b(to_link, 0.5 * size);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n(axis) = sign;
+      const Eigen::Vector3d u = Eigen::Vector3d::Unit((axis + 1) % 3);
+      const Eigen::Vector3d v = n.cross(u);  // (u, v, n) right-handed: CCW seen from outside
+      std::uint32_t i[4];
+      int k = 0;
+      for (const auto& [su, sv] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
+        i[k++] = b.add_vertex(n + su * u + sv * v, n);
+      }
+      b.add_triangle(i[0], i[1], i[2]);
+      b.add_triangle(i[0], i[2], i[3]);
+    }
+  }
+  return b.take();
+}
+
+TriangleMesh cylinder_mesh(double radius, double length, const Eigen::Isometry3d& to_link) {
+  MeshBuilder b(to_link, Eigen::Vector3d(radius, radius, 0.5 * length));
+  const double step = 2.0 * std::numbers::pi / kSegments;
+  for (double zs : {-1.0, 1.0}) {  // caps
+    const Eigen::Vector3d n(0, 0, zs);
+    const std::uint32_t centre = b.add_vertex(n, n);
+    std::uint32_t first = 0, prev = 0;
+    for (int s = 0; s <= kSegments; ++s) {
+      const std::uint32_t i =
+          s == kSegments ? first : b.add_vertex({std::cos(s * step), std::sin(s * step), zs}, n);
+      if (s == 0) first = i;
+      if (s > 0) zs > 0 ? b.add_triangle(centre, prev, i) : b.add_triangle(centre, i, prev);
+      prev = i;
+    }
+  }
+  std::uint32_t prev_lo = 0, prev_hi = 0;
+  for (int s = 0; s <= kSegments; ++s) {  // side, smooth normals (the seam vertex repeats)
+    const Eigen::Vector3d n(std::cos(s * step), std::sin(s * step), 0.0);
+    const std::uint32_t lo = b.add_vertex(n + Eigen::Vector3d(0, 0, -1), n);
+    const std::uint32_t hi = b.add_vertex(n + Eigen::Vector3d(0, 0, 1), n);
+    if (s > 0) {
+      b.add_triangle(prev_lo, lo, hi);
+      b.add_triangle(prev_lo, hi, prev_hi);
+    }
+    prev_lo = lo;
+    prev_hi = hi;
+  }
+  return b.take();
+}
+
+TriangleMesh sphere_mesh(double radius, const Eigen::Isometry3d& to_link) {
+  MeshBuilder b(to_link, Eigen::Vector3d::Constant(radius));
+  const int rings = kSegments / 2;
+  std::vector<std::uint32_t> grid;
+  for (int r = 0; r <= rings; ++r) {
+    const double theta = std::numbers::pi * r / rings;
+    for (int s = 0; s <= kSegments; ++s) {
+      const double phi = 2.0 * std::numbers::pi * s / kSegments;
+      const Eigen::Vector3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
+      grid.push_back(b.add_vertex(n, n));
+    }
+  }
+  const int w = kSegments + 1;
+  for (int r = 0; r < rings; ++r) {
+    for (int s = 0; s < kSegments; ++s) {
+      const std::uint32_t a = grid[r * w + s], c = grid[(r + 1) * w + s];
+      const std::uint32_t bb = grid[r * w + s + 1], d = grid[(r + 1) * w + s + 1];
+      if (r > 0) b.add_triangle(a, c, bb);
+      if (r + 1 < rings) b.add_triangle(bb, c, d);
+    }
+  }
+  return b.take();
+}
+
+std::string resolve_mesh_path(const std::string& source, const std::string& filename) {
+  std::string name = filename;
+  if (name.rfind("file://", 0) == 0) name = name.substr(7);
+  if (name.find("://") != std::string::npos) {
+    fail(source, "mesh '" + filename + "': only file paths (relative to the URDF) are supported");
+  }
+  fs::path p(name);
+  if (p.is_relative()) p = fs::path(source).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+Geometry make_geometry(const std::string& source, const std::string& link, const urdf::Geometry* g,
+                       const urdf::Pose& origin) {
+  if (g == nullptr) fail(source, "link '" + link + "': a visual or collision has no geometry");
+  const Eigen::Isometry3d to_link = to_isometry(origin);
+  Geometry out;
+  switch (g->type) {
+    case urdf::Geometry::MESH: {
+      const auto* m = static_cast<const urdf::Mesh*>(g);
+      out.mesh_file = resolve_mesh_path(source, m->filename);
+      out.mesh = load_mesh_file(source, out.mesh_file, to_link,
+                                Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z));
+      break;
+    }
+    case urdf::Geometry::BOX: {
+      const auto* b = static_cast<const urdf::Box*>(g);
+      out.mesh = box_mesh({b->dim.x, b->dim.y, b->dim.z}, to_link);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto* c = static_cast<const urdf::Cylinder*>(g);
+      out.mesh = cylinder_mesh(c->radius, c->length, to_link);
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      out.mesh = sphere_mesh(static_cast<const urdf::Sphere*>(g)->radius, to_link);
+      break;
+  }
+  return out;
+}
+
+Inertial make_inertial(const std::string& source, const std::string& link,
+                       const urdf::Inertial& in) {
+  Inertial out;
+  out.mass = in.mass;
+  const Eigen::Isometry3d frame = to_isometry(in.origin);
+  out.com = frame.translation();
+  Eigen::Matrix3d i;
+  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  // URDF gives the tensor in the inertial frame; the description keeps link-frame axes.
+  out.inertia = frame.linear() * i * frame.linear().transpose();
+  if (!(out.mass > 0.0) || !std::isfinite(out.mass)) {
+    fail(source,
+         "link '" + link + "': mass must be positive (not " + std::to_string(in.mass) + ")");
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(i);
+  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+  // Principal moments of a real body are positive and obey the triangle inequality; the
+  // relative slack allows for round-off in a generated file.
+  if (!(p(0) > 0.0) || p(0) + p(1) < p(2) * (1.0 - 1e-9)) {
+    fail(source, "link '" + link + "': inertia tensor is not physical (principal moments " +
+                     std::to_string(p(0)) + ", " + std::to_string(p(1)) + ", " +
+                     std::to_string(p(2)) + ")");
+  }
+  return out;
+}
+
+const char* joint_type_name(int type) {
+  switch (type) {
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    default:
+      return "unknown";
+  }
+}
+
+}  // namespace
+
+RobotDescription RobotDescription::load(const std::string& urdf_path) {
+  const std::string& source = urdf_path;
+  if (!fs::is_regular_file(urdf_path)) fail(source, "URDF file not found");
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf(source);
+
+  RobotDescription d;
+  d.name_ = model->getName();
+  d.source_ = fs::absolute(urdf_path).lexically_normal().string();
+
+  // Links and joints in depth-first order from the root, so that a parent always comes first.
+  std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr ul = stack.back();
+    stack.pop_back();
+    Link link;
+    link.name = ul->name;
+    if (ul->inertial) link.inertial = make_inertial(source, ul->name, *ul->inertial);
+    for (const auto& v : ul->visual_array) {
+      Geometry g = make_geometry(source, ul->name, v->geometry.get(), v->origin);
+      if (v->material) {
+        const urdf::Color& c = v->material->color;
+        g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+      }
+      link.visuals.push_back(std::move(g));
+    }
+    for (const auto& c : ul->collision_array) {
+      link.collisions.push_back(make_geometry(source, ul->name, c->geometry.get(), c->origin));
+    }
+    const int link_index = static_cast<int>(d.links_.size());
+    if (ul->parent_joint) {
+      const urdf::Joint& uj = *ul->parent_joint;
+      Joint j;
+      j.name = uj.name;
+      j.parent_link = d.link_index(uj.parent_link_name);
+      j.child_link = link_index;
+      j.origin = to_isometry(uj.parent_to_joint_origin_transform);
+      switch (uj.type) {
+        case urdf::Joint::REVOLUTE:
+          j.type = JointType::kRevolute;
+          break;
+        case urdf::Joint::CONTINUOUS:
+          j.type = JointType::kContinuous;
+          break;
+        case urdf::Joint::FIXED:
+          j.type = JointType::kFixed;
+          break;
+        default:
+          fail(source,
+               "joint '" + uj.name + "': type " + joint_type_name(uj.type) +
+                   " is not supported (revolute, continuous and fixed are" +
+                   (uj.type == urdf::Joint::FLOATING ? "; the arm needs a fixed base)" : ")"));
+      }
+      if (uj.mimic) fail(source, "joint '" + uj.name + "': mimic joints are not supported");
+      if (j.type != JointType::kFixed) {
+        const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+        if (!(axis.norm() > 0.0)) fail(source, "joint '" + uj.name + "': axis is zero");
+        j.axis = axis.normalized();
+        j.effort_limit = std::numeric_limits<double>::infinity();
+        j.velocity_limit = std::numeric_limits<double>::infinity();
+        if (uj.limits) {
+          j.effort_limit = uj.limits->effort;
+          j.velocity_limit = uj.limits->velocity;
+          if (j.type == JointType::kRevolute) {
+            j.lower = uj.limits->lower;
+            j.upper = uj.limits->upper;
+          }
+        }
+        if (!(j.effort_limit > 0.0)) {
+          fail(source, "joint '" + uj.name + "': effort limit must be positive (not " +
+                           std::to_string(j.effort_limit) + ")");
+        }
+        if (uj.dynamics) {
+          j.damping = uj.dynamics->damping;
+          j.friction = uj.dynamics->friction;
+        }
+      }
+      d.links_.push_back(std::move(link));
+      d.links_.back().parent_joint = static_cast<int>(d.joints_.size());
+      d.joints_.push_back(std::move(j));
+    } else {
+      d.links_.push_back(std::move(link));
+    }
+    for (auto it = ul->child_links.rbegin(); it != ul->child_links.rend(); ++it) {
+      stack.push_back(*it);
+    }
+  }
+
+  // The moving joints must form one serial chain from the root: each one's nearest moving
+  // ancestor is the one before it. Fixed joints may branch (tool frames, sensors).
+  auto moving_ancestor = [&d](int link) {
+    for (int j = d.links_[static_cast<std::size_t>(link)].parent_joint; j >= 0;
+         j = d.links_[static_cast<std::size_t>(d.joints_[static_cast<std::size_t>(j)].parent_link)]
+                 .parent_joint) {
+      if (d.joints_[static_cast<std::size_t>(j)].type != JointType::kFixed) return j;
+    }
+    return -1;
+  };
+  int previous = -1;
+  for (std::size_t j = 0; j < d.joints_.size(); ++j) {
+    Joint& joint = d.joints_[j];
+    if (joint.type == JointType::kFixed) continue;
+    if (moving_ancestor(joint.parent_link) != previous) {
+      fail(source, "joint '" + joint.name +
+                       "': the moving joints do not form a single serial chain from the root");
+    }
+    previous = static_cast<int>(j);
+    joint.dof_index = static_cast<int>(d.moving_joints_.size());
+    d.moving_joints_.push_back(static_cast<int>(j));
+    const Link& child = d.links_[static_cast<std::size_t>(joint.child_link)];
+    if (!child.inertial) {
+      fail(source, "link '" + child.name + "' is moved by joint '" + joint.name +
+                       "' but has no <inertial>");
+    }
+  }
+  if (d.moving_joints_.empty()) fail(source, "the robot has no moving joints");
+  if (d.dof() > kMaxDof) {
+    fail(source, "the robot has " + std::to_string(d.dof()) + " moving joints, at most " +
+                     std::to_string(kMaxDof) + " are supported");
+  }
+  return d;
+}
+
+int RobotDescription::link_index(const std::string& name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Vector RobotDescription::effort_limits() const {
+  Vector limits(dof());
+  for (int i = 0; i < dof(); ++i) {
+    limits(i) =
+        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].effort_limit;
+  }
+  return limits;
+}
+
+std::vector<Eigen::Isometry3d> RobotDescription::link_poses(const Vector& q) const {
+  if (q.size() != dof()) {
+    throw std::invalid_argument("link poses: q has " + std::to_string(q.size()) +
+                                " entries, expected " + std::to_string(dof()));
+  }
+  // Links come parent first (depth-first order), so one pass suffices.
+  std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const int j = links_[i].parent_joint;
+    if (j < 0) continue;
+    const Joint& joint = joints_[static_cast<std::size_t>(j)];
+    Eigen::Isometry3d t = poses[static_cast<std::size_t>(joint.parent_link)] * joint.origin;
+    if (joint.dof_index >= 0) t.rotate(Eigen::AngleAxisd(q(joint.dof_index), joint.axis));
+    poses[i] = t;
+  }
+  return poses;
+}
+
+}  // namespace pera::plant
