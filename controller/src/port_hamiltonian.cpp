@@ -8,6 +8,11 @@ Matrix psi(const RobotModel& model, const Vector& q) {
   return lower_triangular_inverse<double>(reversed_cholesky_lower<double>(model.mass_matrix(q)));
 }
 
+Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot) {
+  return reversed_cholesky_lower<double>(model.mass_matrix(q)).triangularView<Eigen::Lower>() *
+         q_dot;
+}
+
 PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
   const int n = model.dof();
   const AutoDiffMatrix w =

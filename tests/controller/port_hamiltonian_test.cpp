@@ -94,6 +94,20 @@ TEST(PortHamiltonian, PsiIsTheCholeskyFactorOfTheInverseMassMatrix) {
   }
 }
 
+// P = Psi^-1 q_dot equals Psi^T p with p = M q_dot (two routes to the same coordinates), and
+// 1/2 P^T P is the kinetic energy. 1e-12: round-off of a few 3x3 products.
+TEST(PortHamiltonian, MomentumCoordinates) {
+  std::mt19937 rng(9);
+  for (const auto& c : models()) {
+    const int n = c.model->dof();
+    const Vector q = random_vector(rng, n, 3.0), qd = random_vector(rng, n, 2.0);
+    const Vector p = momentum(*c.model, q, qd);
+    const Vector expected = psi(*c.model, q).transpose() * (c.model->mass_matrix(q) * qd);
+    EXPECT_LE((p - expected).norm(), 1e-12 * (1.0 + p.norm())) << c.label;
+    EXPECT_NEAR(0.5 * p.squaredNorm(), kinetic_energy(*c.model, q, qd), 1e-12) << c.label;
+  }
+}
+
 // J(q, P) is skew-symmetric, and P^T J P = 0 (the gyroscopic forces do no work).
 TEST(PortHamiltonian, GyroscopicMatrixIsSkewSymmetric) {
   std::mt19937 rng(3);

@@ -29,6 +29,9 @@ struct PsiDerivatives {
 /// Psi(q) alone.
 Matrix psi(const RobotModel& model, const Vector& q);
 
+/// The momentum coordinates P = Psi^-1(q) q_dot (= Psi^T p with p = M q_dot).
+Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot);
+
 /// Psi(q), Psi(q)^-1 and the derivatives of Psi^-1 with respect to every joint (exact: AutoDiff).
 PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q);
 
