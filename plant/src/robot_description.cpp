@@ -437,6 +437,54 @@ Vector RobotDescription::effort_limits() const {
   return limits;
 }
 
+std::vector<ChainBody> RobotDescription::chain_bodies() const {
+  // Per link: the body it rides on (q index, -1 for the root's) and its pose in that body's
+  // frame. Links come parent first, so one pass suffices.
+  std::vector<int> body_of(links_.size(), -1);
+  std::vector<Eigen::Isometry3d> in_body(links_.size(), Eigen::Isometry3d::Identity());
+  std::vector<ChainBody> bodies(static_cast<std::size_t>(dof()));
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const int j = links_[i].parent_joint;
+    if (j < 0) continue;
+    const Joint& joint = joints_[static_cast<std::size_t>(j)];
+    const auto parent = static_cast<std::size_t>(joint.parent_link);
+    if (joint.dof_index >= 0) {
+      body_of[i] = joint.dof_index;
+      ChainBody& b = bodies[static_cast<std::size_t>(joint.dof_index)];
+      b.joint = j;
+      b.joint_origin = in_body[parent] * joint.origin;
+      b.axis = joint.axis;
+    } else {
+      body_of[i] = body_of[parent];
+      in_body[i] = in_body[parent] * joint.origin;
+    }
+    if (body_of[i] >= 0)
+      bodies[static_cast<std::size_t>(body_of[i])].links.push_back(static_cast<int>(i));
+  }
+  for (ChainBody& b : bodies) {
+    Inertial& total = b.inertial;
+    for (int l : b.links) {
+      const auto& in = links_[static_cast<std::size_t>(l)].inertial;
+      if (!in) continue;
+      total.com =
+          (total.mass * total.com + in->mass * (in_body[static_cast<std::size_t>(l)] * in->com)) /
+          (total.mass + in->mass);
+      total.mass += in->mass;
+    }
+    // Parallel-axis theorem: each link's tensor, rotated into body axes, moved to the common COM.
+    for (int l : b.links) {
+      const auto& in = links_[static_cast<std::size_t>(l)].inertial;
+      if (!in) continue;
+      const Eigen::Isometry3d& t = in_body[static_cast<std::size_t>(l)];
+      const Eigen::Vector3d d = t * in->com - total.com;
+      total.inertia +=
+          t.linear() * in->inertia * t.linear().transpose() +
+          in->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+  }
+  return bodies;
+}
+
 std::vector<Eigen::Isometry3d> RobotDescription::link_poses(const Vector& q) const {
   if (q.size() != dof()) {
     throw std::invalid_argument("link poses: q has " + std::to_string(q.size()) +

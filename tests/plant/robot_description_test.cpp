@@ -205,3 +205,51 @@ TEST(RobotDescription, RejectsBadFiles) {
 
 }  // namespace
 }  // namespace pera::plant
+
+namespace pera::plant {
+namespace {
+
+TEST(RobotDescription, LumpsFixedLinksIntoChainBodies) {
+  const RobotDescription d = RobotDescription::load(kData + "lumped.urdf");
+  ASSERT_EQ(d.dof(), 2);
+  const std::vector<ChainBody> bodies = d.chain_bodies();
+  ASSERT_EQ(bodies.size(), 2u);
+  const auto index = [&](const char* name) { return static_cast<std::size_t>(d.link_index(name)); };
+  EXPECT_EQ(bodies[0].links,
+            (std::vector<int>{d.link_index("a"), d.link_index("b"), d.link_index("tool")}));
+  EXPECT_EQ(bodies[1].links, std::vector<int>{d.link_index("c")});
+
+  // Frames from the link poses at q = 0 (an independent path through the tree).
+  const auto poses = d.link_poses(Vector::Zero(2));
+  const Eigen::Isometry3d origin1 = poses[index("a")].inverse() * poses[index("c")];
+  EXPECT_LT((bodies[1].joint_origin.matrix() - origin1.matrix()).norm(), 1e-15 * 10);
+  EXPECT_LT((bodies[0].joint_origin.matrix() - poses[index("a")].matrix()).norm(), 1e-15 * 10);
+  EXPECT_EQ(bodies[1].axis, Eigen::Vector3d::UnitX());
+
+  // Mass and first moment add up; the second moment about the body origin is the sum of the
+  // links' (I + m (|p|^2 - p p^T)), which the lumped tensor about the COM must reproduce.
+  double mass = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (const char* name : {"a", "b"}) {
+    const Inertial& in = *d.links()[index(name)].inertial;
+    const Eigen::Isometry3d t = poses[index("a")].inverse() * poses[index(name)];
+    const Eigen::Vector3d p = t * in.com;
+    mass += in.mass;
+    moment += in.mass * p;
+    second += t.linear() * in.inertia * t.linear().transpose() +
+              in.mass * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+  }
+  const Inertial& lumped = bodies[0].inertial;
+  EXPECT_DOUBLE_EQ(lumped.mass, mass);
+  EXPECT_LT((lumped.mass * lumped.com - moment).norm(), 1e-16 * 10);
+  const Eigen::Vector3d c = lumped.com;
+  const Eigen::Matrix3d about_origin =
+      lumped.inertia +
+      lumped.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  EXPECT_LT((about_origin - second).norm(), 1e-16 * 10);  // round-off on entries ~0.05
+  EXPECT_EQ(bodies[1].inertial.com, Eigen::Vector3d(0, 0, -0.15));
+}
+
+}  // namespace
+}  // namespace pera::plant

@@ -65,6 +65,19 @@ struct Joint {
   int dof_index = -1;                    ///< position in q for moving joints, -1 for fixed
 };
 
+/// A moving joint with the rigid body it moves: its child link and every link attached to that
+/// one through fixed joints, their inertials lumped. What a multibody or a rigid-body model of
+/// the chain needs, in q order.
+struct ChainBody {
+  int joint = -1;  ///< index into joints()
+  /// Previous body's frame (the root link's for the first body) -> joint frame at q = 0, with
+  /// the fixed joints in between folded in. The body's frame is the joint's child link frame.
+  Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the body's frame
+  Inertial inertial;       ///< all links of the body, about their common COM, body-frame axes
+  std::vector<int> links;  ///< indices into links(), the joint's child link first
+};
+
 class RobotDescription {
  public:
   /// Parses the URDF and loads its meshes (paths relative to the URDF file). Throws
@@ -84,6 +97,8 @@ class RobotDescription {
 
   /// Effort limits of the moving joints, in q order [N m].
   Vector effort_limits() const;
+  /// The moving bodies, in q order (see ChainBody).
+  std::vector<ChainBody> chain_bodies() const;
   /// World pose of every link (index as links()) at joint angles q (q order).
   std::vector<Eigen::Isometry3d> link_poses(const Vector& q) const;
 
