@@ -8,6 +8,7 @@ add_library(pera_app
   src/runner.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
+  src/urdf_robot_model.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_app PUBLIC pera_controller pera_plant yaml-cpp PRIVATE pera_warnings)

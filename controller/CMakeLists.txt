@@ -7,6 +7,7 @@ add_library(pera_controller
   src/paper_model.cpp
   src/passivity_controller.cpp
   src/port_hamiltonian.cpp
+  src/rigid_chain_model.cpp
   src/robot_dynamics.cpp
   src/types.cpp
 )

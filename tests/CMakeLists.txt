@@ -30,6 +30,7 @@ pera_test(app_tests
   app/paper_regression_test.cpp
   app/runner_test.cpp
   app/scenario_loader_test.cpp
+  app/urdf_robot_model_test.cpp
 )
 
 if(PERA_BUILD_BENCHMARKS)

@@ -1,0 +1,144 @@
+// A rigid-body model of a serial chain of revolute joints on a fixed base: M(q) by the
+// composite-rigid-body method, V(q) and dV/dq(q) from the link COMs. Plain Eigen parameters
+// (app/ builds them from a URDF), written once over the scalar type so that the
+// port-Hamiltonian tools get exact derivatives of M through AutoDiff.
+//
+// Frames: body i is the child frame of joint i. At q = 0 its pose in body i-1 (the base for
+// i = 0) is `joint_origin`; at q it is joint_origin * Rot(axis, q_i), axis in body i's frame.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pera/controller/robot_model.hpp"
+
+namespace pera::control {
+
+struct RigidBody {
+  Eigen::Matrix3d joint_rotation = Eigen::Matrix3d::Identity();  ///< of joint_origin
+  Eigen::Vector3d joint_translation = Eigen::Vector3d::Zero();   ///< of joint_origin [m]
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();               ///< unit, body frame
+  double mass = 0.0;                                             ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();                 ///< body frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, body axes [kg m^2]
+};
+
+struct RigidChainParameters {
+  std::string name = "chain";
+  std::vector<RigidBody> bodies;                           ///< base to tip
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< in the base frame [m/s^2]
+};
+
+class RigidChainModel final : public RobotModelBase<RigidChainModel> {
+ public:
+  /// Throws std::invalid_argument for no bodies or more than kMaxDof, a non-unit axis, a
+  /// non-positive mass, a non-symmetric or non-positive-definite inertia, non-finite values.
+  explicit RigidChainModel(RigidChainParameters parameters);
+
+  int dof() const override { return static_cast<int>(p_.bodies.size()); }
+  std::string name() const override { return p_.name; }
+  double potential_energy(const Vector& q) const override;
+  Vector potential_gradient(const Vector& q) const override;
+  const RigidChainParameters& parameters() const { return p_; }
+
+  /// Where the bodies are at q: rotation (body axes in the base frame), joint origin and world
+  /// joint axis per body, in the base frame.
+  template <typename Scalar>
+  struct Kinematics {
+    using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
+    using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
+    std::array<Mat3, kMaxDof> rotation;
+    std::array<Vec3, kMaxDof> origin;  ///< joint origin [m]
+    std::array<Vec3, kMaxDof> axis;    ///< unit joint axis
+    std::array<Vec3, kMaxDof> com;     ///< body COM [m]
+  };
+
+  template <typename Scalar>
+  Kinematics<Scalar> kinematics(const VectorX<Scalar>& q) const {
+    using std::cos;
+    using std::sin;
+    using Mat3 = typename Kinematics<Scalar>::Mat3;
+    using Vec3 = typename Kinematics<Scalar>::Vec3;
+    Kinematics<Scalar> k;
+    Mat3 r = Mat3::Identity();
+    Vec3 o = Vec3::Zero();
+    for (std::size_t i = 0; i < p_.bodies.size(); ++i) {
+      const RigidBody& b = p_.bodies[i];
+      o = o + r * b.joint_translation.cast<Scalar>();
+      r = r * b.joint_rotation.cast<Scalar>();
+      // Rodrigues: Rot(a, q) = I + sin q [a]x + (1 - cos q) [a]x^2.
+      const Scalar s = sin(q(static_cast<Eigen::Index>(i)));
+      const Scalar c = cos(q(static_cast<Eigen::Index>(i)));
+      const Eigen::Matrix3d ax = skew(b.axis);
+      r = r *
+          (Mat3::Identity() + s * ax.cast<Scalar>() + (Scalar(1.0) - c) * (ax * ax).cast<Scalar>());
+      k.rotation[i] = r;
+      k.origin[i] = o;
+      k.axis[i] = r * b.axis.cast<Scalar>();
+      k.com[i] = o + r * b.com.cast<Scalar>();
+    }
+    return k;
+  }
+
+  /// Composite-rigid-body method: with every body beyond joint j rigidly attached, a unit rate of
+  /// joint j gives that composite the momentum whose moment about joint i's axis is M_ij.
+  template <typename Scalar>
+  MatrixX<Scalar> mass_matrix_impl(const VectorX<Scalar>& q) const {
+    using Mat3 = typename Kinematics<Scalar>::Mat3;
+    using Vec3 = typename Kinematics<Scalar>::Vec3;
+    const int n = dof();
+    const Kinematics<Scalar> k = kinematics(q);
+    // Composite body j..n-1: mass, COM, inertia about that COM (base axes).
+    std::array<double, kMaxDof> mc{};
+    std::array<Vec3, kMaxDof> cc;
+    std::array<Mat3, kMaxDof> ic;
+    for (int j = n - 1; j >= 0; --j) {
+      const auto u = static_cast<std::size_t>(j);
+      const RigidBody& b = p_.bodies[u];
+      const Mat3 own = k.rotation[u] * b.inertia.cast<Scalar>() * k.rotation[u].transpose();
+      if (j == n - 1) {
+        mc[u] = b.mass;
+        cc[u] = k.com[u];
+        ic[u] = own;
+        continue;
+      }
+      const double m_out = mc[u + 1];
+      mc[u] = b.mass + m_out;
+      cc[u] = (b.mass * k.com[u] + m_out * cc[u + 1]) / mc[u];
+      ic[u] = own + shifted(b.mass, Vec3(k.com[u] - cc[u])) + ic[u + 1] +
+              shifted(m_out, Vec3(cc[u + 1] - cc[u]));
+    }
+    MatrixX<Scalar> m(n, n);
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      const Vec3 linear = mc[uj] * k.axis[uj].cross(cc[uj] - k.origin[uj]);
+      const Vec3 angular = ic[uj] * k.axis[uj];  // about the composite's COM
+      for (int i = 0; i <= j; ++i) {
+        const auto ui = static_cast<std::size_t>(i);
+        m(i, j) = k.axis[ui].dot(angular + (cc[uj] - k.origin[ui]).cross(linear));
+        m(j, i) = m(i, j);
+      }
+    }
+    return m;
+  }
+
+ private:
+  static Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+    Eigen::Matrix3d s;
+    s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return s;
+  }
+  // Parallel-axis term: inertia of a point mass m at offset d.
+  template <typename Vec3>
+  static auto shifted(double m, const Vec3& d) {
+    using Scalar = typename Vec3::Scalar;
+    using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
+    return Mat3(m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+  }
+
+  RigidChainParameters p_;
+};
+
+}  // namespace pera::control

@@ -1,0 +1,69 @@
+#include "pera/controller/rigid_chain_model.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace pera::control {
+
+namespace {
+[[noreturn]] void reject(std::size_t body, const std::string& what) {
+  throw std::invalid_argument("rigid chain model: body " + std::to_string(body) + ": " + what);
+}
+}  // namespace
+
+RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move(parameters)) {
+  if (p_.bodies.empty() || p_.bodies.size() > static_cast<std::size_t>(kMaxDof)) {
+    throw std::invalid_argument("rigid chain model: needs 1.." + std::to_string(kMaxDof) +
+                                " bodies, got " + std::to_string(p_.bodies.size()));
+  }
+  if (!p_.gravity.allFinite()) throw std::invalid_argument("rigid chain model: gravity not finite");
+  for (std::size_t i = 0; i < p_.bodies.size(); ++i) {
+    const RigidBody& b = p_.bodies[i];
+    if (!b.joint_rotation.allFinite() || !b.joint_translation.allFinite() || !b.axis.allFinite() ||
+        !b.com.allFinite() || !b.inertia.allFinite()) {
+      reject(i, "parameters must be finite");
+    }
+    // The frames feed products of many rotations: accept round-off, nothing more.
+    if ((b.joint_rotation.transpose() * b.joint_rotation - Eigen::Matrix3d::Identity()).norm() >
+            1e-12 ||
+        b.joint_rotation.determinant() < 0.0) {
+      reject(i, "joint_rotation is not a rotation");
+    }
+    if (std::abs(b.axis.norm() - 1.0) > 1e-12) reject(i, "axis must be a unit vector");
+    if (!(b.mass > 0.0)) reject(i, "mass must be positive (not " + std::to_string(b.mass) + ")");
+    if ((b.inertia - b.inertia.transpose()).norm() > 1e-12 * b.inertia.norm()) {
+      reject(i, "inertia must be symmetric");
+    }
+    if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues()(0) > 0.0)) {
+      reject(i, "inertia must be positive definite");
+    }
+  }
+}
+
+double RigidChainModel::potential_energy(const Vector& q) const {
+  const Kinematics<double> k = kinematics(q);
+  double v = 0.0;
+  for (std::size_t i = 0; i < p_.bodies.size(); ++i)
+    v -= p_.bodies[i].mass * p_.gravity.dot(k.com[i]);
+  return v;
+}
+
+Vector RigidChainModel::potential_gradient(const Vector& q) const {
+  // dV/dq_i = -g . (a_i x sum_{k >= i} m_k (c_k - o_i)): joint i turns every body beyond it.
+  const Kinematics<double> k = kinematics(q);
+  const int n = dof();
+  Vector g(n);
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // sum_{k >= i} m_k c_k
+  double mass = 0.0;
+  for (int i = n - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    first_moment += p_.bodies[u].mass * k.com[u];
+    mass += p_.bodies[u].mass;
+    g(i) = -p_.gravity.dot(k.axis[u].cross(first_moment - mass * k.origin[u]));
+  }
+  return g;
+}
+
+}  // namespace pera::control
