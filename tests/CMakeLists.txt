@@ -23,6 +23,7 @@ pera_test(controller_tests
 pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/robot_description_test.cpp
+  plant/bullet_plant_test.cpp
 )
 pera_test(app_tests
   app/cli_test.cpp

@@ -1,0 +1,290 @@
+// The Bullet plant against an independent reference: the ModelPlant integrating the URDF-derived
+// rigid-body model (app::RobotModelDynamics) with RK4 at a 10x finer step. Same start, same
+// torques; Bullet's own link velocities for its energy. The free swing of this arm is chaotic
+// after a few seconds (errors grow ~e-fold per ~0.3 s), so open-loop comparisons use 1 s
+// windows; the PD-tracked run is closed loop and is compared over 5 s.
+#include "pera/plant/bullet_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "pera/app/robot_model_dynamics.hpp"
+#include "pera/app/urdf_robot_model.hpp"
+#include "pera/plant/model_plant.hpp"
+
+namespace pera::plant {
+namespace {
+
+const RobotDescription& pera() {
+  static const RobotDescription d =
+      RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
+  return d;
+}
+
+std::shared_ptr<const control::RigidChainModel> urdf_model() {
+  return app::make_urdf_robot_model(pera());
+}
+
+ModelPlant reference_plant() {
+  // 1e-4 s RK4: its own error after 1 s is ~1e-13 rad, far below the bounds here.
+  return ModelPlant(std::make_shared<app::RobotModelDynamics>(urdf_model()), 1e-4);
+}
+
+Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
+const Vector kSwingStart = v3(0.3, 0.2, 1.0);
+
+using TorqueLaw = std::function<Vector(double t, const Vector& q, const Vector& v)>;
+
+// Runs both plants with the 1 kHz zero-order-hold torque law for `duration` and returns the
+// largest joint deviation seen at the ticks.
+double max_deviation(Plant& a, Plant& b, const TorqueLaw& law, double duration,
+                     double period = 1e-3) {
+  a.reset(kSwingStart, Vector::Zero(3));
+  b.reset(kSwingStart, Vector::Zero(3));
+  double worst = 0.0;
+  const long ticks = std::lround(duration / period);
+  for (long k = 0; k < ticks; ++k) {
+    const double t = static_cast<double>(k) * period;
+    a.step(law(t, a.positions(), a.velocities()), period);
+    b.step(law(t, b.positions(), b.velocities()), period);
+    worst = std::max(worst, (a.positions() - b.positions()).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+const TorqueLaw kFree = [](double, const Vector&, const Vector&) {
+  return Vector(Vector::Zero(3));
+};
+const TorqueLaw kSine = [](double t, const Vector&, const Vector&) {
+  return v3(2.0 * std::sin(3.0 * t), 0.5 * std::sin(5.0 * t + 1.0), 1.5 * std::cos(4.0 * t));
+};
+// PD with gravity compensation (the URDF model's) onto a moving target.
+TorqueLaw pd_law() {
+  auto model = urdf_model();
+  return [model](double t, const Vector& q, const Vector& v) {
+    const Vector target =
+        v3(0.3 * std::cos(t), 0.2 + 0.3 * std::sin(2.0 * t), 1.0 + 0.4 * std::sin(t));
+    const Vector kp = v3(60.0, 10.0, 30.0), kd = v3(4.0, 0.5, 2.0);
+    return Vector(model->potential_gradient(q) + kp.cwiseProduct(target - q) - kd.cwiseProduct(v));
+  };
+}
+
+// DESIGN.md measured Bullet RK4 at 1e-3 s 1.5e-9 rad off an exact reference after 1 s; the
+// bound 1e-6 leaves margin for the sine and PD runs, and is 4 orders below Euler's error.
+TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
+  BulletPlant bullet(pera());
+  ModelPlant model = reference_plant();
+  const double free_swing = max_deviation(bullet, model, kFree, 1.0);
+  const double sine = max_deviation(bullet, model, kSine, 1.0);
+  const double pd = max_deviation(bullet, model, pd_law(), 5.0);
+  EXPECT_LE(free_swing, 1e-6);
+  EXPECT_LE(sine, 1e-6);
+  EXPECT_LE(pd, 1e-6);
+  RecordProperty("free_swing_deviation_rad", std::to_string(free_swing));
+  RecordProperty("sine_deviation_rad", std::to_string(sine));
+  RecordProperty("pd_deviation_rad", std::to_string(pd));
+  std::printf("Bullet RK4 vs model, max deviation: free %.3g, sine %.3g, PD %.3g rad\n", free_swing,
+              sine, pd);
+  // It did move: a deviation bound on a resting arm would prove nothing.
+  EXPECT_GT((bullet.positions() - kSwingStart).norm(), 0.1);
+}
+
+// Energy from Bullet's own link velocities and COM heights: it must equal the model's at the
+// same state (both describe the same chain) and be conserved by the free swing. RK4 at 1e-3 s
+// drifts ~1e-9 J in 5 s (DESIGN.md); 1e-6 J is the bound, still 4 orders below Euler's
+// 3e-2 J and far below the 0.04 damping's loss (next test).
+TEST(BulletPlant, FreeSwingConservesEnergy) {
+  BulletPlant bullet(pera());
+  bullet.reset(kSwingStart, v3(0.5, -1.0, 2.0));
+  const app::RobotModelDynamics dynamics(urdf_model());
+  EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-12);
+  bullet.reset(kSwingStart, Vector::Zero(3));
+  const double e0 = bullet.energy();
+  double drift = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    bullet.step(Vector::Zero(3), 1e-3);
+    drift = std::max(drift, std::abs(bullet.energy() - e0));
+  }
+  std::printf("Bullet RK4 free swing energy drift over 5 s: %.3g J\n", drift);
+  EXPECT_LE(drift, 1e-6);
+}
+
+// Semi-implicit Euler is first order: a 10x smaller step gives a ~10x smaller error. 7..13
+// allows for the second-order terms at these steps (the bound).
+TEST(BulletPlant, EulerIsFirstOrder) {
+  auto deviation = [](double h) {
+    BulletPlantOptions o;
+    o.integrator = BulletIntegrator::kSemiImplicitEuler;
+    o.physics_step = h;
+    BulletPlant bullet(pera(), o);
+    ModelPlant model = reference_plant();
+    return max_deviation(bullet, model, kFree, 1.0);
+  };
+  const double coarse = deviation(1e-3), fine = deviation(1e-4);
+  std::printf(
+      "Bullet Euler deviation after 1 s: %.3g rad (1e-3 s), %.3g rad (1e-4 s), ratio %.2f\n",
+      coarse, fine, coarse / fine);
+  EXPECT_GT(coarse / fine, 7.0);
+  EXPECT_LT(coarse / fine, 13.0);
+}
+
+// Bullet's default link damping of 0.04 is not physics: with it the free swing loses energy by
+// far more than the conservation bound above (this is what that bound would catch).
+TEST(BulletPlant, LinkDampingIsOff) {
+  auto energy_change = [](double damping) {
+    BulletPlantOptions o;
+    o.non_physical.link_damping = damping;
+    BulletPlant bullet(pera(), o);
+    bullet.reset(kSwingStart, Vector::Zero(3));
+    const double e0 = bullet.energy();
+    for (int k = 0; k < 5000; ++k) bullet.step(Vector::Zero(3), 1e-3);
+    return bullet.energy() - e0;
+  };
+  EXPECT_LE(std::abs(energy_change(0.0)), 1e-6);
+  EXPECT_LT(energy_change(0.04), -1e-3);
+}
+
+// Spinning the hanging arm about its vertical yaw axis at full torque (3.32 N m on
+// M22 = izz of upper arm and forearm, 5.2e-3 kg m^2) passes 100 rad/s after ~0.16 s. The plant
+// must follow the model there; Bullet's default clamp at 100 rad/s would not.
+TEST(BulletPlant, NoVelocityClamp) {
+  auto final_speed = [](double max_velocity) {
+    BulletPlantOptions o;
+    o.non_physical.max_coordinate_velocity = max_velocity;
+    BulletPlant bullet(pera(), o);
+    bullet.reset(Vector::Zero(3), Vector::Zero(3));
+    for (int k = 0; k < 250; ++k) bullet.step(v3(0.0, 3.32, 0.0), 1e-3);
+    return bullet.velocities()(1);
+  };
+  ModelPlant model = reference_plant();
+  model.reset(Vector::Zero(3), Vector::Zero(3));
+  for (int k = 0; k < 250; ++k) model.step(v3(0.0, 3.32, 0.0), 1e-3);
+  const double expected = model.velocities()(1);
+  ASSERT_GT(expected, 150.0);
+  EXPECT_NEAR(final_speed(1e9), expected, 1e-6 * expected);  // RK4 round-off, relative
+  EXPECT_NEAR(final_speed(100.0), 100.0, 1e-9);              // what the default would do
+}
+
+// With colliders, Bullet puts a multibody at rest to sleep after 2 s, and a sleeping body
+// ignores joint torques. The plant's arm must always respond: rest 3 s, then push joint 1.
+TEST(BulletPlant, ArmAtRestStillRespondsToTorque) {
+  auto moved = [](bool can_sleep) {
+    BulletPlantOptions o;
+    o.collision_shapes = true;
+    o.non_physical.can_sleep = can_sleep;
+    BulletPlant bullet(pera(), o);
+    bullet.reset(Vector::Zero(3), Vector::Zero(3));
+    for (int k = 0; k < 3000; ++k) bullet.step(Vector::Zero(3), 1e-3);
+    const double before = bullet.positions()(0);
+    for (int k = 0; k < 100; ++k) bullet.step(v3(2.0, 0.0, 0.0), 1e-3);
+    return std::abs(bullet.positions()(0) - before);
+  };
+  // 2 N m on M11 ~ 0.31 kg m^2 for 0.1 s: ~0.03 rad (gravity pulls back by a few percent).
+  EXPECT_GT(moved(false), 0.02);
+  EXPECT_LT(moved(true), 1e-9);  // the failure mode the defaults would cause
+}
+
+TEST(BulletPlant, StepsAWholeNumberOfPhysicsSteps) {
+  BulletPlantOptions o;
+  o.physics_step = 2.5e-4;
+  BulletPlant bullet(pera(), o);
+  EXPECT_EQ(bullet.substeps_for(1e-3), 4);
+  EXPECT_EQ(bullet.substeps_for(2.5e-4), 1);
+  EXPECT_THROW(bullet.substeps_for(1.1e-3), std::invalid_argument);
+  EXPECT_THROW(bullet.substeps_for(1e-4), std::invalid_argument);
+  for (int k = 0; k < 1000; ++k) bullet.step(Vector::Zero(3), 1e-3);
+  EXPECT_EQ(bullet.time(), 1.0);  // 4000 * 2.5e-4 exactly: time counts steps, not sums
+  // The same run at 1e-3 s physics steps differs (the step is real, not ignored).
+  BulletPlant coarse(pera());
+  bullet.reset(kSwingStart, Vector::Zero(3));
+  coarse.reset(kSwingStart, Vector::Zero(3));
+  bullet.step(Vector::Zero(3), 1e-3);
+  coarse.step(Vector::Zero(3), 1e-3);
+  EXPECT_NE(bullet.positions(), coarse.positions());
+  EXPECT_LT((bullet.positions() - coarse.positions()).norm(), 1e-9);
+}
+
+TEST(BulletPlant, ActuatorsClampToTheEffortLimits) {
+  BulletPlant bullet(pera());
+  EXPECT_EQ(bullet.effort_limits(), v3(18.77, 3.32, 7.72));
+  bullet.step(v3(100.0, -100.0, 1.0), 1e-3);
+  EXPECT_EQ(bullet.applied_torque(), v3(18.77, -3.32, 1.0));
+  EXPECT_EQ(bullet.clamped_steps(), 1);
+  bullet.step(v3(1.0, 1.0, 1.0), 1e-3);
+  EXPECT_EQ(bullet.clamped_steps(), 1);
+  // The clamped command moves the arm exactly like the limit itself.
+  BulletPlant at_limit(pera());
+  at_limit.step(v3(18.77, -3.32, 1.0), 1e-3);
+  bullet.reset(Vector::Zero(3), Vector::Zero(3));
+  bullet.step(v3(100.0, -100.0, 1.0), 1e-3);
+  EXPECT_EQ(bullet.positions(), at_limit.positions());
+
+  BulletPlantOptions lower;
+  lower.effort_limits = v3(10.0, 3.0, 7.0);
+  EXPECT_EQ(BulletPlant(pera(), lower).effort_limits(), lower.effort_limits);
+  BulletPlantOptions higher;
+  higher.effort_limits = v3(10.0, 3.5, 7.0);
+  EXPECT_THROW(BulletPlant(pera(), higher), std::invalid_argument);
+}
+
+TEST(JointFriction, OpposesTheVelocityWithTheConfiguredMagnitude) {
+  JointFriction f;
+  f.viscous = v3(0.1, 0.2, 0.0);
+  f.coulomb = v3(0.5, 0.0, 0.3);
+  f.coulomb_velocity = 0.01;
+  const Vector v = v3(0.5, -2.0, -0.2);
+  const Vector tau = f.torque(v);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(tau(i) * v(i), 0.0);
+  // Far above v_s the Coulomb part is F_c to within 1 - tanh(20) = 8e-18.
+  EXPECT_NEAR(tau(0), -(0.1 * 0.5 + 0.5), 1e-15);
+  EXPECT_NEAR(tau(1), -(0.2 * -2.0), 1e-15);
+  EXPECT_NEAR(tau(2), 0.3, 1e-15);
+  EXPECT_EQ(f.torque(Vector::Zero(3)), Vector::Zero(3));  // smooth through zero: no chatter
+  EXPECT_FALSE(JointFriction{}.active());
+  JointFriction bad;
+  bad.viscous = v3(0.1, -0.1, 0.0);
+  EXPECT_THROW(bad.validate(3), std::invalid_argument);
+}
+
+// Through the plant: the hanging arm spinning about its vertical yaw axis feels no gravity, so
+// Coulomb friction alone decelerates it at F_c / M22 (M22: the links' izz from the URDF).
+TEST(BulletPlant, CoulombFrictionDeceleratesAtTheConfiguredRate) {
+  BulletPlantOptions o;
+  o.friction.coulomb = v3(0.0, 0.02, 0.0);
+  BulletPlant bullet(pera(), o);
+  bullet.reset(Vector::Zero(3), v3(0.0, 1.0, 0.0));
+  for (int k = 0; k < 100; ++k) bullet.step(Vector::Zero(3), 1e-3);
+  const double m22 = 0.0039766781310782515 + 0.0012293639174933656;
+  // The torque is held over each 1 ms step from the step's initial velocity; v stays far above
+  // v_s, so the rate is constant and the result exact up to round-off.
+  EXPECT_NEAR(bullet.velocities()(1), 1.0 - 0.02 / m22 * 0.1, 1e-9);
+}
+
+// With friction on, the free swing can only lose energy. Friction is held over each physics
+// step from the step's initial velocity, so within one step the power -tau_f v can change sign
+// only where v crosses zero, where the torque is tiny; per step allow RK4's own error (the
+// frictionless drift is ~1e-9 J over 5000 steps, i.e. ~1e-12 J a step).
+TEST(BulletPlant, FrictionNeverAddsEnergy) {
+  BulletPlantOptions o;
+  o.friction.viscous = v3(0.02, 0.01, 0.02);
+  o.friction.coulomb = v3(0.05, 0.02, 0.05);
+  BulletPlant bullet(pera(), o);
+  bullet.reset(kSwingStart, Vector::Zero(3));
+  double previous = bullet.energy();
+  const double e0 = previous;
+  double worst_rise = -1.0;
+  for (int k = 0; k < 5000; ++k) {
+    bullet.step(Vector::Zero(3), 1e-3);
+    const double e = bullet.energy();
+    worst_rise = std::max(worst_rise, e - previous);
+    previous = e;
+  }
+  EXPECT_LE(worst_rise, 1e-11);
+  EXPECT_LT(previous, e0 - 0.1);  // and it did lose a clear amount
+}
+
+}  // namespace
+}  // namespace pera::plant
