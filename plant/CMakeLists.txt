@@ -12,6 +12,7 @@ add_library(pera_plant
   src/joint_friction.cpp
   src/model_plant.cpp
   src/robot_description.cpp
+  src/sensed_plant.cpp
 )
 target_include_directories(pera_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_plant

@@ -242,9 +242,72 @@ Vector pera_motor_limits() {
   return v;
 }
 
-ModelSpec read_model(MapReader& section, const Context& ctx) {
+// A URDF path as written in a scenario: absolute, or relative to the scenario file's folder or
+// one of its parents (so "assets/pera/pera.urdf" works from configs/ and from tests/ alike),
+// or to the working directory. The default is the PERA's.
+constexpr const char* kDefaultUrdf = "assets/pera/pera.urdf";
+
+std::string resolve_urdf(const std::string& written, const Context& ctx) {
+  namespace fs = std::filesystem;
+  const fs::path p(written);
+  if (p.is_absolute()) return p.string();
+  std::error_code ec;
+  for (fs::path dir = fs::absolute(fs::path(ctx.source), ec).parent_path(); !dir.empty();
+       dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal().string();
+    if (dir == dir.parent_path()) break;
+  }
+  return fs::absolute(p, ec).lexically_normal().string();
+}
+
+// Loaded URDFs of this scenario by resolved path: plant and controller share one description.
+using DescriptionCache =
+    std::vector<std::pair<std::string, std::shared_ptr<const plant::RobotDescription>>>;
+
+ModelSpec read_model(MapReader& section, const Context& ctx, DescriptionCache& cache,
+                     const std::vector<std::string>& choices = {"paper", "urdf"},
+                     const std::string& default_type = "") {
   ModelSpec spec;
-  spec.type = read_word(section.at("model"), section.path("model"), ctx, {"paper"});
+  const std::string model_key = section.path("model");
+  if (!default_type.empty() && !section.has("model")) {
+    spec.type = default_type;
+  } else {
+    spec.type = read_word(section.at("model"), model_key, ctx, choices);
+  }
+  if (spec.type == "urdf") {
+    section.forbid("parameters",
+                   "belongs to model 'paper' (a URDF model's parameters are the file)");
+    std::string written = kDefaultUrdf;
+    YAML::Node where = section.node();
+    if (section.has("urdf")) {
+      where.reset(section.node()["urdf"]);  // reset, not =: assignment writes through
+      if (!where.IsScalar() || where.Scalar().empty()) {
+        ctx.fail(section.path("urdf"), where, "expected a file path");
+      }
+      written = where.Scalar();
+    }
+    spec.urdf = resolve_urdf(written, ctx);
+    for (const auto& [path, d] : cache) {
+      if (path == spec.urdf) spec.description = d;
+    }
+    if (!spec.description && !std::filesystem::is_regular_file(spec.urdf)) {
+      ctx.fail(section.path("urdf"), where,
+               "URDF file '" + written +
+                   "' not found (looked next to the scenario, in its parent folders and in the "
+                   "working directory)");
+    }
+    if (!spec.description) {
+      try {
+        spec.description = std::make_shared<const plant::RobotDescription>(
+            plant::RobotDescription::load(spec.urdf));
+      } catch (const plant::DescriptionError& e) {
+        ctx.fail(section.path("urdf"), where, e.what());
+      }
+      cache.emplace_back(spec.urdf, spec.description);
+    }
+    return spec;
+  }
+  section.forbid("urdf", "belongs to model 'urdf'");
   if (section.has("parameters")) {
     MapReader p(section.node()["parameters"], section.path("parameters"), ctx);
     auto param = [&](const char* key, double& value) {
@@ -264,7 +327,56 @@ ModelSpec read_model(MapReader& section, const Context& ctx) {
   return spec;
 }
 
-constexpr int kPaperDof = 3;
+int model_dof(const ModelSpec& m) { return m.type == "urdf" ? m.description->dof() : 3; }
+
+plant::JointFriction read_friction(const YAML::Node& node, const Context& ctx, int n) {
+  MapReader f(node, "plant.friction", ctx);
+  plant::JointFriction friction;
+  if (f.has("viscous")) {
+    friction.viscous =
+        read_vector(node["viscous"], "plant.friction.viscous", ctx, n, Sign::kNonNegative);
+  }
+  if (f.has("coulomb")) {
+    friction.coulomb =
+        read_vector(node["coulomb"], "plant.friction.coulomb", ctx, n, Sign::kNonNegative);
+  }
+  if (f.has("coulomb_velocity")) {
+    friction.coulomb_velocity =
+        read_positive(node["coulomb_velocity"], "plant.friction.coulomb_velocity", ctx);
+  }
+  f.finish();
+  return friction;
+}
+
+plant::SensorOptions read_sensors(const YAML::Node& node, const Context& ctx, int n) {
+  MapReader r(node, "plant.sensors", ctx);
+  plant::SensorOptions o;
+  if (r.has("counts_per_revolution")) {
+    const YAML::Node c = node["counts_per_revolution"];
+    o.counts_per_revolution = read_integer(c, "plant.sensors.counts_per_revolution", ctx);
+    if (o.counts_per_revolution < 1) {
+      ctx.fail("plant.sensors.counts_per_revolution", c, "must be at least 1 (omit it for none)");
+    }
+  }
+  if (r.has("noise_std")) {
+    o.noise_std =
+        read_vector(node["noise_std"], "plant.sensors.noise_std", ctx, n, Sign::kNonNegative);
+  }
+  if (r.has("seed")) {
+    const YAML::Node c = node["seed"];
+    const long seed = read_integer(c, "plant.sensors.seed", ctx);
+    if (seed < 0) ctx.fail("plant.sensors.seed", c, "must not be negative");
+    o.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (r.has("delay_ticks")) {
+    const YAML::Node c = node["delay_ticks"];
+    const long d = read_integer(c, "plant.sensors.delay_ticks", ctx);
+    if (d < 0 || d > 1000) ctx.fail("plant.sensors.delay_ticks", c, "must be in 0..1000");
+    o.delay_ticks = static_cast<int>(d);
+  }
+  r.finish();
+  return o;
+}
 
 Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
   Scenario s;
@@ -299,22 +411,65 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
   if (ticks > 1e9) ctx.fail("control_period", root["control_period"], "too small: over 1e9 ticks");
 
   // Plant.
+  DescriptionCache urdfs;
   {
     MapReader p(top.at("plant"), "plant", ctx);
-    s.plant.type = read_word(p.at("type"), "plant.type", ctx, {"model"});
-    s.plant.model = read_model(p, ctx);
-    if (p.has("substep"))
-      s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
+    s.plant.type = read_word(p.at("type"), "plant.type", ctx, {"model", "bullet"});
+    if (s.plant.type == "bullet") {
+      // Bullet simulates the physical arm: a URDF robot, never the paper's analytic model.
+      s.plant.model = read_model(p, ctx, urdfs, {"urdf"}, "urdf");
+      p.forbid("substep", "belongs to plant type 'model' (the Bullet plant has physics_step)");
+      if (p.has("physics_step")) {
+        const YAML::Node h = p.node()["physics_step"];
+        s.plant.bullet.physics_step = read_positive(h, "plant.physics_step", ctx);
+        const double steps = s.control_period / s.plant.bullet.physics_step;
+        if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+          ctx.fail("plant.physics_step", h,
+                   "must divide the control period (" + format_number(s.control_period) +
+                       " s) into a whole number of steps (" + format_short(steps) + " here)");
+        }
+      }
+      if (p.has("integrator")) {
+        s.plant.bullet.integrator =
+            read_word(p.node()["integrator"], "plant.integrator", ctx, {"rk4", "euler"}) == "rk4"
+                ? plant::BulletIntegrator::kRk4
+                : plant::BulletIntegrator::kSemiImplicitEuler;
+      }
+      if (p.has("collision_shapes")) {
+        s.plant.bullet.collision_shapes =
+            read_word(p.node()["collision_shapes"], "plant.collision_shapes", ctx,
+                      {"true", "false"}) == "true";
+      }
+      if (p.has("friction")) {
+        s.plant.friction = read_friction(p.node()["friction"], ctx, model_dof(s.plant.model));
+      }
+    } else {
+      s.plant.model = read_model(p, ctx, urdfs);
+      if (p.has("substep")) {
+        s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
+      }
+      for (const char* key : {"physics_step", "integrator", "collision_shapes", "friction"}) {
+        p.forbid(key, "belongs to plant type 'bullet'");
+      }
+    }
+    if (p.has("sensors")) {
+      s.plant.sensors = read_sensors(p.node()["sensors"], ctx, model_dof(s.plant.model));
+    }
     p.finish();
   }
-  const int n = kPaperDof;
+  const int n = model_dof(s.plant.model);
 
   // Controller.
   {
     MapReader c(top.at("controller"), "controller", ctx);
     const std::string type =
         read_word(c.at("type"), "controller.type", ctx, {"saturated", "unsaturated"});
-    s.controller.model = read_model(c, ctx);
+    s.controller.model = read_model(c, ctx, urdfs);
+    if (model_dof(s.controller.model) != n) {
+      ctx.fail("controller.model", c.node()["model"],
+               "has " + std::to_string(model_dof(s.controller.model)) +
+                   " joints, the plant's robot " + std::to_string(n));
+    }
     control::PassivityGains& g = s.controller.gains;
     if (type == "saturated") {
       g.shaping = control::PotentialShaping::kSaturated;
@@ -340,11 +495,22 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
     s.trajectory.type = read_word(t.at("type"), "trajectory.type", ctx, {"circle", "hold"});
     if (s.trajectory.type == "circle") {
       s.trajectory.radius = read_positive(t.at("radius"), "trajectory.radius", ctx);
+      if (n != 3) {
+        ctx.fail("trajectory.type", t.node()["type"],
+                 "'circle' is the PERA's 3-joint trajectory; this robot has " + std::to_string(n) +
+                     " joints");
+      }
       // The circle is defined through the controller model's forearm length (DESIGN.md).
-      if (!(s.trajectory.radius < s.controller.model.paper.L2)) {
+      const double l2 = forearm_length(s.controller.model);
+      if (!(l2 > 0.0)) {
+        ctx.fail("trajectory.type", t.node()["type"],
+                 "the controller's URDF has no frame beyond its last joint (like the PERA's "
+                 "tool0) to give the circle's forearm length");
+      }
+      if (!(s.trajectory.radius < l2)) {
         ctx.fail("trajectory.radius", t.node()["radius"],
                  "must be smaller than the controller model's forearm length L2 = " +
-                     format_number(s.controller.model.paper.L2) + " m");
+                     format_number(l2) + " m");
       }
       s.trajectory.period = read_positive(t.at("period"), "trajectory.period", ctx);
       t.forbid("q", "belongs to trajectory type 'hold'");
@@ -392,9 +558,28 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
     i.finish();
   }
 
-  s.torque_limits = pera_motor_limits();
+  // Torque limits: a URDF robot's come from its <limit effort> (the plant's robot first, it is
+  // the physical one); a scenario may lower them, never raise them. The paper's model has none
+  // of its own: the PERA's motors by default.
+  const ModelSpec& limited = s.plant.model.type == "urdf" ? s.plant.model : s.controller.model;
+  const bool from_urdf = limited.type == "urdf";
+  const Vector urdf_limits = from_urdf ? limited.description->effort_limits() : Vector();
+  s.torque_limits = from_urdf ? urdf_limits : pera_motor_limits();
   if (top.has("torque_limits")) {
     s.torque_limits = read_vector(root["torque_limits"], "torque_limits", ctx, n, Sign::kPositive);
+    for (int i = 0; from_urdf && i < n; ++i) {
+      if (s.torque_limits(i) > urdf_limits(i)) {
+        const auto& d = *limited.description;
+        const std::string joint =
+            d.joints()[static_cast<std::size_t>(d.moving_joints()[static_cast<std::size_t>(i)])]
+                .name;
+        ctx.fail("torque_limits[" + std::to_string(i) + "]",
+                 root["torque_limits"][static_cast<std::size_t>(i)],
+                 "must not exceed the URDF's effort limit of joint '" + joint + "' (" +
+                     format_number(urdf_limits(i)) +
+                     " N m): a scenario may lower limits, never raise them");
+      }
+    }
   }
 
   if (top.has("metrics")) {

@@ -1,25 +1,42 @@
 #include "pera/app/scenario_setup.hpp"
 
 #include "pera/app/robot_model_dynamics.hpp"
+#include "pera/app/urdf_robot_model.hpp"
 #include "pera/controller/approach_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
+#include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/plant/sensed_plant.hpp"
 
 namespace pera::app {
 
 std::shared_ptr<const control::RobotModel> make_robot_model(const ModelSpec& spec) {
-  // Only the paper's model exists so far; the loader rejects other names.
+  if (spec.type == "urdf") return make_urdf_robot_model(*spec.description, spec.paper.g);
   return std::make_shared<control::PaperModel>(spec.paper);
+}
+
+double forearm_length(const ModelSpec& spec) {
+  if (spec.type != "urdf") return spec.paper.L2;
+  const plant::RobotDescription& d = *spec.description;
+  const plant::ChainBody last = d.chain_bodies().back();
+  const auto poses = d.link_poses(plant::Vector::Zero(d.dof()));
+  const Eigen::Isometry3d& joint = poses[static_cast<std::size_t>(last.links.front())];
+  double length = 0.0;
+  for (int l : last.links) {
+    length = std::max(
+        length, (poses[static_cast<std::size_t>(l)].translation() - joint.translation()).norm());
+  }
+  return length;
 }
 
 std::shared_ptr<const control::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model) {
   if (spec.type == "hold") return std::make_shared<control::ConstantTrajectory>(spec.hold_q);
   return std::make_shared<control::CircleTrajectory>(spec.radius, spec.period,
-                                                     controller_model.paper.L2);
+                                                     forearm_length(controller_model));
 }
 
 std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario) {
@@ -32,8 +49,24 @@ std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scena
 }
 
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
-  auto dynamics = std::make_shared<RobotModelDynamics>(make_robot_model(scenario.plant.model));
-  return std::make_unique<plant::ModelPlant>(std::move(dynamics), scenario.plant.substep);
+  const PlantSpec& spec = scenario.plant;
+  std::unique_ptr<plant::Plant> p;
+  if (spec.type == "bullet") {
+    plant::BulletPlantOptions o;
+    o.physics_step = spec.bullet.physics_step;
+    o.integrator = spec.bullet.integrator;
+    o.collision_shapes = spec.bullet.collision_shapes;
+    o.gravity = Eigen::Vector3d(0.0, 0.0, -spec.model.paper.g);
+    // The actuators clamp to the scenario's limits, which the loader keeps within the URDF's.
+    o.effort_limits = scenario.torque_limits;
+    o.friction = spec.friction;
+    p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
+  } else {
+    auto dynamics = std::make_shared<RobotModelDynamics>(make_robot_model(spec.model));
+    p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep);
+  }
+  if (spec.sensors.active()) p = std::make_unique<plant::SensedPlant>(std::move(p), spec.sensors);
+  return p;
 }
 
 std::unique_ptr<control::Controller> make_controller(

@@ -1,4 +1,4 @@
-# expect: bad/unknown_model.yaml:15:10: controller.model: unknown value 'puma560' (expected one of: paper)
+# expect: bad/unknown_model.yaml:15:10: controller.model: unknown value 'puma560' (expected one of: paper, urdf)
 duration: 1.0
 control_period: 1.0e-3
 plant:

@@ -2,12 +2,17 @@
 // (scenario_loader.hpp) is the only way user input reaches the runner.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/controller/types.hpp"
+#include "pera/plant/bullet_plant.hpp"
+#include "pera/plant/joint_friction.hpp"
+#include "pera/plant/robot_description.hpp"
+#include "pera/plant/sensed_plant.hpp"
 
 namespace pera::app {
 
@@ -15,14 +20,28 @@ using control::Vector;
 
 /// Which robot model, with its parameters.
 struct ModelSpec {
-  std::string type = "paper";  ///< "paper": the paper's analytic model
-  control::PaperModelParameters paper;
+  /// "paper": the paper's analytic model; "urdf": the rigid-body model of a URDF robot
+  std::string type = "paper";
+  control::PaperModelParameters paper;  ///< "paper"; g is also the URDF model's gravity
+  std::string urdf;                     ///< "urdf": the file, resolved
+  std::shared_ptr<const plant::RobotDescription> description;  ///< "urdf": the file, loaded
+};
+
+/// The Bullet plant's settings (plant type "bullet").
+struct BulletSpec {
+  double physics_step = 1e-3;  ///< [s]; a whole number of them per control period
+  plant::BulletIntegrator integrator = plant::BulletIntegrator::kRk4;
+  bool collision_shapes = false;
 };
 
 struct PlantSpec {
-  std::string type = "model";  ///< "model": integrate a robot model with RK4
+  /// "model": integrate a robot model with RK4; "bullet": the Bullet multibody of a URDF robot
+  std::string type = "model";
   ModelSpec model;
   double substep = 1e-3;  ///< largest RK4 step [s]; a control period takes ceil(period / substep)
+  BulletSpec bullet;
+  plant::JointFriction friction;  ///< "bullet" only; off by default
+  plant::SensorOptions sensors;   ///< encoder effects on the measured angles; off by default
 };
 
 struct TrajectorySpec {

@@ -14,6 +14,11 @@ namespace pera::app {
 
 std::shared_ptr<const control::RobotModel> make_robot_model(const ModelSpec& spec);
 
+/// The forearm length L2 that defines the circle (DESIGN.md) [m]: the paper's L2, or for a URDF
+/// the distance from the last joint to the farthest frame riding on the last body (the PERA's
+/// tool0); 0 if the URDF has no such frame.
+double forearm_length(const ModelSpec& spec);
+
 /// The trajectory to track, without the approach phase (the circle or the held configuration).
 std::shared_ptr<const control::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model);

@@ -1,0 +1,19 @@
+# expect: bad/bullet_paper_plant.yaml:6:10: plant.model: unknown value 'paper' (expected one of: urdf)
+duration: 1.0
+control_period: 1.0e-3
+plant:
+  type: bullet
+  model: paper
+initial_state:
+  q: [0.0, 0.0, 0.0]
+trajectory:
+  type: circle
+  radius: 0.2
+  period: 10.0
+controller:
+  type: saturated
+  model: urdf
+  alpha: [11.0, 1.7, 6.0]
+  beta: [40.0, 30.0, 30.0]
+  K_c: [1.0, 2.0, 0.1]
+  R_c: [0.4, 0.11, 0.5]

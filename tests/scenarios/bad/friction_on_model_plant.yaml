@@ -1,0 +1,20 @@
+# expect: bad/friction_on_model_plant.yaml:7:13: plant.friction: belongs to plant type 'bullet'
+duration: 1.0
+control_period: 1.0e-3
+plant:
+  type: model
+  model: urdf
+  friction: {viscous: [0.1, 0.1, 0.1]}
+initial_state:
+  q: [0.0, 0.0, 0.0]
+trajectory:
+  type: circle
+  radius: 0.2
+  period: 10.0
+controller:
+  type: saturated
+  model: urdf
+  alpha: [11.0, 1.7, 6.0]
+  beta: [40.0, 30.0, 30.0]
+  K_c: [1.0, 2.0, 0.1]
+  R_c: [0.4, 0.11, 0.5]
