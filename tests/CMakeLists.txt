@@ -24,6 +24,7 @@ pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/robot_description_test.cpp
   plant/bullet_plant_test.cpp
+  plant/sensed_plant_test.cpp
 )
 pera_test(app_tests
   app/cli_test.cpp
@@ -32,6 +33,7 @@ pera_test(app_tests
   app/runner_test.cpp
   app/scenario_loader_test.cpp
   app/urdf_robot_model_test.cpp
+  app/bullet_regression_test.cpp
 )
 
 if(PERA_BUILD_BENCHMARKS)
