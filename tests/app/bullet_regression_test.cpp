@@ -91,5 +91,34 @@ TEST(BulletRegression, EncoderQuantizationKeepsTheBound) {
   EXPECT_GT(quantization, 0.5 * res);  // the encoder was really in the loop
 }
 
+// The experiment's gains (R_c = 1e-4: x_c nearly frozen) leave the loop with little damping of
+// its own: with the configured joint friction it tracks within the regression bound; without
+// friction it does not (DESIGN.md, measured independently in continuous time: joint 2 swings by
+// ~0.75 rad frictionless, within 4e-4 rad at 0.1 N m s/rad). The approach starts at rest, so
+// the torques stay far below the limits.
+TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
+  const std::string file = kConfigs + "bullet_experiment.yaml";
+  const Scenario s = load_scenario(file);
+  ASSERT_GT(s.trajectory.approach_duration, 0.0);
+  ASSERT_TRUE(s.plant.friction.active());
+  ASSERT_EQ(s.plant.sensors.counts_per_revolution, 65536);
+  const Result with = run_scenario(s);
+  ASSERT_TRUE(with.status.completed) << with.status.message;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(with.metrics.max_abs_error_after_settle(i), 0.05) << "joint " << i + 1;
+  }
+  expect_within_limits_unclamped(with.metrics);
+
+  const Result without = run_scenario(load_scenario(
+      file, {{"plant.friction.viscous=[0,0,0]"}, {"plant.friction.coulomb=[0,0,0]"}}));
+  EXPECT_GT(without.metrics.max_abs_error_after_settle.maxCoeff(), 0.1);
+  std::printf(
+      "bullet_experiment: max |e| after 10 s with friction [%.3g, %.3g, %.3g] rad, "
+      "without: [%.3g, %.3g, %.3g] rad\n",
+      with.metrics.max_abs_error_after_settle(0), with.metrics.max_abs_error_after_settle(1),
+      with.metrics.max_abs_error_after_settle(2), without.metrics.max_abs_error_after_settle(0),
+      without.metrics.max_abs_error_after_settle(1), without.metrics.max_abs_error_after_settle(2));
+}
+
 }  // namespace
 }  // namespace pera::app

@@ -17,6 +17,7 @@
 #include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/controller/port_hamiltonian.hpp"
+#include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
 
 namespace {
@@ -119,6 +120,72 @@ void BM_PaperSimulationRun(benchmark::State& state) {
   state.counters["real_time_factor"] = 30.0 * static_cast<double>(state.iterations()) / wall;
 }
 BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
+
+// One bare 1 ms Bullet physics step of the PERA multibody (torques added, one internal step,
+// state read back), semi-implicit Euler (arg 0) and RK4 (arg 1).
+void BM_BulletStep(benchmark::State& state) {
+  const auto description =
+      pera::plant::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
+  pera::plant::BulletPlantOptions o;
+  o.integrator = state.range(0) == 0 ? pera::plant::BulletIntegrator::kSemiImplicitEuler
+                                     : pera::plant::BulletIntegrator::kRk4;
+  pera::plant::BulletPlant plant(description, o);
+  Vector q0(3), u(3);
+  q0 << 0.3, 0.2, 1.0;
+  u << 0.5, -0.1, 0.2;
+  plant.reset(q0, Vector::Zero(3));
+  for (auto _ : state) {
+    plant.step(u, 1e-3);
+    benchmark::DoNotOptimize(plant.positions());
+  }
+  state.SetLabel(state.range(0) == 0 ? "euler" : "rk4");
+}
+BENCHMARK(BM_BulletStep)->Arg(0)->Arg(1);
+
+const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
+
+// Closed-loop ticks on the Bullet plant (controller + plant + metrics + Lyapunov + a recorded
+// row every tick), from 1 s of bullet_paper_model (arg 0) or bullet_urdf_model (arg 1).
+void BM_BulletClosedLoopTick(benchmark::State& state) {
+  const std::string file = state.range(0) == 0
+                               ? kBulletPaper
+                               : std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
+  const pera::app::Scenario s =
+      pera::app::load_scenario(file, {{"duration=1"}, {"metrics.settle_time=0"}});
+  const auto trajectory = pera::app::make_trajectory(s);
+  auto plant = pera::app::make_plant(s);
+  auto controller = pera::app::make_controller(s, trajectory);
+  pera::app::RunSettings settings;
+  settings.control_period = s.control_period;
+  settings.periods = s.periods();
+  settings.decimation = 1;
+  settings.torque_limits = s.torque_limits;
+  long ticks = 0;
+  for (auto _ : state) {
+    const auto r = pera::app::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
+    ticks += r.metrics.ticks;
+    benchmark::DoNotOptimize(r.trajectory.rows());
+  }
+  // Seconds per tick (printed with an SI prefix: 8.1u is 8.1 us), as BM_ClosedLoopTick.
+  state.counters["s_per_tick"] = benchmark::Counter(
+      static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(state.range(0) == 0 ? "paper model" : "urdf model");
+}
+BENCHMARK(BM_BulletClosedLoopTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The whole bullet_paper_model run (30 s simulated, 30001 ticks), loop only, and its
+// real-time factor.
+void BM_BulletPaperModelRun(benchmark::State& state) {
+  const pera::app::Scenario s = pera::app::load_scenario(kBulletPaper);
+  double wall = 0.0;
+  for (auto _ : state) {
+    const auto r = pera::app::run_scenario(s);
+    wall += r.wall_time_s;
+    benchmark::DoNotOptimize(r.metrics.ticks);
+  }
+  state.counters["real_time_factor"] = 30.0 * static_cast<double>(state.iterations()) / wall;
+}
+BENCHMARK(BM_BulletPaperModelRun)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
