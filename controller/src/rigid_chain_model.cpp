@@ -39,6 +39,19 @@ RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move
     if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues()(0) > 0.0)) {
       reject(i, "inertia must be positive definite");
     }
+    Frame f;
+    f.identity_rotation = b.joint_rotation == Eigen::Matrix3d::Identity();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {1.0, -1.0}) {
+        if (b.axis == sign * Eigen::Vector3d::Unit(axis)) {
+          f.coordinate_axis = axis;
+          f.axis_sign = sign;
+        }
+      }
+    }
+    f.skew << 0, -b.axis.z(), b.axis.y(), b.axis.z(), 0, -b.axis.x(), -b.axis.y(), b.axis.x(), 0;
+    f.skew2 = f.skew * f.skew;
+    frames_.push_back(f);
   }
 }
 

@@ -187,6 +187,45 @@ TEST(BulletPlant, ArmAtRestStillRespondsToTorque) {
   EXPECT_LT(moved(true), 1e-9);  // the failure mode the defaults would cause
 }
 
+// tests/data/urdf/lumped.urdf has rotated joint frames, fixed links inside the chain and
+// inertias that are not diagonal in the link axes, so the Bullet links sit on rotated principal
+// frames: any error in those rotations or in the lumping shows up against the model (which
+// uses the tensors as they are), as it does for the PERA at the same 1e-6 rad bound.
+TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
+  const RobotDescription d =
+      RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/tests/data/urdf/lumped.urdf");
+  ASSERT_NE(d.chain_bodies()[0].inertial.inertia(0, 1), 0.0);  // the eigenvector path is used
+  BulletPlant bullet(d);
+  ModelPlant model(std::make_shared<app::RobotModelDynamics>(app::make_urdf_robot_model(d)), 1e-4);
+  const Vector start = (Vector(2) << 0.7, -0.4).finished();
+  bullet.reset(start, Vector::Zero(2));
+  model.reset(start, Vector::Zero(2));
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const Vector u = (Vector(2) << 0.3 * std::sin(2.0 * k * 1e-3), 0.1).finished();
+    bullet.step(u, 1e-3);
+    model.step(u, 1e-3);
+    worst = std::max(worst, (bullet.positions() - model.positions()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_GT((bullet.positions() - start).norm(), 0.1);
+}
+
+// Colliders change nothing while nothing touches: the links' own hulls do not collide (no
+// self-collision), so the free swing is bit-for-bit the same with and without them.
+TEST(BulletPlant, CollisionShapesLeaveTheFreeSwingUnchanged) {
+  BulletPlantOptions with;
+  with.collision_shapes = true;
+  BulletPlant a(pera()), b(pera(), with);
+  a.reset(kSwingStart, Vector::Zero(3));
+  b.reset(kSwingStart, Vector::Zero(3));
+  for (int k = 0; k < 2000; ++k) {
+    a.step(kSine(k * 1e-3, a.positions(), a.velocities()), 1e-3);
+    b.step(kSine(k * 1e-3, b.positions(), b.velocities()), 1e-3);
+  }
+  EXPECT_EQ(a.positions(), b.positions());
+}
+
 TEST(BulletPlant, StepsAWholeNumberOfPhysicsSteps) {
   BulletPlantOptions o;
   o.physics_step = 2.5e-4;

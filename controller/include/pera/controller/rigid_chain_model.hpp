@@ -61,23 +61,35 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
     using std::sin;
     using Mat3 = typename Kinematics<Scalar>::Mat3;
     using Vec3 = typename Kinematics<Scalar>::Vec3;
+    // Products with the constant (double) frames are mixed-scalar: on AutoDiff they scale the
+    // derivatives instead of applying the product rule, which is most of the cost saved.
     Kinematics<Scalar> k;
     Mat3 r = Mat3::Identity();
     Vec3 o = Vec3::Zero();
     for (std::size_t i = 0; i < p_.bodies.size(); ++i) {
       const RigidBody& b = p_.bodies[i];
-      o = o + r * b.joint_translation.cast<Scalar>();
-      r = r * b.joint_rotation.cast<Scalar>();
-      // Rodrigues: Rot(a, q) = I + sin q [a]x + (1 - cos q) [a]x^2.
+      const Frame& f = frames_[i];
+      o = o + r * b.joint_translation;
+      if (!f.identity_rotation) r = (r * b.joint_rotation).eval();
       const Scalar s = sin(q(static_cast<Eigen::Index>(i)));
       const Scalar c = cos(q(static_cast<Eigen::Index>(i)));
-      const Eigen::Matrix3d ax = skew(b.axis);
-      r = r *
-          (Mat3::Identity() + s * ax.cast<Scalar>() + (Scalar(1.0) - c) * (ax * ax).cast<Scalar>());
+      if (f.coordinate_axis >= 0) {
+        // Rotation about a frame axis turns the other two columns in their plane.
+        const int a = (f.coordinate_axis + 1) % 3, bcol = (f.coordinate_axis + 2) % 3;
+        const Scalar ss = f.axis_sign * s;
+        const Vec3 ca = r.col(a), cb = r.col(bcol);
+        r.col(a) = c * ca + ss * cb;
+        r.col(bcol) = c * cb - ss * ca;
+      } else {
+        // Rodrigues: r Rot(a, q) = r + sin q (r [a]x) + (1 - cos q) (r [a]x^2).
+        const Mat3 rk = r * f.skew;
+        const Mat3 rkk = r * f.skew2;
+        r = r + s * rk + (Scalar(1.0) - c) * rkk;
+      }
       k.rotation[i] = r;
       k.origin[i] = o;
-      k.axis[i] = r * b.axis.cast<Scalar>();
-      k.com[i] = o + r * b.com.cast<Scalar>();
+      k.axis[i] = r * b.axis;
+      k.com[i] = o + r * b.com;
     }
     return k;
   }
@@ -97,7 +109,7 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
     for (int j = n - 1; j >= 0; --j) {
       const auto u = static_cast<std::size_t>(j);
       const RigidBody& b = p_.bodies[u];
-      const Mat3 own = k.rotation[u] * b.inertia.cast<Scalar>() * k.rotation[u].transpose();
+      const Mat3 own = rotated_inertia(k.rotation[u], b.inertia);
       if (j == n - 1) {
         mc[u] = b.mass;
         cc[u] = k.com[u];
@@ -125,20 +137,46 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   }
 
  private:
-  static Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-    Eigen::Matrix3d s;
-    s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-    return s;
+  // Per body, what kinematics() needs besides the parameters.
+  struct Frame {
+    bool identity_rotation = false;  ///< joint_rotation is exactly I: skip the product
+    int coordinate_axis = -1;        ///< axis is +-e_k: k, else -1
+    double axis_sign = 1.0;
+    Eigen::Matrix3d skew, skew2;  ///< [a]x and [a]x^2
+  };
+
+  // R I R^T for a constant I, only the six distinct entries formed.
+  template <typename Mat3>
+  static Mat3 rotated_inertia(const Mat3& r, const Eigen::Matrix3d& inertia) {
+    const Mat3 ri = r * inertia;
+    Mat3 out;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        out(i, j) = ri.row(i).dot(r.row(j));
+        out(j, i) = out(i, j);
+      }
+    return out;
   }
+
   // Parallel-axis term: inertia of a point mass m at offset d.
   template <typename Vec3>
   static auto shifted(double m, const Vec3& d) {
     using Scalar = typename Vec3::Scalar;
     using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
-    return Mat3(m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+    const Vec3 md = m * d;
+    const Scalar md2 = md.dot(d);
+    Mat3 out;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        out(i, j) = -md(i) * d(j);
+        out(j, i) = out(i, j);
+      }
+    for (int i = 0; i < 3; ++i) out(i, i) += md2;
+    return out;
   }
 
   RigidChainParameters p_;
+  std::vector<Frame> frames_;
 };
 
 }  // namespace pera::control
