@@ -34,6 +34,7 @@ pera_test(app_tests
   app/scenario_loader_test.cpp
   app/urdf_robot_model_test.cpp
   app/bullet_regression_test.cpp
+  app/bullet_scenario_test.cpp
 )
 
 if(PERA_BUILD_BENCHMARKS)

@@ -1,0 +1,98 @@
+// Scenario wiring of the URDF robots: torque limits from <limit effort>, lowered ones reaching
+// the plant's actuators, description errors surfacing as one-line scenario errors.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/scenario_setup.hpp"
+#include "pera/plant/bullet_plant.hpp"
+#include "pera/plant/model_plant.hpp"
+#include "pera/plant/sensed_plant.hpp"
+
+namespace pera::app {
+namespace {
+
+const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
+
+Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
+
+TEST(BulletScenario, TorqueLimitsComeFromTheUrdf) {
+  const Scenario s = load_scenario(kBulletPaper);
+  EXPECT_EQ(s.torque_limits, v3(18.77, 3.32, 7.72));
+  ASSERT_TRUE(s.plant.model.description);
+  EXPECT_EQ(s.plant.model.description->name(), "pera");
+  auto plant = make_plant(s);
+  auto* bullet = dynamic_cast<plant::BulletPlant*>(plant.get());
+  ASSERT_NE(bullet, nullptr);
+  EXPECT_EQ(bullet->effort_limits(), v3(18.77, 3.32, 7.72));
+}
+
+// Lowered limits reach both the controller's clamp and the plant's actuators.
+TEST(BulletScenario, LoweredLimitsReachThePlant) {
+  const Scenario s = load_scenario(kBulletPaper, {{"torque_limits=[10, 3, 7]"}});
+  EXPECT_EQ(s.torque_limits, v3(10, 3, 7));
+  auto plant = make_plant(s);
+  EXPECT_EQ(dynamic_cast<plant::BulletPlant&>(*plant).effort_limits(), v3(10, 3, 7));
+}
+
+TEST(BulletScenario, RaisedLimitIsAnErrorNamingTheKey) {
+  try {
+    load_scenario(kBulletPaper, {{"torque_limits=[18.77, 3.32, 8]"}});
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key_path(), "torque_limits[2]");
+    EXPECT_NE(std::string(e.what()).find("elbow_pitch"), std::string::npos) << e.what();
+  }
+}
+
+// A bad URDF is reported at the key that named it, with the description's own reason.
+TEST(BulletScenario, DescriptionErrorsNameTheUrdfKey) {
+  try {
+    load_scenario(kBulletPaper, {{"plant.urdf=tests/data/urdf/prismatic_joint.urdf"}});
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.key_path(), "plant.urdf");
+    EXPECT_NE(what.find("--set plant.urdf=tests/data/urdf/prismatic_joint.urdf"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("joint 'slide': type prismatic is not supported"), std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos);
+  }
+}
+
+TEST(BulletScenario, SensorsWrapAnyPlant) {
+  const Scenario s = load_scenario(kBulletPaper, {{"plant.sensors.delay_ticks=1"},
+                                                  {"plant.sensors.counts_per_revolution=4096"}});
+  auto plant = make_plant(s);
+  auto* sensed = dynamic_cast<plant::SensedPlant*>(plant.get());
+  ASSERT_NE(sensed, nullptr);
+  EXPECT_NE(dynamic_cast<plant::BulletPlant*>(&sensed->inner()), nullptr);
+  const Scenario model =
+      load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
+                    {{"plant.sensors.noise_std=[1e-4, 1e-4, 1e-4]"}});
+  EXPECT_NE(dynamic_cast<plant::SensedPlant*>(make_plant(model).get()), nullptr);
+  // Without sensor effects the plant is not wrapped at all.
+  EXPECT_EQ(dynamic_cast<plant::SensedPlant*>(make_plant(load_scenario(kBulletPaper)).get()),
+            nullptr);
+}
+
+// The ModelPlant can integrate the URDF's rigid-body model too (plant.type model, model urdf):
+// then the URDF's limits apply, and paper_simulation's [18.77, 3.32, 7.72] equal them.
+TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
+  const Scenario s =
+      load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
+                    {{"plant.model=urdf"}, {"duration=1"}, {"metrics.settle_time=0"}});
+  EXPECT_EQ(s.plant.model.type, "urdf");
+  EXPECT_NE(dynamic_cast<plant::ModelPlant*>(make_plant(s).get()), nullptr);
+  const Result r = run_scenario(s);
+  EXPECT_TRUE(r.status.completed) << r.status.message;
+  EXPECT_THROW(load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
+                             {{"plant.model=urdf"}, {"torque_limits=[18.77, 3.4, 7.72]"}}),
+               ScenarioError);
+}
+
+}  // namespace
+}  // namespace pera::app
