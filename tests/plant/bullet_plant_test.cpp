@@ -194,7 +194,9 @@ TEST(BulletPlant, ArmAtRestStillRespondsToTorque) {
 TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
   const RobotDescription d =
       RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/tests/data/urdf/lumped.urdf");
-  ASSERT_NE(d.chain_bodies()[0].inertial.inertia(0, 1), 0.0);  // the eigenvector path is used
+  // The eigenvector path is used, on a body that turns about two axes (body 0 turns about its
+  // joint axis only, where products of inertia do not enter the dynamics).
+  ASSERT_NE(d.chain_bodies()[1].inertial.inertia(0, 1), 0.0);
   BulletPlant bullet(d);
   ModelPlant model(std::make_shared<app::RobotModelDynamics>(app::make_urdf_robot_model(d)), 1e-4);
   const Vector start = (Vector(2) << 0.7, -0.4).finished();
@@ -209,6 +211,7 @@ TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
   }
   EXPECT_LE(worst, 1e-6);
   EXPECT_GT((bullet.positions() - start).norm(), 0.1);
+  RecordProperty("deviation_rad", std::to_string(worst));
 }
 
 // Colliders change nothing while nothing touches: the links' own hulls do not collide (no

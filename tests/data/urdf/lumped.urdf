@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- Fixed joints inside a chain: link b rides on link a (fixed), tool is massless, and the
      second moving joint starts from b, so body 0 is {a, b, tool} and joint 2's origin folds in
-     the fixed joint. -->
+     the fixed joint. Link c's inertial frame is rotated: its tensor is not diagonal in the link
+     axes, and c turns about two joint axes, so products of inertia matter. -->
 <robot name="lumped">
   <link name="base"/>
   <joint name="j1" type="revolute">
@@ -45,9 +46,9 @@
   </joint>
   <link name="c">
     <inertial>
-      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.15" rpy="0.4 -0.3 0.2"/>
       <mass value="0.7"/>
-      <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.001"/>
+      <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.002"/>
     </inertial>
   </link>
 </robot>
