@@ -15,3 +15,5 @@ target_link_libraries(pera_app PUBLIC pera_controller pera_plant yaml-cpp PRIVAT
 
 add_executable(pera src/main.cpp)
 target_link_libraries(pera PRIVATE pera_app pera_warnings)
+
+add_subdirectory(render)
