@@ -378,6 +378,105 @@ plant::SensorOptions read_sensors(const YAML::Node& node, const Context& ctx, in
   return o;
 }
 
+bool read_bool(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  ctx.fail(path, node, "expected true or false, got " + describe(node));
+}
+
+Eigen::Vector3d read_point(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  const Vector v = read_vector(node, path, ctx, 3);
+  return Eigen::Vector3d(v(0), v(1), v(2));
+}
+
+double read_in_range(const YAML::Node& node, const std::string& path, const Context& ctx,
+                     double low, double high) {
+  const double v = read_number(node, path, ctx);
+  if (!(v >= low && v <= high)) {
+    ctx.fail(path, node,
+             "must be in [" + format_number(low) + ", " + format_number(high) + "] (not " +
+                 node.Scalar() + ")");
+  }
+  return v;
+}
+
+SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, const Context& ctx,
+                            double duration) {
+  SnapshotSpec spec;
+  MapReader m(node, path, ctx);
+  if (m.has("times")) {
+    const YAML::Node t = m.node()["times"];
+    if (!t.IsSequence()) ctx.fail(m.path("times"), t, "expected a list of times in seconds");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::string p = m.path("times") + "[" + std::to_string(i) + "]";
+      spec.times.push_back(read_in_range(t[i], p, ctx, 0.0, duration));
+    }
+  }
+  if (m.has("every")) {
+    spec.every = read_positive(m.node()["every"], m.path("every"), ctx);
+    // 10 ms apart at the closest: a finer series is a frame sequence (pera render --frames).
+    if (spec.every < 0.01) ctx.fail(m.path("every"), m.node()["every"], "must be at least 0.01 s");
+  }
+  if (m.has("final")) spec.final = read_bool(m.node()["final"], m.path("final"), ctx);
+  if (m.has("views")) {
+    const YAML::Node v = m.node()["views"];
+    if (!v.IsSequence() || v.size() == 0) {
+      ctx.fail(m.path("views"), v, "expected a list of views (3d, side)");
+    }
+    spec.views.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = m.path("views") + "[" + std::to_string(i) + "]";
+      const std::string view = read_word(v[i], p, ctx, {"3d", "side"});
+      for (const auto& seen : spec.views) {
+        if (seen == view) ctx.fail(p, v[i], "view '" + view + "' listed twice");
+      }
+      spec.views.push_back(view);
+    }
+  }
+  auto size = [&](const char* key, int& value) {
+    if (!m.has(key)) return;
+    const YAML::Node n = m.node()[key];
+    const long px = read_integer(n, m.path(key), ctx);
+    if (px < 16 || px > 8192) ctx.fail(m.path(key), n, "must be in 16..8192 pixels");
+    value = static_cast<int>(px);
+  };
+  size("width", spec.width);
+  size("height", spec.height);
+  if (m.has("camera_3d")) {
+    MapReader c(m.node()["camera_3d"], m.path("camera_3d"), ctx);
+    Camera3dSpec& cam = spec.camera_3d;
+    if (c.has("target")) cam.target = read_point(c.node()["target"], c.path("target"), ctx);
+    if (c.has("azimuth_deg")) {
+      cam.azimuth_deg =
+          read_in_range(c.node()["azimuth_deg"], c.path("azimuth_deg"), ctx, -360.0, 360.0);
+    }
+    if (c.has("elevation_deg")) {
+      // Not straight up or down: the picture's up direction (world z) would be undefined.
+      cam.elevation_deg =
+          read_in_range(c.node()["elevation_deg"], c.path("elevation_deg"), ctx, -85.0, 85.0);
+    }
+    if (c.has("distance")) {
+      cam.distance = read_positive(c.node()["distance"], c.path("distance"), ctx);
+    }
+    if (c.has("fov_deg")) {
+      cam.fov_deg = read_in_range(c.node()["fov_deg"], c.path("fov_deg"), ctx, 5.0, 120.0);
+    }
+    c.finish();
+  }
+  if (m.has("camera_side")) {
+    MapReader c(m.node()["camera_side"], m.path("camera_side"), ctx);
+    CameraSideSpec& cam = spec.camera_side;
+    if (c.has("target")) cam.target = read_point(c.node()["target"], c.path("target"), ctx);
+    if (c.has("height")) cam.height = read_positive(c.node()["height"], c.path("height"), ctx);
+    c.finish();
+  }
+  m.finish();
+  return spec;
+}
+
 Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
   Scenario s;
   MapReader top(root, "", ctx);
@@ -611,6 +710,10 @@ Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
       if (k < 1 || k > 1000000) ctx.fail("output.decimation", d, "must be in 1..1000000");
       s.decimation = static_cast<int>(k);
     }
+    if (o.has("snapshots")) {
+      s.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx, s.duration);
+    }
+    if (o.has("figures")) s.figures = read_bool(o.node()["figures"], "output.figures", ctx);
     o.finish();
   }
   top.finish();

@@ -2,9 +2,11 @@
 // (scenario_loader.hpp) is the only way user input reaches the runner.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
@@ -59,6 +61,35 @@ struct ControllerSpec {
   Vector x_c0;
 };
 
+/// The perspective view (`3d`): an oblique look at the arm; unset values are framed
+/// automatically from the arm and the paths.
+struct Camera3dSpec {
+  std::optional<Eigen::Vector3d> target;  ///< point looked at [m]
+  double azimuth_deg = -125.0;            ///< about z, from +x, of the eye seen from the target
+  double elevation_deg = 20.0;            ///< above the horizontal
+  std::optional<double> distance;         ///< eye to target [m]
+  double fov_deg = 35.0;                  ///< vertical field of view
+};
+
+/// The orthographic view (`side`) along the normal of the desired path's plane.
+struct CameraSideSpec {
+  std::optional<Eigen::Vector3d> target;  ///< centre of the picture [m]
+  std::optional<double> height;           ///< visible height [m]
+};
+
+/// Pictures of the run: at given times, every `every` seconds, and/or at the end with the whole
+/// trace, from each of `views`, written to <run folder>/snapshots/.
+struct SnapshotSpec {
+  std::vector<double> times;  ///< [s]
+  double every = 0.0;         ///< [s], 0: none
+  bool final = true;
+  std::vector<std::string> views{"3d", "side"};
+  int width = 1280;  ///< [px]
+  int height = 720;  ///< [px]
+  Camera3dSpec camera_3d;
+  CameraSideSpec camera_side;
+};
+
 struct Scenario {
   std::string name;           ///< from `name:` or the file name
   std::string source;         ///< the file it was loaded from
@@ -74,6 +105,8 @@ struct Scenario {
   Vector torque_limits;      ///< [N m], per joint
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
   std::string output_dir;    ///< run folder
+  SnapshotSpec snapshots;    ///< pictures of the run (output.snapshots)
+  bool figures = true;       ///< the paper's plots into <run folder>/figures (output.figures)
   int decimation = 1;        ///< record every N-th control tick
 
   int dof() const { return static_cast<int>(q0.size()); }

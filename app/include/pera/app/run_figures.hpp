@@ -1,0 +1,27 @@
+// The paper's figures of a run (joints vs desired, errors with the 0.05 rad band, torques with
+// the motor limits), drawn by tools/plot_run.py with matplotlib into <run folder>/figures/.
+// matplotlib is found where it is: Debian's python3-matplotlib only works with /usr/bin/python3,
+// while the python3 on PATH may be another interpreter (DESIGN.md, "Machine facts").
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace pera::app {
+
+/// The plotting script of this source tree.
+std::string plot_script_path();
+
+/// The first interpreter that can import matplotlib: $PERA_PYTHON if set, then
+/// /usr/bin/python3, then python3 on PATH. Empty if none can.
+std::optional<std::string> find_matplotlib_python();
+
+struct FiguresOutcome {
+  bool produced = false;
+  std::string message;  ///< what was written, or why nothing was
+};
+
+/// Runs the script on `run_dir` (its output goes to this process's stderr).
+FiguresOutcome make_run_figures(const std::string& run_dir);
+
+}  // namespace pera::app

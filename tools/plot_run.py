@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""Figures of a pera run folder, like the seed paper's Figs. 3-5.
+
+    plot_run.py RUN_DIR [--width PX --height PX --dpi DPI]
+
+Reads RUN_DIR/trajectory.csv (and the torque limits from RUN_DIR/summary.yaml) and writes
+RUN_DIR/figures/joints.png (q solid, q_d dashed), errors.png (e with the 0.05 rad band) and
+torques.png (applied torque, motor limits as grey dashed lines). Needs matplotlib; Debian's
+python3-matplotlib works with /usr/bin/python3 (the pera command finds a python that has it).
+Each file is written to a temporary name and renamed, like every run file.
+"""
+
+import argparse
+import csv
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display
+import matplotlib.pyplot as plt  # noqa: E402
+
+# The tracking bound the paper's experiments are judged by [rad] (DESIGN.md: 0.05 rad is a
+# robust bound on the physical chain).
+ERROR_BAND_RAD = 0.05
+
+
+def read_columns(path):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        cols = {name: [] for name in header}
+        for row in reader:
+            for name, value in zip(header, row):
+                cols[name].append(float(value))
+    return cols
+
+
+def torque_limits(run_dir):
+    """limit_Nm from summary.yaml, or None (the file is ours: one flow list on one line)."""
+    try:
+        with open(os.path.join(run_dir, "summary.yaml")) as f:
+            for line in f:
+                m = re.match(r"\s*limit_Nm:\s*\[(.*)\]", line)
+                if m:
+                    return [float(x) for x in m.group(1).split(",")]
+    except OSError:
+        pass
+    return None
+
+
+def scenario_name(run_dir):
+    """The scenario's name from summary.yaml, else the folder's name."""
+    try:
+        with open(os.path.join(run_dir, "summary.yaml")) as f:
+            for line in f:
+                m = re.match(r'scenario:\s*"(.*)"', line)
+                if m:
+                    return m.group(1)
+    except OSError:
+        pass
+    return os.path.basename(os.path.normpath(run_dir))
+
+
+def joint_count(cols):
+    n = 0
+    while f"q{n + 1}_rad" in cols:
+        n += 1
+    return n
+
+
+def save(fig, path, dpi):
+    # Metadata pinned so that the same run gives the same bytes.
+    tmp = path + ".tmp"
+    fig.savefig(tmp, dpi=dpi, format="png", metadata={"Software": None})
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def panels(n, width, height, dpi, title):
+    fig, axes = plt.subplots(n, 1, sharex=True, figsize=(width / dpi, height / dpi), dpi=dpi)
+    if n == 1:
+        axes = [axes]
+    fig.suptitle(title)
+    return fig, axes
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--width", type=int, default=1200, help="pixels")
+    ap.add_argument("--height", type=int, default=900, help="pixels")
+    ap.add_argument("--dpi", type=int, default=100)
+    args = ap.parse_args()
+
+    csv_path = os.path.join(args.run_dir, "trajectory.csv")
+    try:
+        cols = read_columns(csv_path)
+    except (OSError, StopIteration, ValueError) as e:
+        sys.exit(f"plot_run.py: cannot read {csv_path}: {e}")
+    n = joint_count(cols)
+    if n == 0 or not cols["t_s"]:
+        sys.exit(f"plot_run.py: {csv_path} has no joint columns or no rows")
+    t = cols["t_s"]
+    out_dir = os.path.join(args.run_dir, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    name = scenario_name(args.run_dir)
+    size = (args.width, args.height, args.dpi)
+
+    fig, axes = panels(n, *size, f"{name}: joint angles")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, cols[f"q{i}_rad"], "-", color="C0", lw=1.4, label=f"$q_{i}$")
+        ax.plot(t, cols[f"q_d{i}_rad"], "--", color="C3", lw=1.2, label=f"$q_{{d{i}}}$")
+        ax.set_ylabel(f"$q_{i}$ [rad]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    save(fig, os.path.join(out_dir, "joints.png"), args.dpi)
+
+    fig, axes = panels(n, *size, f"{name}: position errors")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, cols[f"e{i}_rad"], "-", color="C0", lw=1.2, label=f"$e_{i} = q_{i} - q_{{d{i}}}$")
+        for sign in (1, -1):
+            ax.axhline(sign * ERROR_BAND_RAD, color="0.5", ls="--", lw=1.0)
+        ax.set_ylabel(f"$e_{i}$ [rad]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize="small")
+    axes[0].set_title(f"dashed: $\\pm${ERROR_BAND_RAD} rad", fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    save(fig, os.path.join(out_dir, "errors.png"), args.dpi)
+
+    limits = torque_limits(args.run_dir)
+    fig, axes = panels(n, *size, f"{name}: control torques")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, cols[f"u{i}_Nm"], "-", color="C0", lw=1.2, label=f"$u_{i}$")
+        if limits and len(limits) >= i:
+            for sign in (1, -1):
+                ax.axhline(sign * limits[i - 1], color="0.5", ls="--", lw=1.0)
+        ax.set_ylabel(f"$u_{i}$ [N m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize="small")
+    if limits:
+        axes[0].set_title("dashed: motor limits", fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    save(fig, os.path.join(out_dir, "torques.png"), args.dpi)
+
+
+if __name__ == "__main__":
+    main()
