@@ -9,16 +9,24 @@ find_package(Threads REQUIRED)
 
 add_library(pera_render
   src/camera.cpp
+  src/end_effector_paths.cpp
   src/font_locator.cpp
   src/glyph_atlas.cpp
   src/line_geometry.cpp
   src/offscreen_context.cpp
   src/png_writer.cpp
+  src/render_command.cpp
+  src/run_picture.cpp
+  src/run_pictures.cpp
+  src/run_rendering.cpp
   src/scene_renderer.cpp
   src/shader_program.cpp
+  src/view_framing.cpp
 )
 target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # osmesa is PUBLIC: its header is part of offscreen_context.hpp.
 target_link_libraries(pera_render
   PUBLIC pera_app pera_plant PkgConfig::OSMESA Threads::Threads
   PRIVATE PNG::PNG Freetype::Freetype pera_warnings)
+# The PERA's URDF and meshes are read from this source tree.
+target_compile_definitions(pera_render PRIVATE PERA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

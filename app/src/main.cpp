@@ -8,6 +8,8 @@
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
+#include "pera/render/render_command.hpp"
+#include "pera/render/run_pictures.hpp"
 
 namespace {
 
@@ -23,12 +25,14 @@ const char* const kMainHelp =
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...]
+  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS]
   pera help | --help | -h
   pera run --help
 
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
-          timing.yaml, scenario.yaml)
+          timing.yaml, scenario.yaml, snapshots/, figures/)
+  render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
   check   validate the scenario (with its overrides) and print what would run
 
 Exit codes: 0 success; 1 invalid scenario or arguments (nothing written); 2 the run failed
@@ -72,7 +76,7 @@ std::string parse_args(int argc, char** argv, Args& a) {
     return {};
   }
   if (a.command != "run" && a.command != "check") {
-    return "unknown command '" + a.command + "' (expected run or check; see pera --help)";
+    return "unknown command '" + a.command + "' (expected run, check or render; see pera --help)";
   }
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& s = args[i];
@@ -133,6 +137,9 @@ void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "render") {
+    return pera::render::render_command(std::vector<std::string>(argv + 2, argv + argc));
+  }
   Args args;
   std::string usage_error;
   try {
@@ -178,6 +185,16 @@ int main(int argc, char** argv) {
     return kOutputError;
   }
   if (!args.quiet) print_summary(scenario, result, scenario.output_dir);
+  const pera::render::RunPicturesReport pictures =
+      pera::render::make_run_pictures(scenario.output_dir, scenario, result.trajectory);
+  for (const std::string& line : pictures.lines) {
+    if (pictures.failed) {
+      std::cerr << "pera: " << line << "\n";
+    } else if (!args.quiet) {
+      std::cout << "  " << line << "\n";
+    }
+  }
+  if (pictures.failed) return kOutputError;
   if (!result.status.completed) {
     std::cerr << "pera: " << scenario.name << ": run stopped at t = "
               << (result.status.failure_time ? *result.status.failure_time : 0.0)

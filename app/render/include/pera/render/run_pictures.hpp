@@ -1,0 +1,22 @@
+// What `pera run` adds to a run folder once the recording is written: the snapshots the
+// scenario asks for (snapshots/) and the paper's figures (figures/, when a python with
+// matplotlib exists). Each step reports one line; a missing plotting tool is said, not fatal.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pera/app/recorded_table.hpp"
+#include "pera/app/scenario.hpp"
+
+namespace pera::render {
+
+struct RunPicturesReport {
+  std::vector<std::string> lines;  ///< what was written, or why not
+  bool failed = false;             ///< snapshots were asked for and could not be written
+};
+
+RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scenario& scenario,
+                                    const app::RecordedTable& table);
+
+}  // namespace pera::render

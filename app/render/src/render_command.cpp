@@ -1,0 +1,146 @@
+#include "pera/render/render_command.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/trajectory_csv.hpp"
+#include "pera/render/run_rendering.hpp"
+
+namespace pera::render {
+
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kBadInput = 1;
+constexpr int kOutputError = 3;
+
+const char* const kHelp = R"(pera render RUN_DIR [options]
+
+Renders pictures of a finished run from RUN_DIR/trajectory.csv and RUN_DIR/scenario.yaml,
+without simulating again. Off-screen (OSMesa): no display or GPU needed.
+
+Without options it writes the snapshots the scenario's output.snapshots asks for (default: a
+final 3d and side view with the whole trace) to RUN_DIR/snapshots/.
+
+Options:
+  --view 3d|side   only this view (3d: perspective, oblique; side: orthographic along the
+                   normal of the desired circle's plane)
+  --at T           one snapshot at time T [s] (the last recorded row at or before T)
+  --frames FPS     a frame sequence RUN_DIR/frames/frame_00000.png ... at FPS frames per
+                   simulated second, from one view (default 3d)
+  -h, --help       this text
+)";
+
+std::optional<double> parse_number(const std::string& s) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& args) {
+  std::string run_dir, view;
+  std::optional<double> at, fps;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* name) -> std::optional<std::string> {
+      if (i + 1 >= args.size()) {
+        std::cerr << "pera: render: " << name << " needs a value\n";
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << kHelp;
+      return kOk;
+    } else if (a == "--view") {
+      const auto v = value("--view");
+      if (!v) return kBadInput;
+      if (*v != "3d" && *v != "side") {
+        std::cerr << "pera: render: --view must be 3d or side, not '" << *v << "'\n";
+        return kBadInput;
+      }
+      view = *v;
+    } else if (a == "--at" || a == "--frames") {
+      const auto v = value(a.c_str());
+      if (!v) return kBadInput;
+      const std::optional<double> x = parse_number(*v);
+      if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
+        std::cerr << "pera: render: " << a << " expects "
+                  << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
+                  << ", not '" << *v << "'\n";
+        return kBadInput;
+      }
+      (a == "--at" ? at : fps) = *x;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "pera: render: unknown option '" << a << "' (see pera render --help)\n";
+      return kBadInput;
+    } else if (run_dir.empty()) {
+      run_dir = a;
+    } else {
+      std::cerr << "pera: render: more than one run folder given\n";
+      return kBadInput;
+    }
+  }
+  if (run_dir.empty()) {
+    std::cerr << "pera: render: no run folder given (see pera render --help)\n";
+    return kBadInput;
+  }
+  if (at && fps) {
+    std::cerr << "pera: render: --at and --frames exclude each other\n";
+    return kBadInput;
+  }
+
+  const std::filesystem::path dir(run_dir);
+  app::Scenario scenario;
+  app::RecordedTable table;
+  try {
+    scenario = app::load_scenario((dir / "scenario.yaml").string());
+    table = app::read_trajectory_csv((dir / "trajectory.csv").string());
+  } catch (const std::exception& e) {
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kBadInput;
+  }
+  if (table.rows() == 0) {
+    std::cerr << "pera: render: " << (dir / "trajectory.csv").string() << " has no rows\n";
+    return kBadInput;
+  }
+  try {
+    if (fps) {
+      const RenderTiming t =
+          render_frames(run_dir, scenario, table, *fps, view.empty() ? "3d" : view);
+      std::printf(
+          "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
+          "encoding on a second thread)\n",
+          t.pictures, run_dir.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+          1e3 * t.encode_s / t.pictures);
+      return kOk;
+    }
+    app::SnapshotSpec spec = scenario.snapshots;
+    if (!view.empty()) spec.views = {view};
+    const double end = table.at(table.rows() - 1, table.column_index("t_s"));
+    if (at) {
+      spec.times = {std::min(*at, end)};
+      spec.every = 0.0;
+      spec.final = false;
+    }
+    const RenderTiming t = render_snapshots(run_dir, scenario, table, snapshot_requests(spec, end));
+    std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n", t.pictures,
+                run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
+                1e3 * t.encode_s / std::max(1, t.pictures));
+    return kOk;
+  } catch (const std::exception& e) {
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kOutputError;
+  }
+}
+
+}  // namespace pera::render
