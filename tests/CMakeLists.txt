@@ -43,3 +43,6 @@ if(PERA_BUILD_BENCHMARKS)
   target_link_libraries(pera_bench PRIVATE pera_app benchmark::benchmark pera_warnings)
   target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The renderer (its own folder: headless GL tests with their LeakSanitizer suppressions).
+add_subdirectory(render)

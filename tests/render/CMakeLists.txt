@@ -1,0 +1,29 @@
+# Renderer tests. They run headless (each test unsets DISPLAY) on OSMesa's llvmpipe. Mesa and
+# LLVM keep a few allocations for the life of the process; LeakSanitizer is told about those
+# (and only those) by tests/lsan.supp.
+find_package(PNG REQUIRED)
+
+add_executable(render_tests
+  camera_test.cpp
+  figures_test.cpp
+  offscreen_render_test.cpp
+  png_writer_test.cpp
+  run_picture_test.cpp
+  snapshot_options_test.cpp
+)
+target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG GTest::gtest
+                      GTest::gtest_main pera_warnings)
+target_compile_definitions(render_tests PRIVATE
+  PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES TIMEOUT 900
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp"
+                     DISCOVERY_TIMEOUT 60)
+
+if(PERA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE pera_render pera_app benchmark::benchmark pera_warnings)
+  target_compile_definitions(render_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

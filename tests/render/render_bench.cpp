@@ -1,0 +1,72 @@
+// Cost of a 1280x720 snapshot of the paper run on llvmpipe with 4x MSAA: rendering (scene
+// building, drawing, resolve, read-out) and PNG encoding measured apart. A measurement, not a
+// test: run build/tests/render/render_bench.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/plant/robot_description.hpp"
+#include "pera/render/png_writer.hpp"
+#include "pera/render/run_picture.hpp"
+#include "pera/render/run_rendering.hpp"
+
+namespace {
+
+using namespace pera;
+
+struct PaperRun {
+  app::Scenario scenario;
+  app::Result result;
+  plant::RobotDescription robot;
+  PaperRun()
+      : scenario(
+            app::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml")),
+        result(app::run_scenario(scenario)),
+        robot(plant::RobotDescription::load(render::default_robot_urdf())) {}
+};
+
+PaperRun& paper_run() {
+  static PaperRun run;
+  return run;
+}
+
+void BM_RenderFrame(benchmark::State& state, const char* view) {
+  unsetenv("DISPLAY");
+  PaperRun& run = paper_run();
+  render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
+                             render::picture_style_for(run.scenario));
+  const render::Camera camera = picture.camera(view, run.scenario.snapshots);
+  render::Image image;
+  picture.render(0.0, camera, {}, "warm-up", image);  // compiles the shaders (~160 ms once)
+  double t = 0.0;
+  for (auto _ : state) {
+    picture.render(t, camera, {}, "paper_simulation", image);
+    t = t >= 30.0 ? 0.0 : t + 1.0 / 30.0;
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_RenderFrame, 3d, "3d")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_RenderFrame, side, "side")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_EncodePng(benchmark::State& state) {
+  unsetenv("DISPLAY");
+  PaperRun& run = paper_run();
+  render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
+                             render::picture_style_for(run.scenario));
+  render::Image image;
+  picture.render(30.0, picture.camera("3d", run.scenario.snapshots), {}, "paper_simulation", image);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string png = render::encode_png(image, static_cast<int>(state.range(0)));
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["png_kB"] = static_cast<double>(bytes) / 1e3;
+}
+BENCHMARK(BM_EncodePng)->Arg(1)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();

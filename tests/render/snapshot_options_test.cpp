@@ -1,0 +1,129 @@
+// output.snapshots and output.figures in a scenario: defaults, strict validation (unknown keys,
+// bad views and sizes are errors that name the key), and the schedule of pictures they give.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pera/app/run_output.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/trajectory_csv.hpp"
+#include "pera/render/run_rendering.hpp"
+
+namespace pera::render {
+namespace {
+
+const char* const kBase = R"(
+duration: 30.0
+plant: {type: model, model: paper}
+initial_state: {q: [0, 0, 0]}
+trajectory: {type: circle, radius: 0.2, period: 10.0}
+controller:
+  type: saturated
+  model: paper
+  alpha: [11.0, 1.7, 6.0]
+  beta: [40.0, 30.0, 30.0]
+  K_c: [1.0, 2.0, 0.1]
+  R_c: [0.4, 0.11, 0.5]
+)";
+
+app::Scenario parse(const std::vector<std::string>& sets = {}) {
+  std::vector<app::Override> o;
+  for (const auto& s : sets) o.push_back({s});
+  return app::parse_scenario(kBase, "test.yaml", o);
+}
+
+std::string error_of(const std::vector<std::string>& sets) {
+  try {
+    parse(sets);
+  } catch (const app::ScenarioError& e) {
+    return e.key_path() + ": " + e.detail();
+  }
+  return "no error";
+}
+
+TEST(SnapshotOptions, DefaultIsAFinal3dAndSideSnapshotAndFigures) {
+  const app::Scenario s = parse();
+  EXPECT_TRUE(s.snapshots.final);
+  EXPECT_EQ(s.snapshots.views, (std::vector<std::string>{"3d", "side"}));
+  EXPECT_EQ(s.snapshots.width, 1280);
+  EXPECT_EQ(s.snapshots.height, 720);
+  EXPECT_TRUE(s.figures);
+  const auto requests = snapshot_requests(s.snapshots, 30.0);
+  ASSERT_EQ(requests.size(), 2u);
+  EXPECT_EQ(requests[0].file, "3d_final.png");
+  EXPECT_EQ(requests[1].file, "side_final.png");
+  EXPECT_EQ(requests[1].time, 30.0);
+}
+
+TEST(SnapshotOptions, TimesAndEveryGiveOneSnapshotPerTimeAndView) {
+  const app::Scenario s = parse({"output.snapshots.times=[12.5, 5]", "output.snapshots.every=10",
+                                 "output.snapshots.final=false", "output.snapshots.views=[side]"});
+  const auto requests = snapshot_requests(s.snapshots, 30.0);
+  std::vector<std::string> files;
+  for (const auto& r : requests) files.push_back(r.file);
+  // 0, 5, 10, 12.5, 20, 30: sorted, and 5 s from `times` not repeated by `every`.
+  EXPECT_EQ(files, (std::vector<std::string>{"side_t0000.000.png", "side_t0005.000.png",
+                                             "side_t0010.000.png", "side_t0012.500.png",
+                                             "side_t0020.000.png", "side_t0030.000.png"}));
+  // A run that stopped at 11 s has no picture after it.
+  EXPECT_EQ(snapshot_requests(s.snapshots, 11.0).size(), 3u);
+}
+
+TEST(SnapshotOptions, CameraKeysAreRead) {
+  const app::Scenario s =
+      parse({"output.snapshots.camera_3d={azimuth_deg: -150, distance: 2.5, target: [0, 0, -0.4]}",
+             "output.snapshots.camera_side.height=1.2", "output.snapshots.width=640",
+             "output.figures=false"});
+  EXPECT_EQ(s.snapshots.camera_3d.azimuth_deg, -150.0);
+  EXPECT_EQ(*s.snapshots.camera_3d.distance, 2.5);
+  EXPECT_EQ(s.snapshots.camera_3d.target->z(), -0.4);
+  EXPECT_FALSE(s.snapshots.camera_3d.fov_deg != 35.0);
+  EXPECT_EQ(*s.snapshots.camera_side.height, 1.2);
+  EXPECT_FALSE(s.snapshots.camera_side.target.has_value());
+  EXPECT_EQ(s.snapshots.width, 640);
+  EXPECT_FALSE(s.figures);
+}
+
+TEST(SnapshotOptions, InvalidKeysNameThePath) {
+  EXPECT_NE(error_of({"output.snapshots.view=[3d]"}).find("output.snapshots.view: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.views=[top]"})
+                .find("output.snapshots.views[0]: unknown value 'top'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.views=[3d, 3d]"}).find("listed twice"), std::string::npos);
+  EXPECT_NE(
+      error_of({"output.snapshots.width=8"}).find("output.snapshots.width: must be in 16..8192"),
+      std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.times=[40]"})
+                .find("output.snapshots.times[0]: must be in [0, 30]"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.final=yes"}).find("expected true or false"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.camera_3d.elevation_deg=90"}).find("must be in [-85, 85]"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.camera_side.distance=3"}).find("unknown key"),
+            std::string::npos);
+}
+
+TEST(TrajectoryCsv, ReadsBackWhatTheRunWrote) {
+  app::RecordedTable table({"t_s", "q1_rad", "H_J"});
+  double* r = table.append_row();
+  r[0] = 0.0;
+  r[1] = -1.0 / 3.0;
+  r[2] = std::nan("");
+  r = table.append_row();
+  r[0] = 1e-3;
+  r[1] = 1.5707963267948966;
+  r[2] = 2.5e-300;
+  const app::RecordedTable back = app::parse_trajectory_csv(app::format_trajectory_csv(table), "x");
+  ASSERT_EQ(back.columns(), table.columns());
+  ASSERT_EQ(back.rows(), 2u);
+  EXPECT_EQ(back.at(0, 1), -1.0 / 3.0);  // shortest round-trip text: exact
+  EXPECT_TRUE(std::isnan(back.at(0, 2)));
+  EXPECT_EQ(back.at(1, 2), 2.5e-300);
+  EXPECT_THROW(app::parse_trajectory_csv("t_s,q1_rad\n0,1,2\n", "x"), std::runtime_error);
+  EXPECT_THROW(app::parse_trajectory_csv("t_s,q1_rad\n0,abc\n", "x"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace pera::render
