@@ -239,12 +239,17 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera, Image& out)
     for (const Polyline& l : scene.lines) {
       append_line_quads(l, view_projection, width(), height(), 2e-5, vertices);
     }
+    // Lines test depth against the meshes but write none: among themselves they are painted in
+    // list order, so a path listed later (the desired dashes) stays visible on one listed
+    // earlier (the trace) when the two coincide to within the tracking error.
+    glDepthMask(GL_FALSE);
     line_shader_->use();
     glBindVertexArray(line_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(LineVertex)),
                  vertices.data(), GL_STREAM_DRAW);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+    glDepthMask(GL_TRUE);
   }
 
   draw_overlay(scene);

@@ -65,7 +65,7 @@ struct ControllerSpec {
 /// automatically from the arm and the paths.
 struct Camera3dSpec {
   std::optional<Eigen::Vector3d> target;  ///< point looked at [m]
-  double azimuth_deg = -125.0;            ///< about z, from +x, of the eye seen from the target
+  double azimuth_deg = -140.0;            ///< about z, from +x, of the eye seen from the target
   double elevation_deg = 20.0;            ///< above the horizontal
   std::optional<double> distance;         ///< eye to target [m]
   double fov_deg = 35.0;                  ///< vertical field of view

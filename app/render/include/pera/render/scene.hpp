@@ -44,7 +44,8 @@ struct Scene {
   Eigen::Vector3d key_light = Eigen::Vector3d(-0.4, -0.6, 0.7).normalized();
   float ambient = 0.35f;  ///< fraction of the material colour lit without the key light
   std::vector<MeshDraw> meshes;
-  std::vector<Polyline> lines;     ///< depth-tested against the meshes, drawn after them
+  /// Depth-tested against the meshes, drawn after them and over each other in list order.
+  std::vector<Polyline> lines;
   std::vector<OverlayRect> rects;  ///< drawn over everything, in order, then the texts
   std::vector<OverlayText> texts;
 };
