@@ -2,6 +2,10 @@
 # read from the source tree (PERA_SOURCE_DIR), outputs go below the build tree.
 include(GoogleTest)
 
+# The pera command renders snapshots through OSMesa, so every suite that runs it (and the render
+# tests) needs the LeakSanitizer suppressions for Mesa's process-lifetime allocations.
+set(PERA_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
+
 function(pera_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE pera_app GTest::gtest GTest::gtest_main pera_warnings)
@@ -12,7 +16,8 @@ function(pera_test name)
   # Long regression runs get a generous timeout: under the sanitizers they take several times
   # longer than in Release.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+                       PROPERTIES TIMEOUT 900 ENVIRONMENT "${PERA_TEST_ENVIRONMENT}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 pera_test(controller_tests

@@ -18,7 +18,7 @@ target_compile_definitions(render_tests PRIVATE
   PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES TIMEOUT 900
-                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp"
+                     ENVIRONMENT "${PERA_TEST_ENVIRONMENT}"
                      DISCOVERY_TIMEOUT 60)
 
 if(PERA_BUILD_BENCHMARKS)
