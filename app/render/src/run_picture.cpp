@@ -92,8 +92,7 @@ Camera RunPicture::camera(const std::string& view, const app::SnapshotSpec& spec
   throw RenderError("unknown view '" + view + "' (expected 3d or side)");
 }
 
-Scene RunPicture::scene(double t, const Camera& camera, const PictureLayers& layers,
-                        const std::string& title) {
+Scene RunPicture::scene(double t, const PictureLayers& layers, const std::string& title) {
   Scene s;
   s.background = style_.background;
   const std::size_t row = paths_.row_at(t);
@@ -155,7 +154,6 @@ Scene RunPicture::scene(double t, const Camera& camera, const PictureLayers& lay
     flush();
   }
   if (layers.overlay) add_overlay(s, row, title);
-  (void)camera;
   return s;
 }
 
@@ -214,7 +212,7 @@ void RunPicture::add_overlay(Scene& s, std::size_t row, const std::string& title
 
 void RunPicture::render(double t, const Camera& camera, const PictureLayers& layers,
                         const std::string& title, Image& out) {
-  renderer_.render(scene(t, camera, layers, title), camera, out);
+  renderer_.render(scene(t, layers, title), camera, out);
 }
 
 }  // namespace pera::render

@@ -7,8 +7,8 @@
 
 namespace pera::render {
 
-/// zlib level 3 by default: on this machine it encodes a 1280x720 frame in a fraction of the
-/// time of level 6 for files only a few percent larger (measured by pera_render_bench).
+/// zlib level 3: on a 1280x720 snapshot of the paper run half the time of level 6 (7.9 vs
+/// 16.8 ms, measured by render_bench) for a file 40% larger (98 vs 68 kB).
 inline constexpr int kDefaultPngCompression = 3;
 
 /// The PNG file for `image` (8-bit RGBA, no interlacing). Throws std::runtime_error when libpng

@@ -70,8 +70,7 @@ class RunPicture {
   const std::vector<Eigen::Vector3d>& content() const { return content_; }
 
   /// The scene at time t (the last recorded row at or before t).
-  Scene scene(double t, const Camera& camera, const PictureLayers& layers,
-              const std::string& title);
+  Scene scene(double t, const PictureLayers& layers, const std::string& title);
   void render(double t, const Camera& camera, const PictureLayers& layers, const std::string& title,
               Image& out);
 
