@@ -274,5 +274,22 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
   }
 }
 
+TEST_F(RunPictureTest, SideViewPlaneIgnoresTheApproachPhase) {
+  // Desired path hanging straight down (q_d = 0, the tip at (0, 0, -0.8), off the circle's
+  // plane) for the first 3 s, as during an approach, then the circle.
+  app::RecordedTable table = testing::circle_recording(13.0, Eigen::Vector3d::Zero());
+  for (std::size_t r = 0; r < table.rows() && table.at(r, 0) < 3.0; ++r) {
+    double* row = const_cast<double*>(table.row(r));
+    for (const char* c : {"q_d1_rad", "q_d2_rad", "q_d3_rad"}) row[table.column_index(c)] = 0.0;
+  }
+  PictureStyle style;
+  style.plane_fit_from_s = 3.0;
+  RunPicture after_approach(*robot_, table, kW, kH, style);
+  EXPECT_GT(after_approach.camera("side", app::SnapshotSpec{}).forward().x(), 0.99);
+  // Fitting the approach as well tilts the view away from the circle's normal.
+  RunPicture whole_path(*robot_, table, kW, kH);
+  EXPECT_LT(std::abs(whole_path.camera("side", app::SnapshotSpec{}).forward().x()), 0.99);
+}
+
 }  // namespace
 }  // namespace pera::render

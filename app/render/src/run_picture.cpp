@@ -81,11 +81,16 @@ Camera RunPicture::camera(const std::string& view, const app::SnapshotSpec& spec
   if (view == "side") {
     // The circle of the paper lies close to a plane x = const; its fitted normal is the side
     // view's direction (x when the desired path is a single point, a hold trajectory).
-    Eigen::Vector3d normal = fit_plane_normal(paths_.desired, -Eigen::Vector3d::UnitX());
+    std::vector<Eigen::Vector3d> on_path;
+    for (std::size_t r = 0; r < paths_.t.size(); ++r) {
+      if (paths_.t[r] >= style_.plane_fit_from_s - 1e-9) on_path.push_back(paths_.desired[r]);
+    }
+    if (on_path.empty()) on_path = paths_.desired;  // a run that ended inside the approach
+    Eigen::Vector3d normal = fit_plane_normal(on_path, -Eigen::Vector3d::UnitX());
     // Look from the side the path lies on, as seen from the base: the circle in front of the arm.
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const auto& p : paths_.desired) centre += p;
-    centre /= static_cast<double>(std::max<std::size_t>(1, paths_.desired.size()));
+    for (const auto& p : on_path) centre += p;
+    centre /= static_cast<double>(on_path.size());
     if (normal.dot(centre) < 0.0) normal = -normal;
     return frame_side_view(spec.camera_side, normal, content_, spec.width, spec.height);
   }

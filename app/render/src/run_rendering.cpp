@@ -85,9 +85,16 @@ class FrameQueue {
 
 std::string default_robot_urdf() { return std::string(PERA_ASSETS_DIR) + "/pera/pera.urdf"; }
 
+std::shared_ptr<const plant::RobotDescription> robot_to_draw(const app::Scenario& scenario) {
+  if (scenario.plant.model.description) return scenario.plant.model.description;
+  return std::make_shared<const plant::RobotDescription>(
+      plant::RobotDescription::load(default_robot_urdf()));
+}
+
 PictureStyle picture_style_for(const app::Scenario& scenario) {
   PictureStyle style;
   if (scenario.trajectory.type == "circle") style.dash_period_s = scenario.trajectory.period / 40.0;
+  style.plane_fit_from_s = scenario.trajectory.approach_duration;
   return style;
 }
 
@@ -124,8 +131,8 @@ RenderTiming render_snapshots(const std::string& run_dir, const app::Scenario& s
   const auto start = Clock::now();
   RenderTiming timing;
   if (requests.empty()) return timing;
-  const plant::RobotDescription robot = plant::RobotDescription::load(default_robot_urdf());
-  RunPicture picture(robot, table, scenario.snapshots.width, scenario.snapshots.height,
+  const std::shared_ptr<const plant::RobotDescription> robot = robot_to_draw(scenario);
+  RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
                      picture_style_for(scenario));
   const std::filesystem::path dir = make_folder(run_dir, "snapshots");
   Image image;
@@ -149,8 +156,8 @@ RenderTiming render_frames(const std::string& run_dir, const app::Scenario& scen
     throw std::invalid_argument("frames per second must be in (0, 1000]");
   }
   const auto start = Clock::now();
-  const plant::RobotDescription robot = plant::RobotDescription::load(default_robot_urdf());
-  RunPicture picture(robot, table, scenario.snapshots.width, scenario.snapshots.height,
+  const std::shared_ptr<const plant::RobotDescription> robot = robot_to_draw(scenario);
+  RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
                      picture_style_for(scenario));
   // One camera for the whole sequence (framed on the whole run), so the picture does not jump.
   const Camera camera = picture.camera(view, scenario.snapshots);

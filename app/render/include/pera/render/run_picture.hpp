@@ -32,6 +32,9 @@ struct PictureStyle {
   /// Paths are drawn through one recorded row every trace_step_s (plus the row at t): at 1 ms
   /// recording that is every 5th row, still below a pixel between points at 1280x720.
   double trace_step_s = 0.005;
+  /// The side view's plane is fitted to the desired path from this time on: after an approach
+  /// phase, which leaves the circle's plane [s].
+  double plane_fit_from_s = 0.0;
   Colour grid{0.80f, 0.81f, 0.84f, 1.0f};
   float grid_width_px = 1.0f;
   double grid_spacing = 0.1;      ///< [m]

@@ -3,6 +3,7 @@
 // folder and by `pera render`, which re-renders from trajectory.csv without simulating.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,16 @@
 
 namespace pera::render {
 
-/// The URDF the pictures show: the PERA's (assets/pera/pera.urdf of this source tree), whose
-/// kinematics are the paper model's (DESIGN.md, "The PERA models").
+/// The URDF the pictures show when the plant is not a URDF robot: the PERA's
+/// (assets/pera/pera.urdf of this source tree), whose kinematics are the paper model's
+/// (DESIGN.md, "The PERA models").
 std::string default_robot_urdf();
 
+/// The robot a scenario's pictures show: the plant's URDF robot if it has one, else the PERA.
+std::shared_ptr<const plant::RobotDescription> robot_to_draw(const app::Scenario& scenario);
+
 /// The picture style for a scenario: for a circle, dashes that divide its period (40 a lap),
-/// so the laps overlay dash on dash.
+/// so the laps overlay dash on dash; the side view's plane fitted after the approach phase.
 PictureStyle picture_style_for(const app::Scenario& scenario);
 
 struct SnapshotRequest {
