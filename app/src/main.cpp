@@ -194,7 +194,8 @@ int main(int argc, char** argv) {
       std::cout << "  " << line << "\n";
     }
   }
-  if (pictures.failed) return kOutputError;
+  // A run that failed numerically says so below with its own exit code; pictures are extra.
+  if (pictures.failed && result.status.completed) return kOutputError;
   if (!result.status.completed) {
     std::cerr << "pera: " << scenario.name << ": run stopped at t = "
               << (result.status.failure_time ? *result.status.failure_time : 0.0)

@@ -258,9 +258,10 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
   const app::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH);
   const Eigen::Vector3d n = fit_plane_normal(picture.paths().desired, Eigen::Vector3d::UnitZ());
-  // With q1 = 0 the tip is (-L2 cos a cos b, -L2 cos a sin b, -L1 - L2 sin a), a = A cos wt,
-  // b = A sin wt: x varies by L2 (1 - cos A) ~ 4% of r, so the plane is close to x = const.
-  EXPECT_GT(std::abs(n.x()), 0.99);
+  // With q1 = 0 the tip is (-L2 sin q3 cos q2, -L2 sin q3 sin q2, -L1 - L2 cos q3): x varies by
+  // L2 (1 - cos A) ~ 4% of r, but symmetrically (y -> -y) and in step with z along a lap, so the
+  // least-squares plane of a whole lap is exactly x = const: the normal is x up to round-off.
+  EXPECT_GT(std::abs(n.x()), 1.0 - 1e-9);
   const Camera side = picture.camera("side", app::SnapshotSpec{});
   EXPECT_EQ(side.projection, Camera::Projection::kOrthographic);
   // The circle lies at x < 0, so the eye looks from further out along -x.
