@@ -9,6 +9,7 @@ add_executable(render_tests
   offscreen_render_test.cpp
   png_writer_test.cpp
   run_picture_test.cpp
+  run_rendering_test.cpp
   snapshot_options_test.cpp
 )
 target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG GTest::gtest

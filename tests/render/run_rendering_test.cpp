@@ -1,0 +1,83 @@
+// Snapshot and frame files of a run folder: the names, count and size asked for, each written
+// completely (no temporary file left), frames encoded on the second thread.
+#include "pera/render/run_rendering.hpp"
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "pera/app/scenario_loader.hpp"
+#include "render_test_support.hpp"
+
+namespace pera::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kScenario = R"(
+duration: 2.0
+plant: {type: model, model: paper}
+initial_state: {q: [0, 0, 0]}
+trajectory: {type: circle, radius: 0.2, period: 10.0}
+controller:
+  type: saturated
+  model: paper
+  alpha: [11.0, 1.7, 6.0]
+  beta: [40.0, 30.0, 30.0]
+  K_c: [1.0, 2.0, 0.1]
+  R_c: [0.4, 0.11, 0.5]
+output:
+  snapshots: {times: [0.5], final: true, views: [side], width: 320, height: 180}
+)";
+
+std::pair<unsigned, unsigned> png_size(const fs::path& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return {0, 0};
+  const std::pair<unsigned, unsigned> size{image.width, image.height};
+  png_image_free(&image);
+  return size;
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
+  testing::forget_display();
+  const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_snapshots";
+  fs::remove_all(dir);
+  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const RenderTiming t =
+      render_snapshots(dir.string(), s, table, snapshot_requests(s.snapshots, 2.0));
+  EXPECT_EQ(t.pictures, 2);
+  EXPECT_EQ(files_in(dir / "snapshots"),
+            (std::vector<std::string>{"side_final.png", "side_t0000.500.png"}));
+  EXPECT_EQ(png_size(dir / "snapshots" / "side_final.png"), std::make_pair(320u, 180u));
+}
+
+TEST(RunRendering, FramesAreNumberedAndComplete) {
+  testing::forget_display();
+  const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_frames";
+  fs::remove_all(dir);
+  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const RenderTiming t = render_frames(dir.string(), s, table, 5.0, "3d");
+  // 0, 0.2, ..., 2.0 s: 11 frames.
+  EXPECT_EQ(t.pictures, 11);
+  const std::vector<std::string> names = files_in(dir / "frames");
+  ASSERT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.front(), "frame_00000.png");
+  EXPECT_EQ(names.back(), "frame_00010.png");
+  for (const auto& n : names) EXPECT_EQ(png_size(dir / "frames" / n), std::make_pair(320u, 180u));
+  EXPECT_THROW(render_frames(dir.string(), s, table, 0.0, "3d"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pera::render
