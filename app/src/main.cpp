@@ -27,7 +27,7 @@ Usage:
   pera check SCENARIO.yaml [--set key.path=value ...]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS]
   pera help | --help | -h
-  pera run --help
+  pera run --help | pera render --help
 
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
