@@ -117,17 +117,22 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   return result;
 }
 
-Result run_scenario(const Scenario& scenario) {
-  const auto trajectory = make_trajectory(scenario);
-  const auto plant = make_plant(scenario);
-  const auto controller = make_controller(scenario, trajectory);
+RunSettings run_settings(const Scenario& scenario) {
   RunSettings settings;
   settings.control_period = scenario.control_period;
   settings.periods = scenario.periods();
   settings.settle_time = scenario.settle_time;
   settings.decimation = scenario.decimation;
   settings.torque_limits = scenario.torque_limits;
-  Result r = simulate(*plant, *controller, *trajectory, scenario.q0, scenario.q_dot0, settings);
+  return settings;
+}
+
+Result run_scenario(const Scenario& scenario) {
+  const auto trajectory = make_trajectory(scenario);
+  const auto plant = make_plant(scenario);
+  const auto controller = make_controller(scenario, trajectory);
+  Result r = simulate(*plant, *controller, *trajectory, scenario.q0, scenario.q_dot0,
+                      run_settings(scenario));
   r.scenario_name = scenario.name;
   return r;
 }

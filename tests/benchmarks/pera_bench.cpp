@@ -70,28 +70,28 @@ void BM_ModelPlantStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ModelPlantStep);
 
-// Whole closed-loop ticks with recording every tick: 1 s of the paper scenario per iteration,
-// reported per tick (controller + plant + metrics + Lyapunov + row).
-void BM_ClosedLoopTick(benchmark::State& state) {
-  const pera::app::Scenario s = paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}});
+// Runs 1 s of a scenario per iteration, recording every tick, and reports the time per tick
+// (controller + plant + metrics + Lyapunov + row) as seconds with an SI prefix: 1.7u is 1.7 us.
+void measure_closed_loop_ticks(benchmark::State& state, const std::string& file) {
+  pera::app::Scenario s =
+      pera::app::load_scenario(file, {{"duration=1"}, {"metrics.settle_time=0"}});
+  s.decimation = 1;
   const auto trajectory = pera::app::make_trajectory(s);
   auto plant = pera::app::make_plant(s);
   auto controller = pera::app::make_controller(s, trajectory);
-  pera::app::RunSettings settings;
-  settings.control_period = s.control_period;
-  settings.periods = s.periods();
-  settings.decimation = 1;
-  settings.torque_limits = s.torque_limits;
+  const pera::app::RunSettings settings = pera::app::run_settings(s);
   long ticks = 0;
   for (auto _ : state) {
     const auto r = pera::app::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
     ticks += r.metrics.ticks;
     benchmark::DoNotOptimize(r.trajectory.rows());
   }
-  // Seconds per tick (printed with an SI prefix: 1.7u is 1.7 us).
   state.counters["s_per_tick"] = benchmark::Counter(
       static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+// The paper scenario on the model plant.
+void BM_ClosedLoopTick(benchmark::State& state) { measure_closed_loop_ticks(state, kPaper); }
 BENCHMARK(BM_ClosedLoopTick)->Unit(benchmark::kMillisecond);
 
 // Formatting the recorded rows as CSV, per row (31 numbers at 3 joints).
@@ -150,25 +150,7 @@ void BM_BulletClosedLoopTick(benchmark::State& state) {
   const std::string file = state.range(0) == 0
                                ? kBulletPaper
                                : std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
-  const pera::app::Scenario s =
-      pera::app::load_scenario(file, {{"duration=1"}, {"metrics.settle_time=0"}});
-  const auto trajectory = pera::app::make_trajectory(s);
-  auto plant = pera::app::make_plant(s);
-  auto controller = pera::app::make_controller(s, trajectory);
-  pera::app::RunSettings settings;
-  settings.control_period = s.control_period;
-  settings.periods = s.periods();
-  settings.decimation = 1;
-  settings.torque_limits = s.torque_limits;
-  long ticks = 0;
-  for (auto _ : state) {
-    const auto r = pera::app::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
-    ticks += r.metrics.ticks;
-    benchmark::DoNotOptimize(r.trajectory.rows());
-  }
-  // Seconds per tick (printed with an SI prefix: 8.1u is 8.1 us), as BM_ClosedLoopTick.
-  state.counters["s_per_tick"] = benchmark::Counter(
-      static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  measure_closed_loop_ticks(state, file);
   state.SetLabel(state.range(0) == 0 ? "paper model" : "urdf model");
 }
 BENCHMARK(BM_BulletClosedLoopTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -50,6 +50,9 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
                 const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
 
+/// The loop settings a scenario asks for.
+RunSettings run_settings(const Scenario& scenario);
+
 /// Builds the parts of a validated scenario and runs it.
 Result run_scenario(const Scenario& scenario);
 
