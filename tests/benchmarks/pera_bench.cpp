@@ -107,18 +107,19 @@ void BM_CsvFormatting(benchmark::State& state) {
 }
 BENCHMARK(BM_CsvFormatting)->Unit(benchmark::kMillisecond);
 
-// The whole paper_simulation run (30 s simulated, 30001 ticks), loop only, and its
-// real-time factor.
-void BM_PaperSimulationRun(benchmark::State& state) {
-  const pera::app::Scenario s = paper_scenario();
+// Whole runs of a scenario, the loop only (not setup or file output), and their real-time factor.
+void measure_whole_runs(benchmark::State& state, const pera::app::Scenario& s) {
   double wall = 0.0;
   for (auto _ : state) {
     const auto r = pera::app::run_scenario(s);
     wall += r.wall_time_s;
     benchmark::DoNotOptimize(r.metrics.ticks);
   }
-  state.counters["real_time_factor"] = 30.0 * static_cast<double>(state.iterations()) / wall;
+  state.counters["real_time_factor"] = s.duration * static_cast<double>(state.iterations()) / wall;
 }
+
+// The whole paper_simulation run (30 s simulated, 30001 ticks).
+void BM_PaperSimulationRun(benchmark::State& state) { measure_whole_runs(state, paper_scenario()); }
 BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
 
 // One bare 1 ms Bullet physics step of the PERA multibody (torques added, one internal step,
@@ -155,17 +156,9 @@ void BM_BulletClosedLoopTick(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletClosedLoopTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// The whole bullet_paper_model run (30 s simulated, 30001 ticks), loop only, and its
-// real-time factor.
+// The whole bullet_paper_model run (30 s simulated, 30001 ticks).
 void BM_BulletPaperModelRun(benchmark::State& state) {
-  const pera::app::Scenario s = pera::app::load_scenario(kBulletPaper);
-  double wall = 0.0;
-  for (auto _ : state) {
-    const auto r = pera::app::run_scenario(s);
-    wall += r.wall_time_s;
-    benchmark::DoNotOptimize(r.metrics.ticks);
-  }
-  state.counters["real_time_factor"] = 30.0 * static_cast<double>(state.iterations()) / wall;
+  measure_whole_runs(state, pera::app::load_scenario(kBulletPaper));
 }
 BENCHMARK(BM_BulletPaperModelRun)->Unit(benchmark::kMillisecond);
 

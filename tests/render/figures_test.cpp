@@ -1,7 +1,6 @@
 // `pera run` of the paper scenario gives its figures (joints, errors, torques) and snapshots:
 // non-empty PNGs of the expected size.
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <filesystem>
 
@@ -14,15 +13,6 @@
 
 namespace pera::render {
 namespace {
-
-std::pair<unsigned, unsigned> png_size(const std::filesystem::path& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) return {0, 0};
-  const std::pair<unsigned, unsigned> size{image.width, image.height};
-  png_image_free(&image);
-  return size;
-}
 
 TEST(RunPictures, PaperScenarioGetsFiguresAndSnapshots) {
   testing::forget_display();
@@ -45,11 +35,11 @@ TEST(RunPictures, PaperScenarioGetsFiguresAndSnapshots) {
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     EXPECT_GT(std::filesystem::file_size(path), 10000u) << path;  // plots, not an empty canvas
     // tools/plot_run.py's default: 1200 x 900 px (12 x 9 in at 100 dpi).
-    EXPECT_EQ(png_size(path), std::make_pair(1200u, 900u)) << path;
+    EXPECT_EQ(testing::png_size(path), std::make_pair(1200u, 900u)) << path;
   }
   for (const char* name : {"3d_final.png", "side_final.png"}) {
     const auto path = dir / "snapshots" / name;
-    EXPECT_EQ(png_size(path), std::make_pair(1280u, 720u)) << path;
+    EXPECT_EQ(testing::png_size(path), std::make_pair(1280u, 720u)) << path;
   }
 }
 

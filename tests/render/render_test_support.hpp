@@ -3,10 +3,14 @@
 // the renderer), and pixel measurements.
 #pragma once
 
+#include <png.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pera/app/recorded_table.hpp"
@@ -22,6 +26,16 @@ namespace pera::render::testing {
 inline void forget_display() { unsetenv("DISPLAY"); }
 
 inline std::string pera_urdf() { return std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"; }
+
+// Width and height of a PNG file as libpng reads it back ({0, 0} if it cannot).
+inline std::pair<unsigned, unsigned> png_size(const std::filesystem::path& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return {0, 0};
+  const std::pair<unsigned, unsigned> size{image.width, image.height};
+  png_image_free(&image);
+  return size;
+}
 
 // An axis-aligned box with per-face normals, centred at the origin.
 inline plant::TriangleMesh box_mesh(const Eigen::Vector3f& half) {

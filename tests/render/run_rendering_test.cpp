@@ -3,7 +3,6 @@
 #include "pera/render/run_rendering.hpp"
 
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -32,15 +31,6 @@ output:
   snapshots: {times: [0.5], final: true, views: [side], width: 320, height: 180}
 )";
 
-std::pair<unsigned, unsigned> png_size(const fs::path& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) return {0, 0};
-  const std::pair<unsigned, unsigned> size{image.width, image.height};
-  png_image_free(&image);
-  return size;
-}
-
 std::vector<std::string> files_in(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
@@ -59,7 +49,7 @@ TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
   EXPECT_EQ(t.pictures, 2);
   EXPECT_EQ(files_in(dir / "snapshots"),
             (std::vector<std::string>{"side_final.png", "side_t0000.500.png"}));
-  EXPECT_EQ(png_size(dir / "snapshots" / "side_final.png"), std::make_pair(320u, 180u));
+  EXPECT_EQ(testing::png_size(dir / "snapshots" / "side_final.png"), std::make_pair(320u, 180u));
 }
 
 TEST(RunRendering, FramesAreNumberedAndComplete) {
@@ -75,7 +65,8 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   ASSERT_EQ(names.size(), 11u);
   EXPECT_EQ(names.front(), "frame_00000.png");
   EXPECT_EQ(names.back(), "frame_00010.png");
-  for (const auto& n : names) EXPECT_EQ(png_size(dir / "frames" / n), std::make_pair(320u, 180u));
+  for (const auto& n : names)
+    EXPECT_EQ(testing::png_size(dir / "frames" / n), std::make_pair(320u, 180u));
   EXPECT_THROW(render_frames(dir.string(), s, table, 0.0, "3d"), std::invalid_argument);
 }
 
