@@ -33,6 +33,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
+add_subdirectory(model)
 add_subdirectory(controller)
 add_subdirectory(plant)
 add_subdirectory(app)

@@ -1,15 +1,13 @@
-# pera_controller: the paper's control laws and their machinery. Eigen only, so that it can be
-# built for and run on the real robot's control computer.
+# pera_controller: the paper's control laws and their machinery. Eigen and pera_model only, so
+# that it can be built for and run on the real robot's control computer.
 add_library(pera_controller
   src/approach_trajectory.cpp
   src/circle_trajectory.cpp
   src/lyapunov.cpp
-  src/paper_model.cpp
   src/passivity_controller.cpp
   src/port_hamiltonian.cpp
-  src/rigid_chain_model.cpp
-  src/robot_dynamics.cpp
-  src/types.cpp
 )
-target_include_directories(pera_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_controller PUBLIC Eigen3::Eigen PRIVATE pera_warnings)
+add_library(pera::controller ALIAS pera_controller)
+target_include_directories(pera_controller PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(pera_controller PUBLIC pera_model PRIVATE $<BUILD_INTERFACE:pera_warnings>)

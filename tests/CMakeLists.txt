@@ -8,7 +8,8 @@ set(PERA_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests
 
 function(pera_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pera_app GTest::gtest GTest::gtest_main pera_warnings)
+  target_link_libraries(${name} PRIVATE pera_app pera_urdf_meshes GTest::gtest GTest::gtest_main
+                        pera_warnings)
   target_compile_definitions(${name} PRIVATE
     PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
@@ -25,9 +26,12 @@ pera_test(controller_tests
   controller/port_hamiltonian_test.cpp
   controller/trajectory_test.cpp
 )
+pera_test(model_tests
+  model/robot_description_test.cpp
+  model/urdf_robot_model_test.cpp
+)
 pera_test(plant_tests
   plant/model_plant_test.cpp
-  plant/robot_description_test.cpp
   plant/bullet_plant_test.cpp
   plant/sensed_plant_test.cpp
 )
@@ -37,7 +41,6 @@ pera_test(app_tests
   app/paper_regression_test.cpp
   app/runner_test.cpp
   app/scenario_loader_test.cpp
-  app/urdf_robot_model_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )

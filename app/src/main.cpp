@@ -108,7 +108,7 @@ std::string parse_args(int argc, char** argv, Args& a) {
   return {};
 }
 
-std::string list(const pera::app::Vector& v, const char* fmt) {
+std::string list(const pera::Vector& v, const char* fmt) {
   std::string s = "[";
   char buf[64];
   for (Eigen::Index i = 0; i < v.size(); ++i) {

@@ -262,7 +262,7 @@ std::string resolve_urdf(const std::string& written, const Context& ctx) {
 
 // Loaded URDFs of this scenario by resolved path: plant and controller share one description.
 using DescriptionCache =
-    std::vector<std::pair<std::string, std::shared_ptr<const plant::RobotDescription>>>;
+    std::vector<std::pair<std::string, std::shared_ptr<const urdf::RobotDescription>>>;
 
 ModelSpec read_model(MapReader& section, const Context& ctx, DescriptionCache& cache,
                      const std::vector<std::string>& choices = {"paper", "urdf"},
@@ -298,9 +298,9 @@ ModelSpec read_model(MapReader& section, const Context& ctx, DescriptionCache& c
     }
     if (!spec.description) {
       try {
-        spec.description = std::make_shared<const plant::RobotDescription>(
-            plant::RobotDescription::load(spec.urdf));
-      } catch (const plant::DescriptionError& e) {
+        spec.description =
+            std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
+      } catch (const urdf::DescriptionError& e) {
         ctx.fail(section.path("urdf"), where, e.what());
       }
       cache.emplace_back(spec.urdf, spec.description);
@@ -313,7 +313,7 @@ ModelSpec read_model(MapReader& section, const Context& ctx, DescriptionCache& c
     auto param = [&](const char* key, double& value) {
       if (p.has(key)) value = read_positive(p.node()[key], p.path(key), ctx);
     };
-    control::PaperModelParameters& m = spec.paper;
+    model::PaperModelParameters& m = spec.paper;
     param("g", m.g);
     param("L1", m.L1);
     param("L2", m.L2);

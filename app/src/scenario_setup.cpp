@@ -1,28 +1,28 @@
 #include "pera/app/scenario_setup.hpp"
 
-#include "pera/app/robot_model_dynamics.hpp"
-#include "pera/app/urdf_robot_model.hpp"
 #include "pera/controller/approach_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
-#include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
+#include "pera/model/equations_of_motion.hpp"
+#include "pera/model/paper_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 namespace pera::app {
 
-std::shared_ptr<const control::RobotModel> make_robot_model(const ModelSpec& spec) {
-  if (spec.type == "urdf") return make_urdf_robot_model(*spec.description, spec.paper.g);
-  return std::make_shared<control::PaperModel>(spec.paper);
+std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
+  if (spec.type == "urdf") return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
+  return std::make_shared<model::PaperModel>(spec.paper);
 }
 
 double forearm_length(const ModelSpec& spec) {
   if (spec.type != "urdf") return spec.paper.L2;
-  const plant::RobotDescription& d = *spec.description;
-  const plant::ChainBody last = d.chain_bodies().back();
-  const auto poses = d.link_poses(plant::Vector::Zero(d.dof()));
+  const urdf::RobotDescription& d = *spec.description;
+  const urdf::ChainBody last = d.chain_bodies().back();
+  const auto poses = d.link_poses(Vector::Zero(d.dof()));
   const Eigen::Isometry3d& joint = poses[static_cast<std::size_t>(last.links.front())];
   double length = 0.0;
   for (int l : last.links) {
@@ -62,7 +62,7 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
     o.friction = spec.friction;
     p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
   } else {
-    auto dynamics = std::make_shared<RobotModelDynamics>(make_robot_model(spec.model));
+    auto dynamics = std::make_shared<model::EquationsOfMotion>(make_robot_model(spec.model));
     p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep);
   }
   if (spec.sensors.active()) p = std::make_unique<plant::SensedPlant>(std::move(p), spec.sensors);

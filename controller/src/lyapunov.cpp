@@ -13,7 +13,7 @@ double log_cosh(double x) {
   return a + std::log1p(std::exp(-2.0 * a)) - std::numbers::ln2;
 }
 
-double momentum_error_energy(const RobotModel& model, const Vector& q,
+double momentum_error_energy(const model::RobotModel& model, const Vector& q,
                              const Vector& velocity_error) {
   // Pt = Psi^-1 e_dot, and Psi^-1 is the reversed Cholesky factor of M: no inverse needed.
   const Vector pt =
@@ -28,7 +28,7 @@ double controller_state_energy(const Vector& k_c, const Vector& x_c) {
 }
 }  // namespace
 
-double saturated_lyapunov(const RobotModel& model, const Vector& alpha, const Vector& beta,
+double saturated_lyapunov(const model::RobotModel& model, const Vector& alpha, const Vector& beta,
                           const Vector& k_c, const Vector& z, const Vector& x_c, const Vector& q,
                           const Vector& velocity_error) {
   double potential = 0.0;
@@ -39,7 +39,7 @@ double saturated_lyapunov(const RobotModel& model, const Vector& alpha, const Ve
          controller_state_energy(k_c, x_c);
 }
 
-double linear_lyapunov(const RobotModel& model, const Vector& k_i, const Vector& k_c,
+double linear_lyapunov(const model::RobotModel& model, const Vector& k_i, const Vector& k_c,
                        const Vector& z, const Vector& x_c, const Vector& q,
                        const Vector& velocity_error) {
   return 0.5 * z.dot(k_i.cwiseProduct(z)) + momentum_error_energy(model, q, velocity_error) +

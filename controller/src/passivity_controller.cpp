@@ -35,7 +35,7 @@ constexpr double kMaxStepTimesRate = 0.2;
 
 }  // namespace
 
-PassivityController::PassivityController(std::shared_ptr<const RobotModel> model,
+PassivityController::PassivityController(std::shared_ptr<const model::RobotModel> model,
                                          std::shared_ptr<const Trajectory> trajectory,
                                          const PassivityGains& gains, const Vector& torque_limit,
                                          const Vector& x_c0)

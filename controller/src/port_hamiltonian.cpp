@@ -4,16 +4,16 @@
 
 namespace pera::control {
 
-Matrix psi(const RobotModel& model, const Vector& q) {
+Matrix psi(const model::RobotModel& model, const Vector& q) {
   return lower_triangular_inverse<double>(reversed_cholesky_lower<double>(model.mass_matrix(q)));
 }
 
-Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot) {
+Vector momentum(const model::RobotModel& model, const Vector& q, const Vector& q_dot) {
   return reversed_cholesky_lower<double>(model.mass_matrix(q)).triangularView<Eigen::Lower>() *
          q_dot;
 }
 
-PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
+PsiDerivatives psi_derivatives(const model::RobotModel& model, const Vector& q) {
   const int n = model.dof();
   const AutoDiffMatrix w =
       reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)));
@@ -76,7 +76,7 @@ Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum) {
   return a.transpose() - a;
 }
 
-Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
+Vector feedforward_torque(const model::RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
                           const Vector& q_d_ddot) {
   const PsiDerivatives d = psi_derivatives(model, q_d);
   const Eigen::Index n = q_d.size();

@@ -1,5 +1,7 @@
 #include "pera/plant/bullet_plant.hpp"
 
+#include "pera/urdf/robot_meshes.hpp"
+
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -36,7 +38,7 @@ struct PrincipalFrame {
   Eigen::Vector3d moments = Eigen::Vector3d::Zero();
 };
 
-PrincipalFrame principal_frame(const Inertial& in) {
+PrincipalFrame principal_frame(const urdf::Inertial& in) {
   PrincipalFrame f;
   f.com = in.com;
   const Eigen::Matrix3d& i = in.inertia;
@@ -73,7 +75,8 @@ struct BulletPlant::Bullet {
   }
 };
 
-BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantOptions& options)
+BulletPlant::BulletPlant(const urdf::RobotDescription& description,
+                         const BulletPlantOptions& options)
     : options_(options), n_(description.dof()), bullet_(std::make_unique<Bullet>()) {
   if (!(options_.physics_step > 0.0) || !std::isfinite(options_.physics_step)) {
     throw std::invalid_argument("bullet plant: physics step must be positive");
@@ -97,7 +100,7 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
   }
   options_.friction.validate(n_);
 
-  const std::vector<ChainBody> bodies = description.chain_bodies();
+  const std::vector<urdf::ChainBody> bodies = description.chain_bodies();
   Bullet& b = *bullet_;
   const BulletNonPhysicalSettings& np = options_.non_physical;
   // Fixed base: its mass and inertia do not enter the dynamics. The base frame is the URDF root
@@ -107,7 +110,7 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
   b.body->setBaseWorldTransform(btTransform::getIdentity());
   PrincipalFrame parent;  // the base: identity frame at the root link's origin
   for (int i = 0; i < n_; ++i) {
-    const ChainBody& cb = bodies[static_cast<std::size_t>(i)];
+    const urdf::ChainBody& cb = bodies[static_cast<std::size_t>(i)];
     const PrincipalFrame f = principal_frame(cb.inertial);
     // Link i's frame L_i = B_i (f.rotation, f.com); B_i = B_{i-1} joint_origin Rot(axis, q).
     // At q = 0, L_{i-1} -> L_i rotates by P^T R_O F (P, F: parent and own principal axes);
@@ -136,6 +139,9 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
   b.world.addMultiBody(b.body.get());
 
   if (options_.collision_shapes) {
+    // The colliders need the triangles, which a parsed description does not carry yet.
+    const urdf::RobotDescription meshed =
+        description.meshes_loaded() ? description : urdf::load_meshes(description);
     // One convex hull per body (root link's included) from the collision meshes of its links,
     // in the Bullet link frame. Margin 1 mm instead of Bullet's 4 cm, which would inflate the
     // PERA's 5 cm links to twice their size.
@@ -144,8 +150,8 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
                              const std::vector<Eigen::Isometry3d>& in_body) {
       auto shape = std::make_unique<btConvexHullShape>();
       for (std::size_t k = 0; k < links.size(); ++k) {
-        for (const Geometry& g :
-             description.links()[static_cast<std::size_t>(links[k])].collisions) {
+        for (const urdf::Geometry& g :
+             meshed.links()[static_cast<std::size_t>(links[k])].collisions) {
           for (const Eigen::Vector3f& v : g.mesh.vertices) {
             shape->addPoint(to_bt(body_to_link_frame * (in_body[k] * v.cast<double>())), false);
           }
@@ -177,7 +183,7 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
     std::vector<int> root_links;
     for (std::size_t l = 0; l < description.links().size(); ++l) {
       bool on_body = false;
-      for (const ChainBody& cb : bodies) {
+      for (const urdf::ChainBody& cb : bodies) {
         on_body = on_body || std::find(cb.links.begin(), cb.links.end(), static_cast<int>(l)) !=
                                  cb.links.end();
       }
@@ -187,7 +193,7 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
     for (int l : root_links) root_in_body.push_back(poses[static_cast<std::size_t>(l)]);
     make_collider(-1, root_links, Eigen::Isometry3d::Identity(), root_in_body);
     for (int i = 0; i < n_; ++i) {
-      const ChainBody& cb = bodies[static_cast<std::size_t>(i)];
+      const urdf::ChainBody& cb = bodies[static_cast<std::size_t>(i)];
       const Eigen::Isometry3d body_pose = poses[static_cast<std::size_t>(cb.links.front())];
       std::vector<Eigen::Isometry3d> in_body;
       for (int l : cb.links)

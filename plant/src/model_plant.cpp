@@ -8,7 +8,7 @@
 
 namespace pera::plant {
 
-ModelPlant::ModelPlant(std::shared_ptr<const EquationsOfMotion> model, double max_substep)
+ModelPlant::ModelPlant(std::shared_ptr<const model::EquationsOfMotion> model, double max_substep)
     : model_(std::move(model)), max_substep_(max_substep) {
   if (!model_) throw std::invalid_argument("model plant: no equations of motion");
   if (!(max_substep_ > 0.0) || !std::isfinite(max_substep_)) {

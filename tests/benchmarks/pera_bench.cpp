@@ -8,21 +8,21 @@
 #include <memory>
 #include <string>
 
-#include "pera/app/robot_model_dynamics.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/controller/port_hamiltonian.hpp"
+#include "pera/model/equations_of_motion.hpp"
+#include "pera/model/paper_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
 
 namespace {
 
-using pera::control::Vector;
+using pera::Vector;
 
 const std::string kPaper = std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml";
 
@@ -32,7 +32,7 @@ pera::app::Scenario paper_scenario(std::vector<pera::app::Override> overrides = 
 
 // The feedforward alone (AutoDiff Cholesky, brackets): the costliest part of an update.
 void BM_Feedforward(benchmark::State& state) {
-  const pera::control::PaperModel model;
+  const pera::model::PaperModel model;
   const pera::control::CircleTrajectory circle(0.2, 10.0, 0.48);
   double t = 0.0;
   for (auto _ : state) {
@@ -126,7 +126,7 @@ BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
 // state read back), semi-implicit Euler (arg 0) and RK4 (arg 1).
 void BM_BulletStep(benchmark::State& state) {
   const auto description =
-      pera::plant::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
+      pera::urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
   pera::plant::BulletPlantOptions o;
   o.integrator = state.range(0) == 0 ? pera::plant::BulletIntegrator::kSemiImplicitEuler
                                      : pera::plant::BulletIntegrator::kRk4;

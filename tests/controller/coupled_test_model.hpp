@@ -5,9 +5,11 @@
 
 #include <cmath>
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
 namespace pera::control::testing {
+
+using namespace pera::model;  // the robot models and their dynamics
 
 class CoupledTestModel final : public RobotModelBase<CoupledTestModel> {
  public:

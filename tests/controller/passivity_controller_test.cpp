@@ -11,11 +11,13 @@
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/lyapunov.hpp"
-#include "pera/controller/paper_model.hpp"
 #include "pera/controller/port_hamiltonian.hpp"
-#include "pera/controller/robot_dynamics.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/robot_dynamics.hpp"
 
 namespace pera::control {
+
+using namespace pera::model;  // the robot models and their dynamics
 namespace {
 
 Vector vec3(double a, double b, double c) {

@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "coupled_test_model.hpp"
-#include "pera/controller/paper_model.hpp"
-#include "pera/controller/robot_dynamics.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/robot_dynamics.hpp"
 
 namespace pera::control {
+
+using namespace pera::model;  // the robot models and their dynamics
 namespace {
 
 struct ModelCase {

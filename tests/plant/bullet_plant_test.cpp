@@ -1,5 +1,5 @@
 // The Bullet plant against an independent reference: the ModelPlant integrating the URDF-derived
-// rigid-body model (app::RobotModelDynamics) with RK4 at a 10x finer step. Same start, same
+// rigid-body model (model::EquationsOfMotion) with RK4 at a 10x finer step. Same start, same
 // torques; Bullet's own link velocities for its energy. The free swing of this arm is chaotic
 // after a few seconds (errors grow ~e-fold per ~0.3 s), so open-loop comparisons use 1 s
 // windows; the PD-tracked run is closed loop and is compared over 5 s.
@@ -11,11 +11,14 @@
 #include <functional>
 #include <memory>
 
-#include "pera/app/robot_model_dynamics.hpp"
-#include "pera/app/urdf_robot_model.hpp"
+#include "pera/model/equations_of_motion.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 namespace pera::plant {
+
+using namespace pera::model;  // the robot models and their dynamics
+using urdf::RobotDescription;
 namespace {
 
 const RobotDescription& pera() {
@@ -24,13 +27,13 @@ const RobotDescription& pera() {
   return d;
 }
 
-std::shared_ptr<const control::RigidChainModel> urdf_model() {
-  return app::make_urdf_robot_model(pera());
+std::shared_ptr<const model::RigidChainModel> urdf_model() {
+  return urdf::make_urdf_robot_model(pera());
 }
 
 ModelPlant reference_plant() {
   // 1e-4 s RK4: its own error after 1 s is ~1e-13 rad, far below the bounds here.
-  return ModelPlant(std::make_shared<app::RobotModelDynamics>(urdf_model()), 1e-4);
+  return ModelPlant(std::make_shared<model::EquationsOfMotion>(urdf_model()), 1e-4);
 }
 
 Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
@@ -99,7 +102,7 @@ TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
 TEST(BulletPlant, FreeSwingConservesEnergy) {
   BulletPlant bullet(pera());
   bullet.reset(kSwingStart, v3(0.5, -1.0, 2.0));
-  const app::RobotModelDynamics dynamics(urdf_model());
+  const model::EquationsOfMotion dynamics(urdf_model());
   EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-12);
   bullet.reset(kSwingStart, Vector::Zero(3));
   const double e0 = bullet.energy();
@@ -198,7 +201,8 @@ TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
   // joint axis only, where products of inertia do not enter the dynamics).
   ASSERT_NE(d.chain_bodies()[1].inertial.inertia(0, 1), 0.0);
   BulletPlant bullet(d);
-  ModelPlant model(std::make_shared<app::RobotModelDynamics>(app::make_urdf_robot_model(d)), 1e-4);
+  ModelPlant model(std::make_shared<model::EquationsOfMotion>(urdf::make_urdf_robot_model(d)),
+                   1e-4);
   const Vector start = (Vector(2) << 0.7, -0.4).finished();
   bullet.reset(start, Vector::Zero(2));
   model.reset(start, Vector::Zero(2));

@@ -7,14 +7,16 @@
 #include <cmath>
 #include <memory>
 
-#include "pera/app/robot_model_dynamics.hpp"
-#include "pera/controller/paper_model.hpp"
+#include "pera/model/equations_of_motion.hpp"
+#include "pera/model/paper_model.hpp"
 
 namespace pera::plant {
+
+using namespace pera::model;  // the robot models and their dynamics
 namespace {
 
 std::shared_ptr<const EquationsOfMotion> paper_dynamics() {
-  return std::make_shared<app::RobotModelDynamics>(std::make_shared<control::PaperModel>());
+  return std::make_shared<model::EquationsOfMotion>(std::make_shared<model::PaperModel>());
 }
 
 Vector start_q() {

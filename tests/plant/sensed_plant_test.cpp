@@ -8,16 +8,18 @@
 #include <numbers>
 #include <vector>
 
-#include "pera/app/robot_model_dynamics.hpp"
-#include "pera/controller/paper_model.hpp"
+#include "pera/model/equations_of_motion.hpp"
+#include "pera/model/paper_model.hpp"
 #include "pera/plant/model_plant.hpp"
 
 namespace pera::plant {
+
+using namespace pera::model;  // the robot models and their dynamics
 namespace {
 
 std::unique_ptr<Plant> swinging_arm() {
   auto p = std::make_unique<ModelPlant>(
-      std::make_shared<app::RobotModelDynamics>(std::make_shared<control::PaperModel>()), 1e-3);
+      std::make_shared<model::EquationsOfMotion>(std::make_shared<model::PaperModel>()), 1e-3);
   return p;
 }
 

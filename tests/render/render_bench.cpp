@@ -7,10 +7,11 @@
 
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
-#include "pera/plant/robot_description.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/run_picture.hpp"
 #include "pera/render/run_rendering.hpp"
+#include "pera/urdf/robot_description.hpp"
+#include "pera/urdf/robot_meshes.hpp"
 
 namespace {
 
@@ -19,12 +20,12 @@ using namespace pera;
 struct PaperRun {
   app::Scenario scenario;
   app::Result result;
-  plant::RobotDescription robot;
+  urdf::RobotDescription robot;
   PaperRun()
       : scenario(
             app::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml")),
         result(app::run_scenario(scenario)),
-        robot(plant::RobotDescription::load(render::default_robot_urdf())) {}
+        robot(urdf::load_meshes(urdf::RobotDescription::load(render::default_robot_urdf()))) {}
 };
 
 PaperRun& paper_run() {

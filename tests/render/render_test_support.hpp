@@ -16,9 +16,9 @@
 #include "pera/app/recorded_table.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/controller/circle_trajectory.hpp"
-#include "pera/plant/robot_description.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/scene.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::render::testing {
 
@@ -38,8 +38,8 @@ inline std::pair<unsigned, unsigned> png_size(const std::filesystem::path& path)
 }
 
 // An axis-aligned box with per-face normals, centred at the origin.
-inline plant::TriangleMesh box_mesh(const Eigen::Vector3f& half) {
-  plant::TriangleMesh m;
+inline urdf::TriangleMesh box_mesh(const Eigen::Vector3f& half) {
+  urdf::TriangleMesh m;
   for (int axis = 0; axis < 3; ++axis) {
     for (float sign : {1.0f, -1.0f}) {
       Eigen::Vector3f n = Eigen::Vector3f::Zero();
@@ -80,7 +80,7 @@ inline app::RecordedTable circle_recording(double duration, const Eigen::Vector3
   const long rows = std::lround(duration / dt);
   for (long k = 0; k <= rows; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const control::Vector q_d = circle.sample(t).q;
+    const Vector q_d = circle.sample(t).q;
     double* row = table.append_row();
     for (std::size_t c = 0; c < table.cols(); ++c) row[c] = 0.0;
     row[table.column_index("t_s")] = t;
@@ -97,7 +97,7 @@ inline app::RecordedTable circle_recording(double duration, const Eigen::Vector3
 
 inline Eigen::Vector3d circle_q_d(double t) {
   const control::CircleTrajectory circle(0.2, 10.0, kL2);
-  const control::Vector q = circle.sample(t).q;
+  const Vector q = circle.sample(t).q;
   return {q(0), q(1), q(2)};
 }
 

@@ -2,6 +2,7 @@
 // position is computed here from the camera matrices and the PERA's kinematics as DESIGN.md
 // states them, never read back from the renderer.
 #include "pera/render/run_picture.hpp"
+#include "pera/urdf/robot_meshes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,15 +24,16 @@ class RunPictureTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     testing::forget_display();
-    robot_ = new plant::RobotDescription(plant::RobotDescription::load(testing::pera_urdf()));
+    robot_ = new urdf::RobotDescription(
+        urdf::load_meshes(urdf::RobotDescription::load(testing::pera_urdf())));
   }
   static void TearDownTestSuite() {
     delete robot_;
     robot_ = nullptr;
   }
-  static plant::RobotDescription* robot_;
+  static urdf::RobotDescription* robot_;
 };
-plant::RobotDescription* RunPictureTest::robot_ = nullptr;
+urdf::RobotDescription* RunPictureTest::robot_ = nullptr;
 
 // An oblique perspective view and a side view along -x, set by hand (not the automatic framing).
 Camera oblique_camera() {

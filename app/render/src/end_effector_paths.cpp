@@ -25,16 +25,16 @@ std::size_t EndEffectorPaths::row_at(double time) const {
   return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
 }
 
-plant::Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
-                        int dof) {
-  plant::Vector q(dof);
+Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
+                 int dof) {
+  Vector q(dof);
   for (int i = 0; i < dof; ++i) {
     q(i) = table.at(row, table.column_index(joint_column(stem, i + 1)));
   }
   return q;
 }
 
-int end_effector_link(const plant::RobotDescription& robot) {
+int end_effector_link(const urdf::RobotDescription& robot) {
   const int tool = robot.link_index("tool0");
   if (tool >= 0) return tool;
   const std::vector<int>& moving = robot.moving_joints();
@@ -43,8 +43,8 @@ int end_effector_link(const plant::RobotDescription& robot) {
   int link = robot.joints()[static_cast<std::size_t>(moving.back())].child_link;
   for (bool deeper = true; deeper;) {
     deeper = false;
-    for (const plant::Joint& j : robot.joints()) {
-      if (j.parent_link == link && j.type == plant::JointType::kFixed) {
+    for (const urdf::Joint& j : robot.joints()) {
+      if (j.parent_link == link && j.type == urdf::JointType::kFixed) {
         link = j.child_link;
         deeper = true;
         break;
@@ -54,7 +54,7 @@ int end_effector_link(const plant::RobotDescription& robot) {
   return link;
 }
 
-EndEffectorPaths compute_end_effector_paths(const plant::RobotDescription& robot,
+EndEffectorPaths compute_end_effector_paths(const urdf::RobotDescription& robot,
                                             const app::RecordedTable& table, int tool_link) {
   const int n = robot.dof();
   std::vector<std::size_t> q_cols, qd_cols;
@@ -73,7 +73,7 @@ EndEffectorPaths compute_end_effector_paths(const plant::RobotDescription& robot
   paths.t.reserve(rows);
   paths.actual.reserve(rows);
   paths.desired.reserve(rows);
-  plant::Vector q(n), q_d(n);
+  Vector q(n), q_d(n);
   const auto tool = static_cast<std::size_t>(tool_link);
   for (std::size_t r = 0; r < rows; ++r) {
     for (int i = 0; i < n; ++i) {

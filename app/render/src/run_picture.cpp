@@ -20,7 +20,7 @@ std::string format(const char* fmt, double x) {
 
 }  // namespace
 
-RunPicture::RunPicture(const plant::RobotDescription& robot, const app::RecordedTable& table,
+RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedTable& table,
                        int width, int height, const PictureStyle& style)
     : robot_(robot),
       style_(style),
@@ -38,10 +38,10 @@ RunPicture::RunPicture(const plant::RobotDescription& robot, const app::Recorded
   }();
   for (std::size_t r = 0; r < table.rows(); ++r) {
     q_.push_back(joint_row(table, r, "q", n));
-    e_.push_back(has_error ? joint_row(table, r, "e", n) : plant::Vector::Zero(n));
+    e_.push_back(has_error ? joint_row(table, r, "e", n) : Vector::Zero(n));
   }
   for (std::size_t l = 0; l < robot.links().size(); ++l) {
-    for (const plant::Geometry& g : robot.links()[l].visuals) {
+    for (const urdf::Geometry& g : robot.links()[l].visuals) {
       parts_.push_back({static_cast<int>(l), renderer_.add_mesh(g.mesh), g.rgba});
     }
   }
@@ -62,7 +62,7 @@ RunPicture::RunPicture(const plant::RobotDescription& robot, const app::Recorded
     const std::vector<Eigen::Isometry3d> poses = robot.link_poses(q_[row]);
     for (const Part& part : parts_) {
       const auto& link = robot.links()[static_cast<std::size_t>(part.link)];
-      for (const plant::Geometry& g : link.visuals) {
+      for (const urdf::Geometry& g : link.visuals) {
         for (std::size_t v = 0; v < g.mesh.vertices.size(); v += 8) {
           const Eigen::Vector3d p =
               poses[static_cast<std::size_t>(part.link)] * g.mesh.vertices[v].cast<double>();

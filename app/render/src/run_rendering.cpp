@@ -1,5 +1,7 @@
 #include "pera/render/run_rendering.hpp"
 
+#include "pera/urdf/robot_meshes.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -85,10 +87,11 @@ class FrameQueue {
 
 std::string default_robot_urdf() { return std::string(PERA_ASSETS_DIR) + "/pera/pera.urdf"; }
 
-std::shared_ptr<const plant::RobotDescription> robot_to_draw(const app::Scenario& scenario) {
-  if (scenario.plant.model.description) return scenario.plant.model.description;
-  return std::make_shared<const plant::RobotDescription>(
-      plant::RobotDescription::load(default_robot_urdf()));
+std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const app::Scenario& scenario) {
+  // The scenario's description is parsed only; drawing needs its triangles.
+  const auto& parsed = scenario.plant.model.description;
+  return std::make_shared<const urdf::RobotDescription>(
+      urdf::load_meshes(parsed ? *parsed : urdf::RobotDescription::load(default_robot_urdf())));
 }
 
 PictureStyle picture_style_for(const app::Scenario& scenario) {
@@ -131,7 +134,7 @@ RenderTiming render_snapshots(const std::string& run_dir, const app::Scenario& s
   const auto start = Clock::now();
   RenderTiming timing;
   if (requests.empty()) return timing;
-  const std::shared_ptr<const plant::RobotDescription> robot = robot_to_draw(scenario);
+  const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
   RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
                      picture_style_for(scenario));
   const std::filesystem::path dir = make_folder(run_dir, "snapshots");
@@ -156,7 +159,7 @@ RenderTiming render_frames(const std::string& run_dir, const app::Scenario& scen
     throw std::invalid_argument("frames per second must be in (0, 1000]");
   }
   const auto start = Clock::now();
-  const std::shared_ptr<const plant::RobotDescription> robot = robot_to_draw(scenario);
+  const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
   RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
                      picture_style_for(scenario));
   // One camera for the whole sequence (framed on the whole run), so the picture does not jump.

@@ -155,7 +155,7 @@ SceneRenderer::~SceneRenderer() {
   overlay_shader_.reset();
 }
 
-int SceneRenderer::add_mesh(const plant::TriangleMesh& mesh) {
+int SceneRenderer::add_mesh(const urdf::TriangleMesh& mesh) {
   if (mesh.normals.size() != mesh.vertices.size() || mesh.indices.size() % 3 != 0) {
     throw RenderError("mesh needs one normal a vertex and three indices a triangle");
   }

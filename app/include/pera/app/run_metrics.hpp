@@ -7,12 +7,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::app {
-
-using control::kMaxDof;
-using control::Vector;
 
 struct RunMetrics {
   long ticks = 0;               ///< control ticks taken

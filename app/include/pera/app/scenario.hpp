@@ -8,25 +8,23 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/paper_model.hpp"
 #include "pera/controller/passivity_controller.hpp"
-#include "pera/controller/types.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/types.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_friction.hpp"
-#include "pera/plant/robot_description.hpp"
 #include "pera/plant/sensed_plant.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::app {
-
-using control::Vector;
 
 /// Which robot model, with its parameters.
 struct ModelSpec {
   /// "paper": the paper's analytic model; "urdf": the rigid-body model of a URDF robot
   std::string type = "paper";
-  control::PaperModelParameters paper;  ///< "paper"; g is also the URDF model's gravity
-  std::string urdf;                     ///< "urdf": the file, resolved
-  std::shared_ptr<const plant::RobotDescription> description;  ///< "urdf": the file, loaded
+  model::PaperModelParameters paper;  ///< "paper"; g is also the URDF model's gravity
+  std::string urdf;                   ///< "urdf": the file, resolved
+  std::shared_ptr<const urdf::RobotDescription> description;  ///< "urdf": the file, loaded
 };
 
 /// The Bullet plant's settings (plant type "bullet").

@@ -6,13 +6,13 @@
 
 #include "pera/app/scenario.hpp"
 #include "pera/controller/controller.hpp"
-#include "pera/controller/robot_model.hpp"
 #include "pera/controller/trajectory.hpp"
+#include "pera/model/robot_model.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
 
-std::shared_ptr<const control::RobotModel> make_robot_model(const ModelSpec& spec);
+std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec);
 
 /// The forearm length L2 that defines the circle (DESIGN.md) [m]: the paper's L2, or for a URDF
 /// the distance from the last joint to the farthest frame riding on the last body (the PERA's

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::control {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::control {
 

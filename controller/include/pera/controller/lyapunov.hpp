@@ -9,7 +9,7 @@
 // H_sat does not increase in continuous time; sampled, it may rise slightly per tick.
 #pragma once
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
 namespace pera::control {
 
@@ -17,16 +17,16 @@ namespace pera::control {
 double log_cosh(double x);
 
 /// 1/2 Pt^T Pt with Pt = Psi^-1(q) velocity_error.
-double momentum_error_energy(const RobotModel& model, const Vector& q,
+double momentum_error_energy(const model::RobotModel& model, const Vector& q,
                              const Vector& velocity_error);
 
 /// H_sat (Proposition 3); alpha, beta, k_c are the diagonals.
-double saturated_lyapunov(const RobotModel& model, const Vector& alpha, const Vector& beta,
+double saturated_lyapunov(const model::RobotModel& model, const Vector& alpha, const Vector& beta,
                           const Vector& k_c, const Vector& z, const Vector& x_c, const Vector& q,
                           const Vector& velocity_error);
 
 /// H_d (Proposition 1); k_i, k_c are the diagonals.
-double linear_lyapunov(const RobotModel& model, const Vector& k_i, const Vector& k_c,
+double linear_lyapunov(const model::RobotModel& model, const Vector& k_i, const Vector& k_c,
                        const Vector& z, const Vector& x_c, const Vector& q,
                        const Vector& velocity_error);
 

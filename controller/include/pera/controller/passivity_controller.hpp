@@ -17,8 +17,8 @@
 #include <memory>
 
 #include "pera/controller/controller.hpp"
-#include "pera/controller/robot_model.hpp"
 #include "pera/controller/trajectory.hpp"
+#include "pera/model/robot_model.hpp"
 
 namespace pera::control {
 
@@ -41,7 +41,7 @@ class PassivityController final : public Controller {
   /// torque_limit: per-joint |u_i| bound [N m] (> 0; +inf for none); x_c0: initial x_c.
   /// Throws std::invalid_argument for missing or mis-sized gains, non-positive gains or limits,
   /// or a trajectory of another size than the model.
-  PassivityController(std::shared_ptr<const RobotModel> model,
+  PassivityController(std::shared_ptr<const model::RobotModel> model,
                       std::shared_ptr<const Trajectory> trajectory, const PassivityGains& gains,
                       const Vector& torque_limit, const Vector& x_c0);
 
@@ -58,7 +58,7 @@ class PassivityController final : public Controller {
   double phi(int i, double z) const;
   void integrate_controller_state(double dt);
 
-  std::shared_ptr<const RobotModel> model_;
+  std::shared_ptr<const model::RobotModel> model_;
   std::shared_ptr<const Trajectory> trajectory_;
   PassivityGains gains_;
   Vector torque_limit_;

@@ -14,7 +14,7 @@
 
 #include <array>
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
 namespace pera::control {
 
@@ -27,13 +27,13 @@ struct PsiDerivatives {
 };
 
 /// Psi(q) alone.
-Matrix psi(const RobotModel& model, const Vector& q);
+Matrix psi(const model::RobotModel& model, const Vector& q);
 
 /// The momentum coordinates P = Psi^-1(q) q_dot (= Psi^T p with p = M q_dot).
-Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot);
+Vector momentum(const model::RobotModel& model, const Vector& q, const Vector& q_dot);
 
 /// Psi(q), Psi(q)^-1 and the derivatives of Psi^-1 with respect to every joint (exact: AutoDiff).
-PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q);
+PsiDerivatives psi_derivatives(const model::RobotModel& model, const Vector& q);
 
 /// dPsi/dq_k = -Psi d(Psi^-1)/dq_k Psi.
 Matrix psi_partial(const PsiDerivatives& d, int k);
@@ -45,7 +45,7 @@ Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j);
 Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum);
 
 /// The feedforward torque u_ff of eq. (ud) on the desired trajectory (q_d, q_d_dot, q_d_ddot).
-Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
+Vector feedforward_torque(const model::RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
                           const Vector& q_d_ddot);
 
 }  // namespace pera::control

@@ -1,7 +1,7 @@
 // A desired joint trajectory q_d(t) with its first two time derivatives.
 #pragma once
 
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::control {
 

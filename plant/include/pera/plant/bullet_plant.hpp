@@ -1,9 +1,9 @@
-// The physical arm: a Bullet btMultiBody (double precision) built from a RobotDescription, on a
-// fixed base, under gravity, with Bullet's non-physical defaults switched off (DESIGN.md,
-// "Bullet facts"): no link damping, no coordinate-velocity clamp, no sleeping, gyroscopic term
-// kept. step(u, dt) runs a whole number of fixed physics steps, each one exactly one internal
-// Bullet step (stepSimulation(h, 0): never zero, never extra), with the actuator torques
-// (clamped to the effort limits) and the friction torques added before every one of them.
+// The physical arm: a Bullet btMultiBody (double precision) built from a URDF robot description, on
+// a fixed base, under gravity, with Bullet's non-physical defaults switched off (DESIGN.md, "Bullet
+// facts"): no link damping, no coordinate-velocity clamp, no sleeping, gyroscopic term kept.
+// step(u, dt) runs a whole number of fixed physics steps, each one exactly one internal Bullet step
+// (stepSimulation(h, 0): never zero, never extra), with the actuator torques (clamped to the effort
+// limits) and the friction torques added before every one of them.
 //
 // Bullet's headers stay inside the implementation: this header needs Eigen only.
 #pragma once
@@ -12,7 +12,7 @@
 
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/plant.hpp"
-#include "pera/plant/robot_description.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::plant {
 
@@ -46,7 +46,7 @@ class BulletPlant final : public Plant {
  public:
   /// Throws std::invalid_argument for a non-positive physics step, effort limits above the
   /// description's (or of the wrong size), invalid friction.
-  BulletPlant(const RobotDescription& description, const BulletPlantOptions& options = {});
+  BulletPlant(const urdf::RobotDescription& description, const BulletPlantOptions& options = {});
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
   BulletPlant& operator=(const BulletPlant&) = delete;

@@ -5,7 +5,7 @@
 // friction and damping; DESIGN.md, "Bullet facts").
 #pragma once
 
-#include "pera/plant/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::plant {
 

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "pera/plant/equations_of_motion.hpp"
+#include "pera/model/equations_of_motion.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::plant {
@@ -14,7 +14,7 @@ class ModelPlant final : public Plant {
  public:
   /// max_substep [s] > 0: step(u, dt) takes ceil(dt / max_substep) equal RK4 steps.
   /// Throws std::invalid_argument for a null model or a non-positive substep.
-  ModelPlant(std::shared_ptr<const EquationsOfMotion> model, double max_substep);
+  ModelPlant(std::shared_ptr<const model::EquationsOfMotion> model, double max_substep);
 
   int dof() const override { return model_->dof(); }
   void reset(const Vector& q0, const Vector& v0) override;
@@ -31,7 +31,7 @@ class ModelPlant final : public Plant {
  private:
   Vector acceleration(const Vector& q, const Vector& v, const Vector& u) const;
 
-  std::shared_ptr<const EquationsOfMotion> model_;
+  std::shared_ptr<const model::EquationsOfMotion> model_;
   double max_substep_;
   Vector q_, v_;
   double t_ = 0.0;

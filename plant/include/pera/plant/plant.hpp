@@ -2,7 +2,7 @@
 // angles. Every plant (the model plant, the Bullet multibody) implements this one interface.
 #pragma once
 
-#include "pera/plant/types.hpp"
+#include "pera/model/types.hpp"
 
 namespace pera::plant {
 

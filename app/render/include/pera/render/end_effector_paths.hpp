@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "pera/app/recorded_table.hpp"
-#include "pera/plant/robot_description.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
 
@@ -22,14 +22,14 @@ struct EndEffectorPaths {
 };
 
 /// The joint angles of one row, from columns `<stem>1_rad`..`<stem>n_rad`.
-plant::Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
-                        int dof);
+Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
+                 int dof);
 
 /// Throws std::runtime_error if the table lacks a column the description's joints need.
-EndEffectorPaths compute_end_effector_paths(const plant::RobotDescription& robot,
+EndEffectorPaths compute_end_effector_paths(const urdf::RobotDescription& robot,
                                             const app::RecordedTable& table, int tool_link);
 
 /// The end-effector link: `tool0` if the description has it, else the last link of the chain.
-int end_effector_link(const plant::RobotDescription& robot);
+int end_effector_link(const urdf::RobotDescription& robot);
 
 }  // namespace pera::render

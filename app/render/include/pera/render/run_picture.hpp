@@ -9,12 +9,12 @@
 
 #include "pera/app/recorded_table.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/plant/robot_description.hpp"
 #include "pera/render/camera.hpp"
 #include "pera/render/end_effector_paths.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/scene.hpp"
 #include "pera/render/scene_renderer.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
 
@@ -58,7 +58,7 @@ class RunPicture {
  public:
   /// `robot` must outlive this object. Uploads the robot's visual meshes and computes the
   /// end-effector paths of `table` once. Throws RenderError or std::runtime_error.
-  RunPicture(const plant::RobotDescription& robot, const app::RecordedTable& table, int width,
+  RunPicture(const urdf::RobotDescription& robot, const app::RecordedTable& table, int width,
              int height, const PictureStyle& style = {});
 
   const EndEffectorPaths& paths() const { return paths_; }
@@ -85,12 +85,12 @@ class RunPicture {
   };
   void add_overlay(Scene& scene, std::size_t row, const std::string& title);
 
-  const plant::RobotDescription& robot_;
+  const urdf::RobotDescription& robot_;
   PictureStyle style_;
   SceneRenderer renderer_;
   std::vector<Part> parts_;
   EndEffectorPaths paths_;
-  std::vector<plant::Vector> q_, e_;  // per row
+  std::vector<Vector> q_, e_;  // per row
   std::vector<Eigen::Vector3d> content_;
   double floor_z_ = 0.0;
   std::size_t stride_ = 1;

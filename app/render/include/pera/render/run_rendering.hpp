@@ -9,8 +9,8 @@
 
 #include "pera/app/recorded_table.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/plant/robot_description.hpp"
 #include "pera/render/run_picture.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
 
@@ -20,7 +20,7 @@ namespace pera::render {
 std::string default_robot_urdf();
 
 /// The robot a scenario's pictures show: the plant's URDF robot if it has one, else the PERA.
-std::shared_ptr<const plant::RobotDescription> robot_to_draw(const app::Scenario& scenario);
+std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const app::Scenario& scenario);
 
 /// The picture style for a scenario: for a circle, dashes that divide its period (40 a lap),
 /// so the laps overlay dash on dash; the side view's plane fitted after the approach phase.

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "pera/plant/robot_description.hpp"
 #include "pera/render/camera.hpp"
 #include "pera/render/glyph_atlas.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/offscreen_context.hpp"
 #include "pera/render/scene.hpp"
 #include "pera/render/shader_program.hpp"
+#include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
 
@@ -30,7 +30,7 @@ class SceneRenderer {
   int height() const { return context_.height(); }
 
   /// Uploads a mesh; returns the id that MeshDraw::mesh refers to.
-  int add_mesh(const plant::TriangleMesh& mesh);
+  int add_mesh(const urdf::TriangleMesh& mesh);
 
   /// Renders into `out` (resized to width x height). The camera's size must match.
   void render(const Scene& scene, const Camera& camera, Image& out);

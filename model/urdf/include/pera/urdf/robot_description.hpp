@@ -1,7 +1,11 @@
-// A robot as its URDF describes it (parsed with urdfdom, meshes loaded with assimp): the
-// kinematic tree, inertials, joint limits and dynamics, visual and collision meshes. The one
-// source of truth for everything physical about a URDF robot: the Bullet plant, the
-// controller's rigid-body model (built by app/) and the renderer all read it.
+// A robot as its URDF describes it (parsed with urdfdom): the kinematic tree, inertials, joint
+// limits and dynamics, visual and collision geometry. The one source of truth for everything
+// physical about a URDF robot: the Bullet plant, the rigid-body model (urdf_robot_model.hpp) and
+// the renderer all read it.
+//
+// Parsing needs urdfdom only. The triangles of the geometry (mesh files through assimp,
+// tessellated primitives) are loaded on demand by load_meshes() (robot_meshes.hpp, library
+// pera_urdf_meshes), so that a user who wants the model alone never links assimp.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -11,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "pera/plant/types.hpp"
+#include "pera/model/types.hpp"
 
-namespace pera::plant {
+namespace pera::urdf {
 
 /// A bad or unsupported robot description; what() is one line naming the file and the problem.
 class DescriptionError : public std::runtime_error {
@@ -28,10 +32,21 @@ struct TriangleMesh {
   std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
 };
 
+enum class Shape { kMesh, kBox, kCylinder, kSphere };
+
+/// A visual or collision element: its shape as the URDF gives it, and (after load_meshes) its
+/// triangles.
 struct Geometry {
-  std::string mesh_file;                         ///< absolute path of the mesh file
-  TriangleMesh mesh;                             ///< already transformed into the link frame
-  Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};  ///< URDF material colour, if any
+  Shape shape = Shape::kMesh;
+  std::string mesh_file;                                     ///< kMesh: absolute path
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();           ///< kMesh: per-axis scale
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();        ///< kBox: edge lengths [m]
+  double radius = 0.0;                                       ///< kCylinder, kSphere [m]
+  double length = 0.0;                                       ///< kCylinder, along z [m]
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< element frame in the link frame
+  Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};              ///< URDF material colour, if any
+  /// The triangles in the link frame (origin and scale applied); empty until load_meshes().
+  TriangleMesh mesh;
 };
 
 struct Inertial {
@@ -80,11 +95,15 @@ struct ChainBody {
 
 class RobotDescription {
  public:
-  /// Parses the URDF and loads its meshes (paths relative to the URDF file). Throws
-  /// DescriptionError for: a missing or unparsable file, a missing mesh, an unsupported joint
-  /// type (prismatic, floating, planar), a moving link without inertial, a tree that is not a
-  /// single serial chain of moving joints from a fixed root.
+  /// Parses the URDF (mesh paths relative to the URDF file; the files must exist, their
+  /// triangles are read by load_meshes). Throws DescriptionError for: a missing or unparsable
+  /// file, a missing mesh file, an unsupported joint type (prismatic, floating, planar), a
+  /// moving link without inertial, a tree that is not a single serial chain of moving joints
+  /// from a fixed root.
   static RobotDescription load(const std::string& urdf_path);
+
+  /// True once load_meshes() filled in the triangles.
+  bool meshes_loaded() const { return meshes_loaded_; }
 
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
@@ -101,12 +120,18 @@ class RobotDescription {
   std::vector<ChainBody> chain_bodies() const;
   /// World pose of every link (index as links()) at joint angles q (q order).
   std::vector<Eigen::Isometry3d> link_poses(const Vector& q) const;
+  /// Position limits of the moving joints, in q order [rad] (+-1e300 where there are none).
+  Vector lower_limits() const;
+  Vector upper_limits() const;
 
  private:
+  friend RobotDescription load_meshes(RobotDescription description);
+
   std::string name_, source_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
   std::vector<int> moving_joints_;
+  bool meshes_loaded_ = false;
 };
 
-}  // namespace pera::plant
+}  // namespace pera::urdf

@@ -8,13 +8,13 @@
 // the model of the paper's simulation section, reproduced exactly. Its Psi depends on q1 only.
 #pragma once
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
-namespace pera::control {
+namespace pera::model {
 
 /// Table 1 of the paper (SI units).
 struct PaperModelParameters {
-  double g = 9.81;
+  double g = kStandardGravity;
   double L1 = 0.32;
   double L2 = 0.48;
   double m1 = 2.9;
@@ -56,4 +56,4 @@ class PaperModel final : public RobotModelBase<PaperModel> {
   PaperModelParameters p_;
 };
 
-}  // namespace pera::control
+}  // namespace pera::model

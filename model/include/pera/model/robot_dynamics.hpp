@@ -4,9 +4,9 @@
 // integrates.
 #pragma once
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
-namespace pera::control {
+namespace pera::model {
 
 /// C(q, v) v, with C from the Christoffel symbols
 /// c_ijk = 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i).
@@ -23,4 +23,4 @@ Vector inverse_dynamics(const RobotModel& model, const Vector& q, const Vector& 
 /// 1/2 v^T M(q) v.
 double kinetic_energy(const RobotModel& model, const Vector& q, const Vector& v);
 
-}  // namespace pera::control
+}  // namespace pera::model

@@ -2,7 +2,7 @@
 // paper's potential (the URDF was built to reproduce it), link Jacobians straight from the
 // description's link poses (no lumping, no composite bodies), finite differences of M, and
 // the Christoffel inverse dynamics.
-#include "pera/app/urdf_robot_model.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,15 +11,14 @@
 #include <cmath>
 #include <random>
 
-#include "pera/controller/paper_model.hpp"
 #include "pera/controller/port_hamiltonian.hpp"
-#include "pera/controller/robot_dynamics.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/robot_dynamics.hpp"
 
-namespace pera::app {
+namespace pera::urdf {
+
+using namespace pera::model;  // the robot models and their dynamics
 namespace {
-
-using control::Matrix;
-using control::Vector;
 
 const std::string kRepo = PERA_SOURCE_DIR;
 
@@ -32,19 +31,19 @@ Vector random_q(std::mt19937& rng, int n, double scale) {
 
 // M(q) = sum over links of m Jv^T Jv + Jw^T (R I R^T) Jw, with each link's own inertial, its
 // world pose from the description and the joint axes through the joints' child-link frames.
-Matrix mass_matrix_from_jacobians(const plant::RobotDescription& d, const Vector& q) {
+Matrix mass_matrix_from_jacobians(const urdf::RobotDescription& d, const Vector& q) {
   const int n = d.dof();
   const auto poses = d.link_poses(q);
   Matrix m = Matrix::Zero(n, n);
   for (std::size_t l = 0; l < d.links().size(); ++l) {
-    const plant::Link& link = d.links()[l];
+    const urdf::Link& link = d.links()[l];
     if (!link.inertial) continue;
     const Eigen::Isometry3d& t = poses[l];
     const Eigen::Vector3d c = t * link.inertial->com;
     Eigen::Matrix<double, 3, Eigen::Dynamic> jv = Eigen::MatrixXd::Zero(3, n);
     Eigen::Matrix<double, 3, Eigen::Dynamic> jw = Eigen::MatrixXd::Zero(3, n);
     for (int j = link.parent_joint; j >= 0;) {
-      const plant::Joint& joint = d.joints()[static_cast<std::size_t>(j)];
+      const urdf::Joint& joint = d.joints()[static_cast<std::size_t>(j)];
       if (joint.dof_index >= 0) {
         const Eigen::Isometry3d& frame = poses[static_cast<std::size_t>(joint.child_link)];
         const Eigen::Vector3d a = frame.linear() * joint.axis;
@@ -61,16 +60,16 @@ Matrix mass_matrix_from_jacobians(const plant::RobotDescription& d, const Vector
 
 class UrdfRobotModel : public ::testing::Test {
  protected:
-  plant::RobotDescription description =
-      plant::RobotDescription::load(kRepo + "/assets/pera/pera.urdf");
-  std::shared_ptr<const control::RigidChainModel> model = make_urdf_robot_model(description);
+  urdf::RobotDescription description =
+      urdf::RobotDescription::load(kRepo + "/assets/pera/pera.urdf");
+  std::shared_ptr<const model::RigidChainModel> model = make_urdf_robot_model(description);
 };
 
 // The URDF's masses and COMs were chosen so that its potential is exactly the paper's
 // (assets/pera/pera.urdf header). Both are sums of a few terms of size ~10 N m: 1e-12 absolute
 // is round-off, and a COM off by 1 um would show as ~3e-5 N m.
 TEST_F(UrdfRobotModel, GravityEqualsThePapersPotentialGradient) {
-  const control::PaperModel paper;
+  const model::PaperModel paper;
   std::mt19937 rng(7);
   for (int trial = 0; trial < 100; ++trial) {
     const Vector q = random_q(rng, 3, 3.2);
@@ -113,7 +112,7 @@ TEST_F(UrdfRobotModel, AutoDiffDerivativesMatchFiniteDifferences) {
   const double h = 1e-5;
   for (int trial = 0; trial < 20; ++trial) {
     const Vector q = random_q(rng, 3, 3.0);
-    const control::AutoDiffMatrix ad = model->mass_matrix_autodiff(control::seed_autodiff(q));
+    const AutoDiffMatrix ad = model->mass_matrix_autodiff(seed_autodiff(q));
     for (int k = 0; k < 3; ++k) {
       Vector qp = q, qm = q;
       qp(k) += h;
@@ -142,29 +141,29 @@ TEST_F(UrdfRobotModel, FeedforwardEqualsInverseDynamics) {
     const Vector qdd = random_q(rng, 3, 5.0);
     const Vector u_ff = control::feedforward_torque(*model, q, qd, qdd);
     const Vector expected =
-        control::inverse_dynamics(*model, q, qd, qdd) - model->potential_gradient(q);
+        model::inverse_dynamics(*model, q, qd, qdd) - model->potential_gradient(q);
     EXPECT_LE((u_ff - expected).norm(), 1e-9 * expected.norm()) << "trial " << trial;
   }
 }
 
 TEST(RigidChainModel, RejectsUnphysicalParameters) {
-  control::RigidBody b;
+  model::RigidBody b;
   b.mass = 1.0;
   b.inertia = Eigen::Matrix3d::Identity() * 0.01;
-  control::RigidChainParameters p;
+  model::RigidChainParameters p;
   p.bodies = {b};
-  EXPECT_NO_THROW(control::RigidChainModel{p});
+  EXPECT_NO_THROW(model::RigidChainModel{p});
   p.bodies[0].mass = 0.0;
-  EXPECT_THROW(control::RigidChainModel{p}, std::invalid_argument);
+  EXPECT_THROW(model::RigidChainModel{p}, std::invalid_argument);
   p.bodies[0].mass = 1.0;
   p.bodies[0].axis = Eigen::Vector3d(0, 0, 2);
-  EXPECT_THROW(control::RigidChainModel{p}, std::invalid_argument);
+  EXPECT_THROW(model::RigidChainModel{p}, std::invalid_argument);
   p.bodies[0].axis = Eigen::Vector3d::UnitZ();
   p.bodies[0].inertia(0, 0) = -1.0;
-  EXPECT_THROW(control::RigidChainModel{p}, std::invalid_argument);
+  EXPECT_THROW(model::RigidChainModel{p}, std::invalid_argument);
   p.bodies.clear();
-  EXPECT_THROW(control::RigidChainModel{p}, std::invalid_argument);
+  EXPECT_THROW(model::RigidChainModel{p}, std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::urdf

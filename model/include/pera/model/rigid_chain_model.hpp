@@ -1,6 +1,6 @@
 // A rigid-body model of a serial chain of revolute joints on a fixed base: M(q) by the
 // composite-rigid-body method, V(q) and dV/dq(q) from the link COMs. Plain Eigen parameters
-// (app/ builds them from a URDF), written once over the scalar type so that the
+// (pera_urdf builds them from a URDF), written once over the scalar type so that the
 // port-Hamiltonian tools get exact derivatives of M through AutoDiff.
 //
 // Frames: body i is the child frame of joint i. At q = 0 its pose in body i-1 (the base for
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/robot_model.hpp"
+#include "pera/model/robot_model.hpp"
 
-namespace pera::control {
+namespace pera::model {
 
 struct RigidBody {
   Eigen::Matrix3d joint_rotation = Eigen::Matrix3d::Identity();  ///< of joint_origin
@@ -25,10 +25,19 @@ struct RigidBody {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, body axes [kg m^2]
 };
 
+/// Per-joint limits, in q order; empty vectors: none. Not used by the dynamics: they are the
+/// robot's operating box (for validation, joint stops and torque certificates).
+struct JointLimits {
+  Vector lower;   ///< [rad]
+  Vector upper;   ///< [rad]
+  Vector effort;  ///< [N m]
+};
+
 struct RigidChainParameters {
   std::string name = "chain";
-  std::vector<RigidBody> bodies;                           ///< base to tip
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< in the base frame [m/s^2]
+  std::vector<RigidBody> bodies;  ///< base to tip
+  JointLimits limits;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -kStandardGravity);  ///< base frame [m/s^2]
 };
 
 class RigidChainModel final : public RobotModelBase<RigidChainModel> {
@@ -179,4 +188,4 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   std::vector<Frame> frames_;
 };
 
-}  // namespace pera::control
+}  // namespace pera::model

@@ -1,6 +1,6 @@
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
-namespace pera::control {
+namespace pera {
 
 AutoDiffVector seed_autodiff(const Vector& q) {
   const Eigen::Index n = q.size();
@@ -9,4 +9,4 @@ AutoDiffVector seed_autodiff(const Vector& q) {
   return x;
 }
 
-}  // namespace pera::control
+}  // namespace pera

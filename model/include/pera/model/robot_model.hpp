@@ -1,4 +1,4 @@
-// The robot-model interface: what the controller needs to know about an arm.
+// The robot-model interface: what a controller (and a model plant) needs to know about an arm.
 //
 // A model gives the mass matrix M(q) and the gradient of the potential energy dV/dq(q) of a
 // fully actuated chain M(q) q_ddot + C(q, q_dot) q_dot + dV/dq(q) = u. M(q) is also evaluable
@@ -10,9 +10,9 @@
 
 #include <string>
 
-#include "pera/controller/types.hpp"
+#include "pera/model/types.hpp"
 
-namespace pera::control {
+namespace pera::model {
 
 class RobotModel {
  public:
@@ -49,4 +49,4 @@ class RobotModelBase : public RobotModel {
   const Derived& derived() const { return static_cast<const Derived&>(*this); }
 };
 
-}  // namespace pera::control
+}  // namespace pera::model

@@ -1,19 +1,15 @@
-#include "pera/plant/robot_description.hpp"
+#include "pera/urdf/robot_description.hpp"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <mutex>
-#include <numbers>
 
-namespace pera::plant {
+namespace pera::urdf {
 
 namespace {
 
@@ -36,14 +32,14 @@ class FirstErrorHandler final : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source) {
+::urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source) {
   static std::mutex mutex;
   const std::lock_guard lock(mutex);
   FirstErrorHandler handler;
   console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model;
+  ::urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDFFile(source);
+    model = ::urdf::parseURDFFile(source);
   } catch (const std::exception& e) {
     handler.first_error = e.what();
   }
@@ -58,7 +54,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source) {
   return model;
 }
 
-Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+Eigen::Isometry3d to_isometry(const ::urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() =
       Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
@@ -66,155 +62,6 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
           .toRotationMatrix();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return t;
-}
-
-// Appends a triangle mesh given in a local frame, mapped into the link frame by `to_link` after
-// the per-axis `scale`. A mirroring scale (odd number of negative factors) reverses the winding
-// so that triangles stay counter-clockwise seen from outside.
-class MeshBuilder {
- public:
-  MeshBuilder(const Eigen::Isometry3d& to_link, const Eigen::Vector3d& scale)
-      : to_link_(to_link), scale_(scale) {
-    normal_map_ = to_link.linear() * scale.cwiseInverse().asDiagonal();
-    flip_ = scale.prod() < 0.0;
-  }
-
-  std::uint32_t add_vertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-    mesh_.vertices.push_back((to_link_ * scale_.cwiseProduct(p)).cast<float>());
-    Eigen::Vector3d nl = normal_map_ * n;
-    const double len = nl.norm();
-    if (len > 0.0) nl /= len;
-    mesh_.normals.push_back(nl.cast<float>());
-    return static_cast<std::uint32_t>(mesh_.vertices.size() - 1);
-  }
-
-  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh_.indices.insert(mesh_.indices.end(), {a, flip_ ? c : b, flip_ ? b : c});
-  }
-
-  TriangleMesh take() { return std::move(mesh_); }
-
- private:
-  Eigen::Isometry3d to_link_;
-  Eigen::Vector3d scale_;
-  Eigen::Matrix3d normal_map_;  // inverse transpose of (rotation * scale), up to normalisation
-  bool flip_ = false;
-  TriangleMesh mesh_;
-};
-
-TriangleMesh load_mesh_file(const std::string& source, const std::string& path,
-                            const Eigen::Isometry3d& to_link, const Eigen::Vector3d& scale) {
-  if (!fs::is_regular_file(path)) fail(source, "mesh file not found: " + path);
-  Assimp::Importer importer;
-  // PreTransformVertices bakes the file's node transforms (and unit scale) into the vertices;
-  // GenNormals only adds normals where the file has none (STL has face normals, so flat facets
-  // stay flat); JoinIdenticalVertices shares a vertex only where position and normal agree.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_GenNormals |
-                aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr) {
-    fail(source, "cannot read mesh " + path + ": " + importer.GetErrorString());
-  }
-  MeshBuilder builder(to_link, scale);
-  std::size_t triangles = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
-    std::vector<std::uint32_t> index(mesh->mNumVertices);
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[v] : aiVector3D(0, 0, 0);
-      index[v] = builder.add_vertex({p.x, p.y, p.z}, {n.x, n.y, n.z});
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      builder.add_triangle(index[face.mIndices[0]], index[face.mIndices[1]],
-                           index[face.mIndices[2]]);
-      ++triangles;
-    }
-  }
-  if (triangles == 0) fail(source, "mesh has no triangles: " + path);
-  return builder.take();
-}
-
-// Primitive shapes are tessellated, so that every geometry is a triangle mesh for the
-// renderer and the colliders alike. Cylinders lie along z, centred, as URDF defines them.
-constexpr int kSegments = 32;
-
-TriangleMesh box_mesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& to_link) {
-  MeshBuilder b(to_link, 0.5 * size);
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double sign : {-1.0, 1.0}) {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      n(axis) = sign;
-      const Eigen::Vector3d u = Eigen::Vector3d::Unit((axis + 1) % 3);
-      const Eigen::Vector3d v = n.cross(u);  // (u, v, n) right-handed: CCW seen from outside
-      std::uint32_t i[4];
-      int k = 0;
-      for (const auto& [su, sv] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
-        i[k++] = b.add_vertex(n + su * u + sv * v, n);
-      }
-      b.add_triangle(i[0], i[1], i[2]);
-      b.add_triangle(i[0], i[2], i[3]);
-    }
-  }
-  return b.take();
-}
-
-TriangleMesh cylinder_mesh(double radius, double length, const Eigen::Isometry3d& to_link) {
-  MeshBuilder b(to_link, Eigen::Vector3d(radius, radius, 0.5 * length));
-  const double step = 2.0 * std::numbers::pi / kSegments;
-  for (double zs : {-1.0, 1.0}) {  // caps
-    const Eigen::Vector3d n(0, 0, zs);
-    const std::uint32_t centre = b.add_vertex(n, n);
-    std::uint32_t first = 0, prev = 0;
-    for (int s = 0; s <= kSegments; ++s) {
-      const std::uint32_t i =
-          s == kSegments ? first : b.add_vertex({std::cos(s * step), std::sin(s * step), zs}, n);
-      if (s == 0) first = i;
-      if (s > 0) zs > 0 ? b.add_triangle(centre, prev, i) : b.add_triangle(centre, i, prev);
-      prev = i;
-    }
-  }
-  std::uint32_t prev_lo = 0, prev_hi = 0;
-  for (int s = 0; s <= kSegments; ++s) {  // side, smooth normals (the seam vertex repeats)
-    const Eigen::Vector3d n(std::cos(s * step), std::sin(s * step), 0.0);
-    const std::uint32_t lo = b.add_vertex(n + Eigen::Vector3d(0, 0, -1), n);
-    const std::uint32_t hi = b.add_vertex(n + Eigen::Vector3d(0, 0, 1), n);
-    if (s > 0) {
-      b.add_triangle(prev_lo, lo, hi);
-      b.add_triangle(prev_lo, hi, prev_hi);
-    }
-    prev_lo = lo;
-    prev_hi = hi;
-  }
-  return b.take();
-}
-
-TriangleMesh sphere_mesh(double radius, const Eigen::Isometry3d& to_link) {
-  MeshBuilder b(to_link, Eigen::Vector3d::Constant(radius));
-  const int rings = kSegments / 2;
-  std::vector<std::uint32_t> grid;
-  for (int r = 0; r <= rings; ++r) {
-    const double theta = std::numbers::pi * r / rings;
-    for (int s = 0; s <= kSegments; ++s) {
-      const double phi = 2.0 * std::numbers::pi * s / kSegments;
-      const Eigen::Vector3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                              std::cos(theta));
-      grid.push_back(b.add_vertex(n, n));
-    }
-  }
-  const int w = kSegments + 1;
-  for (int r = 0; r < rings; ++r) {
-    for (int s = 0; s < kSegments; ++s) {
-      const std::uint32_t a = grid[r * w + s], c = grid[(r + 1) * w + s];
-      const std::uint32_t bb = grid[r * w + s + 1], d = grid[(r + 1) * w + s + 1];
-      if (r > 0) b.add_triangle(a, c, bb);
-      if (r + 1 < rings) b.add_triangle(bb, c, d);
-    }
-  }
-  return b.take();
 }
 
 std::string resolve_mesh_path(const std::string& source, const std::string& filename) {
@@ -228,38 +75,45 @@ std::string resolve_mesh_path(const std::string& source, const std::string& file
   return fs::absolute(p).lexically_normal().string();
 }
 
-Geometry make_geometry(const std::string& source, const std::string& link, const urdf::Geometry* g,
-                       const urdf::Pose& origin) {
+Geometry make_geometry(const std::string& source, const std::string& link,
+                       const ::urdf::Geometry* g, const ::urdf::Pose& origin) {
   if (g == nullptr) fail(source, "link '" + link + "': a visual or collision has no geometry");
-  const Eigen::Isometry3d to_link = to_isometry(origin);
   Geometry out;
+  out.origin = to_isometry(origin);
   switch (g->type) {
-    case urdf::Geometry::MESH: {
-      const auto* m = static_cast<const urdf::Mesh*>(g);
+    case ::urdf::Geometry::MESH: {
+      const auto* m = static_cast<const ::urdf::Mesh*>(g);
+      out.shape = Shape::kMesh;
       out.mesh_file = resolve_mesh_path(source, m->filename);
-      out.mesh = load_mesh_file(source, out.mesh_file, to_link,
-                                Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z));
+      out.scale = Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z);
+      // Checked here, read by load_meshes: a description that parses has every file it needs.
+      if (!fs::is_regular_file(out.mesh_file))
+        fail(source, "mesh file not found: " + out.mesh_file);
       break;
     }
-    case urdf::Geometry::BOX: {
-      const auto* b = static_cast<const urdf::Box*>(g);
-      out.mesh = box_mesh({b->dim.x, b->dim.y, b->dim.z}, to_link);
+    case ::urdf::Geometry::BOX: {
+      const auto* b = static_cast<const ::urdf::Box*>(g);
+      out.shape = Shape::kBox;
+      out.box_size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
       break;
     }
-    case urdf::Geometry::CYLINDER: {
-      const auto* c = static_cast<const urdf::Cylinder*>(g);
-      out.mesh = cylinder_mesh(c->radius, c->length, to_link);
+    case ::urdf::Geometry::CYLINDER: {
+      const auto* c = static_cast<const ::urdf::Cylinder*>(g);
+      out.shape = Shape::kCylinder;
+      out.radius = c->radius;
+      out.length = c->length;
       break;
     }
-    case urdf::Geometry::SPHERE:
-      out.mesh = sphere_mesh(static_cast<const urdf::Sphere*>(g)->radius, to_link);
+    case ::urdf::Geometry::SPHERE:
+      out.shape = Shape::kSphere;
+      out.radius = static_cast<const ::urdf::Sphere*>(g)->radius;
       break;
   }
   return out;
 }
 
 Inertial make_inertial(const std::string& source, const std::string& link,
-                       const urdf::Inertial& in) {
+                       const ::urdf::Inertial& in) {
   Inertial out;
   out.mass = in.mass;
   const Eigen::Isometry3d frame = to_isometry(in.origin);
@@ -286,11 +140,11 @@ Inertial make_inertial(const std::string& source, const std::string& link,
 
 const char* joint_type_name(int type) {
   switch (type) {
-    case urdf::Joint::PRISMATIC:
+    case ::urdf::Joint::PRISMATIC:
       return "prismatic";
-    case urdf::Joint::FLOATING:
+    case ::urdf::Joint::FLOATING:
       return "floating";
-    case urdf::Joint::PLANAR:
+    case ::urdf::Joint::PLANAR:
       return "planar";
     default:
       return "unknown";
@@ -302,16 +156,16 @@ const char* joint_type_name(int type) {
 RobotDescription RobotDescription::load(const std::string& urdf_path) {
   const std::string& source = urdf_path;
   if (!fs::is_regular_file(urdf_path)) fail(source, "URDF file not found");
-  const urdf::ModelInterfaceSharedPtr model = parse_urdf(source);
+  const ::urdf::ModelInterfaceSharedPtr model = parse_urdf(source);
 
   RobotDescription d;
   d.name_ = model->getName();
   d.source_ = fs::absolute(urdf_path).lexically_normal().string();
 
   // Links and joints in depth-first order from the root, so that a parent always comes first.
-  std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  std::vector<::urdf::LinkConstSharedPtr> stack{model->getRoot()};
   while (!stack.empty()) {
-    const urdf::LinkConstSharedPtr ul = stack.back();
+    const ::urdf::LinkConstSharedPtr ul = stack.back();
     stack.pop_back();
     Link link;
     link.name = ul->name;
@@ -319,7 +173,7 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
     for (const auto& v : ul->visual_array) {
       Geometry g = make_geometry(source, ul->name, v->geometry.get(), v->origin);
       if (v->material) {
-        const urdf::Color& c = v->material->color;
+        const ::urdf::Color& c = v->material->color;
         g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
       }
       link.visuals.push_back(std::move(g));
@@ -329,27 +183,27 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
     }
     const int link_index = static_cast<int>(d.links_.size());
     if (ul->parent_joint) {
-      const urdf::Joint& uj = *ul->parent_joint;
+      const ::urdf::Joint& uj = *ul->parent_joint;
       Joint j;
       j.name = uj.name;
       j.parent_link = d.link_index(uj.parent_link_name);
       j.child_link = link_index;
       j.origin = to_isometry(uj.parent_to_joint_origin_transform);
       switch (uj.type) {
-        case urdf::Joint::REVOLUTE:
+        case ::urdf::Joint::REVOLUTE:
           j.type = JointType::kRevolute;
           break;
-        case urdf::Joint::CONTINUOUS:
+        case ::urdf::Joint::CONTINUOUS:
           j.type = JointType::kContinuous;
           break;
-        case urdf::Joint::FIXED:
+        case ::urdf::Joint::FIXED:
           j.type = JointType::kFixed;
           break;
         default:
           fail(source,
                "joint '" + uj.name + "': type " + joint_type_name(uj.type) +
                    " is not supported (revolute, continuous and fixed are" +
-                   (uj.type == urdf::Joint::FLOATING ? "; the arm needs a fixed base)" : ")"));
+                   (uj.type == ::urdf::Joint::FLOATING ? "; the arm needs a fixed base)" : ")"));
       }
       if (uj.mimic) fail(source, "joint '" + uj.name + "': mimic joints are not supported");
       if (j.type != JointType::kFixed) {
@@ -364,6 +218,10 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
           if (j.type == JointType::kRevolute) {
             j.lower = uj.limits->lower;
             j.upper = uj.limits->upper;
+            if (!(j.lower <= j.upper)) {
+              fail(source, "joint '" + uj.name + "': lower limit " + std::to_string(j.lower) +
+                               " is not below the upper limit " + std::to_string(j.upper));
+            }
           }
         }
         if (!(j.effort_limit > 0.0)) {
@@ -426,6 +284,24 @@ int RobotDescription::link_index(const std::string& name) const {
     if (links_[i].name == name) return static_cast<int>(i);
   }
   return -1;
+}
+
+Vector RobotDescription::lower_limits() const {
+  Vector limits(dof());
+  for (int i = 0; i < dof(); ++i) {
+    limits(i) =
+        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].lower;
+  }
+  return limits;
+}
+
+Vector RobotDescription::upper_limits() const {
+  Vector limits(dof());
+  for (int i = 0; i < dof(); ++i) {
+    limits(i) =
+        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].upper;
+  }
+  return limits;
 }
 
 Vector RobotDescription::effort_limits() const {
@@ -503,4 +379,4 @@ std::vector<Eigen::Isometry3d> RobotDescription::link_poses(const Vector& q) con
   return poses;
 }
 
-}  // namespace pera::plant
+}  // namespace pera::urdf

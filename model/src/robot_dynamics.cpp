@@ -1,6 +1,6 @@
-#include "pera/controller/robot_dynamics.hpp"
+#include "pera/model/robot_dynamics.hpp"
 
-namespace pera::control {
+namespace pera::model {
 
 void mass_matrix_and_coriolis_forces(const RobotModel& model, const Vector& q, const Vector& v,
                                      Matrix& mass_matrix, Vector& coriolis) {
@@ -43,4 +43,4 @@ double kinetic_energy(const RobotModel& model, const Vector& q, const Vector& v)
   return 0.5 * v.dot(model.mass_matrix(q) * v);
 }
 
-}  // namespace pera::control
+}  // namespace pera::model

@@ -1,11 +1,11 @@
-#include "pera/controller/rigid_chain_model.hpp"
+#include "pera/model/rigid_chain_model.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-namespace pera::control {
+namespace pera::model {
 
 namespace {
 [[noreturn]] void reject(std::size_t body, const std::string& what) {
@@ -19,6 +19,17 @@ RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move
                                 " bodies, got " + std::to_string(p_.bodies.size()));
   }
   if (!p_.gravity.allFinite()) throw std::invalid_argument("rigid chain model: gravity not finite");
+  const auto n = static_cast<Eigen::Index>(p_.bodies.size());
+  for (const Vector* v : {&p_.limits.lower, &p_.limits.upper, &p_.limits.effort}) {
+    if (v->size() != 0 && v->size() != n) {
+      throw std::invalid_argument("rigid chain model: joint limits need one entry per body");
+    }
+    if (v->hasNaN()) throw std::invalid_argument("rigid chain model: a joint limit is NaN");
+  }
+  if (p_.limits.lower.size() == n && p_.limits.upper.size() == n &&
+      (p_.limits.lower.array() > p_.limits.upper.array()).any()) {
+    throw std::invalid_argument("rigid chain model: a lower joint limit is above its upper one");
+  }
   for (std::size_t i = 0; i < p_.bodies.size(); ++i) {
     const RigidBody& b = p_.bodies[i];
     if (!b.joint_rotation.allFinite() || !b.joint_translation.allFinite() || !b.axis.allFinite() ||
@@ -79,4 +90,4 @@ Vector RigidChainModel::potential_gradient(const Vector& q) const {
   return g;
 }
 
-}  // namespace pera::control
+}  // namespace pera::model

@@ -1,10 +1,10 @@
-#include "pera/controller/paper_model.hpp"
+#include "pera/model/paper_model.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace pera::control {
+namespace pera::model {
 
 namespace {
 void require_positive(double value, const char* name) {
@@ -47,4 +47,4 @@ Vector PaperModel::potential_gradient(const Vector& q) const {
   return g;
 }
 
-}  // namespace pera::control
+}  // namespace pera::model

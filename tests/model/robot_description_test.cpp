@@ -1,4 +1,5 @@
-#include "pera/plant/robot_description.hpp"
+#include "pera/urdf/robot_description.hpp"
+#include "pera/urdf/robot_meshes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-namespace pera::plant {
+namespace pera::urdf {
 namespace {
 
 const std::string kRepo = PERA_SOURCE_DIR;
@@ -45,7 +46,7 @@ void expect_normals_follow_winding(const TriangleMesh& m) {
 }
 
 TEST(RobotDescription, LoadsThePeraChain) {
-  const RobotDescription d = RobotDescription::load(kPeraUrdf);
+  const RobotDescription d = load_meshes(RobotDescription::load(kPeraUrdf));
   EXPECT_EQ(d.name(), "pera");
   ASSERT_EQ(d.dof(), 3);
   const char* names[] = {"shoulder_pitch", "shoulder_yaw", "elbow_pitch"};
@@ -74,6 +75,19 @@ TEST(RobotDescription, LoadsThePeraChain) {
   EXPECT_EQ(d.link_index("no_such_link"), -1);
 }
 
+// Parsing alone reads no triangles (a model-only user links no assimp); load_meshes does, once.
+TEST(RobotDescription, ParsesWithoutMeshesAndLoadsThemOnDemand) {
+  const RobotDescription parsed = RobotDescription::load(kPeraUrdf);
+  EXPECT_FALSE(parsed.meshes_loaded());
+  for (const Link& l : parsed.links()) {
+    for (const Geometry& g : l.visuals) EXPECT_TRUE(g.mesh.vertices.empty());
+  }
+  const RobotDescription meshed = load_meshes(parsed);
+  EXPECT_TRUE(meshed.meshes_loaded());
+  const Link& forearm = meshed.links()[static_cast<std::size_t>(meshed.link_index("forearm"))];
+  EXPECT_EQ(forearm.visuals[0].mesh.indices.size(), 3u * 832u);
+}
+
 TEST(RobotDescription, LinkPosesFollowTheDesignKinematics) {
   // DESIGN.md: R1 = Ry(q1), R2 = R1 Rz(q2), R3 = R2 Ry(q3); elbow = R2 (0,0,-L1),
   // tip = elbow + R3 (0,0,-L2).
@@ -94,10 +108,10 @@ TEST(RobotDescription, LinkPosesFollowTheDesignKinematics) {
 }
 
 TEST(RobotDescription, AppliesMeshOriginAndScale) {
-  const RobotDescription pera = RobotDescription::load(kPeraUrdf);
+  const RobotDescription pera = load_meshes(RobotDescription::load(kPeraUrdf));
   const TriangleMesh& plain =
       pera.links()[static_cast<std::size_t>(pera.link_index("forearm"))].visuals[0].mesh;
-  const RobotDescription d = RobotDescription::load(kData + "geometry.urdf");
+  const RobotDescription d = load_meshes(RobotDescription::load(kData + "geometry.urdf"));
   const Link& body = d.links()[static_cast<std::size_t>(d.link_index("body"))];
   ASSERT_EQ(body.visuals.size(), 2u);
   const TriangleMesh& scaled = body.visuals[0].mesh;
@@ -126,7 +140,7 @@ TEST(RobotDescription, AppliesMeshOriginAndScale) {
 }
 
 TEST(RobotDescription, TessellatesPrimitives) {
-  const RobotDescription d = RobotDescription::load(kData + "geometry.urdf");
+  const RobotDescription d = load_meshes(RobotDescription::load(kData + "geometry.urdf"));
   const Link& body = d.links()[static_cast<std::size_t>(d.link_index("body"))];
   ASSERT_EQ(body.collisions.size(), 3u);
   const TriangleMesh& box = body.collisions[0].mesh;
@@ -180,7 +194,7 @@ TEST(RobotDescription, ContinuousJointWithoutLimits) {
 // A bad description gives one line that names the file and the problem.
 void expect_error(const std::string& file, const std::string& fragment) {
   try {
-    RobotDescription::load(file);
+    load_meshes(RobotDescription::load(file));
     ADD_FAILURE() << "no error for " << file;
   } catch (const DescriptionError& e) {
     const std::string what = e.what();
@@ -204,9 +218,9 @@ TEST(RobotDescription, RejectsBadFiles) {
 }
 
 }  // namespace
-}  // namespace pera::plant
+}  // namespace pera::urdf
 
-namespace pera::plant {
+namespace pera::urdf {
 namespace {
 
 TEST(RobotDescription, LumpsFixedLinksIntoChainBodies) {
@@ -252,4 +266,4 @@ TEST(RobotDescription, LumpsFixedLinksIntoChainBodies) {
 }
 
 }  // namespace
-}  // namespace pera::plant
+}  // namespace pera::urdf

@@ -1,4 +1,5 @@
-// Vector and matrix types shared by the controller library.
+// The vector and matrix types and the constants shared by every library of the project (model,
+// controller, plant, app): defined once, here.
 //
 // Sizes are known at run time (a URDF decides the number of joints) but bounded by kMaxDof, so
 // every vector and matrix lives on the stack: no heap allocation in the control loop, also not
@@ -8,10 +9,13 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
-namespace pera::control {
+namespace pera {
 
 /// Largest number of joints a robot model may have (7-DoF arms are the common upper end).
 inline constexpr int kMaxDof = 7;
+
+/// Standard gravity [m/s^2] (the paper's g); a URDF does not carry one.
+inline constexpr double kStandardGravity = 9.81;
 
 template <typename Scalar>
 using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDof, 1>;
@@ -39,4 +43,4 @@ double value_of(const Eigen::AutoDiffScalar<Derivatives>& x) {
 /// q seeded as the independent variables: derivative of q_i is the i-th unit vector.
 AutoDiffVector seed_autodiff(const Vector& q);
 
-}  // namespace pera::control
+}  // namespace pera

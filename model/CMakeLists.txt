@@ -1,0 +1,37 @@
+# model/: what a robot is.
+#   pera_model        robot models (the paper's, a rigid chain), their equations of motion, the
+#                     shared types and constants. Eigen only: the controller builds on it and
+#                     could run on the robot's control computer.
+#   pera_urdf         a URDF robot description (urdfdom) and its rigid-chain model.
+#   pera_urdf_meshes  the description's triangles (assimp): for the renderer and the Bullet
+#                     plant's colliders, not for model-only users.
+add_library(pera_model
+  src/equations_of_motion.cpp
+  src/paper_model.cpp
+  src/rigid_chain_model.cpp
+  src/robot_dynamics.cpp
+  src/types.cpp
+)
+add_library(pera::model ALIAS pera_model)
+target_include_directories(pera_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(pera_model PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:pera_warnings>)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(assimp REQUIRED CONFIG)
+
+add_library(pera_urdf
+  urdf/src/robot_description.cpp
+  urdf/src/urdf_robot_model.cpp
+)
+add_library(pera::urdf ALIAS pera_urdf)
+target_include_directories(pera_urdf PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/urdf/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(pera_urdf PUBLIC pera_model
+  PRIVATE PkgConfig::URDFDOM $<BUILD_INTERFACE:pera_warnings>)
+
+add_library(pera_urdf_meshes urdf/src/robot_meshes.cpp)
+add_library(pera::urdf_meshes ALIAS pera_urdf_meshes)
+target_link_libraries(pera_urdf_meshes PUBLIC pera_urdf
+  PRIVATE assimp::assimp $<BUILD_INTERFACE:pera_warnings>)
