@@ -166,6 +166,12 @@ int main(int argc, char** argv) {
   if (!args.out_dir.empty()) scenario.output_dir = args.out_dir;
 
   if (args.command == "check") {
+    try {
+      pera::app::check_builds(scenario);
+    } catch (const pera::app::ScenarioError& e) {
+      std::cerr << "pera: " << e.what() << "\n";
+      return kBadInput;
+    }
     std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
               << scenario.control_period << " s, outputs to " << scenario.output_dir << "/\n";
     return kOk;

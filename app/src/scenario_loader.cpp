@@ -12,6 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -31,6 +34,25 @@ namespace {
 struct Context {
   std::string source;
   std::vector<std::pair<std::string, std::string>> overrides;  // key path, "--set text"
+  // Where each key that was read came from, for the checks of the validate stage, which run
+  // on the final values (written or default) after the YAML nodes have been read.
+  mutable std::map<std::string, std::string> locations;
+
+  void record(const std::string& path, const YAML::Node& node) const {
+    locations[path] = where(path, node);
+  }
+  bool written(const std::string& path) const { return locations.count(path) > 0; }
+
+  // A check of the validate stage failed for `path`: blame where it was written, or, for a
+  // default, the nearest section that was.
+  [[noreturn]] void fail_at(const std::string& path, const std::string& message) const {
+    for (std::string p = path;; p = p.substr(0, p.find_last_of(".["))) {
+      const auto it = locations.find(p);
+      if (it != locations.end()) throw ScenarioError(it->second, path, message);
+      if (p.find_last_of(".[") == std::string::npos) break;
+    }
+    throw ScenarioError(source, path, message);
+  }
 
   std::string where(const std::string& path, const YAML::Node& node) const {
     for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
@@ -100,17 +122,15 @@ class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string path, const Context& ctx)
       : node_(node), path_(std::move(path)), ctx_(ctx) {
+    if (!path_.empty()) ctx_.record(path_, node_);
     if (!node_.IsMap()) {
       ctx_.fail(path_.empty() ? std::string() : path_, node_,
                 "expected a mapping of keys to values, got " + describe(node_));
     }
-    std::vector<std::string> seen;
+    std::set<std::string> seen;  // a set: a mapping of 1e5 keys must not take seconds
     for (const auto& kv : node_) {
       const std::string key = kv.first.Scalar();
-      for (const auto& s : seen) {
-        if (s == key) ctx_.fail(join(path_, key), kv.first, "duplicate key");
-      }
-      seen.push_back(key);
+      if (!seen.insert(key).second) ctx_.fail(join(path_, key), kv.first, "duplicate key");
     }
   }
 
@@ -164,6 +184,7 @@ class MapReader {
 };
 
 double read_number(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  ctx.record(path, node);
   if (!node.IsScalar()) ctx.fail(path, node, "expected a number, got " + describe(node));
   const std::string& s = node.Scalar();
   double value = 0.0;
@@ -185,6 +206,7 @@ double read_positive(const YAML::Node& node, const std::string& path, const Cont
 }
 
 long read_integer(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  ctx.record(path, node);
   if (!node.IsScalar()) ctx.fail(path, node, "expected a whole number, got " + describe(node));
   const std::string& s = node.Scalar();
   long value = 0;
@@ -197,6 +219,7 @@ long read_integer(const YAML::Node& node, const std::string& path, const Context
 
 std::string read_word(const YAML::Node& node, const std::string& path, const Context& ctx,
                       const std::vector<std::string>& choices) {
+  ctx.record(path, node);
   if (!node.IsScalar()) ctx.fail(path, node, "expected a word, got " + describe(node));
   const std::string& s = node.Scalar();
   std::string list;
@@ -209,26 +232,29 @@ std::string read_word(const YAML::Node& node, const std::string& path, const Con
 
 enum class Sign { kAny, kPositive, kNonNegative };
 
-Vector read_vector(const YAML::Node& node, const std::string& path, const Context& ctx, int n,
-                   Sign sign = Sign::kAny) {
+// A list of numbers of any length: its length is checked against the robot's joints in the
+// validate stage, once the robot is known.
+Vector read_numbers(const YAML::Node& node, const std::string& path, const Context& ctx,
+                    Sign sign = Sign::kAny) {
+  ctx.record(path, node);
   if (!node.IsSequence()) {
-    ctx.fail(path, node,
-             "expected a list of " + std::to_string(n) + " numbers, got " + describe(node));
+    ctx.fail(path, node, "expected a list of numbers (one per joint), got " + describe(node));
   }
-  if (static_cast<int>(node.size()) != n) {
+  if (node.size() > static_cast<std::size_t>(kMaxDof)) {
     ctx.fail(path, node,
-             "expected a list of " + std::to_string(n) + " numbers (one per joint), got " +
-                 std::to_string(node.size()));
+             "expected a list of at most " + std::to_string(kMaxDof) +
+                 " numbers (one per joint), got " + std::to_string(node.size()));
   }
-  Vector v(n);
-  for (int i = 0; i < n; ++i) {
+  Vector v(static_cast<Eigen::Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
-    const YAML::Node item = node[static_cast<std::size_t>(i)];
-    v(i) = read_number(item, p, ctx);
-    if (sign == Sign::kPositive && !(v(i) > 0.0)) {
+    const YAML::Node item = node[i];
+    v(static_cast<Eigen::Index>(i)) = read_number(item, p, ctx);
+    const double x = v(static_cast<Eigen::Index>(i));
+    if (sign == Sign::kPositive && !(x > 0.0)) {
       ctx.fail(p, item, "must be positive (not " + item.Scalar() + ")");
     }
-    if (sign == Sign::kNonNegative && !(v(i) >= 0.0)) {
+    if (sign == Sign::kNonNegative && !(x >= 0.0)) {
       ctx.fail(p, item, "must not be negative (not " + item.Scalar() + ")");
     }
   }
@@ -260,125 +286,8 @@ std::string resolve_urdf(const std::string& written, const Context& ctx) {
   return fs::absolute(p, ec).lexically_normal().string();
 }
 
-// Loaded URDFs of this scenario by resolved path: plant and controller share one description.
-using DescriptionCache =
-    std::vector<std::pair<std::string, std::shared_ptr<const urdf::RobotDescription>>>;
-
-ModelSpec read_model(MapReader& section, const Context& ctx, DescriptionCache& cache,
-                     const std::vector<std::string>& choices = {"paper", "urdf"},
-                     const std::string& default_type = "") {
-  ModelSpec spec;
-  const std::string model_key = section.path("model");
-  if (!default_type.empty() && !section.has("model")) {
-    spec.type = default_type;
-  } else {
-    spec.type = read_word(section.at("model"), model_key, ctx, choices);
-  }
-  if (spec.type == "urdf") {
-    section.forbid("parameters",
-                   "belongs to model 'paper' (a URDF model's parameters are the file)");
-    std::string written = kDefaultUrdf;
-    YAML::Node where = section.node();
-    if (section.has("urdf")) {
-      where.reset(section.node()["urdf"]);  // reset, not =: assignment writes through
-      if (!where.IsScalar() || where.Scalar().empty()) {
-        ctx.fail(section.path("urdf"), where, "expected a file path");
-      }
-      written = where.Scalar();
-    }
-    spec.urdf = resolve_urdf(written, ctx);
-    for (const auto& [path, d] : cache) {
-      if (path == spec.urdf) spec.description = d;
-    }
-    if (!spec.description && !std::filesystem::is_regular_file(spec.urdf)) {
-      ctx.fail(section.path("urdf"), where,
-               "URDF file '" + written +
-                   "' not found (looked next to the scenario, in its parent folders and in the "
-                   "working directory)");
-    }
-    if (!spec.description) {
-      try {
-        spec.description =
-            std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
-      } catch (const urdf::DescriptionError& e) {
-        ctx.fail(section.path("urdf"), where, e.what());
-      }
-      cache.emplace_back(spec.urdf, spec.description);
-    }
-    return spec;
-  }
-  section.forbid("urdf", "belongs to model 'urdf'");
-  if (section.has("parameters")) {
-    MapReader p(section.node()["parameters"], section.path("parameters"), ctx);
-    auto param = [&](const char* key, double& value) {
-      if (p.has(key)) value = read_positive(p.node()[key], p.path(key), ctx);
-    };
-    model::PaperModelParameters& m = spec.paper;
-    param("g", m.g);
-    param("L1", m.L1);
-    param("L2", m.L2);
-    param("m1", m.m1);
-    param("m2", m.m2);
-    param("I1", m.I1);
-    param("I2", m.I2);
-    param("I3", m.I3);
-    p.finish();
-  }
-  return spec;
-}
-
-int model_dof(const ModelSpec& m) { return m.type == "urdf" ? m.description->dof() : 3; }
-
-plant::JointFriction read_friction(const YAML::Node& node, const Context& ctx, int n) {
-  MapReader f(node, "plant.friction", ctx);
-  plant::JointFriction friction;
-  if (f.has("viscous")) {
-    friction.viscous =
-        read_vector(node["viscous"], "plant.friction.viscous", ctx, n, Sign::kNonNegative);
-  }
-  if (f.has("coulomb")) {
-    friction.coulomb =
-        read_vector(node["coulomb"], "plant.friction.coulomb", ctx, n, Sign::kNonNegative);
-  }
-  if (f.has("coulomb_velocity")) {
-    friction.coulomb_velocity =
-        read_positive(node["coulomb_velocity"], "plant.friction.coulomb_velocity", ctx);
-  }
-  f.finish();
-  return friction;
-}
-
-plant::SensorOptions read_sensors(const YAML::Node& node, const Context& ctx, int n) {
-  MapReader r(node, "plant.sensors", ctx);
-  plant::SensorOptions o;
-  if (r.has("counts_per_revolution")) {
-    const YAML::Node c = node["counts_per_revolution"];
-    o.counts_per_revolution = read_integer(c, "plant.sensors.counts_per_revolution", ctx);
-    if (o.counts_per_revolution < 1) {
-      ctx.fail("plant.sensors.counts_per_revolution", c, "must be at least 1 (omit it for none)");
-    }
-  }
-  if (r.has("noise_std")) {
-    o.noise_std =
-        read_vector(node["noise_std"], "plant.sensors.noise_std", ctx, n, Sign::kNonNegative);
-  }
-  if (r.has("seed")) {
-    const YAML::Node c = node["seed"];
-    const long seed = read_integer(c, "plant.sensors.seed", ctx);
-    if (seed < 0) ctx.fail("plant.sensors.seed", c, "must not be negative");
-    o.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (r.has("delay_ticks")) {
-    const YAML::Node c = node["delay_ticks"];
-    const long d = read_integer(c, "plant.sensors.delay_ticks", ctx);
-    if (d < 0 || d > 1000) ctx.fail("plant.sensors.delay_ticks", c, "must be in 0..1000");
-    o.delay_ticks = static_cast<int>(d);
-  }
-  r.finish();
-  return o;
-}
-
 bool read_bool(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  ctx.record(path, node);
   if (node.IsScalar()) {
     const std::string& s = node.Scalar();
     if (s == "true") return true;
@@ -388,7 +297,11 @@ bool read_bool(const YAML::Node& node, const std::string& path, const Context& c
 }
 
 Eigen::Vector3d read_point(const YAML::Node& node, const std::string& path, const Context& ctx) {
-  const Vector v = read_vector(node, path, ctx, 3);
+  const Vector v = read_numbers(node, path, ctx);
+  if (v.size() != 3) {
+    ctx.fail(path, node,
+             "expected a point [x, y, z] in metres, got " + std::to_string(v.size()) + " numbers");
+  }
   return Eigen::Vector3d(v(0), v(1), v(2));
 }
 
@@ -403,16 +316,22 @@ double read_in_range(const YAML::Node& node, const std::string& path, const Cont
   return v;
 }
 
-SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, const Context& ctx,
-                            double duration) {
+// `output.snapshots: false` asks for none; a mapping says which. Times are checked against the
+// duration in the validate stage.
+SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, const Context& ctx) {
   SnapshotSpec spec;
+  if (node.IsScalar()) {
+    if (read_bool(node, path, ctx)) return spec;
+    spec.final = false;
+    return spec;
+  }
   MapReader m(node, path, ctx);
   if (m.has("times")) {
     const YAML::Node t = m.node()["times"];
     if (!t.IsSequence()) ctx.fail(m.path("times"), t, "expected a list of times in seconds");
     for (std::size_t i = 0; i < t.size(); ++i) {
       const std::string p = m.path("times") + "[" + std::to_string(i) + "]";
-      spec.times.push_back(read_in_range(t[i], p, ctx, 0.0, duration));
+      spec.times.push_back(read_number(t[i], p, ctx));
     }
   }
   if (m.has("every")) {
@@ -477,249 +396,6 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
   return spec;
 }
 
-Scenario read_scenario(const YAML::Node& root, const Context& ctx) {
-  Scenario s;
-  MapReader top(root, "", ctx);
-  s.source = ctx.source;
-  if (top.has("name")) {
-    const YAML::Node n = root["name"];
-    if (!n.IsScalar() || n.Scalar().empty()) ctx.fail("name", n, "expected a word");
-    s.name = n.Scalar();
-    for (char c : s.name) {
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
-        ctx.fail("name", n, "use letters, digits, '_', '-' and '.' only (it names files)");
-      }
-    }
-  } else {
-    s.name = std::filesystem::path(ctx.source).stem().string();
-  }
-
-  s.duration = read_positive(top.at("duration"), "duration", ctx);
-  if (top.has("control_period")) {
-    s.control_period = read_positive(root["control_period"], "control_period", ctx);
-  }
-  if (s.control_period > s.duration) {
-    ctx.fail("control_period", root["control_period"],
-             "must not exceed the duration (" + format_number(s.duration) + " s)");
-  }
-  const double ticks = s.duration / s.control_period;
-  if (std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
-    ctx.fail("duration", root["duration"],
-             "must be a whole number of control periods (" + format_short(ticks) + " here)");
-  }
-  if (ticks > 1e9) ctx.fail("control_period", root["control_period"], "too small: over 1e9 ticks");
-
-  // Plant.
-  DescriptionCache urdfs;
-  {
-    MapReader p(top.at("plant"), "plant", ctx);
-    s.plant.type = read_word(p.at("type"), "plant.type", ctx, {"model", "bullet"});
-    if (s.plant.type == "bullet") {
-      // Bullet simulates the physical arm: a URDF robot, never the paper's analytic model.
-      s.plant.model = read_model(p, ctx, urdfs, {"urdf"}, "urdf");
-      p.forbid("substep", "belongs to plant type 'model' (the Bullet plant has physics_step)");
-      if (p.has("physics_step")) {
-        const YAML::Node h = p.node()["physics_step"];
-        s.plant.bullet.physics_step = read_positive(h, "plant.physics_step", ctx);
-        const double steps = s.control_period / s.plant.bullet.physics_step;
-        if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
-          ctx.fail("plant.physics_step", h,
-                   "must divide the control period (" + format_number(s.control_period) +
-                       " s) into a whole number of steps (" + format_short(steps) + " here)");
-        }
-      }
-      if (p.has("integrator")) {
-        s.plant.bullet.integrator =
-            read_word(p.node()["integrator"], "plant.integrator", ctx, {"rk4", "euler"}) == "rk4"
-                ? plant::BulletIntegrator::kRk4
-                : plant::BulletIntegrator::kSemiImplicitEuler;
-      }
-      if (p.has("collision_shapes")) {
-        s.plant.bullet.collision_shapes =
-            read_word(p.node()["collision_shapes"], "plant.collision_shapes", ctx,
-                      {"true", "false"}) == "true";
-      }
-      if (p.has("friction")) {
-        s.plant.friction = read_friction(p.node()["friction"], ctx, model_dof(s.plant.model));
-      }
-    } else {
-      s.plant.model = read_model(p, ctx, urdfs);
-      if (p.has("substep")) {
-        s.plant.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
-      }
-      for (const char* key : {"physics_step", "integrator", "collision_shapes", "friction"}) {
-        p.forbid(key, "belongs to plant type 'bullet'");
-      }
-    }
-    if (p.has("sensors")) {
-      s.plant.sensors = read_sensors(p.node()["sensors"], ctx, model_dof(s.plant.model));
-    }
-    p.finish();
-  }
-  const int n = model_dof(s.plant.model);
-
-  // Controller.
-  {
-    MapReader c(top.at("controller"), "controller", ctx);
-    const std::string type =
-        read_word(c.at("type"), "controller.type", ctx, {"saturated", "unsaturated"});
-    s.controller.model = read_model(c, ctx, urdfs);
-    if (model_dof(s.controller.model) != n) {
-      ctx.fail("controller.model", c.node()["model"],
-               "has " + std::to_string(model_dof(s.controller.model)) +
-                   " joints, the plant's robot " + std::to_string(n));
-    }
-    control::PassivityGains& g = s.controller.gains;
-    if (type == "saturated") {
-      g.shaping = control::PotentialShaping::kSaturated;
-      g.alpha = read_vector(c.at("alpha"), "controller.alpha", ctx, n, Sign::kPositive);
-      g.beta = read_vector(c.at("beta"), "controller.beta", ctx, n, Sign::kPositive);
-      c.forbid("K_I", "belongs to controller type 'unsaturated' (Proposition 1)");
-    } else {
-      g.shaping = control::PotentialShaping::kLinear;
-      g.k_i = read_vector(c.at("K_I"), "controller.K_I", ctx, n, Sign::kPositive);
-      c.forbid("alpha", "belongs to controller type 'saturated' (Proposition 3)");
-      c.forbid("beta", "belongs to controller type 'saturated' (Proposition 3)");
-    }
-    g.k_c = read_vector(c.at("K_c"), "controller.K_c", ctx, n, Sign::kPositive);
-    g.r_c = read_vector(c.at("R_c"), "controller.R_c", ctx, n, Sign::kPositive);
-    s.controller.x_c0 = Vector::Zero(n);
-    if (c.has("x_c0")) s.controller.x_c0 = read_vector(c.node()["x_c0"], "controller.x_c0", ctx, n);
-    c.finish();
-  }
-
-  // Trajectory (read before the initial state: an offset start is relative to q_d(0)).
-  {
-    MapReader t(top.at("trajectory"), "trajectory", ctx);
-    s.trajectory.type = read_word(t.at("type"), "trajectory.type", ctx, {"circle", "hold"});
-    if (s.trajectory.type == "circle") {
-      s.trajectory.radius = read_positive(t.at("radius"), "trajectory.radius", ctx);
-      if (n != 3) {
-        ctx.fail("trajectory.type", t.node()["type"],
-                 "'circle' is the PERA's 3-joint trajectory; this robot has " + std::to_string(n) +
-                     " joints");
-      }
-      // The circle is defined through the controller model's forearm length (DESIGN.md).
-      const double l2 = forearm_length(s.controller.model);
-      if (!(l2 > 0.0)) {
-        ctx.fail("trajectory.type", t.node()["type"],
-                 "the controller's URDF has no frame beyond its last joint (like the PERA's "
-                 "tool0) to give the circle's forearm length");
-      }
-      if (!(s.trajectory.radius < l2)) {
-        ctx.fail("trajectory.radius", t.node()["radius"],
-                 "must be smaller than the controller model's forearm length L2 = " +
-                     format_number(l2) + " m");
-      }
-      s.trajectory.period = read_positive(t.at("period"), "trajectory.period", ctx);
-      t.forbid("q", "belongs to trajectory type 'hold'");
-    } else {
-      s.trajectory.hold_q = read_vector(t.at("q"), "trajectory.q", ctx, n);
-      t.forbid("radius", "belongs to trajectory type 'circle'");
-      t.forbid("period", "belongs to trajectory type 'circle'");
-    }
-    if (t.has("approach_duration")) {
-      const YAML::Node a = t.node()["approach_duration"];
-      s.trajectory.approach_duration = read_number(a, "trajectory.approach_duration", ctx);
-      if (s.trajectory.approach_duration < 0.0) {
-        ctx.fail("trajectory.approach_duration", a, "must not be negative (0: no approach)");
-      }
-    }
-    t.finish();
-  }
-
-  // Initial state.
-  {
-    MapReader i(top.at("initial_state"), "initial_state", ctx);
-    const bool has_q = i.has("q");
-    const bool has_offset = i.has("q_offset_from_desired");
-    if (has_q == has_offset) {
-      ctx.fail("initial_state", i.node(), "give exactly one of q, q_offset_from_desired");
-    }
-    if (has_q) {
-      s.q0 = read_vector(i.node()["q"], "initial_state.q", ctx, n);
-    } else {
-      if (s.trajectory.approach_duration > 0.0) {
-        ctx.fail("initial_state.q_offset_from_desired", i.node()["q_offset_from_desired"],
-                 "cannot be combined with trajectory.approach_duration (the approach starts at "
-                 "initial_state.q)");
-      }
-      s.q0 = read_vector(i.node()["q_offset_from_desired"], "initial_state.q_offset_from_desired",
-                         ctx, n) +
-             make_target_trajectory(s.trajectory, s.controller.model)->sample(0.0).q;
-    }
-    s.q_dot0 = Vector::Zero(n);
-    if (i.has("q_dot")) s.q_dot0 = read_vector(i.node()["q_dot"], "initial_state.q_dot", ctx, n);
-    if (s.trajectory.approach_duration > 0.0 && !s.q_dot0.isZero(0.0)) {
-      ctx.fail("initial_state.q_dot", i.node()["q_dot"],
-               "must be zero with trajectory.approach_duration (the approach starts at rest)");
-    }
-    i.finish();
-  }
-
-  // Torque limits: a URDF robot's come from its <limit effort> (the plant's robot first, it is
-  // the physical one); a scenario may lower them, never raise them. The paper's model has none
-  // of its own: the PERA's motors by default.
-  const ModelSpec& limited = s.plant.model.type == "urdf" ? s.plant.model : s.controller.model;
-  const bool from_urdf = limited.type == "urdf";
-  const Vector urdf_limits = from_urdf ? limited.description->effort_limits() : Vector();
-  s.torque_limits = from_urdf ? urdf_limits : pera_motor_limits();
-  if (top.has("torque_limits")) {
-    s.torque_limits = read_vector(root["torque_limits"], "torque_limits", ctx, n, Sign::kPositive);
-    for (int i = 0; from_urdf && i < n; ++i) {
-      if (s.torque_limits(i) > urdf_limits(i)) {
-        const auto& d = *limited.description;
-        const std::string joint =
-            d.joints()[static_cast<std::size_t>(d.moving_joints()[static_cast<std::size_t>(i)])]
-                .name;
-        ctx.fail("torque_limits[" + std::to_string(i) + "]",
-                 root["torque_limits"][static_cast<std::size_t>(i)],
-                 "must not exceed the URDF's effort limit of joint '" + joint + "' (" +
-                     format_number(urdf_limits(i)) +
-                     " N m): a scenario may lower limits, never raise them");
-      }
-    }
-  }
-
-  if (top.has("metrics")) {
-    MapReader m(root["metrics"], "metrics", ctx);
-    if (m.has("settle_time")) {
-      const YAML::Node st = m.node()["settle_time"];
-      s.settle_time = read_number(st, "metrics.settle_time", ctx);
-      if (!(s.settle_time >= 0.0 && s.settle_time < s.duration)) {
-        ctx.fail("metrics.settle_time", st,
-                 "must be in [0, duration) = [0, " + format_number(s.duration) + ")");
-      }
-    }
-    m.finish();
-  }
-
-  // Recording: every 1 ms by default, whatever the control period (at least every tick).
-  s.decimation = std::max(1, static_cast<int>(std::floor(1e-3 / s.control_period + 1e-9)));
-  s.output_dir = "runs/" + s.name;
-  if (top.has("output")) {
-    MapReader o(root["output"], "output", ctx);
-    if (o.has("dir")) {
-      const YAML::Node d = o.node()["dir"];
-      if (!d.IsScalar() || d.Scalar().empty()) ctx.fail("output.dir", d, "expected a folder path");
-      s.output_dir = d.Scalar();
-    }
-    if (o.has("decimation")) {
-      const YAML::Node d = o.node()["decimation"];
-      const long k = read_integer(d, "output.decimation", ctx);
-      if (k < 1 || k > 1000000) ctx.fail("output.decimation", d, "must be in 1..1000000");
-      s.decimation = static_cast<int>(k);
-    }
-    if (o.has("snapshots")) {
-      s.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx, s.duration);
-    }
-    if (o.has("figures")) s.figures = read_bool(o.node()["figures"], "output.figures", ctx);
-    o.finish();
-  }
-  top.finish();
-  return s;
-}
-
 // Applies `--set a.b.c=value` to the document: creates missing mappings along the path.
 void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   const std::string location = "--set " + o.text;
@@ -762,6 +438,520 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   ctx.overrides.emplace_back(path, location);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Stage 1, parse: each section's reader turns its YAML into the spec, checking every value on
+// its own (type, sign, range, known words). Defaults are the spec's initialisers (scenario.hpp):
+// a reader only overwrites what the file says. Nothing here depends on another key's value.
+
+// The draft of a scenario between the stages: the spec plus what is only known as written.
+struct Draft {
+  Scenario s;
+  std::string plant_urdf = kDefaultUrdf, controller_urdf = kDefaultUrdf;  // as written
+  bool plant_joint_limits_written = false;
+  std::optional<Vector> q, q_offset;  // initial_state: exactly one of them
+};
+
+void read_paper_parameters(MapReader& section, const Context& ctx, model::PaperModelParameters& m) {
+  if (!section.has("parameters")) return;
+  MapReader p(section.node()["parameters"], section.path("parameters"), ctx);
+  auto param = [&](const char* key, double& value) {
+    if (p.has(key)) value = read_positive(p.node()[key], p.path(key), ctx);
+  };
+  param("g", m.g);
+  param("L1", m.L1);
+  param("L2", m.L2);
+  param("m1", m.m1);
+  param("m2", m.m2);
+  param("I1", m.I1);
+  param("I2", m.I2);
+  param("I3", m.I3);
+  p.finish();
+}
+
+// The robot model keys of the plant or controller section: model, urdf, parameters.
+void read_model(MapReader& section, const Context& ctx, ModelSpec& spec, std::string& urdf,
+                const std::vector<std::string>& choices, bool required) {
+  if (required || section.has("model")) {
+    spec.type = read_word(section.at("model"), section.path("model"), ctx, choices);
+  }
+  if (spec.type == "urdf") {
+    section.forbid("parameters",
+                   "belongs to model 'paper' (a URDF model's parameters are the file)");
+    if (section.has("urdf")) {
+      const YAML::Node u = section.node()["urdf"];
+      ctx.record(section.path("urdf"), u);
+      if (!u.IsScalar() || u.Scalar().empty()) {
+        ctx.fail(section.path("urdf"), u, "expected a file path");
+      }
+      urdf = u.Scalar();
+    }
+    return;
+  }
+  section.forbid("urdf", "belongs to model 'urdf'");
+  read_paper_parameters(section, ctx, spec.paper);
+}
+
+plant::JointFriction read_friction(const YAML::Node& node, const Context& ctx) {
+  MapReader f(node, "plant.friction", ctx);
+  plant::JointFriction friction;
+  if (f.has("viscous")) {
+    friction.viscous = read_numbers(node["viscous"], f.path("viscous"), ctx, Sign::kNonNegative);
+  }
+  if (f.has("coulomb")) {
+    friction.coulomb = read_numbers(node["coulomb"], f.path("coulomb"), ctx, Sign::kNonNegative);
+  }
+  if (f.has("coulomb_velocity")) {
+    friction.coulomb_velocity =
+        read_positive(node["coulomb_velocity"], f.path("coulomb_velocity"), ctx);
+  }
+  f.finish();
+  return friction;
+}
+
+plant::SensorOptions read_sensors(const YAML::Node& node, const Context& ctx) {
+  MapReader r(node, "plant.sensors", ctx);
+  plant::SensorOptions o;
+  if (r.has("counts_per_revolution")) {
+    const YAML::Node c = node["counts_per_revolution"];
+    o.counts_per_revolution = read_integer(c, r.path("counts_per_revolution"), ctx);
+    if (o.counts_per_revolution < 1 || o.counts_per_revolution > (1L << 40)) {
+      ctx.fail(r.path("counts_per_revolution"), c,
+               o.counts_per_revolution < 1 ? "must be at least 1 (omit it for none)"
+                                           : "must be at most 2^40");
+    }
+  }
+  if (r.has("noise_std")) {
+    o.noise_std = read_numbers(node["noise_std"], r.path("noise_std"), ctx, Sign::kNonNegative);
+  }
+  if (r.has("seed")) {
+    const YAML::Node c = node["seed"];
+    const long seed = read_integer(c, r.path("seed"), ctx);
+    if (seed < 0) ctx.fail(r.path("seed"), c, "must not be negative");
+    o.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (r.has("delay_ticks")) {
+    const YAML::Node c = node["delay_ticks"];
+    const long d = read_integer(c, r.path("delay_ticks"), ctx);
+    if (d < 0 || d > 1000) ctx.fail(r.path("delay_ticks"), c, "must be in 0..1000");
+    o.delay_ticks = static_cast<int>(d);
+  }
+  r.finish();
+  return o;
+}
+
+void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
+  PlantSpec& spec = d.s.plant;
+  MapReader p(node, "plant", ctx);
+  spec.type = read_word(p.at("type"), "plant.type", ctx, {"model", "bullet"});
+  if (spec.type == "bullet") {
+    // Bullet simulates the physical arm: a URDF robot, never the paper's analytic model.
+    spec.model.type = "urdf";
+    read_model(p, ctx, spec.model, d.plant_urdf, {"urdf"}, /*required=*/false);
+    p.forbid("substep", "belongs to plant type 'model' (the Bullet plant has physics_step)");
+    if (p.has("physics_step")) {
+      spec.bullet.physics_step = read_positive(p.node()["physics_step"], "plant.physics_step", ctx);
+    }
+    if (p.has("integrator")) {
+      spec.bullet.integrator =
+          read_word(p.node()["integrator"], "plant.integrator", ctx, {"rk4", "euler"}) == "rk4"
+              ? plant::BulletIntegrator::kRk4
+              : plant::BulletIntegrator::kSemiImplicitEuler;
+    }
+    if (p.has("collision_shapes")) {
+      spec.bullet.collision_shapes =
+          read_bool(p.node()["collision_shapes"], "plant.collision_shapes", ctx);
+    }
+    if (p.has("friction")) spec.friction = read_friction(p.node()["friction"], ctx);
+  } else {
+    read_model(p, ctx, spec.model, d.plant_urdf, {"paper", "urdf"}, /*required=*/true);
+    if (p.has("substep")) spec.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
+    for (const char* key : {"physics_step", "integrator", "collision_shapes", "friction"}) {
+      p.forbid(key, "belongs to plant type 'bullet'");
+    }
+  }
+  if (p.has("joint_limits")) {
+    spec.joint_limits = read_bool(p.node()["joint_limits"], "plant.joint_limits", ctx);
+    d.plant_joint_limits_written = true;
+  }
+  if (p.has("sensors")) spec.sensors = read_sensors(p.node()["sensors"], ctx);
+  p.finish();
+}
+
+void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
+  ControllerSpec& spec = d.s.controller;
+  MapReader c(node, "controller", ctx);
+  const std::string type =
+      read_word(c.at("type"), "controller.type", ctx, {"saturated", "unsaturated"});
+  read_model(c, ctx, spec.model, d.controller_urdf, {"paper", "urdf"}, /*required=*/true);
+  control::PassivityGains& g = spec.gains;
+  if (type == "saturated") {
+    g.shaping = control::PotentialShaping::kSaturated;
+    g.alpha = read_numbers(c.at("alpha"), "controller.alpha", ctx, Sign::kPositive);
+    g.beta = read_numbers(c.at("beta"), "controller.beta", ctx, Sign::kPositive);
+    c.forbid("K_I", "belongs to controller type 'unsaturated' (Proposition 1)");
+  } else {
+    g.shaping = control::PotentialShaping::kLinear;
+    g.k_i = read_numbers(c.at("K_I"), "controller.K_I", ctx, Sign::kPositive);
+    c.forbid("alpha", "belongs to controller type 'saturated' (Proposition 3)");
+    c.forbid("beta", "belongs to controller type 'saturated' (Proposition 3)");
+  }
+  g.k_c = read_numbers(c.at("K_c"), "controller.K_c", ctx, Sign::kPositive);
+  g.r_c = read_numbers(c.at("R_c"), "controller.R_c", ctx, Sign::kPositive);
+  if (c.has("x_c0")) spec.x_c0 = read_numbers(c.node()["x_c0"], "controller.x_c0", ctx);
+  c.finish();
+}
+
+void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
+  TrajectorySpec& spec = d.s.trajectory;
+  MapReader t(node, "trajectory", ctx);
+  spec.type = read_word(t.at("type"), "trajectory.type", ctx, {"circle", "hold"});
+  if (spec.type == "circle") {
+    spec.radius = read_positive(t.at("radius"), "trajectory.radius", ctx);
+    spec.period = read_positive(t.at("period"), "trajectory.period", ctx);
+    t.forbid("q", "belongs to trajectory type 'hold'");
+  } else {
+    spec.hold_q = read_numbers(t.at("q"), "trajectory.q", ctx);
+    t.forbid("radius", "belongs to trajectory type 'circle'");
+    t.forbid("period", "belongs to trajectory type 'circle'");
+  }
+  if (t.has("approach_duration")) {
+    const YAML::Node a = t.node()["approach_duration"];
+    spec.approach_duration = read_number(a, "trajectory.approach_duration", ctx);
+    if (spec.approach_duration < 0.0) {
+      ctx.fail("trajectory.approach_duration", a, "must not be negative (0: no approach)");
+    }
+  }
+  t.finish();
+}
+
+void read_initial_state(const YAML::Node& node, const Context& ctx, Draft& d) {
+  MapReader i(node, "initial_state", ctx);
+  const bool has_q = i.has("q");
+  const bool has_offset = i.has("q_offset_from_desired");
+  if (has_q == has_offset) {
+    ctx.fail("initial_state", i.node(), "give exactly one of q, q_offset_from_desired");
+  }
+  if (has_q) {
+    d.q = read_numbers(i.node()["q"], "initial_state.q", ctx);
+  } else {
+    d.q_offset =
+        read_numbers(i.node()["q_offset_from_desired"], "initial_state.q_offset_from_desired", ctx);
+  }
+  if (i.has("q_dot")) d.s.q_dot0 = read_numbers(i.node()["q_dot"], "initial_state.q_dot", ctx);
+  i.finish();
+}
+
+void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
+  MapReader o(node, "output", ctx);
+  if (o.has("dir")) {
+    const YAML::Node dir = o.node()["dir"];
+    ctx.record("output.dir", dir);
+    if (!dir.IsScalar() || dir.Scalar().empty())
+      ctx.fail("output.dir", dir, "expected a folder path");
+    d.s.output_dir = dir.Scalar();
+  }
+  if (o.has("decimation")) {
+    const YAML::Node k = o.node()["decimation"];
+    const long n = read_integer(k, "output.decimation", ctx);
+    if (n < 1 || n > 1000000) ctx.fail("output.decimation", k, "must be in 1..1000000");
+    d.s.decimation = static_cast<int>(n);
+  }
+  if (o.has("snapshots")) {
+    d.s.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
+  }
+  if (o.has("figures")) d.s.figures = read_bool(o.node()["figures"], "output.figures", ctx);
+  o.finish();
+}
+
+Draft parse_stage(const YAML::Node& root, const Context& ctx) {
+  Draft d;
+  Scenario& s = d.s;
+  MapReader top(root, "", ctx);
+  s.source = ctx.source;
+  s.name = std::filesystem::path(ctx.source).stem().string();
+  if (top.has("name")) {
+    const YAML::Node n = root["name"];
+    ctx.record("name", n);
+    if (!n.IsScalar() || n.Scalar().empty()) ctx.fail("name", n, "expected a word");
+    s.name = n.Scalar();
+    for (char c : s.name) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
+        ctx.fail("name", n, "use letters, digits, '_', '-' and '.' only (it names files)");
+      }
+    }
+    // "." and ".." are made of allowed characters but name folders, not runs.
+    if (s.name.find_first_not_of('.') == std::string::npos) {
+      ctx.fail("name", n, "must contain a letter or a digit (it names files)");
+    }
+  }
+  s.duration = read_positive(top.at("duration"), "duration", ctx);
+  if (top.has("control_period")) {
+    s.control_period = read_positive(root["control_period"], "control_period", ctx);
+  }
+  read_plant(top.at("plant"), ctx, d);
+  read_controller(top.at("controller"), ctx, d);
+  read_trajectory(top.at("trajectory"), ctx, d);
+  read_initial_state(top.at("initial_state"), ctx, d);
+  if (top.has("torque_limits")) {
+    s.torque_limits = read_numbers(root["torque_limits"], "torque_limits", ctx, Sign::kPositive);
+  }
+  if (top.has("metrics")) {
+    MapReader m(root["metrics"], "metrics", ctx);
+    if (m.has("settle_time")) {
+      s.settle_time = read_number(m.node()["settle_time"], "metrics.settle_time", ctx);
+    }
+    m.finish();
+  }
+  if (top.has("output")) read_output(root["output"], ctx, d);
+  top.finish();
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 2, resolve: the files a scenario names (URDFs, and with them their meshes' presence).
+
+// Loaded URDFs of this scenario by resolved path: plant and controller share one description.
+using DescriptionCache =
+    std::vector<std::pair<std::string, std::shared_ptr<const urdf::RobotDescription>>>;
+
+void resolve_model(ModelSpec& spec, const std::string& written, const std::string& key,
+                   const Context& ctx, DescriptionCache& cache) {
+  if (spec.type != "urdf") return;
+  spec.urdf = resolve_urdf(written, ctx);
+  for (const auto& [path, description] : cache) {
+    if (path == spec.urdf) spec.description = description;
+  }
+  if (spec.description) return;
+  if (!std::filesystem::is_regular_file(spec.urdf)) {
+    ctx.fail_at(key, "URDF file '" + written +
+                         "' not found (looked next to the scenario, in its parent folders and in "
+                         "the working directory)");
+  }
+  try {
+    spec.description =
+        std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
+  } catch (const urdf::DescriptionError& e) {
+    ctx.fail_at(key, e.what());
+  }
+  cache.emplace_back(spec.urdf, spec.description);
+}
+
+void resolve_stage(Draft& d, const Context& ctx) {
+  DescriptionCache cache;
+  resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, cache);
+  resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, cache);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 3, validate: every check that involves more than one value, on the final values
+// (defaults included), so that what passes here starts in `pera run`.
+
+int model_dof(const ModelSpec& m) { return m.type == "urdf" ? m.description->dof() : 3; }
+
+std::string joint_name(const urdf::RobotDescription& d, int i) {
+  return d.joints()[static_cast<std::size_t>(d.moving_joints()[static_cast<std::size_t>(i)])].name;
+}
+
+void require_size(const Context& ctx, const std::string& path, const Vector& v, int n) {
+  if (v.size() != n) {
+    ctx.fail_at(path, "expected a list of " + std::to_string(n) + " numbers (one per joint), got " +
+                          std::to_string(v.size()));
+  }
+}
+
+// Counts computed from doubles are range-checked before any cast (a huge ratio is not an int).
+void validate_timing(Scenario& s, const Context& ctx) {
+  if (s.control_period > s.duration) {
+    ctx.fail_at("control_period",
+                "must not exceed the duration (" + format_number(s.duration) + " s)");
+  }
+  const double ticks = s.duration / s.control_period;
+  if (!(ticks <= kMaxTicks)) {
+    ctx.fail_at(ctx.written("control_period") ? "control_period" : "duration",
+                "the run would take " + format_short(ticks) + " control ticks, more than the " +
+                    format_short(kMaxTicks) + " a run may have");
+  }
+  if (std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
+    ctx.fail_at("duration",
+                "must be a whole number of control periods (" + format_short(ticks) + " here)");
+  }
+  if (s.plant.type == "bullet") {
+    const double h = s.plant.bullet.physics_step;
+    const double steps = s.control_period / h;
+    if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      ctx.fail_at("plant.physics_step",
+                  "must divide the control period (" + format_number(s.control_period) +
+                      " s) into a whole number of steps (" + format_short(steps) + " here" +
+                      (ctx.written("plant.physics_step")
+                           ? std::string(")")
+                           : ", with the default " + format_number(h) + " s: set it)"));
+    }
+    if (!(steps <= kMaxPlantStepsPerTick)) {
+      ctx.fail_at("plant.physics_step", "gives " + format_short(steps) +
+                                            " physics steps per control period, more than " +
+                                            format_short(kMaxPlantStepsPerTick));
+    }
+  } else {
+    const double steps = std::ceil(s.control_period / s.plant.substep);
+    if (!(steps <= kMaxPlantStepsPerTick)) {
+      ctx.fail_at("plant.substep", "gives " + format_short(steps) +
+                                       " RK4 steps per control period, more than " +
+                                       format_short(kMaxPlantStepsPerTick));
+    }
+  }
+  if (!(s.settle_time >= 0.0 && s.settle_time < s.duration)) {
+    ctx.fail_at("metrics.settle_time",
+                "must be in [0, duration) = [0, " + format_number(s.duration) + ")");
+  }
+  // Recording: every 1 ms by default, whatever the control period (at least every tick).
+  if (!ctx.written("output.decimation")) {
+    s.decimation =
+        static_cast<int>(std::clamp(std::floor(1e-3 / s.control_period + 1e-9), 1.0, 1e6));
+  }
+  for (std::size_t i = 0; i < s.snapshots.times.size(); ++i) {
+    const double t = s.snapshots.times[i];
+    if (!(t >= 0.0 && t <= s.duration)) {
+      ctx.fail_at(
+          "output.snapshots.times[" + std::to_string(i) + "]",
+          "must be in [0, " + format_number(s.duration) + "] (not " + format_number(t) + ")");
+    }
+  }
+}
+
+void validate_sizes(const Scenario& s, const Context& ctx, int n) {
+  const int nc = model_dof(s.controller.model);
+  if (nc != n) {
+    ctx.fail_at("controller.model",
+                "has " + std::to_string(nc) + " joints, the plant's robot " + std::to_string(n));
+  }
+  const control::PassivityGains& g = s.controller.gains;
+  const std::pair<const char*, const Vector*> vectors[] = {
+      {"plant.friction.viscous", &s.plant.friction.viscous},
+      {"plant.friction.coulomb", &s.plant.friction.coulomb},
+      {"plant.sensors.noise_std", &s.plant.sensors.noise_std},
+      {"controller.alpha", &g.alpha},
+      {"controller.beta", &g.beta},
+      {"controller.K_I", &g.k_i},
+      {"controller.K_c", &g.k_c},
+      {"controller.R_c", &g.r_c},
+      {"controller.x_c0", &s.controller.x_c0},
+      {"trajectory.q", &s.trajectory.hold_q},
+      {"initial_state.q_dot", &s.q_dot0},
+      {"torque_limits", &s.torque_limits}};
+  for (const auto& [path, v] : vectors) {
+    if (ctx.written(path)) require_size(ctx, path, *v, n);
+  }
+}
+
+void validate_trajectory(const Scenario& s, const Context& ctx, int n) {
+  if (s.trajectory.type != "circle") return;
+  if (n != 3) {
+    ctx.fail_at("trajectory.type", "'circle' is the PERA's 3-joint trajectory; this robot has " +
+                                       std::to_string(n) + " joints");
+  }
+  // The circle is defined through the controller model's forearm length.
+  const double l2 = forearm_length(s.controller.model);
+  if (!(l2 > 0.0)) {
+    ctx.fail_at("trajectory.type",
+                "the controller's URDF has no frame beyond its last joint (like the PERA's "
+                "tool0) to give the circle's forearm length");
+  }
+  if (!(s.trajectory.radius < l2)) {
+    ctx.fail_at("trajectory.radius",
+                "must be smaller than the controller model's forearm length L2 = " +
+                    format_number(l2) + " m");
+  }
+}
+
+void validate_initial_state(Draft& d, const Context& ctx, int n) {
+  Scenario& s = d.s;
+  if (d.q) {
+    require_size(ctx, "initial_state.q", *d.q, n);
+    s.q0 = *d.q;
+  } else {
+    require_size(ctx, "initial_state.q_offset_from_desired", *d.q_offset, n);
+    if (s.trajectory.approach_duration > 0.0) {
+      ctx.fail_at("initial_state.q_offset_from_desired",
+                  "cannot be combined with trajectory.approach_duration (the approach starts at "
+                  "initial_state.q)");
+    }
+    s.q0 = *d.q_offset + make_target_trajectory(s.trajectory, s.controller.model)->sample(0.0).q;
+  }
+  if (!ctx.written("initial_state.q_dot")) s.q_dot0 = Vector::Zero(n);
+  if (s.trajectory.approach_duration > 0.0 && !s.q_dot0.isZero(0.0)) {
+    ctx.fail_at("initial_state.q_dot",
+                "must be zero with trajectory.approach_duration (the approach starts at rest)");
+  }
+  if (!ctx.written("controller.x_c0")) s.controller.x_c0 = Vector::Zero(n);
+  // The physical robot's joint range: the plant's URDF (it is the arm that moves).
+  const ModelSpec& robot = s.plant.model;
+  if (robot.type != "urdf") return;
+  const Vector lower = robot.description->lower_limits();
+  const Vector upper = robot.description->upper_limits();
+  const std::string key = d.q ? "initial_state.q" : "initial_state.q_offset_from_desired";
+  for (int i = 0; i < n; ++i) {
+    if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
+      ctx.fail_at(key + "[" + std::to_string(i) + "]",
+                  "starts joint '" + joint_name(*robot.description, i) + "' at " +
+                      format_number(s.q0(i)) + " rad, outside its URDF limits [" +
+                      format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+    }
+  }
+  if (s.trajectory.type == "hold") {
+    for (int i = 0; i < n; ++i) {
+      const double q = s.trajectory.hold_q(i);
+      if (!(q >= lower(i) && q <= upper(i))) {
+        ctx.fail_at("trajectory.q[" + std::to_string(i) + "]",
+                    "holds joint '" + joint_name(*robot.description, i) + "' at " +
+                        format_number(q) + " rad, outside its URDF limits [" +
+                        format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+      }
+    }
+  }
+}
+
+// A URDF robot's limits come from its <limit effort> (the plant's robot first, it is the
+// physical one); a scenario may lower them, never raise them. The paper's model has none of its
+// own: the PERA's motors by default.
+void validate_torque_limits(Scenario& s, const Context& ctx, int n) {
+  const ModelSpec& limited = s.plant.model.type == "urdf" ? s.plant.model : s.controller.model;
+  const bool from_urdf = limited.type == "urdf";
+  const Vector urdf_limits = from_urdf ? limited.description->effort_limits() : Vector();
+  if (!ctx.written("torque_limits")) {
+    s.torque_limits = from_urdf ? urdf_limits : pera_motor_limits();
+    if (s.torque_limits.size() != n) {
+      ctx.fail_at("torque_limits",
+                  "the PERA's default motor limits are for 3 joints, this robot "
+                  "has " +
+                      std::to_string(n) + ": give torque_limits");
+    }
+    return;
+  }
+  for (int i = 0; from_urdf && i < n; ++i) {
+    if (s.torque_limits(i) > urdf_limits(i)) {
+      ctx.fail_at("torque_limits[" + std::to_string(i) + "]",
+                  "must not exceed the URDF's effort limit of joint '" +
+                      joint_name(*limited.description, i) + "' (" + format_number(urdf_limits(i)) +
+                      " N m): a scenario may lower limits, never raise them");
+    }
+  }
+}
+
+void validate_stage(Draft& d, const Context& ctx) {
+  Scenario& s = d.s;
+  const int n = model_dof(s.plant.model);
+  validate_timing(s, ctx);
+  validate_sizes(s, ctx, n);
+  validate_trajectory(s, ctx, n);
+  validate_initial_state(d, ctx, n);
+  validate_torque_limits(s, ctx, n);
+  if (s.plant.model.type != "urdf" && s.plant.joint_limits && d.plant_joint_limits_written) {
+    ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
+  }
+  if (s.plant.model.type != "urdf") s.plant.joint_limits = false;
+  if (!ctx.written("output.dir")) s.output_dir = "runs/" + s.name;
+}
+
 Scenario parse_with_context(const std::string& text, Context ctx,
                             const std::vector<Override>& overrides) {
   YAML::Node root;
@@ -777,26 +967,52 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   }
   if (!root.IsMap()) ctx.fail("", root, "expected a mapping of keys to values at the top");
   for (const auto& o : overrides) apply_override(root, o, ctx);
-  Scenario s = read_scenario(root, ctx);
+  Draft d = parse_stage(root, ctx);
+  resolve_stage(d, ctx);
+  validate_stage(d, ctx);
   YAML::Emitter out;
   out << root;
-  s.resolved_yaml = std::string(out.c_str()) + "\n";
-  return s;
+  d.s.resolved_yaml = std::string(out.c_str()) + "\n";
+  return std::move(d.s);
 }
 
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
                         const std::vector<Override>& overrides) {
-  return parse_with_context(yaml_text, Context{source_name, {}}, overrides);
+  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides);
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ScenarioError(path, "", "is a folder, not a scenario file");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+    throw ScenarioError(path, "", "is not a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides);
+  // Bounded: a scenario is a few kB; reading stops past the limit instead of filling memory.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes) {
+    throw ScenarioError(
+        path, "",
+        "larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MB: not a scenario file");
+  }
+  return parse_scenario(text, path, overrides);
+}
+
+void check_builds(const Scenario& scenario) {
+  // The same construction as run_scenario: whatever a constructor rejects is found here.
+  try {
+    const auto trajectory = make_trajectory(scenario);
+    const auto plant = make_plant(scenario);
+    const auto controller = make_controller(scenario, trajectory);
+  } catch (const std::exception& e) {
+    throw ScenarioError(scenario.source, "", std::string("cannot build the run: ") + e.what());
+  }
 }
 
 }  // namespace pera::app

@@ -42,6 +42,8 @@ struct PlantSpec {
   BulletSpec bullet;
   plant::JointFriction friction;  ///< "bullet" only; off by default
   plant::SensorOptions sensors;   ///< encoder effects on the measured angles; off by default
+  /// URDF plants: enforce the URDF's joint position limits (a stiff, damped stop)
+  bool joint_limits = true;
 };
 
 struct TrajectorySpec {
@@ -100,12 +102,12 @@ struct Scenario {
   Vector q_dot0;  ///< initial joint velocities [rad/s]
   TrajectorySpec trajectory;
   ControllerSpec controller;
-  Vector torque_limits;      ///< [N m], per joint
+  Vector torque_limits;      ///< [N m], per joint; default: the URDF efforts or the PERA motors
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
-  std::string output_dir;    ///< run folder
+  std::string output_dir;    ///< run folder; default runs/<name>
   SnapshotSpec snapshots;    ///< pictures of the run (output.snapshots)
   bool figures = true;       ///< the paper's plots into <run folder>/figures (output.figures)
-  int decimation = 1;        ///< record every N-th control tick
+  int decimation = 1;        ///< record every N-th control tick; default: the ticks in 1 ms
 
   int dof() const { return static_cast<int>(q0.size()); }
   /// Number of control periods in the run; ticks happen at k * control_period, k = 0..periods.

@@ -1,10 +1,20 @@
-// Reading a scenario from YAML, with overrides from the command line, and validating every key.
+// Reading a scenario from YAML, with overrides from the command line, and validating every key,
+// in stages:
+//   parse     YAML to the spec (scenario.hpp), each value checked on its own, each key's
+//             file:line:col (or --set) remembered; defaults are the spec's initialisers
+//   resolve   the files it names: URDFs found and parsed (the plant and controller share one)
+//   validate  every check between values, on the final values, defaults included (physics step
+//             against control period, vector lengths against the robot, initial state against
+//             the URDF joint limits, torque limits against the efforts, the work budget)
+//   build     check_builds(): plant, controller and trajectory constructed once (pera check)
+// so that a scenario `pera check` calls valid starts in `pera run`.
 //
 // Errors are ScenarioError: one line that says where (file:line:col, or the --set that brought
 // the value), which key (a path like controller.alpha[2]) and what was expected. Unknown keys,
 // duplicate keys, wrong types, wrong vector lengths and out-of-range values are all rejected.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +34,14 @@ class ScenarioError : public std::runtime_error {
   std::string location_, key_path_, detail_;
 };
 
+/// The work budget: a scenario beyond these is refused, naming the key. 1e8 ticks is about
+/// 28 h simulated at 1 kHz (minutes of wall time); more physics steps than 1e4 per control
+/// period means a step far below what the controller can use.
+inline constexpr double kMaxTicks = 1e8;
+inline constexpr double kMaxPlantStepsPerTick = 1e4;
+/// A scenario file is a few kB; reading stops past this.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+
 /// One `--set key.path=value` override; value is YAML (a number, a word, or [1, 2, 3]).
 struct Override {
   std::string text;  ///< as given, "controller.alpha=[1,2,3]"
@@ -31,6 +49,10 @@ struct Override {
 
 /// Loads and validates the scenario in `path` with `overrides` applied in order.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// The build stage: constructs the plant, the controller and the trajectory once, as a run
+/// would. Throws ScenarioError (naming the scenario file) for what a constructor rejects.
+void check_builds(const Scenario& scenario);
 
 /// The same from YAML text; `source_name` stands for the file name in messages.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
