@@ -63,8 +63,9 @@ TEST(PassivityController, FirstTickIsThePaperFormula) {
 }
 
 // Between ticks x_c follows x_c_dot = -R_c(alpha tanh(beta (e_k + x_c)) + K_c x_c) with the error
-// e_k of the previous tick held (DESIGN.md, "Sampling alignment"). Reference: the same scalar ODE
-// integrated with 10^5 explicit midpoint steps (a different method, global error ~1e-9 here).
+// e_k of the previous tick held (docs/control_law.md, "Sampling alignment"). Reference: the same
+// scalar ODE integrated with 10^5 explicit midpoint steps (a different method, global error ~1e-9
+// here).
 TEST(PassivityController, ControllerStateIntegratesWithTheErrorHeld) {
   auto model = std::make_shared<PaperModel>();
   auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));

@@ -56,7 +56,8 @@ TEST(PortHamiltonian, FeedforwardEqualsInverseDynamicsWithoutGravity) {
   }
 }
 
-// The paper's model cannot distinguish the bracket sign (DESIGN.md); the coupled model must.
+// The paper's model cannot distinguish the bracket sign (docs/control_law.md, "The gyroscopic
+// matrix J"); the coupled model must.
 // With the sign flipped (J -> -J) the identity must fail clearly, or the test above is blind.
 // (q_d_ddot = 0 here: the sign only acts on the velocity terms.)
 TEST(PortHamiltonian, CoupledModelDetectsTheBracketSign) {

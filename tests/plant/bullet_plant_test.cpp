@@ -72,17 +72,20 @@ TorqueLaw pd_law() {
   };
 }
 
-// DESIGN.md measured Bullet RK4 at 1e-3 s 1.5e-9 rad off an exact reference after 1 s; the
-// bound 1e-6 leaves margin for the sine and PD runs, and is 4 orders below Euler's error.
+// Bullet RK4 at 1e-3 s against the 1e-4 s model reference, largest joint deviation measured:
+// free swing 8.85e-11 rad (1 s), sine torques 1.04e-9 rad (1 s), PD tracking 7.47e-13 rad (5 s).
+// Bounds 2.5e-10, 3e-9, 2e-12 rad: 2.8x, 2.9x, 2.7x; all are RK4's truncation error (h^4), far
+// above round-off, so they do not move with compiler flags. An independent reference measured
+// 1.5e-9 rad after 1 s for Bullet RK4 (docs/bullet.md); Euler is off by 5.3e-3 rad here.
 TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
   BulletPlant bullet(pera());
   ModelPlant model = reference_plant();
   const double free_swing = max_deviation(bullet, model, kFree, 1.0);
   const double sine = max_deviation(bullet, model, kSine, 1.0);
   const double pd = max_deviation(bullet, model, pd_law(), 5.0);
-  EXPECT_LE(free_swing, 1e-6);
-  EXPECT_LE(sine, 1e-6);
-  EXPECT_LE(pd, 1e-6);
+  EXPECT_LE(free_swing, 2.5e-10);
+  EXPECT_LE(sine, 3e-9);
+  EXPECT_LE(pd, 2e-12);
   RecordProperty("free_swing_deviation_rad", std::to_string(free_swing));
   RecordProperty("sine_deviation_rad", std::to_string(sine));
   RecordProperty("pd_deviation_rad", std::to_string(pd));
@@ -93,14 +96,16 @@ TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
 }
 
 // Energy from Bullet's own link velocities and COM heights: it must equal the model's at the
-// same state (both describe the same chain) and be conserved by the free swing. RK4 at 1e-3 s
-// drifts ~1e-9 J in 5 s (DESIGN.md); 1e-6 J is the bound, still 4 orders below Euler's
-// 3e-2 J and far below the 0.04 damping's loss (next test).
+// same state (both describe the same chain; measured 8.9e-16 J apart, a few ulp of the ~1 J in
+// play; bound 1e-14 J for other summation orders) and be conserved by the free swing. RK4 at
+// 1e-3 s measured a largest drift of 1.55e-9 J in 5 s (an independent reference: ~1e-9 J,
+// docs/bullet.md); bound 4e-9 J (2.6x), 7 orders below Euler's 3e-2 J and the 0.04 link
+// damping's 0.62 J (next test).
 TEST(BulletPlant, FreeSwingConservesEnergy) {
   BulletPlant bullet(pera());
   bullet.reset(kSwingStart, v3(0.5, -1.0, 2.0));
   const app::RobotModelDynamics dynamics(urdf_model());
-  EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-12);
+  EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-14);
   bullet.reset(kSwingStart, Vector::Zero(3));
   const double e0 = bullet.energy();
   double drift = 0.0;
@@ -109,11 +114,13 @@ TEST(BulletPlant, FreeSwingConservesEnergy) {
     drift = std::max(drift, std::abs(bullet.energy() - e0));
   }
   std::printf("Bullet RK4 free swing energy drift over 5 s: %.3g J\n", drift);
-  EXPECT_LE(drift, 1e-6);
+  EXPECT_LE(drift, 4e-9);
 }
 
-// Semi-implicit Euler is first order: a 10x smaller step gives a ~10x smaller error. 7..13
-// allows for the second-order terms at these steps (the bound).
+// Semi-implicit Euler is first order: a 10x smaller step gives a ~10x smaller error. Measured
+// 5.29e-3 rad (1e-3 s) and 5.35e-4 rad (1e-4 s) after 1 s, ratio 9.88; 7..13 allows for the
+// second-order terms at these steps, a second-order method would give ~100. The coarse error
+// itself is bounded at 1.3e-2 rad (2.5x).
 TEST(BulletPlant, EulerIsFirstOrder) {
   auto deviation = [](double h) {
     BulletPlantOptions o;
@@ -127,12 +134,14 @@ TEST(BulletPlant, EulerIsFirstOrder) {
   std::printf(
       "Bullet Euler deviation after 1 s: %.3g rad (1e-3 s), %.3g rad (1e-4 s), ratio %.2f\n",
       coarse, fine, coarse / fine);
+  EXPECT_LE(coarse, 1.3e-2);
   EXPECT_GT(coarse / fine, 7.0);
   EXPECT_LT(coarse / fine, 13.0);
 }
 
-// Bullet's default link damping of 0.04 is not physics: with it the free swing loses energy by
-// far more than the conservation bound above (this is what that bound would catch).
+// Bullet's default link damping of 0.04 is not physics: with it the 5 s free swing loses 0.62 J
+// (measured; asserted more than 0.2 J), against 8.2e-10 J without it (measured energy change at
+// 5 s; bound 2.5e-9 J, 3x): this is what the conservation bound above would catch.
 TEST(BulletPlant, LinkDampingIsOff) {
   auto energy_change = [](double damping) {
     BulletPlantOptions o;
@@ -143,8 +152,8 @@ TEST(BulletPlant, LinkDampingIsOff) {
     for (int k = 0; k < 5000; ++k) bullet.step(Vector::Zero(3), 1e-3);
     return bullet.energy() - e0;
   };
-  EXPECT_LE(std::abs(energy_change(0.0)), 1e-6);
-  EXPECT_LT(energy_change(0.04), -1e-3);
+  EXPECT_LE(std::abs(energy_change(0.0)), 2.5e-9);
+  EXPECT_LT(energy_change(0.04), -0.2);
 }
 
 // Spinning the hanging arm about its vertical yaw axis at full torque (3.32 N m on
@@ -163,9 +172,12 @@ TEST(BulletPlant, NoVelocityClamp) {
   model.reset(Vector::Zero(3), Vector::Zero(3));
   for (int k = 0; k < 250; ++k) model.step(v3(0.0, 3.32, 0.0), 1e-3);
   const double expected = model.velocities()(1);
-  ASSERT_GT(expected, 150.0);
-  EXPECT_NEAR(final_speed(1e9), expected, 1e-6 * expected);  // RK4 round-off, relative
-  EXPECT_NEAR(final_speed(100.0), 100.0, 1e-9);              // what the default would do
+  ASSERT_GT(expected, 150.0);  // measured 159.43 rad/s
+  // A constant torque about a fixed vertical axis: both integrators are exact up to round-off
+  // (measured 7e-15 relative after 250 steps; 250 steps of ~1 ulp each are 6e-14). Bound
+  // 1e-12 relative: any physical effect (a clamp, a lost torque step) is percent-level.
+  EXPECT_NEAR(final_speed(1e9), expected, 1e-12 * expected);
+  EXPECT_NEAR(final_speed(100.0), 100.0, 1e-9);  // what the default would do
 }
 
 // With colliders, Bullet puts a multibody at rest to sleep after 2 s, and a sleeping body
@@ -182,15 +194,18 @@ TEST(BulletPlant, ArmAtRestStillRespondsToTorque) {
     for (int k = 0; k < 100; ++k) bullet.step(v3(2.0, 0.0, 0.0), 1e-3);
     return std::abs(bullet.positions()(0) - before);
   };
-  // 2 N m on M11 ~ 0.31 kg m^2 for 0.1 s: ~0.03 rad (gravity pulls back by a few percent).
-  EXPECT_GT(moved(false), 0.02);
+  // 2 N m on joint 1 for 0.1 s: measured 0.0879 rad, as the model plant gives (0.0879 rad; the
+  // free elbow swings back by 0.17 rad, so joint 1 sees less than M11 = 0.31 kg m^2). Asserted
+  // above 0.04 rad: a sleeping or half-responding arm fails it.
+  EXPECT_GT(moved(false), 0.04);
   EXPECT_LT(moved(true), 1e-9);  // the failure mode the defaults would cause
 }
 
 // tests/data/urdf/lumped.urdf has rotated joint frames, fixed links inside the chain and
 // inertias that are not diagonal in the link axes, so the Bullet links sit on rotated principal
 // frames: any error in those rotations or in the lumping shows up against the model (which
-// uses the tensors as they are), as it does for the PERA at the same 1e-6 rad bound.
+// uses the tensors as they are). Measured 1.47e-10 rad over 1 s (RK4 truncation, as for the
+// PERA's free swing); bound 4e-10 rad (2.7x). Ignoring the products of inertia gives 1.7e-2.
 TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
   const RobotDescription d =
       RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/tests/data/urdf/lumped.urdf");
@@ -209,8 +224,8 @@ TEST(BulletPlant, PrincipalFramesAndLumpedLinksMatchTheModel) {
     model.step(u, 1e-3);
     worst = std::max(worst, (bullet.positions() - model.positions()).cwiseAbs().maxCoeff());
   }
-  EXPECT_LE(worst, 1e-6);
-  EXPECT_GT((bullet.positions() - start).norm(), 0.1);
+  EXPECT_LE(worst, 4e-10);
+  EXPECT_GT((bullet.positions() - start).norm(), 0.1);  // measured 0.67 rad: it did move
   RecordProperty("deviation_rad", std::to_string(worst));
 }
 
@@ -239,14 +254,20 @@ TEST(BulletPlant, StepsAWholeNumberOfPhysicsSteps) {
   EXPECT_THROW(bullet.substeps_for(1e-4), std::invalid_argument);
   for (int k = 0; k < 1000; ++k) bullet.step(Vector::Zero(3), 1e-3);
   EXPECT_EQ(bullet.time(), 1.0);  // 4000 * 2.5e-4 exactly: time counts steps, not sums
-  // The same run at 1e-3 s physics steps differs (the step is real, not ignored).
+  // The same 1 s free swing at 1e-3 s physics steps differs by RK4's truncation at 1e-3 s
+  // (the step is real, not ignored): measured 6.9e-11 rad (cf. 8.85e-11 rad against the 1e-4 s
+  // model above); asserted within 2e-11..2e-10 (about 3x either way). One step alone differs by
+  // 1e-16 only, which round-off could also explain.
   BulletPlant coarse(pera());
   bullet.reset(kSwingStart, Vector::Zero(3));
   coarse.reset(kSwingStart, Vector::Zero(3));
-  bullet.step(Vector::Zero(3), 1e-3);
-  coarse.step(Vector::Zero(3), 1e-3);
-  EXPECT_NE(bullet.positions(), coarse.positions());
-  EXPECT_LT((bullet.positions() - coarse.positions()).norm(), 1e-9);
+  for (int k = 0; k < 1000; ++k) {
+    bullet.step(Vector::Zero(3), 1e-3);
+    coarse.step(Vector::Zero(3), 1e-3);
+  }
+  const double difference = (bullet.positions() - coarse.positions()).cwiseAbs().maxCoeff();
+  EXPECT_GT(difference, 2e-11);
+  EXPECT_LT(difference, 2e-10);
 }
 
 TEST(BulletPlant, ActuatorsClampToTheEffortLimits) {
@@ -301,14 +322,18 @@ TEST(BulletPlant, CoulombFrictionDeceleratesAtTheConfiguredRate) {
   for (int k = 0; k < 100; ++k) bullet.step(Vector::Zero(3), 1e-3);
   const double m22 = 0.0039766781310782515 + 0.0012293639174933656;
   // The torque is held over each 1 ms step from the step's initial velocity; v stays far above
-  // v_s, so the rate is constant and the result exact up to round-off.
-  EXPECT_NEAR(bullet.velocities()(1), 1.0 - 0.02 / m22 * 0.1, 1e-9);
+  // v_s, so the rate is constant and the result exact up to round-off: measured 2.4e-15 rad/s
+  // off after 100 steps. Bound 1e-13 (100 steps of ~1 ulp of the 0.6 rad/s); a wrong M22 or
+  // a lost step is off by 1e-3 or more.
+  EXPECT_NEAR(bullet.velocities()(1), 1.0 - 0.02 / m22 * 0.1, 1e-13);
 }
 
 // With friction on, the free swing can only lose energy. Friction is held over each physics
 // step from the step's initial velocity, so within one step the power -tau_f v can change sign
 // only where v crosses zero, where the torque is tiny; per step allow RK4's own error (the
-// frictionless drift is ~1e-9 J over 5000 steps, i.e. ~1e-12 J a step).
+// frictionless drift is 1.55e-9 J over 5000 steps, i.e. ~3e-13 J a step). Measured: it never
+// rose (the largest step-to-step change is -1.8e-15 J); bound 1e-12 J. It lost 1.02 J over 5 s
+// (asserted more than 0.4 J).
 TEST(BulletPlant, FrictionNeverAddsEnergy) {
   BulletPlantOptions o;
   o.friction.viscous = v3(0.02, 0.01, 0.02);
@@ -324,8 +349,8 @@ TEST(BulletPlant, FrictionNeverAddsEnergy) {
     worst_rise = std::max(worst_rise, e - previous);
     previous = e;
   }
-  EXPECT_LE(worst_rise, 1e-11);
-  EXPECT_LT(previous, e0 - 0.1);  // and it did lose a clear amount
+  EXPECT_LE(worst_rise, 1e-12);
+  EXPECT_LT(previous, e0 - 0.4);
 }
 
 }  // namespace

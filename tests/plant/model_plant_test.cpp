@@ -25,8 +25,8 @@ Vector start_q() {
 
 // Free swing (u = 0) from q = (0.3, 0.2, 1.0) at rest: total energy is conserved by the
 // dynamics. RK4 at 1e-3 s on motions of ~1 Hz has a per-step error of ~(h w)^5 ~ 1e-14 of the
-// energy, so 5 s may drift by ~1e-10 J of the ~1 J in play; 1e-8 J still catches a wrong
-// Coriolis term (which makes energy drift by percents within a second).
+// energy, so 5 s may drift by ~1e-10 J of the ~1 J in play: measured largest drift 4.2e-10 J,
+// bound 1e-9 J (2.4x). A wrong Coriolis term makes energy drift by percents within a second.
 TEST(ModelPlant, FreeSwingConservesEnergy) {
   ModelPlant plant(paper_dynamics(), 1e-3);
   plant.reset(start_q(), Vector::Zero(3));
@@ -36,13 +36,15 @@ TEST(ModelPlant, FreeSwingConservesEnergy) {
     plant.step(Vector::Zero(3), 1e-3);
     worst = std::max(worst, std::abs(plant.energy() - e0));
   }
-  EXPECT_LE(worst, 1e-8);
-  EXPECT_GT((plant.positions() - start_q()).norm(), 0.1);  // it did swing
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT((plant.positions() - start_q()).norm(), 0.1);  // it did swing: measured 1.49 rad
   EXPECT_NEAR(plant.time(), 5.0, 1e-9);
 }
 
 // RK4 is fourth order: halving the step divides the error at t = 1 s by ~16. Reference: the
-// same plant at 1/64 of the coarse step. 12..20 allows for the higher-order terms at these steps.
+// same plant at 1/64 of the coarse step. Measured ratio 12.8 (errors 5.95e-6 and 4.65e-7 rad);
+// 12..20 allows for the higher-order terms at these steps (third order would give 8). The
+// coarse error itself is bounded at 1.5e-5 rad (2.5x).
 TEST(ModelPlant, ConvergesWithFourthOrder) {
   Vector u(3);
   u << 0.5, -0.2, 0.3;
@@ -55,11 +57,13 @@ TEST(ModelPlant, ConvergesWithFourthOrder) {
   const Vector reference = final_q(0.01 / 64);
   const double e1 = (final_q(0.01) - reference).norm();
   const double e2 = (final_q(0.005) - reference).norm();
+  EXPECT_LE(e1, 1.5e-5);
   EXPECT_GT(e1 / e2, 12.0);
   EXPECT_LT(e1 / e2, 20.0);
 }
 
-// step(u, dt) holds u over dt and takes ceil(dt / substep) equal steps.
+// step(u, dt) holds u over dt and takes ceil(dt / substep) equal steps: one step of 4e-3 s is
+// bit-for-bit four steps of 1e-3 s (measured: identical; 4e-3 / 4 is exactly the 1e-3 double).
 TEST(ModelPlant, SubstepsEvenlyWithTheTorqueHeld) {
   ModelPlant a(paper_dynamics(), 1e-3), b(paper_dynamics(), 1e-3);
   EXPECT_EQ(a.substeps_for(1e-3), 1);
@@ -71,8 +75,8 @@ TEST(ModelPlant, SubstepsEvenlyWithTheTorqueHeld) {
   b.reset(start_q(), Vector::Zero(3));
   a.step(u, 4e-3);
   for (int k = 0; k < 4; ++k) b.step(u, 1e-3);
-  EXPECT_LE((a.positions() - b.positions()).norm(), 1e-15);
-  EXPECT_LE((a.velocities() - b.velocities()).norm(), 1e-13);
+  EXPECT_EQ(a.positions(), b.positions());
+  EXPECT_EQ(a.velocities(), b.velocities());
 }
 
 TEST(ModelPlant, RejectsBadInput) {
