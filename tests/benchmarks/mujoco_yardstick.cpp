@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -144,18 +145,30 @@ void reset_at_q0(const mjModel* m, mjData* d, const JointMap& map) {
   mj_forward(m, d);
 }
 
+// On a machine shared with other work the wall time counts the time the process waited for a
+// core; the CPU time does not.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // (a) The cost of a MuJoCo RK4 step of the chain at rest torque (zero control).
 double time_steps(const mjModel* m, mjData* d, const JointMap& map) {
   reset_at_q0(m, d, map);
+  const double cpu_start = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < kTimedSteps; ++k) mj_step(m, d);
   const auto stop = std::chrono::steady_clock::now();
+  const double cpu = process_cpu_seconds() - cpu_start;
   const double seconds = std::chrono::duration<double>(stop - start).count();
   std::printf("MuJoCo %d.%d.%d, RK4 at %g s, zero control, from q = (%g, %g, %g):\n",
               mj_version() / 100, mj_version() / 10 % 10, mj_version() % 10, kStep, kQ0[0], kQ0[1],
               kQ0[2]);
-  std::printf("  %d steps in %.3f ms\n", kTimedSteps, seconds * 1e3);
+  std::printf("  %d steps in %.3f ms (%.3f ms of CPU time)\n", kTimedSteps, seconds * 1e3,
+              cpu * 1e3);
   std::printf("  us_per_step: %.3f\n", seconds * 1e6 / kTimedSteps);
+  std::printf("  cpu_us_per_step: %.3f\n", cpu * 1e6 / kTimedSteps);
   std::printf("  q(%g s) = (", kTimedSteps * kStep);
   for (std::size_t i = 0; i < map.qpos.size(); ++i) {
     std::printf("%s%.6f", i ? ", " : "", map.sign[i] * d->qpos[map.qpos[i]]);
