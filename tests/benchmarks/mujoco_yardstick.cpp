@@ -56,8 +56,8 @@ std::string read_text(const std::string& path) {
 }
 
 // The URDF as MuJoCo should read it: the compiler element right after <robot ...>, no
-// <collision> elements. The <visual> meshes stay (discardvisual drops them) but MuJoCo strips
-// their folders, so meshdir points at the URDF's meshes/ folder.
+// <collision> elements. The <visual> elements stay and discardvisual drops them; meshdir (MuJoCo
+// strips a mesh file's folders) keeps the file valid should a MuJoCo version read them anyway.
 std::string mujoco_urdf(const std::string& urdf_path) {
   std::string text = read_text(urdf_path);
   for (std::size_t begin; (begin = text.find("<collision")) != std::string::npos;) {
@@ -107,7 +107,6 @@ ModelPtr load_mujoco(const std::string& urdf_path) {
 // that maps one onto the other (MuJoCo keeps the URDF's axis; the sign says so, not assumes it).
 struct JointMap {
   std::vector<int> qpos;
-  std::vector<int> dof;
   std::vector<double> sign;
 };
 
@@ -118,7 +117,6 @@ JointMap map_joints(const mjModel* m, const pera::urdf::RobotDescription& descri
     const int id = mj_name2id(m, mjOBJ_JOINT, joint.name.c_str());
     if (id < 0) throw std::runtime_error("MuJoCo has no joint " + joint.name);
     map.qpos.push_back(m->jnt_qposadr[id]);
-    map.dof.push_back(m->jnt_dofadr[id]);
     const double* axis = m->jnt_axis + 3 * id;  // in the body frame, the URDF joint frame's axes
     const double dot =
         axis[0] * joint.axis.x() + axis[1] * joint.axis.y() + axis[2] * joint.axis.z();
@@ -133,7 +131,6 @@ JointMap mujoco_order(const mjModel* m) {
   JointMap map;
   for (int id = 0; id < m->njnt; ++id) {
     map.qpos.push_back(m->jnt_qposadr[id]);
-    map.dof.push_back(m->jnt_dofadr[id]);
     map.sign.push_back(1.0);
   }
   return map;
@@ -153,7 +150,7 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// (a) The cost of a MuJoCo RK4 step of the chain at rest torque (zero control).
+// (a) The cost of a MuJoCo RK4 step of the chain with zero torque.
 double time_steps(const mjModel* m, mjData* d, const JointMap& map) {
   reset_at_q0(m, d, map);
   const double cpu_start = process_cpu_seconds();
@@ -179,7 +176,9 @@ double time_steps(const mjModel* m, mjData* d, const JointMap& map) {
 
 // (b) 1 s of free swing in MuJoCo and in one of the project's plants, both RK4 at 1 ms: the
 // largest joint difference over the second says whether they simulate the same chain.
-double max_difference(const mjModel* m, mjData* d, const JointMap& map, pera::plant::Plant& plant) {
+// Also returns in swing the largest |q - q0| of the second, which says the check is not trivial.
+double max_difference(const mjModel* m, mjData* d, const JointMap& map, pera::plant::Plant& plant,
+                      double& swing) {
   reset_at_q0(m, d, map);
   const int n = plant.dof();
   pera::Vector q0(n);
@@ -187,6 +186,7 @@ double max_difference(const mjModel* m, mjData* d, const JointMap& map, pera::pl
   plant.reset(q0, pera::Vector::Zero(n));
   const pera::Vector u = pera::Vector::Zero(n);
   double worst = 0.0;
+  swing = 0.0;
   for (int k = 0; k < kCompareSteps; ++k) {
     mj_step(m, d);
     plant.step(u, kStep);
@@ -194,6 +194,7 @@ double max_difference(const mjModel* m, mjData* d, const JointMap& map, pera::pl
       const double q_mujoco =
           map.sign[static_cast<std::size_t>(i)] * d->qpos[map.qpos[static_cast<std::size_t>(i)]];
       worst = std::max(worst, std::abs(q_mujoco - plant.positions()[i]));
+      swing = std::max(swing, std::abs(q_mujoco - kQ0[i]));
     }
   }
   return worst;
@@ -251,10 +252,12 @@ int run(int argc, char** argv) {
                                       kStep);
   std::printf("1 s of free swing from q = (%g, %g, %g), zero torque, RK4 at %g s:\n", kQ0[0],
               kQ0[1], kQ0[2], kStep);
-  std::printf("  max |q_mujoco - q_bullet|      = %.3g rad\n",
-              max_difference(m.get(), d.get(), map, bullet));
-  std::printf("  max |q_mujoco - q_rigid_chain| = %.3g rad\n",
-              max_difference(m.get(), d.get(), map, rigid_chain));
+  double swing = 0.0;
+  const double bullet_difference = max_difference(m.get(), d.get(), map, bullet, swing);
+  const double chain_difference = max_difference(m.get(), d.get(), map, rigid_chain, swing);
+  std::printf("  largest |q - q0| in MuJoCo     = %.3g rad\n", swing);
+  std::printf("  max |q_mujoco - q_bullet|      = %.3g rad\n", bullet_difference);
+  std::printf("  max |q_mujoco - q_rigid_chain| = %.3g rad\n", chain_difference);
   return 0;
 }
 
