@@ -1,6 +1,6 @@
 # The paper's controller, with the paper's analytic model, on the physical arm: a Bullet
 # multibody built from assets/pera/pera.urdf and its meshes. The model mismatch is real (the
-# paper's M(q) is not the mass matrix of any rigid chain, DESIGN.md), as on the paper's robot:
+# paper's M(q) is not the mass matrix of any rigid chain, docs/pera_models.md), as on the paper's robot:
 # the errors are those of the paper's experiment without friction, not of its simulation.
 name: bullet_paper_model
 duration: 30.0            # s

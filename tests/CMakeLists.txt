@@ -40,6 +40,7 @@ pera_test(app_tests
   app/determinism_test.cpp
   app/paper_regression_test.cpp
   app/runner_test.cpp
+  app/readme_keys_test.cpp
   app/scenario_loader_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp

@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-# The tracking bound the paper's experiments are judged by [rad] (DESIGN.md: 0.05 rad is a
+# The tracking bound the paper's experiments are judged by [rad] (docs/pera_models.md: 0.05 rad is a
 # robust bound on the physical chain).
 ERROR_BAND_RAD = 0.05
 

@@ -116,6 +116,18 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// A programmer's error, not a user's: a reader asked for a key the key table does not list, so
+// the README (tested against the table) would not document it.
+void require_in_key_table(const std::string& path) {
+  for (const char* own : {"output.snapshots.", "plant.parameters.", "controller.parameters."}) {
+    if (path.rfind(own, 0) == 0) return;
+  }
+  for (const ScenarioKey& k : scenario_keys()) {
+    if (k.path == path) return;
+  }
+  throw std::logic_error("scenario loader: key '" + path + "' is missing from scenario_keys()");
+}
+
 // Reads the keys of one YAML mapping, remembering which ones the schema knows, so that
 // finish() can reject the rest (Drake's loader rejects unknown keys by default, and so do we).
 class MapReader {
@@ -135,6 +147,7 @@ class MapReader {
   }
 
   bool has(const std::string& key) {
+    require_in_key_table(join(path_, key));
     known_.push_back(key);
     return static_cast<bool>(node_[key]);
   }
@@ -159,6 +172,7 @@ class MapReader {
 
   // Rejects a key that belongs to another variant (e.g. K_I on the saturated law).
   void forbid(const std::string& key, const std::string& why) {
+    require_in_key_table(join(path_, key));
     known_.push_back(key);
     if (node_[key]) ctx_.fail(join(path_, key), node_[key], why);
   }
@@ -261,7 +275,8 @@ Vector read_numbers(const YAML::Node& node, const std::string& path, const Conte
   return v;
 }
 
-// The PERA's motor limits [N m] (DESIGN.md), the default for the paper's analytic model.
+// The PERA's motor limits [N m] (docs/control_law.md, "Torque limits"), the default for the paper's
+// analytic model.
 Vector pera_motor_limits() {
   Vector v(3);
   v << 18.77, 3.32, 7.72;
@@ -1002,6 +1017,70 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
         "larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MB: not a scenario file");
   }
   return parse_scenario(text, path, overrides);
+}
+
+const std::vector<ScenarioKey>& scenario_keys() {
+  static const std::vector<ScenarioKey> keys = [] {
+    const Scenario s;
+    const PlantSpec& p = s.plant;
+    auto number = [](double x) { return format_number(x); };
+    auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
+    return std::vector<ScenarioKey>{
+        {"name", ""},
+        {"duration", ""},
+        {"control_period", number(s.control_period)},
+        {"plant", ""},
+        {"plant.type", ""},
+        {"plant.model", ""},
+        {"plant.urdf", kDefaultUrdf},
+        {"plant.parameters", ""},
+        {"plant.substep", number(p.substep)},
+        {"plant.physics_step", number(p.bullet.physics_step)},
+        {"plant.integrator",
+         p.bullet.integrator == plant::BulletIntegrator::kRk4 ? "rk4" : "euler"},
+        {"plant.collision_shapes", boolean(p.bullet.collision_shapes)},
+        {"plant.joint_limits", boolean(p.joint_limits)},
+        {"plant.friction", ""},
+        {"plant.friction.viscous", ""},
+        {"plant.friction.coulomb", ""},
+        {"plant.friction.coulomb_velocity", number(p.friction.coulomb_velocity)},
+        {"plant.sensors", ""},
+        {"plant.sensors.counts_per_revolution", ""},
+        {"plant.sensors.noise_std", ""},
+        {"plant.sensors.seed", std::to_string(p.sensors.seed)},
+        {"plant.sensors.delay_ticks", std::to_string(p.sensors.delay_ticks)},
+        {"initial_state", ""},
+        {"initial_state.q", ""},
+        {"initial_state.q_offset_from_desired", ""},
+        {"initial_state.q_dot", ""},
+        {"trajectory", ""},
+        {"trajectory.type", ""},
+        {"trajectory.radius", ""},
+        {"trajectory.period", ""},
+        {"trajectory.q", ""},
+        {"trajectory.approach_duration", number(s.trajectory.approach_duration)},
+        {"controller", ""},
+        {"controller.type", ""},
+        {"controller.model", ""},
+        {"controller.urdf", kDefaultUrdf},
+        {"controller.parameters", ""},
+        {"controller.alpha", ""},
+        {"controller.beta", ""},
+        {"controller.K_I", ""},
+        {"controller.K_c", ""},
+        {"controller.R_c", ""},
+        {"controller.x_c0", ""},
+        {"torque_limits", ""},
+        {"metrics", ""},
+        {"metrics.settle_time", number(s.settle_time)},
+        {"output", ""},
+        {"output.dir", ""},
+        {"output.decimation", ""},
+        {"output.snapshots", ""},
+        {"output.figures", boolean(s.figures)},
+    };
+  }();
+  return keys;
 }
 
 void check_builds(const Scenario& scenario) {

@@ -57,7 +57,7 @@ TEST(RobotDescription, LoadsThePeraChain) {
     EXPECT_EQ(j.dof_index, i);
     EXPECT_EQ(j.type, JointType::kRevolute);
   }
-  // The PERA's motor limits (DESIGN.md) as written in the URDF.
+  // The PERA's motor limits (docs/control_law.md) as written in the URDF.
   EXPECT_EQ(d.effort_limits(), Vector((Vector(3) << 18.77, 3.32, 7.72).finished()));
   const Link& forearm = d.links()[static_cast<std::size_t>(d.link_index("forearm"))];
   ASSERT_TRUE(forearm.inertial.has_value());
@@ -89,7 +89,7 @@ TEST(RobotDescription, ParsesWithoutMeshesAndLoadsThemOnDemand) {
 }
 
 TEST(RobotDescription, LinkPosesFollowTheDesignKinematics) {
-  // DESIGN.md: R1 = Ry(q1), R2 = R1 Rz(q2), R3 = R2 Ry(q3); elbow = R2 (0,0,-L1),
+  // docs/pera_models.md: R1 = Ry(q1), R2 = R1 Rz(q2), R3 = R2 Ry(q3); elbow = R2 (0,0,-L1),
   // tip = elbow + R3 (0,0,-L2).
   const RobotDescription d = RobotDescription::load(kPeraUrdf);
   const Vector q = (Vector(3) << 0.3, -1.2, 2.1).finished();

@@ -97,7 +97,7 @@ TEST_F(UrdfRobotModel, MassMatrixEqualsLinkJacobianSum) {
   }
   // By hand at q = 0 (arm hanging): M11 is the inertia about the shoulder's y axis, the links'
   // iyy from the URDF plus m d^2 for COMs at L1/3 and L1 + L2/3 below the shoulder. The
-  // physical chain's M11 is ~6x the paper's 0.054 (DESIGN.md).
+  // physical chain's M11 is ~6x the paper's 0.054 (docs/pera_models.md).
   const Matrix m0 = model->mass_matrix(Vector::Zero(3));
   const double m11 = 0.00015809996831147062 + 0.02068709620058566 + 2.9 * std::pow(0.32 / 3.0, 2) +
                      0.027563624779502627 + 1.0 * std::pow(0.32 + 0.48 / 3.0, 2);

@@ -50,6 +50,16 @@ struct Override {
 /// Loads and validates the scenario in `path` with `overrides` applied in order.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
+/// A scenario key and its default as text ("" where it has none: required, or computed from
+/// other values). The table is the loader's list of keys: the readers accept no other (outside
+/// output.snapshots, whose keys are the renderer's, and the paper model's parameters), and a test
+/// holds the README's key table to it. Defaults come from the spec's initialisers.
+struct ScenarioKey {
+  std::string path;
+  std::string default_value;
+};
+const std::vector<ScenarioKey>& scenario_keys();
+
 /// The build stage: constructs the plant, the controller and the trajectory once, as a run
 /// would. Throws ScenarioError (naming the scenario file) for what a constructor rejects.
 void check_builds(const Scenario& scenario);

@@ -14,7 +14,7 @@ namespace pera::app {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec);
 
-/// The forearm length L2 that defines the circle (DESIGN.md) [m]: the paper's L2, or for a URDF
+/// The forearm length L2 that defines the circle (docs/pera_models.md) [m]: the paper's L2, or for a URDF
 /// the distance from the last joint to the farthest frame riding on the last body (the PERA's
 /// tool0); 0 if the URDF has no such frame.
 double forearm_length(const ModelSpec& spec);

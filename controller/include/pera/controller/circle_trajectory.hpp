@@ -1,6 +1,6 @@
 // The paper's desired trajectory: the end-effector on a circle of radius r in a vertical plane,
 //   q_d(t) = [0, A sin(2 pi t / T), pi/2 - A cos(2 pi t / T)],  A = asin(r / L2).
-// (DESIGN.md, "The PERA models"; the paper does not state T, the default is 10 s.)
+// (docs/pera_models.md, "The desired trajectory"; the paper does not state T, the default is 10 s.)
 #pragma once
 
 #include "pera/controller/trajectory.hpp"

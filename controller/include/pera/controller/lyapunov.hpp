@@ -5,7 +5,7 @@
 //   H_d   = 1/2 z^T K_I z                           + 1/2 Pt^T Pt + 1/2 x_c^T K_c x_c,
 //   Pt = Psi^-1(q) (q_dot - q_d_dot).
 //
-// Observed, not guaranteed (DESIGN.md): with the plant equal to the model and no clamping,
+// Observed, not guaranteed (docs/control_law.md, "Lyapunov functions"): with the plant equal to the model and no clamping,
 // H_sat does not increase in continuous time; sampled, it may rise slightly per tick.
 #pragma once
 

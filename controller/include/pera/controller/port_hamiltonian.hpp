@@ -2,7 +2,7 @@
 // matrix J(q, P) from Lie brackets of the columns of Psi, and the feedforward u_ff on a desired
 // trajectory.
 //
-// Conventions (DESIGN.md, "The control law"):
+// Conventions (docs/control_law.md):
 //   Psi(q): lower Cholesky factor of M(q)^-1, so Psi Psi^T = M^-1;
 //   P = Psi^-1 q_dot (= Psi^T p, p = M q_dot);
 //   J_ij(q, P) = -P^T Psi^-1 [Psi_i, Psi_j],  [f, g] = (dg/dq) f - (df/dq) g,

@@ -4,7 +4,7 @@
 //   a = (m1+m2) L1^2,
 //   V = -(m1/3 + m2) g L1 cos q1 + (1/3) m2 g L2 b(q),  b = cos q2 sin q1 sin q3 - cos q1 cos q3.
 //
-// Note (DESIGN.md): this M is not the mass matrix of a rigid chain with these kinematics; it is
+// Note (docs/pera_models.md): this M is not the mass matrix of a rigid chain with these kinematics; it is
 // the model of the paper's simulation section, reproduced exactly. Its Psi depends on q1 only.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Coulomb part regularised so that it is smooth through zero velocity,
 //   tau_f = -(b .* q_dot + F_c .* tanh(q_dot / v_s)).
 // A torque added by the plant, never a solver constraint (btMultiBody ignores a URDF's joint
-// friction and damping; DESIGN.md, "Bullet facts").
+// friction and damping; docs/bullet.md).
 #pragma once
 
 #include "pera/model/types.hpp"

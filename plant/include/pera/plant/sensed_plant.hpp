@@ -5,7 +5,7 @@
 // (positions(), velocities()) is passed through untouched for logging and metrics.
 //
 // Why it matters: a tick of delay makes the error the controller sees stale by about
-// q_d_dot h, which the saturated law amplifies like the sampling misalignment of DESIGN.md.
+// q_d_dot h, which the saturated law amplifies like the sampling misalignment of docs/control_law.md ("Sampling alignment").
 #pragma once
 
 #include <cstdint>
