@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 
@@ -14,6 +16,13 @@ namespace {
 const std::string kRepo = PERA_SOURCE_DIR;
 const std::string kPeraUrdf = kRepo + "/assets/pera/pera.urdf";
 const std::string kData = kRepo + "/tests/data/urdf/";
+
+// geometry.urdf names its meshes package://pera/...: the package search path of
+// docs/robot_files.md, pointed at the assets folder as a user's ROS_PACKAGE_PATH would be.
+const bool kPackagePathSet = [] {
+  setenv("ROS_PACKAGE_PATH", (kRepo + "/assets").c_str(), 1);
+  return true;
+}();
 
 Eigen::Matrix3d ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).matrix(); }
 Eigen::Matrix3d rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
@@ -215,6 +224,32 @@ TEST(RobotDescription, RejectsBadFiles) {
   expect_error(kData + "branched_chain.urdf", "do not form a single serial chain");
   // Not a URDF at all: urdfdom's own reason, on one line.
   expect_error(kRepo + "/assets/pera/README.md", "cannot parse the URDF");
+  // Nonsense that used to be accepted, and a tree walk that used to loop forever.
+  expect_error(kData + "limits_reversed.urdf", "joint 'hinge': lower limit 1 is not below");
+  expect_error(kData + "negative_damping.urdf", "damping and friction must be finite and not");
+  expect_error(kData + "two_parents.urdf", "link 'arm' has two parent joints");
+  // A robot description reads its own files only.
+  expect_error(kData + "mesh_outside_folder.urdf", "is outside the robot's folder");
+  expect_error(kData + "mesh_file_url.urdf", "only paths relative to the URDF and package://");
+  expect_error(kData + "mesh_unknown_package.urdf", "package 'no_such_package' not found");
+}
+
+// The XML parser recurses once per nesting level: 50 000 levels crashed it (stack overflow).
+// The depth is checked on the text before parsing, whatever the size of the stack.
+TEST(RobotDescription, RejectsDeepNestingBeforeParsing) {
+  const std::string path = ::testing::TempDir() + "deep.urdf";
+  {
+    std::ofstream out(path);
+    out << "<robot name=\"deep\">";
+    for (int i = 0; i < 50000; ++i) out << "<a>";
+    for (int i = 0; i < 50000; ++i) out << "</a>";
+    out << "</robot>\n";
+  }
+  expect_error(path, "XML elements nested 50001 deep, more than 256");
+  // The limit is the caller's to raise on purpose; the file then fails for what it is.
+  RobotDescription::Limits shallow;
+  shallow.max_xml_depth = 1;
+  EXPECT_THROW(RobotDescription::load(kPeraUrdf, shallow), DescriptionError);
 }
 
 }  // namespace

@@ -4,9 +4,13 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 
 namespace pera::urdf {
@@ -17,6 +21,14 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const std::string& source, const std::string& message) {
   throw DescriptionError(source + ": " + message);
+}
+
+// A number in a message: shortest round trip, "nan" and "inf" as such (std::to_string gives
+// six decimals, which shows a tiny value as 0.000000).
+std::string number(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
 }
 
 // urdfdom reports why a file does not parse through console_bridge (to stderr), and returns
@@ -32,14 +44,64 @@ class FirstErrorHandler final : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-::urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source) {
+// Element nesting depth of XML text. The parser behind urdfdom (TinyXML2) recurses once per
+// level, so a file of 50 000 nested elements overflows the stack before it can say anything:
+// the depth is checked on the text first. Comments, declarations, CDATA and processing
+// instructions do not nest; self-closing tags open nothing.
+std::size_t xml_depth(const std::string& text) {
+  std::size_t depth = 0, deepest = 0;
+  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1)) {
+    auto skip_to = [&](const char* end) {
+      const std::size_t e = text.find(end, i);
+      i = e == std::string::npos ? text.size() - 1 : e;
+    };
+    if (text.compare(i, 4, "<!--") == 0) {
+      skip_to("-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      skip_to("]]>");
+    } else if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0) {
+      skip_to(">");
+    } else if (text.compare(i, 2, "</") == 0) {
+      if (depth > 0) --depth;
+      skip_to(">");
+    } else {
+      const std::size_t e = text.find('>', i);
+      if (e == std::string::npos) break;
+      if (text[e - 1] != '/') deepest = std::max(deepest, ++depth);
+      i = e;
+    }
+  }
+  return deepest;
+}
+
+std::string read_bounded(const std::string& source, std::size_t max_bytes) {
+  std::ifstream in(source, std::ios::binary);
+  if (!in) fail(source, "cannot open the URDF file");
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes) {
+    fail(source, "larger than " + std::to_string(max_bytes >> 20) +
+                     " MB (RobotDescription::Limits::max_file_bytes)");
+  }
+  return text;
+}
+
+::urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& source,
+                                           const RobotDescription::Limits& limits) {
+  const std::string text = read_bounded(source, limits.max_file_bytes);
+  if (const std::size_t depth = xml_depth(text); depth > limits.max_xml_depth) {
+    fail(source, "XML elements nested " + std::to_string(depth) + " deep, more than " +
+                     std::to_string(limits.max_xml_depth) +
+                     " (RobotDescription::Limits::max_xml_depth)");
+  }
   static std::mutex mutex;
   const std::lock_guard lock(mutex);
   FirstErrorHandler handler;
   console_bridge::useOutputHandler(&handler);
   ::urdf::ModelInterfaceSharedPtr model;
   try {
-    model = ::urdf::parseURDFFile(source);
+    model = ::urdf::parseURDF(text);
   } catch (const std::exception& e) {
     handler.first_error = e.what();
   }
@@ -54,6 +116,25 @@ class FirstErrorHandler final : public console_bridge::OutputHandler {
   return model;
 }
 
+// Each link has at most one parent joint and the joints form a tree from one root: checked on
+// the joint list before any walk (a link with two parents makes the tree walk loop forever).
+void check_link_tree(const std::string& source, const ::urdf::ModelInterface& model,
+                     const RobotDescription::Limits& limits) {
+  if (model.links_.size() > limits.max_links) {
+    fail(source, "the robot has " + std::to_string(model.links_.size()) + " links, more than " +
+                     std::to_string(limits.max_links) + " (RobotDescription::Limits::max_links)");
+  }
+  std::map<std::string, std::string> parent_joint;  // child link -> joint
+  for (const auto& [name, joint] : model.joints_) {
+    if (!joint) continue;
+    const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
+    if (!inserted) {
+      fail(source, "link '" + joint->child_link_name + "' has two parent joints ('" + it->second +
+                       "' and '" + name + "'): a URDF is a tree");
+    }
+  }
+}
+
 Eigen::Isometry3d to_isometry(const ::urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() =
@@ -64,15 +145,67 @@ Eigen::Isometry3d to_isometry(const ::urdf::Pose& pose) {
   return t;
 }
 
-std::string resolve_mesh_path(const std::string& source, const std::string& filename) {
-  std::string name = filename;
-  if (name.rfind("file://", 0) == 0) name = name.substr(7);
-  if (name.find("://") != std::string::npos) {
-    fail(source, "mesh '" + filename + "': only file paths (relative to the URDF) are supported");
+bool is_inside(const fs::path& path, const fs::path& folder) {
+  const auto rel = path.lexically_relative(folder);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+// package://NAME/rest (the ROS convention): NAME is looked up in each folder of
+// ROS_PACKAGE_PATH (a folder NAME inside it, or the folder itself when it is called NAME), then
+// among the URDF's own folder and its parents (a URDF inside its package finds it).
+fs::path find_package(const std::string& source, const std::string& name) {
+  std::vector<fs::path> roots;
+  if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+    std::string list = env;
+    for (std::size_t a = 0; a <= list.size();) {
+      const std::size_t b = std::min(list.find(':', a), list.size());
+      if (b > a) roots.emplace_back(list.substr(a, b - a));
+      a = b + 1;
+    }
   }
-  fs::path p(name);
-  if (p.is_relative()) p = fs::path(source).parent_path() / p;
-  return fs::absolute(p).lexically_normal().string();
+  std::error_code ec;
+  for (const fs::path& root : roots) {
+    if (root.filename() == name && fs::is_directory(root, ec)) return root;
+    if (fs::is_directory(root / name, ec)) return root / name;
+  }
+  for (fs::path dir = fs::absolute(source).parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (dir.filename() == name) return dir;
+    if (dir == dir.parent_path()) break;
+  }
+  fail(source, "package '" + name +
+                   "' not found (looked in ROS_PACKAGE_PATH and among the URDF's folders)");
+}
+
+// A mesh path as the URDF writes it: relative to the URDF and inside its folder, or
+// package://NAME/... inside that package. Nothing else (file://, absolute paths, ../ out of
+// the robot's folder): a robot description reads its own files only.
+std::string resolve_mesh_path(const std::string& source, const std::string& filename) {
+  const std::string package = "package://";
+  fs::path folder = fs::absolute(source).parent_path().lexically_normal();
+  fs::path p;
+  if (filename.rfind(package, 0) == 0) {
+    const std::string rest = filename.substr(package.size());
+    const std::size_t slash = rest.find('/');
+    if (slash == std::string::npos || slash == 0) {
+      fail(source, "mesh '" + filename + "': expected package://NAME/path");
+    }
+    folder = find_package(source, rest.substr(0, slash)).lexically_normal();
+    p = folder / rest.substr(slash + 1);
+  } else if (filename.find("://") != std::string::npos) {
+    fail(source, "mesh '" + filename +
+                     "': only paths relative to the URDF and package://NAME/ are supported");
+  } else {
+    if (fs::path(filename).is_absolute()) {
+      fail(source, "mesh '" + filename +
+                       "': an absolute path; give it relative to the URDF or as package://NAME/");
+    }
+    p = folder / filename;
+  }
+  p = fs::absolute(p).lexically_normal();
+  if (!is_inside(p, folder)) {
+    fail(source, "mesh '" + filename + "' is outside the robot's folder " + folder.string());
+  }
+  return p.string();
 }
 
 Geometry make_geometry(const std::string& source, const std::string& link,
@@ -86,6 +219,9 @@ Geometry make_geometry(const std::string& source, const std::string& link,
       out.shape = Shape::kMesh;
       out.mesh_file = resolve_mesh_path(source, m->filename);
       out.scale = Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z);
+      if (!out.scale.allFinite() || (out.scale.array() == 0.0).any()) {
+        fail(source, "link '" + link + "': mesh scale must be finite and non-zero");
+      }
       // Checked here, read by load_meshes: a description that parses has every file it needs.
       if (!fs::is_regular_file(out.mesh_file))
         fail(source, "mesh file not found: " + out.mesh_file);
@@ -124,16 +260,18 @@ Inertial make_inertial(const std::string& source, const std::string& link,
   out.inertia = frame.linear() * i * frame.linear().transpose();
   if (!(out.mass > 0.0) || !std::isfinite(out.mass)) {
     fail(source,
-         "link '" + link + "': mass must be positive (not " + std::to_string(in.mass) + ")");
+         "link '" + link + "': mass must be positive and finite (not " + number(in.mass) + ")");
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(i);
   const Eigen::Vector3d p = eig.eigenvalues();  // ascending
   // Principal moments of a real body are positive and obey the triangle inequality; the
   // relative slack allows for round-off in a generated file.
+  if (!out.com.allFinite() || !i.allFinite() || !frame.linear().allFinite()) {
+    fail(source, "link '" + link + "': inertial origin and tensor must be finite");
+  }
   if (!(p(0) > 0.0) || p(0) + p(1) < p(2) * (1.0 - 1e-9)) {
     fail(source, "link '" + link + "': inertia tensor is not physical (principal moments " +
-                     std::to_string(p(0)) + ", " + std::to_string(p(1)) + ", " +
-                     std::to_string(p(2)) + ")");
+                     number(p(0)) + ", " + number(p(1)) + ", " + number(p(2)) + ")");
   }
   return out;
 }
@@ -153,10 +291,11 @@ const char* joint_type_name(int type) {
 
 }  // namespace
 
-RobotDescription RobotDescription::load(const std::string& urdf_path) {
+RobotDescription RobotDescription::load(const std::string& urdf_path, const Limits& limits) {
   const std::string& source = urdf_path;
   if (!fs::is_regular_file(urdf_path)) fail(source, "URDF file not found");
-  const ::urdf::ModelInterfaceSharedPtr model = parse_urdf(source);
+  const ::urdf::ModelInterfaceSharedPtr model = parse_urdf(source, limits);
+  check_link_tree(source, *model, limits);
 
   RobotDescription d;
   d.name_ = model->getName();
@@ -164,9 +303,14 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
 
   // Links and joints in depth-first order from the root, so that a parent always comes first.
   std::vector<::urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  std::map<std::string, int> index_of;  // link name -> index in d.links_
   while (!stack.empty()) {
     const ::urdf::LinkConstSharedPtr ul = stack.back();
     stack.pop_back();
+    // Visited once: a cycle that check_link_tree missed still ends the walk.
+    if (!index_of.emplace(ul->name, static_cast<int>(d.links_.size())).second) {
+      fail(source, "link '" + ul->name + "' is reached twice: the links do not form a tree");
+    }
     Link link;
     link.name = ul->name;
     if (ul->inertial) link.inertial = make_inertial(source, ul->name, *ul->inertial);
@@ -186,7 +330,7 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
       const ::urdf::Joint& uj = *ul->parent_joint;
       Joint j;
       j.name = uj.name;
-      j.parent_link = d.link_index(uj.parent_link_name);
+      j.parent_link = index_of.at(uj.parent_link_name);
       j.child_link = link_index;
       j.origin = to_isometry(uj.parent_to_joint_origin_transform);
       switch (uj.type) {
@@ -219,18 +363,23 @@ RobotDescription RobotDescription::load(const std::string& urdf_path) {
             j.lower = uj.limits->lower;
             j.upper = uj.limits->upper;
             if (!(j.lower <= j.upper)) {
-              fail(source, "joint '" + uj.name + "': lower limit " + std::to_string(j.lower) +
-                               " is not below the upper limit " + std::to_string(j.upper));
+              fail(source, "joint '" + uj.name + "': lower limit " + number(j.lower) +
+                               " is not below the upper limit " + number(j.upper));
             }
           }
         }
         if (!(j.effort_limit > 0.0)) {
           fail(source, "joint '" + uj.name + "': effort limit must be positive (not " +
-                           std::to_string(j.effort_limit) + ")");
+                           number(j.effort_limit) + ")");
         }
         if (uj.dynamics) {
           j.damping = uj.dynamics->damping;
           j.friction = uj.dynamics->friction;
+          if (!(j.damping >= 0.0 && j.friction >= 0.0) || !std::isfinite(j.damping) ||
+              !std::isfinite(j.friction)) {
+            fail(source, "joint '" + uj.name +
+                             "': dynamics damping and friction must be finite and not negative");
+          }
         }
       }
       d.links_.push_back(std::move(link));

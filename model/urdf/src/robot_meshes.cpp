@@ -14,6 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Limits on one mesh file, checked before the work: 64 MB and 4 million triangles are far
+// above a robot's visual meshes and below what takes minutes and gigabytes to load.
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{64} << 20;
+constexpr std::size_t kMaxMeshTriangles = 4'000'000;
+
 [[noreturn]] void fail(const std::string& source, const std::string& message) {
   throw DescriptionError(source + ": " + message);
 }
@@ -55,6 +60,12 @@ class MeshBuilder {
 TriangleMesh load_mesh_file(const std::string& source, const std::string& path,
                             const Eigen::Isometry3d& to_link, const Eigen::Vector3d& scale) {
   if (!fs::is_regular_file(path)) fail(source, "mesh file not found: " + path);
+  // Bounded before assimp reads it: a robot's meshes are a few MB (the PERA's: 0.3 MB).
+  std::error_code ec;
+  if (fs::file_size(path, ec) > kMaxMeshFileBytes) {
+    fail(source,
+         "mesh " + path + " is larger than " + std::to_string(kMaxMeshFileBytes >> 20) + " MB");
+  }
   Assimp::Importer importer;
   // PreTransformVertices bakes the file's node transforms (and unit scale) into the vertices;
   // GenNormals only adds normals where the file has none (STL has face normals, so flat facets
@@ -70,9 +81,16 @@ TriangleMesh load_mesh_file(const std::string& source, const std::string& path,
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
+    if (triangles + mesh->mNumFaces > kMaxMeshTriangles) {
+      fail(source,
+           "mesh " + path + " has more than " + std::to_string(kMaxMeshTriangles) + " triangles");
+    }
     std::vector<std::uint32_t> index(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        fail(source, "mesh " + path + " has a vertex that is not finite");
+      }
       const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[v] : aiVector3D(0, 0, 0);
       index[v] = builder.add_vertex({p.x, p.y, p.z}, {n.x, n.y, n.z});
     }

@@ -22,13 +22,13 @@
     <visual>
       <origin xyz="0.1 -0.2 0.3" rpy="0.4 0.1 -0.7"/>
       <geometry>
-        <mesh filename="../../../assets/pera/meshes/forearm.stl" scale="2 0.5 1.5"/>
+        <mesh filename="package://pera/meshes/forearm.stl" scale="2 0.5 1.5"/>
       </geometry>
       <material name="red"/>
     </visual>
     <visual>
       <geometry>
-        <mesh filename="../../../assets/pera/meshes/forearm.stl" scale="-1 1 1"/>
+        <mesh filename="package://pera/meshes/forearm.stl" scale="-1 1 1"/>
       </geometry>
     </visual>
     <collision>

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -100,7 +101,14 @@ class RobotDescription {
   /// file, a missing mesh file, an unsupported joint type (prismatic, floating, planar), a
   /// moving link without inertial, a tree that is not a single serial chain of moving joints
   /// from a fixed root.
-  static RobotDescription load(const std::string& urdf_path);
+  /// Bounds on what load() reads, checked before the work they bound; raise them on purpose.
+  struct Limits {
+    std::size_t max_file_bytes = std::size_t{16} << 20;  ///< the URDF file
+    std::size_t max_xml_depth = 256;                     ///< element nesting (the parser recurses)
+    std::size_t max_links = 4096;
+  };
+  static RobotDescription load(const std::string& urdf_path, const Limits& limits);
+  static RobotDescription load(const std::string& urdf_path) { return load(urdf_path, Limits{}); }
 
   /// True once load_meshes() filled in the triangles.
   bool meshes_loaded() const { return meshes_loaded_; }

@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<!-- A mesh path that leaves the robot's folder. -->
+<robot name="missing_mesh">
+  <link name="base"/>
+  <joint name="hinge" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <origin xyz="0 0 -0.2" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="5" velocity="2"/>
+  </joint>
+  <link name="arm">
+    <inertial>
+      <origin xyz="0 0 -0.1" rpy="0 0 0"/>
+      <mass value="1.0"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.001"/>
+    </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="../../../../etc/passwd"/>
+      </geometry>
+    </visual>
+  </link>
+</robot>
