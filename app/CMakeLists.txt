@@ -1,22 +1,39 @@
+# The pera executable and the renderer module it loads live in one folder.
+set(PERA_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+add_subdirectory(recording)
+add_subdirectory(render)
+
 # pera_app: scenarios, the runner, recording. The pera command is a thin CLI over it, so that
 # tests and benchmarks call the same library.
 add_library(pera_app
-  src/recorded_table.cpp
   src/run_metrics.cpp
   src/run_figures.cpp
   src/run_output.cpp
   src/runner.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
-  src/trajectory_csv.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf yaml-cpp
-  PRIVATE pera_warnings)
+target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording
+  pera_picture_settings yaml-cpp PRIVATE pera_warnings)
 # tools/plot_run.py draws the figures of a run (run_figures.cpp).
 target_compile_definitions(pera_app PRIVATE PERA_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
-add_subdirectory(render)
+# The pictures side of the command: what a scenario's pictures show, `pera render`, and loading
+# the renderer module (dlopen) when pictures are asked for. It does not link the renderer.
+add_library(pera_pictures
+  src/picture_choices.cpp
+  src/render_command.cpp
+  src/renderer_loader.cpp
+  src/run_pictures.cpp
+)
+target_link_libraries(pera_pictures PUBLIC pera_app PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
+# The PERA's URDF and meshes are read from this source tree.
+target_compile_definitions(pera_pictures PRIVATE PERA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(pera src/main.cpp)
-target_link_libraries(pera PRIVATE pera_app pera_render pera_warnings)
+target_link_libraries(pera PRIVATE pera_pictures pera_warnings)
+set_target_properties(pera PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PERA_EXE_DIR})
+# Built with pera, so that `pera run` with snapshots works out of the build tree.
+add_dependencies(pera pera_render_plugin)

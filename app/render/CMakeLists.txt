@@ -1,13 +1,26 @@
-# pera_render: off-screen pictures of runs (OSMesa/llvmpipe, no display, no GPU), text with
+# The renderer: off-screen pictures of runs (OSMesa/llvmpipe, no display, no GPU), text with
 # FreeType. Only osmesa is linked for OpenGL: libGL or libOpenGL in the link line would take the
 # GL symbols and make every call a silent no-op (DESIGN.md, "OSMesa facts").
+#   pera_picture_settings  header-only plain data: the picture settings, the style, the list
+#                          of snapshots, the plugin's table; what the scenario and the pera
+#                          command use without linking the renderer.
+#   pera_render            the renderer (static, position-independent): on the URDF meshes
+#                          and a recorded table only, no pera_app, no Bullet. Tests link it.
+#   pera_render_plugin     pera_render as a module (pera_render.so) that the pera command
+#                          dlopens when a run asks for pictures: a run that draws nothing does
+#                          not pay for linking OSMesa and LLVM. Built next to the pera
+#                          executable (PERA_EXE_DIR), where the command looks first.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(pera_render
+add_library(pera_picture_settings INTERFACE)
+target_include_directories(pera_picture_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen pera_recording pera_urdf)
+
+add_library(pera_render STATIC
   src/camera.cpp
   src/end_effector_paths.cpp
   src/font_locator.cpp
@@ -15,9 +28,7 @@ add_library(pera_render
   src/line_geometry.cpp
   src/offscreen_context.cpp
   src/png_writer.cpp
-  src/render_command.cpp
   src/run_picture.cpp
-  src/run_pictures.cpp
   src/run_rendering.cpp
   src/scene_renderer.cpp
   src/shader_program.cpp
@@ -26,7 +37,26 @@ add_library(pera_render
 target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # osmesa is PUBLIC: its header is part of offscreen_context.hpp.
 target_link_libraries(pera_render
-  PUBLIC pera_app pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
+  PUBLIC pera_picture_settings pera_recording pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
   PRIVATE PNG::PNG Freetype::Freetype pera_warnings)
-# The PERA's URDF and meshes are read from this source tree.
-target_compile_definitions(pera_render PRIVATE PERA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# Everything linked into the module must be position-independent. For the model libraries the
+# pera command also links, -fno-semantic-interposition keeps GCC inlining and calling them
+# directly as it does without -fPIC (nothing interposes symbols of a static library).
+set_target_properties(pera_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(lib pera_model pera_urdf pera_urdf_meshes)
+  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
+  endif()
+endforeach()
+
+add_library(pera_render_plugin MODULE src/renderer_plugin.cpp)
+target_link_libraries(pera_render_plugin PRIVATE pera_render pera_warnings)
+# One exported symbol (the entry point): the static libraries' symbols stay inside, which keeps
+# the module's dynamic symbol table, and its load time, small.
+target_link_options(pera_render_plugin PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(pera_render_plugin PROPERTIES
+  PREFIX "" OUTPUT_NAME pera_render
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PERA_EXE_DIR})

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "pera/app/render_command.hpp"
 #include "pera/app/run_output.hpp"
+#include "pera/app/run_pictures.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
-#include "pera/render/render_command.hpp"
-#include "pera/render/run_pictures.hpp"
 
 namespace {
 
@@ -134,11 +134,27 @@ void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
   std::printf("  outputs:                 %s/\n", dir.c_str());
 }
 
+// The snapshots and figures of a written run folder; the renderer is loaded only if the
+// scenario asks for snapshots. Returns false when they were asked for and not written.
+bool make_pictures(const pera::app::Scenario& scenario, const pera::app::Result& result,
+                   bool quiet) {
+  const pera::app::RunPicturesReport pictures =
+      pera::app::make_run_pictures(scenario.output_dir, scenario, result.trajectory);
+  for (const std::string& line : pictures.lines) {
+    if (pictures.failed) {
+      std::cerr << "pera: " << line << "\n";
+    } else if (!quiet) {
+      std::cout << "  " << line << "\n";
+    }
+  }
+  return !pictures.failed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "render") {
-    return pera::render::render_command(std::vector<std::string>(argv + 2, argv + argc));
+    return pera::app::render_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   Args args;
   std::string usage_error;
@@ -185,17 +201,9 @@ int main(int argc, char** argv) {
     return kOutputError;
   }
   if (!args.quiet) print_summary(scenario, result, scenario.output_dir);
-  const pera::render::RunPicturesReport pictures =
-      pera::render::make_run_pictures(scenario.output_dir, scenario, result.trajectory);
-  for (const std::string& line : pictures.lines) {
-    if (pictures.failed) {
-      std::cerr << "pera: " << line << "\n";
-    } else if (!args.quiet) {
-      std::cout << "  " << line << "\n";
-    }
-  }
+  const bool pictures_written = make_pictures(scenario, result, args.quiet);
   // A run that failed numerically says so below with its own exit code; pictures are extra.
-  if (pictures.failed && result.status.completed) return kOutputError;
+  if (!pictures_written && result.status.completed) return kOutputError;
   if (!result.status.completed) {
     std::cerr << "pera: " << scenario.name << ": run stopped at t = "
               << (result.status.failure_time ? *result.status.failure_time : 0.0)

@@ -6,6 +6,7 @@ find_package(PNG REQUIRED)
 add_executable(render_tests
   camera_test.cpp
   figures_test.cpp
+  lazy_renderer_test.cpp
   offscreen_render_test.cpp
   png_writer_test.cpp
   run_picture_test.cpp
@@ -16,7 +17,10 @@ target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG GTest::
                       GTest::gtest_main pera_warnings)
 target_compile_definitions(render_tests PRIVATE
   PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  PERA_BINARY="$<TARGET_FILE:pera>")
+# Some tests run the pera command, which loads the renderer module it is built with.
+add_dependencies(render_tests pera)
 gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES TIMEOUT 900
                      ENVIRONMENT "${PERA_TEST_ENVIRONMENT}"
@@ -25,6 +29,7 @@ gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 if(PERA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE pera_render pera_app benchmark::benchmark pera_warnings)
+  target_link_libraries(render_bench PRIVATE pera_render pera_pictures benchmark::benchmark
+                        pera_warnings)
   target_compile_definitions(render_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

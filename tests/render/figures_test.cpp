@@ -1,14 +1,12 @@
 // `pera run` of the paper scenario gives its figures (joints, errors, torques) and snapshots:
-// non-empty PNGs of the expected size.
+// non-empty PNGs of the expected size. Through the command, so that the renderer module is
+// found and loaded as a user's run loads it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "cli_support.hpp"
 #include "pera/app/run_figures.hpp"
-#include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
-#include "pera/app/scenario_loader.hpp"
-#include "pera/render/run_pictures.hpp"
 #include "render_test_support.hpp"
 
 namespace pera::render {
@@ -23,13 +21,11 @@ TEST(RunPictures, PaperScenarioGetsFiguresAndSnapshots) {
   const std::filesystem::path dir =
       std::filesystem::path(PERA_TEST_OUTPUT_DIR) / "paper_simulation_pictures";
   std::filesystem::remove_all(dir);
-  const app::Scenario scenario =
-      app::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml");
-  const app::Result result = app::run_scenario(scenario);
-  ASSERT_TRUE(result.status.completed);
-  app::write_run_folder(dir.string(), scenario, result);
-  const RunPicturesReport report = make_run_pictures(dir.string(), scenario, result.trajectory);
-  ASSERT_FALSE(report.failed) << report.lines.front();
+  const testing::Outcome o =
+      testing::run_command(std::string(PERA_BINARY) + " run " + PERA_SOURCE_DIR +
+                               "/configs/paper_simulation.yaml" + " --quiet --out " + dir.string(),
+                           dir.string() + ".streams");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
   for (const char* name : {"joints.png", "errors.png", "torques.png"}) {
     const auto path = dir / "figures" / name;
     ASSERT_TRUE(std::filesystem::exists(path)) << path;

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "pera/app/picture_choices.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/render/png_writer.hpp"
@@ -25,7 +26,7 @@ struct PaperRun {
       : scenario(
             app::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml")),
         result(app::run_scenario(scenario)),
-        robot(urdf::load_meshes(urdf::RobotDescription::load(render::default_robot_urdf()))) {}
+        robot(urdf::load_meshes(urdf::RobotDescription::load(app::default_robot_urdf()))) {}
 };
 
 PaperRun& paper_run() {
@@ -37,7 +38,7 @@ void BM_RenderFrame(benchmark::State& state, const char* view) {
   unsetenv("DISPLAY");
   PaperRun& run = paper_run();
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
-                             render::picture_style_for(run.scenario));
+                             app::picture_style_for(run.scenario));
   const render::Camera camera = picture.camera(view, run.scenario.snapshots);
   render::Image image;
   picture.render(0.0, camera, {}, "warm-up", image);  // compiles the shaders (~160 ms once)
@@ -55,7 +56,7 @@ void BM_EncodePng(benchmark::State& state) {
   unsetenv("DISPLAY");
   PaperRun& run = paper_run();
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
-                             render::picture_style_for(run.scenario));
+                             app::picture_style_for(run.scenario));
   render::Image image;
   picture.render(30.0, picture.camera("3d", run.scenario.snapshots), {}, "paper_simulation", image);
   std::size_t bytes = 0;

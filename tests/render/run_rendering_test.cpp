@@ -38,14 +38,20 @@ std::vector<std::string> files_in(const fs::path& dir) {
   return names;
 }
 
+// The renderer takes plain data: the scenario only gives the settings here.
+RunToDraw run_of(const app::Scenario& s, const fs::path& dir) {
+  return {dir.string(), s.name, s.snapshots, PictureStyle{}};
+}
+
 TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
   testing::forget_display();
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_snapshots";
   fs::remove_all(dir);
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
   const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   const RenderTiming t =
-      render_snapshots(dir.string(), s, table, snapshot_requests(s.snapshots, 2.0));
+      render_snapshots(run_of(s, dir), table, robot, snapshot_requests(s.snapshots, 2.0));
   EXPECT_EQ(t.pictures, 2);
   EXPECT_EQ(files_in(dir / "snapshots"),
             (std::vector<std::string>{"side_final.png", "side_t0000.500.png"}));
@@ -58,7 +64,8 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   fs::remove_all(dir);
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
   const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
-  const RenderTiming t = render_frames(dir.string(), s, table, 5.0, "3d");
+  const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
+  const RenderTiming t = render_frames(run_of(s, dir), table, robot, 5.0, "3d");
   // 0, 0.2, ..., 2.0 s: 11 frames.
   EXPECT_EQ(t.pictures, 11);
   const std::vector<std::string> names = files_in(dir / "frames");
@@ -67,7 +74,7 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   EXPECT_EQ(names.back(), "frame_00010.png");
   for (const auto& n : names)
     EXPECT_EQ(testing::png_size(dir / "frames" / n), std::make_pair(320u, 180u));
-  EXPECT_THROW(render_frames(dir.string(), s, table, 0.0, "3d"), std::invalid_argument);
+  EXPECT_THROW(render_frames(run_of(s, dir), table, robot, 0.0, "3d"), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "pera/app/run_output.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
-#include "pera/render/run_rendering.hpp"
+#include "pera/render/snapshot_requests.hpp"
 
 namespace pera::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "pera/app/run_output.hpp"
+#include "pera/app/atomic_file.hpp"
 
 namespace pera::render {
 

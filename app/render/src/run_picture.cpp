@@ -76,7 +76,7 @@ RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedT
   floor_z_ = std::floor((lowest - 0.05) / style_.grid_spacing) * style_.grid_spacing;
 }
 
-Camera RunPicture::camera(const std::string& view, const app::SnapshotSpec& spec) const {
+Camera RunPicture::camera(const std::string& view, const SnapshotSpec& spec) const {
   if (view == "3d") return frame_3d_view(spec.camera_3d, content_, spec.width, spec.height);
   if (view == "side") {
     // The circle of the paper lies close to a plane x = const; its fitted normal is the side

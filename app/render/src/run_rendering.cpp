@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "pera/render/png_writer.hpp"
+#include "pera/render/run_picture.hpp"
 
 namespace pera::render {
 
@@ -33,8 +34,8 @@ std::filesystem::path make_folder(const std::string& run_dir, const char* name) 
   return dir;
 }
 
-std::string title_for(const app::Scenario& scenario, const std::string& view) {
-  return scenario.name + " - " + (view == "3d" ? std::string("3D view") : std::string("side view"));
+std::string title_for(const RunToDraw& run, const std::string& view) {
+  return run.title + " - " + (view == "3d" ? std::string("3D view") : std::string("side view"));
 }
 
 // Hands finished frames from the render thread to the encoder thread: at most one frame
@@ -85,64 +86,21 @@ class FrameQueue {
 
 }  // namespace
 
-std::string default_robot_urdf() { return std::string(PERA_ASSETS_DIR) + "/pera/pera.urdf"; }
-
-std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const app::Scenario& scenario) {
-  // The scenario's description is parsed only; drawing needs its triangles.
-  const auto& parsed = scenario.plant.model.description;
-  return std::make_shared<const urdf::RobotDescription>(
-      urdf::load_meshes(parsed ? *parsed : urdf::RobotDescription::load(default_robot_urdf())));
-}
-
-PictureStyle picture_style_for(const app::Scenario& scenario) {
-  PictureStyle style;
-  if (scenario.trajectory.type == "circle") style.dash_period_s = scenario.trajectory.period / 40.0;
-  style.plane_fit_from_s = scenario.trajectory.approach_duration;
-  return style;
-}
-
-std::vector<SnapshotRequest> snapshot_requests(const app::SnapshotSpec& spec, double end_time) {
-  std::vector<double> times = spec.times;
-  if (spec.every > 0.0) {
-    // k * every rather than a running sum, so that the times are what the user wrote.
-    for (long k = 0; static_cast<double>(k) * spec.every <= end_time + 1e-9; ++k) {
-      times.push_back(static_cast<double>(k) * spec.every);
-    }
-  }
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end(),
-                          [](double a, double b) { return std::abs(a - b) < 1e-9; }),
-              times.end());
-  std::vector<SnapshotRequest> out;
-  for (double t : times) {
-    if (t > end_time + 1e-9) continue;  // a run that stopped early has no picture after its end
-    for (const std::string& view : spec.views) {
-      char name[64];
-      std::snprintf(name, sizeof name, "%s_t%08.3f.png", view.c_str(), t);
-      out.push_back({t, view, name});
-    }
-  }
-  if (spec.final) {
-    for (const std::string& view : spec.views) out.push_back({end_time, view, view + "_final.png"});
-  }
-  return out;
-}
-
-RenderTiming render_snapshots(const std::string& run_dir, const app::Scenario& scenario,
-                              const app::RecordedTable& table,
+RenderTiming render_snapshots(const RunToDraw& run, const app::RecordedTable& table,
+                              const urdf::RobotDescription& robot,
                               const std::vector<SnapshotRequest>& requests) {
   const auto start = Clock::now();
   RenderTiming timing;
   if (requests.empty()) return timing;
-  const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
-  RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
-                     picture_style_for(scenario));
-  const std::filesystem::path dir = make_folder(run_dir, "snapshots");
+  // The description is parsed only; drawing needs its triangles.
+  const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
+  RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
+  const std::filesystem::path dir = make_folder(run.run_dir, "snapshots");
   Image image;
   for (const SnapshotRequest& r : requests) {
     const auto t0 = Clock::now();
-    picture.render(r.time, picture.camera(r.view, scenario.snapshots), PictureLayers{},
-                   title_for(scenario, r.view), image);
+    picture.render(r.time, picture.camera(r.view, run.settings), PictureLayers{},
+                   title_for(run, r.view), image);
     const auto t1 = Clock::now();
     write_png((dir / r.file).string(), image);
     timing.render_s += std::chrono::duration<double>(t1 - t0).count();
@@ -153,19 +111,20 @@ RenderTiming render_snapshots(const std::string& run_dir, const app::Scenario& s
   return timing;
 }
 
-RenderTiming render_frames(const std::string& run_dir, const app::Scenario& scenario,
-                           const app::RecordedTable& table, double fps, const std::string& view) {
+RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table,
+                           const urdf::RobotDescription& robot, double fps,
+                           const std::string& view) {
   if (!(fps > 0.0 && fps <= 1000.0)) {
     throw std::invalid_argument("frames per second must be in (0, 1000]");
   }
   const auto start = Clock::now();
-  const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
-  RunPicture picture(*robot, table, scenario.snapshots.width, scenario.snapshots.height,
-                     picture_style_for(scenario));
+  // The description is parsed only; drawing needs its triangles.
+  const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
+  RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
   // One camera for the whole sequence (framed on the whole run), so the picture does not jump.
-  const Camera camera = picture.camera(view, scenario.snapshots);
-  const std::filesystem::path dir = make_folder(run_dir, "frames");
-  const std::string title = title_for(scenario, view);
+  const Camera camera = picture.camera(view, run.settings);
+  const std::filesystem::path dir = make_folder(run.run_dir, "frames");
+  const std::string title = title_for(run, view);
 
   RenderTiming timing;
   FrameQueue queue;

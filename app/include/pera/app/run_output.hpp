@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "pera/app/atomic_file.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario.hpp"
 
@@ -16,9 +17,6 @@ namespace pera::app {
 std::string format_trajectory_csv(const RecordedTable& table);
 std::string format_summary_yaml(const Scenario& scenario, const Result& result);
 std::string format_timing_yaml(const Scenario& scenario, const Result& result);
-
-/// Writes `content` to `path` through a temporary file and a rename. Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::string& content);
 
 /// Creates the folder if needed and writes the four files. Throws std::runtime_error.
 void write_run_folder(const std::string& dir, const Scenario& scenario, const Result& result);

@@ -14,6 +14,7 @@
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/sensed_plant.hpp"
+#include "pera/render/picture_settings.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::app {
@@ -59,34 +60,10 @@ struct ControllerSpec {
   Vector x_c0;
 };
 
-/// The perspective view (`3d`): an oblique look at the arm; unset values are framed
-/// automatically from the arm and the paths.
-struct Camera3dSpec {
-  std::optional<Eigen::Vector3d> target;  ///< point looked at [m]
-  double azimuth_deg = -140.0;            ///< about z, from +x, of the eye seen from the target
-  double elevation_deg = 20.0;            ///< above the horizontal
-  std::optional<double> distance;         ///< eye to target [m]
-  double fov_deg = 35.0;                  ///< vertical field of view
-};
-
-/// The orthographic view (`side`) along the normal of the desired path's plane.
-struct CameraSideSpec {
-  std::optional<Eigen::Vector3d> target;  ///< centre of the picture [m]
-  std::optional<double> height;           ///< visible height [m]
-};
-
-/// Pictures of the run: at given times, every `every` seconds, and/or at the end with the whole
-/// trace, from each of `views`, written to <run folder>/snapshots/.
-struct SnapshotSpec {
-  std::vector<double> times;  ///< [s]
-  double every = 0.0;         ///< [s], 0: none
-  bool final = true;
-  std::vector<std::string> views{"3d", "side"};
-  int width = 1280;  ///< [px]
-  int height = 720;  ///< [px]
-  Camera3dSpec camera_3d;
-  CameraSideSpec camera_side;
-};
+// The picture settings are the renderer's (plain data, header-only).
+using Camera3dSpec = render::Camera3dSpec;
+using CameraSideSpec = render::CameraSideSpec;
+using SnapshotSpec = render::SnapshotSpec;
 
 struct Scenario {
   std::string name;           ///< from `name:` or the file name

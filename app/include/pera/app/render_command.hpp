@@ -5,10 +5,11 @@
 #include <string>
 #include <vector>
 
-namespace pera::render {
+namespace pera::app {
 
 /// Runs the command on its arguments (those after `render`); returns the process exit code
-/// (0 success, 1 bad arguments or run folder, 3 pictures could not be written).
+/// (0 success, 1 bad arguments or run folder, or no renderer to load; 3 pictures could not be
+/// written).
 int render_command(const std::vector<std::string>& args);
 
-}  // namespace pera::render
+}  // namespace pera::app

@@ -1,4 +1,4 @@
-#include "pera/render/render_command.hpp"
+#include "pera/app/render_command.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -6,13 +6,16 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 
+#include "pera/app/picture_choices.hpp"
+#include "pera/app/renderer_loader.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
-#include "pera/render/run_rendering.hpp"
 
-namespace pera::render {
+namespace pera::app {
 
 namespace {
 
@@ -100,11 +103,11 @@ int render_command(const std::vector<std::string>& args) {
   }
 
   const std::filesystem::path dir(run_dir);
-  app::Scenario scenario;
-  app::RecordedTable table;
+  Scenario scenario;
+  RecordedTable table;
   try {
-    scenario = app::load_scenario((dir / "scenario.yaml").string());
-    table = app::read_trajectory_csv((dir / "trajectory.csv").string());
+    scenario = load_scenario((dir / "scenario.yaml").string());
+    table = read_trajectory_csv((dir / "trajectory.csv").string());
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kBadInput;
@@ -114,9 +117,15 @@ int render_command(const std::vector<std::string>& args) {
     return kBadInput;
   }
   try {
+    // The renderer is loaded only now, once the arguments and the run folder are known good.
+    const render::RendererPlugin& plugin = renderer();
+    const render::RunToDraw run = run_to_draw(scenario, run_dir);
+    const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
     if (fps) {
-      const RenderTiming t =
-          render_frames(run_dir, scenario, table, *fps, view.empty() ? "3d" : view);
+      const render::RenderOutcome out =
+          plugin.render_frames(run, table, *robot, *fps, view.empty() ? "3d" : view);
+      if (!out.error.empty()) throw std::runtime_error(out.error);
+      const render::RenderTiming& t = out.timing;
       std::printf(
           "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
           "encoding on a second thread)\n",
@@ -124,7 +133,7 @@ int render_command(const std::vector<std::string>& args) {
           1e3 * t.encode_s / t.pictures);
       return kOk;
     }
-    app::SnapshotSpec spec = scenario.snapshots;
+    render::SnapshotSpec spec = scenario.snapshots;
     if (!view.empty()) spec.views = {view};
     const double end = table.at(table.rows() - 1, table.column_index("t_s"));
     if (at) {
@@ -132,15 +141,21 @@ int render_command(const std::vector<std::string>& args) {
       spec.every = 0.0;
       spec.final = false;
     }
-    const RenderTiming t = render_snapshots(run_dir, scenario, table, snapshot_requests(spec, end));
+    const render::RenderOutcome out =
+        plugin.render_snapshots(run, table, *robot, render::snapshot_requests(spec, end));
+    if (!out.error.empty()) throw std::runtime_error(out.error);
+    const render::RenderTiming& t = out.timing;
     std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n", t.pictures,
                 run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
                 1e3 * t.encode_s / std::max(1, t.pictures));
     return kOk;
+  } catch (const RendererLoadError& e) {
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kOutputError;
   }
 }
 
-}  // namespace pera::render
+}  // namespace pera::app

@@ -1,0 +1,31 @@
+// What a scenario's pictures show and how, chosen here from the scenario so that the renderer
+// takes plain data (pera/render/run_to_draw.hpp) and knows nothing of scenarios.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "pera/app/scenario.hpp"
+#include "pera/render/picture_style.hpp"
+#include "pera/render/run_to_draw.hpp"
+#include "pera/urdf/robot_description.hpp"
+
+namespace pera::app {
+
+/// The URDF the pictures show when the plant is not a URDF robot: the PERA's
+/// (assets/pera/pera.urdf of this source tree), whose kinematics are the paper model's
+/// (DESIGN.md, "The PERA models").
+std::string default_robot_urdf();
+
+/// The robot a scenario's pictures show, parsed (the renderer loads its meshes): the plant's
+/// URDF robot if it has one, else the PERA.
+std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const Scenario& scenario);
+
+/// The picture style for a scenario: for a circle, dashes that divide its period (40 a lap),
+/// so the laps overlay dash on dash; the side view's plane fitted after the approach phase.
+render::PictureStyle picture_style_for(const Scenario& scenario);
+
+/// Everything the renderer needs of a scenario besides the table and the robot.
+render::RunToDraw run_to_draw(const Scenario& scenario, const std::string& run_dir);
+
+}  // namespace pera::app
