@@ -27,8 +27,8 @@ const render::RendererPlugin& load_renderer_plugin(const std::vector<std::string
   }
   if (path.empty()) {
     std::string places;
-    for (const std::string& c : candidates) places += (places.empty() ? "" : " nor ") + c;
-    throw RendererLoadError("cannot load the renderer: found neither " + places);
+    for (const std::string& c : candidates) places += (places.empty() ? "" : ", ") + c;
+    throw RendererLoadError("cannot load the renderer: not found at " + places);
   }
   // Never closed: Mesa keeps threads and atexit handlers that must outlive main.
   void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
