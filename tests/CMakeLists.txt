@@ -25,6 +25,10 @@ pera_test(controller_tests
   controller/port_hamiltonian_test.cpp
   controller/trajectory_test.cpp
 )
+# Its own executable: it replaces the global operator new/delete to count allocations.
+pera_test(controller_fault_tests
+  controller/controller_faults_test.cpp
+)
 pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/robot_description_test.cpp
@@ -47,6 +51,11 @@ if(PERA_BUILD_BENCHMARKS)
   add_executable(pera_bench benchmarks/pera_bench.cpp)
   target_link_libraries(pera_bench PRIVATE pera_app benchmark::benchmark pera_warnings)
   target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Worst-case and tail latency of one controller update: a plain program (percentiles of
+  # individually timed calls, which Google Benchmark's averages do not give).
+  add_executable(controller_latency benchmarks/controller_latency.cpp)
+  target_link_libraries(controller_latency PRIVATE pera_app pera_warnings)
+  target_compile_definitions(controller_latency PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The renderer (its own folder: headless GL tests with their LeakSanitizer suppressions).

@@ -70,6 +70,11 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
     const double t = static_cast<double>(k) * h;
     const Vector q_measured = plant.measured_positions();
     const control::ControlOutput& out = controller.update(t, q_measured);
+    if (control::is_fault(out.status)) {
+      result.status = {false, std::string("controller fault: ") + control::to_string(out.status),
+                       t};
+      break;
+    }
     if (!out.command.allFinite()) {
       result.status = {false, "the controller's command is not finite", t};
       break;

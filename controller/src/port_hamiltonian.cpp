@@ -1,5 +1,7 @@
 #include "pera/controller/port_hamiltonian.hpp"
 
+#include <stdexcept>
+
 #include "pera/controller/cholesky.hpp"
 
 namespace pera::control {
@@ -13,11 +15,12 @@ Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot) {
          q_dot;
 }
 
-PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
+bool try_psi_derivatives(const RobotModel& model, const Vector& q, PsiDerivatives& d) {
   const int n = model.dof();
-  const AutoDiffMatrix w =
-      reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)));
-  PsiDerivatives d;
+  AutoDiffMatrix w;
+  if (!try_reversed_cholesky_lower<AutoDiff>(model.mass_matrix_autodiff(seed_autodiff(q)), w)) {
+    return false;
+  }
   d.psi_inverse.resize(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) d.psi_inverse(i, j) = w(i, j).value();
@@ -33,6 +36,12 @@ PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
         dw(i, j) = der.size() > 0 ? der(k) : 0.0;
       }
   }
+  return true;
+}
+
+PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q) {
+  PsiDerivatives d;
+  if (!try_psi_derivatives(model, q, d)) throw std::domain_error("matrix is not positive definite");
   return d;
 }
 
@@ -76,9 +85,10 @@ Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum) {
   return a.transpose() - a;
 }
 
-Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
-                          const Vector& q_d_ddot) {
-  const PsiDerivatives d = psi_derivatives(model, q_d);
+std::optional<Vector> try_feedforward_torque(const RobotModel& model, const Vector& q_d,
+                                             const Vector& q_d_dot, const Vector& q_d_ddot) {
+  PsiDerivatives d;
+  if (!try_psi_derivatives(model, q_d, d)) return std::nullopt;
   const Eigen::Index n = q_d.size();
   const Vector momentum = d.psi_inverse * q_d_dot;
   // d/dt (Psi^-1(q_d) q_d_dot) = (sum_k d(Psi^-1)/dq_k q_d_dot_k) q_d_dot + Psi^-1 q_d_ddot.
@@ -88,7 +98,14 @@ Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vect
   }
   const Vector momentum_dot = dpsi_inverse_dt * q_d_dot + d.psi_inverse * q_d_ddot;
   const Matrix j = gyroscopic_matrix(d, momentum);
-  return d.psi_inverse.transpose() * (momentum_dot - j * momentum);
+  return Vector(d.psi_inverse.transpose() * (momentum_dot - j * momentum));
+}
+
+Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
+                          const Vector& q_d_ddot) {
+  std::optional<Vector> u = try_feedforward_torque(model, q_d, q_d_dot, q_d_ddot);
+  if (!u) throw std::domain_error("matrix is not positive definite");
+  return *u;
 }
 
 }  // namespace pera::control

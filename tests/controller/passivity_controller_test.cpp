@@ -134,9 +134,13 @@ TEST(PassivityController, RejectsBadConfigurationAndTimeGoingBack) {
   EXPECT_THROW(PassivityController(model, hold, g, pera_limits(), Vector::Zero(3)),
                std::invalid_argument);
   PassivityController c(model, hold, paper_gains(), pera_limits(), Vector::Zero(3));
+  // update never throws (real-time contract): bad input is a latched fault in the status, the
+  // fault tests (controller_faults_test.cpp) check its torque and state.
   c.update(1.0, Vector::Zero(3));
-  EXPECT_THROW(c.update(0.5, Vector::Zero(3)), std::invalid_argument);
-  EXPECT_THROW(c.update(2.0, Vector::Zero(2)), std::invalid_argument);
+  EXPECT_EQ(c.update(0.5, Vector::Zero(3)).status, ControlStatus::kFaultTimeReversed);
+  c.reset();
+  c.update(1.0, Vector::Zero(3));
+  EXPECT_EQ(c.update(2.0, Vector::Zero(2)).status, ControlStatus::kFaultWrongSize);
 }
 
 // Reset brings back the first-tick behaviour exactly (sweeps reuse controllers).

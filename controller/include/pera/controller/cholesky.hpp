@@ -15,17 +15,18 @@ namespace pera::control {
 /// directly from the last column to the first. For A = M(q) this is exactly Psi(q)^-1, since
 /// Psi^-T Psi^-1 = M (DESIGN.md): one factorization gives Psi^-1 and, on AutoDiff scalars, all
 /// its derivatives, with no matrix inverse on the way.
-/// Throws std::domain_error when A is not positive definite.
+/// Returns false (w then unspecified) when A is not positive definite: the form the control path
+/// uses, which must not throw.
 template <typename Scalar>
-MatrixX<Scalar> reversed_cholesky_lower(const MatrixX<Scalar>& a) {
+bool try_reversed_cholesky_lower(const MatrixX<Scalar>& a, MatrixX<Scalar>& w) {
   using std::sqrt;
   const Eigen::Index n = a.rows();
-  MatrixX<Scalar> w = MatrixX<Scalar>::Zero(n, n);
+  w.setZero(n, n);
   // (W^T W)_ij = sum_{k >= j} W_ki W_kj for i <= j, so column j of W only needs rows k > j.
   for (Eigen::Index j = n - 1; j >= 0; --j) {
     Scalar d = a(j, j);
     for (Eigen::Index k = j + 1; k < n; ++k) d -= w(k, j) * w(k, j);
-    if (!(value_of(d) > 0.0)) throw std::domain_error("matrix is not positive definite");
+    if (!(value_of(d) > 0.0)) return false;
     w(j, j) = sqrt(d);
     for (Eigen::Index i = 0; i < j; ++i) {
       Scalar s = a(i, j);
@@ -33,6 +34,16 @@ MatrixX<Scalar> reversed_cholesky_lower(const MatrixX<Scalar>& a) {
       w(j, i) = s / w(j, j);
     }
   }
+  return true;
+}
+
+/// try_reversed_cholesky_lower for callers outside the control path.
+/// Throws std::domain_error when A is not positive definite.
+template <typename Scalar>
+MatrixX<Scalar> reversed_cholesky_lower(const MatrixX<Scalar>& a) {
+  MatrixX<Scalar> w;
+  if (!try_reversed_cholesky_lower(a, w))
+    throw std::domain_error("matrix is not positive definite");
   return w;
 }
 

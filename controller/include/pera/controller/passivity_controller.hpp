@@ -12,9 +12,19 @@
 // following period x_c is integrated with the error e_k = q(t_k) - q_d(t_k) held. Letting q_d
 // move inside the period instead biases z by about q_d_dot h / 2, which the loop amplifies by
 // alpha beta / K_c (0.025 rad instead of 1.8e-4 rad on the PERA's joint 3 at 1 kHz).
+//
+// Real-time contract of update(): noexcept, no allocation, bounded time whatever the gains and
+// the time since the last tick (see integrate_controller_state), and the torque is always
+// finite and within the limits. Bad input (wrong size, NaN/inf in q or t, t going back) or a
+// non-finite result of the law latches a fault: from then on every tick reports the fault kind
+// and applies the safe torque, gravity compensation dV/dq at the latest finite q_measured of the
+// right size (zero torque if there has been none since the last reset), clamped to the limits.
+// The faulting tick leaves the law's state (x_c, last tick time, error) as the last good tick
+// left it. Only reset() clears a fault.
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "pera/controller/controller.hpp"
 #include "pera/controller/robot_model.hpp"
@@ -36,32 +46,58 @@ struct PassivityGains {
   Vector r_c;    ///< [rad^2/(N m s)]: x_c_dot = -R_c (...)
 };
 
+struct PassivityOptions {
+  /// The loop's nominal control period [s] (> 0, finite). Unset (the default): no late-tick
+  /// detection. It is not learnt from the first ticks, since the first gap of a loop that is
+  /// starting up is the one least likely to be nominal; whoever runs the loop knows its period.
+  std::optional<double> nominal_period;
+  /// A tick whose time since the last tick exceeds late_tolerance * nominal_period is reported
+  /// as ControlStatus::kLate (>= 1, finite). The law itself still integrates x_c over the whole
+  /// gap.
+  double late_tolerance = 1.5;
+};
+
 class PassivityController final : public Controller {
  public:
   /// torque_limit: per-joint |u_i| bound [N m] (> 0; +inf for none); x_c0: initial x_c.
   /// Throws std::invalid_argument for missing or mis-sized gains, non-positive gains or limits,
-  /// or a trajectory of another size than the model.
+  /// a trajectory of another size than the model, or invalid options.
   PassivityController(std::shared_ptr<const RobotModel> model,
                       std::shared_ptr<const Trajectory> trajectory, const PassivityGains& gains,
-                      const Vector& torque_limit, const Vector& x_c0);
+                      const Vector& torque_limit, const Vector& x_c0,
+                      const PassivityOptions& options = {});
 
   int dof() const override { return n_; }
   void reset() override;
-  const ControlOutput& update(double t, const Vector& q_measured) override;
+  /// Never throws, never allocates; see the real-time contract above.
+  const ControlOutput& update(double t, const Vector& q_measured) noexcept override;
   Vector internal_state() const override { return x_c_; }
   std::optional<double> lyapunov(const Vector& q, const Vector& q_dot) const override;
 
   const PassivityGains& gains() const { return gains_; }
   const Vector& torque_limit() const { return torque_limit_; }
+  const PassivityOptions& options() const { return options_; }
+  /// The latched fault, or ControlStatus::kOk when there is none.
+  ControlStatus fault() const { return fault_; }
 
  private:
-  double phi(int i, double z) const;
-  void integrate_controller_state(double dt);
+  double phi(int i, double z) const noexcept;
+  double phi_slope(int i, double z) const noexcept;
+  /// x_c of joint i after dt with the error e held; phi0 = phi(e + x).
+  double advance_joint(int i, double x, double e, double phi0, double dt) const noexcept;
+  double rk4_step(int i, double x, double e, double h, double k1_phi) const noexcept;
+  double stiff_advance(int i, double x, double e, double phi0, double dt) const noexcept;
+  /// The root in [lo, hi] of the increasing G(y) = c (y - anchor) + phi(e + y) + K_c y.
+  double solve_increasing(int i, double e, double c, double anchor, double lo, double hi,
+                          double guess) const noexcept;
+  const ControlOutput& enter_fault(ControlStatus kind) noexcept;
+  const ControlOutput& safe_output() noexcept;
 
   std::shared_ptr<const RobotModel> model_;
   std::shared_ptr<const Trajectory> trajectory_;
   PassivityGains gains_;
   Vector torque_limit_;
+  PassivityOptions options_;
   Vector x_c0_;
   int n_;
   Vector rate_bound_;  ///< per joint, an upper bound of |d x_c_dot / d x_c| [1/s]
@@ -72,6 +108,9 @@ class PassivityController final : public Controller {
   double previous_t_ = 0.0;
   TrajectorySample desired_;  ///< q_d at the last tick
   Vector last_phi_;           ///< phi(z) at the last tick
+  ControlStatus fault_ = ControlStatus::kOk;
+  bool has_finite_q_ = false;  ///< a finite q of the right size was seen since the last reset
+  Vector last_finite_q_;       ///< the latest one: where the safe torque compensates gravity
   ControlOutput out_;
 };
 

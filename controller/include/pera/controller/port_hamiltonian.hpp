@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "pera/controller/robot_model.hpp"
 
@@ -33,7 +34,12 @@ Matrix psi(const RobotModel& model, const Vector& q);
 Vector momentum(const RobotModel& model, const Vector& q, const Vector& q_dot);
 
 /// Psi(q), Psi(q)^-1 and the derivatives of Psi^-1 with respect to every joint (exact: AutoDiff).
+/// Throws std::domain_error when M(q) is not positive definite.
 PsiDerivatives psi_derivatives(const RobotModel& model, const Vector& q);
+
+/// psi_derivatives without the exception, for the control path: false (d then unspecified) when
+/// M(q) is not positive definite.
+bool try_psi_derivatives(const RobotModel& model, const Vector& q, PsiDerivatives& d);
 
 /// dPsi/dq_k = -Psi d(Psi^-1)/dq_k Psi.
 Matrix psi_partial(const PsiDerivatives& d, int k);
@@ -45,7 +51,13 @@ Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j);
 Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum);
 
 /// The feedforward torque u_ff of eq. (ud) on the desired trajectory (q_d, q_d_dot, q_d_ddot).
+/// Throws std::domain_error when M(q_d) is not positive definite.
 Vector feedforward_torque(const RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
                           const Vector& q_d_ddot);
+
+/// feedforward_torque without the exception, for the control path: empty when M(q_d) is not
+/// positive definite.
+std::optional<Vector> try_feedforward_torque(const RobotModel& model, const Vector& q_d,
+                                             const Vector& q_d_dot, const Vector& q_d_ddot);
 
 }  // namespace pera::control
