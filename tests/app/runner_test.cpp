@@ -126,6 +126,41 @@ TEST(Runner, NonFiniteStateStopsTheRunAndKeepsTheRecording) {
   EXPECT_EQ(r.trajectory.rows(), 31u);  // t = 0 .. 0.30, all before the failure
 }
 
+// A controller that reports a fault from its fifth tick on, with a finite (safe) torque: the
+// runner must stop on the status, not only on a non-finite command.
+class FaultingController final : public control::Controller {
+ public:
+  int dof() const override { return 2; }
+  void reset() override { ticks_ = 0; }
+  const control::ControlOutput& update(double, const Vector&) override {
+    out_.command = out_.torque = out_.error = Vector::Zero(2);
+    out_.status =
+        ++ticks_ >= 5 ? control::ControlStatus::kFaultTimeReversed : control::ControlStatus::kOk;
+    return out_;
+  }
+  Vector internal_state() const override { return Vector::Zero(2); }
+  std::optional<double> lyapunov(const Vector&, const Vector&) const override {
+    return std::nullopt;
+  }
+
+ private:
+  int ticks_ = 0;
+  control::ControlOutput out_;
+};
+
+TEST(Runner, ControllerFaultStopsTheRun) {
+  ScriptedPlant plant(1e9);
+  FaultingController controller;
+  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const Result r =
+      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
+  EXPECT_FALSE(r.status.completed);
+  ASSERT_TRUE(r.status.failure_time.has_value());
+  EXPECT_NEAR(*r.status.failure_time, 0.04, 1e-12);
+  EXPECT_EQ(r.status.message, "controller fault: time_reversed");
+  EXPECT_EQ(r.trajectory.rows(), 4u);  // t = 0 .. 0.03, before the faulting tick
+}
+
 TEST(Runner, ColumnsCarryUnits) {
   const auto c = trajectory_columns(2);
   EXPECT_EQ(c.front(), "t_s");
