@@ -38,8 +38,8 @@ constexpr double kMaxStepTimesRate = 0.2;
 // gains (45 substeps on joint 1) on the accurate path. 64 substeps of 3 joints cost 768 tanh.
 constexpr int kMaxRk4Substeps = 64;
 
-// Backward-Euler steps over the part of a gap the RK4 substeps do not cover.
-constexpr int kImplicitSteps = 8;
+// Backward-Euler steps of the stiff path's coarse solution (its fine one takes twice as many).
+constexpr int kImplicitSteps = 16;
 
 // Iterations of each safeguarded Newton solve. A step that leaves the bracket is replaced by a
 // bisection, so 64 iterations always end within the bracket; Newton on these smooth increasing
@@ -156,7 +156,7 @@ double PassivityController::advance_joint(int i, double x, double e, double phi0
   // In double: dt * rate may be +inf (a huge gap or gain) or NaN (inf * 0); neither converts to
   // int below, since both fail the comparison.
   const double substeps = std::ceil(dt * rate_bound_(i) / kMaxStepTimesRate);
-  if (!(substeps <= kMaxRk4Substeps)) return stiff_advance(i, x, e, phi0, dt);
+  if (!(substeps <= kMaxRk4Substeps)) return stiff_advance(i, x, e, dt);
   const int steps = std::max(1, static_cast<int>(substeps));
   const double h = dt / steps;
   for (int s = 0; s < steps; ++s) {
@@ -170,57 +170,64 @@ double PassivityController::advance_joint(int i, double x, double e, double phi0
 // or a large R_c): bounded cost whatever dt (+inf included) and the gains.
 //  1. x* by a safeguarded Newton solve of F(x) = phi(e + x) + k x = 0, bracketed by 0 and -e
 //     (F(0) = phi(e) and F(-e) = -k e have opposite signs).
-//  2. kMaxRk4Substeps RK4 substeps of the normal size resolve the start of the gap, where the
-//     fast transient is, with the normal path's accuracy.
-//  3. kImplicitSteps backward-Euler steps cover the rest. Backward Euler is L-stable and, on a
-//     decreasing f, monotone for any h: its y solves G(y) = (y - x_n) / (h r) + phi(e + y) + k y
-//     = 0, G increasing with G(x_n) = F(x_n) and G(x*) = (x* - x_n) / (h r) of opposite signs, so
-//     y lies between x_n and x* (the bracket of its Newton solve). h = +inf gives y = x*.
-// Cost: 1 + kImplicitSteps solves of at most kMaxSolverIterations iterations, plus
-// kMaxRk4Substeps RK4 substeps.
-double PassivityController::stiff_advance(int i, double x, double e, double phi0,
-                                          double dt) const noexcept {
+//  2. Backward Euler over the whole gap, n = kImplicitSteps and 2 n steps, extrapolated
+//     (Richardson: 2 x_2n - x_n cancels the first-order error). Backward Euler is L-stable and,
+//     on a decreasing f, monotone for any h: its y solves G(y) = (y - x_n) / (h r) + F(y) = 0,
+//     G increasing with G(x_n) = F(x_n) and G(x*) = (x* - x_n) / (h r) of opposite signs, so y
+//     lies between x_n and x* (the bracket of its Newton solve); h = +inf gives y = x*. The
+//     extrapolation may step past that interval, so the result is clamped back into it.
+// Measured against a fine RK4 reference (paper gains, gaps 0.07-10 s, errors up to 5 rad): at
+// most 1.6e-4 relative error in x_c, where 16 plain steps were off by 1.9e-2 and RK4 substeps
+// resolving the first 64 h of the gap did not help (2.2e-2, at 15 times the cost).
+// Cost: 1 + 3 kImplicitSteps solves of at most kMaxSolverIterations iterations (one tanh each);
+// measured: 1-2 iterations per solve.
+double PassivityController::stiff_advance(int i, double x, double e, double dt) const noexcept {
   const double r = gains_.r_c(i), k = gains_.k_c(i);
   const double slope0 = phi_slope(i, 0.0);
   // Linearized about z = 0 (exact for the linear law): x* ~ -slope e / (slope + k).
   const double x_star = solve_increasing(i, e, 0.0, 0.0, std::min(0.0, -e), std::max(0.0, -e),
                                          -e * (slope0 / (slope0 + k)));
-  const double x0 = x;
-  double remaining = dt;
-  const double h = kMaxStepTimesRate / rate_bound_(i);
-  if (h > 0.0 && std::isfinite(h)) {
-    for (int s = 0; s < kMaxRk4Substeps; ++s) {
-      x = rk4_step(i, x, e, h, s == 0 ? phi0 : phi(i, e + x));
-    }
-    remaining = dt - kMaxRk4Substeps * h;
-  }
-  if (remaining > 0.0) {
-    const double step = remaining / kImplicitSteps;
-    const double hr = step * r;
+  const double slope_star = phi_slope(i, e + x_star) + k;
+  // n backward-Euler steps of dt / n from x.
+  auto backward_euler = [&](int n) {
+    const double hr = dt / n * r;
     // c = 1 / (h r); a product h r that underflows to 0 means no motion at all.
-    if (hr > 0.0) {
-      const double c = std::isfinite(hr) ? 1.0 / hr : 0.0;
-      const double slope_star = phi_slope(i, e + x_star) + k;
-      for (int s = 0; s < kImplicitSteps; ++s) {
-        // Linearized about x* (exact for the linear law).
-        const double guess = (c * x + slope_star * x_star) / (c + slope_star);
-        x = solve_increasing(i, e, c, x, std::min(x, x_star), std::max(x, x_star), guess);
-      }
+    if (!(hr > 0.0)) return x;
+    const double c = std::isfinite(hr) ? 1.0 / hr : 0.0;
+    double y = x;
+    for (int s = 0; s < n; ++s) {
+      // Linearized about x* (exact for the linear law).
+      const double guess = (c * y + slope_star * x_star) / (c + slope_star);
+      y = solve_increasing(i, e, c, y, std::min(y, x_star), std::max(y, x_star), guess);
     }
-  }
-  // Round-off guard: between the old x and x*.
-  return std::clamp(x, std::min(x0, x_star), std::max(x0, x_star));
+    return y;
+  };
+  const double coarse = backward_euler(kImplicitSteps);
+  const double fine = backward_euler(2 * kImplicitSteps);
+  // Between the old x and x*.
+  return std::clamp(2.0 * fine - coarse, std::min(x, x_star), std::max(x, x_star));
 }
 
 double PassivityController::solve_increasing(int i, double e, double c, double anchor, double lo,
                                              double hi, double guess) const noexcept {
   const double k = gains_.k_c(i);
+  const bool saturated = gains_.shaping == PotentialShaping::kSaturated;
   // Halves first: hi - lo could overflow.
   auto midpoint = [&] { return 0.5 * lo + 0.5 * hi; };
   // NaN fails every comparison, so a NaN guess or Newton step becomes a bisection.
   double y = guess >= lo && guess <= hi ? guess : midpoint();
   for (int it = 0; it < kMaxSolverIterations && lo < hi; ++it) {
-    const double g = c * (y - anchor) + phi(i, e + y) + k * y;
+    // phi and its slope from one tanh: the tanh is the cost of an iteration.
+    double phi_y, slope;
+    if (saturated) {
+      const double th = std::tanh(gains_.beta(i) * (e + y));
+      phi_y = gains_.alpha(i) * th;
+      slope = gains_.alpha(i) * gains_.beta(i) * (1.0 - th * th);
+    } else {
+      phi_y = gains_.k_i(i) * (e + y);
+      slope = gains_.k_i(i);
+    }
+    const double g = c * (y - anchor) + phi_y + k * y;
     if (g == 0.0) return y;
     if (g < 0.0) {
       lo = y;
@@ -229,8 +236,10 @@ double PassivityController::solve_increasing(int i, double e, double c, double a
     } else {
       break;  // NaN (overflowing gains): the bracket's midpoint is as good as any point in it
     }
-    const double next = y - g / (c + phi_slope(i, e + y) + k);
-    if (next == y) return y;
+    const double next = y - g / (c + slope + k);
+    // A Newton step this small means the previous one already converged quadratically: y is
+    // the root to round-off.
+    if (std::abs(next - y) <= 1e-15 * std::abs(y)) return next >= lo && next <= hi ? next : y;
     y = next > lo && next < hi ? next : midpoint();
     if (y == lo || y == hi) return y;  // the bracket is two adjacent doubles
   }

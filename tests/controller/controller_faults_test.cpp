@@ -388,31 +388,43 @@ TEST(ControllerStiffStep, InfiniteGapAndAbsurdGains) {
 
 // A late tick with the paper's gains (1 s gap: joint 1 would need 883 RK4 substeps) takes the
 // stiff path. It stays between x and x* and close to an accurate solution of the held-error
-// ODE: 10^6 explicit midpoint steps (global error ~1e-10).
+// ODE: 10^6 explicit midpoint steps (global error ~1e-10). Two errors: a small one, and one of
+// (1, -2.5, 5) rad, whose tanh saturates for most of the gap (the hard case for the implicit
+// steps).
 TEST(ControllerStiffStep, LateTickWithThePaperGainsStaysAccurate) {
   auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
   const PassivityGains g = paper_gains();
-  const Vector q = vec3(0.02, -0.05, 1.1);
-  for (double gap : {0.2, 1.0, 10.0}) {
-    PassivityController c(paper_model(), hold, g, pera_limits(), Vector::Zero(3));
-    c.update(0.0, q);
-    c.update(gap, q);
-    const Vector e = q - vec3(0.0, 0.0, 1.0);
-    for (int i = 0; i < 3; ++i) {
-      double x = 0.0;
-      const int steps = 1000000;
-      const double h = gap / steps;
-      auto f = [&](double xc) {
-        return -g.r_c(i) * (g.alpha(i) * std::tanh(g.beta(i) * (e(i) + xc)) + g.k_c(i) * xc);
-      };
-      for (int s = 0; s < steps; ++s) x += h * f(x + 0.5 * h * f(x));
-      const double x_star = equilibrium_by_bisection(g.alpha(i), g.beta(i), g.k_c(i), e(i));
-      const double got = c.internal_state()(i);
-      EXPECT_GE(got * (x_star - got), 0.0) << "joint " << i << " gap " << gap;  // x0 = 0
-      // Measured |got - x| / |x*|: stiff path (joints 1 and 3 at every gap, joint 2 at 10 s)
-      // at most 1.2e-7; joint 2 at 0.2 s and 1 s stays on the RK4 path (6 and 30 substeps):
-      // 1.2e-6. 1e-5 gives a margin of 8 over the worst.
-      EXPECT_NEAR(got, x, 1e-5 * std::abs(x_star)) << "joint " << i << " gap " << gap;
+  // Measured |x_c - reference| / |x*|, worst over the gaps and joints: small error 1.2e-6 (joint 2
+  // at 0.2 s, still on the RK4 path: 6 substeps; the stiff path <= 5e-8); saturated error
+  // 1.4e-4 (joint 2 at 10 s). Tolerances: 8x and 7x those.
+  struct Case {
+    Vector q;
+    double tolerance;
+  };
+  for (const Case& run : {Case{vec3(0.02, -0.05, 1.1), 1e-5}, Case{vec3(1.0, -2.5, 6.0), 1e-3}}) {
+    const Vector& q = run.q;
+    for (double gap : {0.2, 1.0, 10.0}) {
+      PassivityController c(paper_model(), hold, g, pera_limits(), Vector::Zero(3));
+      c.update(0.0, q);
+      c.update(gap, q);
+      const Vector e = q - vec3(0.0, 0.0, 1.0);
+      for (int i = 0; i < 3; ++i) {
+        double x = 0.0;
+        const int steps = 1000000;
+        const double h = gap / steps;
+        auto f = [&](double xc) {
+          return -g.r_c(i) * (g.alpha(i) * std::tanh(g.beta(i) * (e(i) + xc)) + g.k_c(i) * xc);
+        };
+        for (int s = 0; s < steps; ++s) x += h * f(x + 0.5 * h * f(x));
+        const double x_star = equilibrium_by_bisection(g.alpha(i), g.beta(i), g.k_c(i), e(i));
+        const double got = c.internal_state()(i);
+        // Between x0 = 0 and x*, up to round-off of x* (measured overshoot past the bisection's x*:
+        // 7e-18, one ulp).
+        const double towards = x_star > 0.0 ? 1.0 : -1.0;
+        EXPECT_GE(got * towards, 0.0) << "joint " << i << " gap " << gap;
+        EXPECT_LE((got - x_star) * towards, 1e-15) << "joint " << i << " gap " << gap;
+        EXPECT_NEAR(got, x, run.tolerance * std::abs(x_star)) << "joint " << i << " gap " << gap;
+      }
     }
   }
 }

@@ -86,7 +86,7 @@ class PassivityController final : public Controller {
   /// x_c of joint i after dt with the error e held; phi0 = phi(e + x).
   double advance_joint(int i, double x, double e, double phi0, double dt) const noexcept;
   double rk4_step(int i, double x, double e, double h, double k1_phi) const noexcept;
-  double stiff_advance(int i, double x, double e, double phi0, double dt) const noexcept;
+  double stiff_advance(int i, double x, double e, double dt) const noexcept;
   /// The root in [lo, hi] of the increasing G(y) = c (y - anchor) + phi(e + y) + K_c y.
   double solve_increasing(int i, double e, double c, double anchor, double lo, double hi,
                           double guess) const noexcept;
