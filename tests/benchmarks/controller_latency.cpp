@@ -78,7 +78,7 @@ void run(const Case& c, std::vector<long>& ns) {
   auto at = [&](double fraction) {
     return ns[std::min(ns.size() - 1, static_cast<std::size_t>(fraction * ns.size()))];
   };
-  std::printf("%-44s %9.2f %9.2f %9.2f   (status %s, checksum %.3g)\n", c.name.c_str(),
+  std::printf("%-48s %9.2f %9.2f %9.2f   (status %s, checksum %.3g)\n", c.name.c_str(),
               at(0.5) * 1e-3, at(0.999) * 1e-3, ns.back() * 1e-3,
               pera::control::to_string(controller.update(kCalls * c.gap, q[0]).status), checksum);
 }
@@ -101,7 +101,7 @@ int main() {
   cases.push_back({"paper model, latched fault (NaN at tick 0)", paper, paper_gains(), 1e-3, true});
 
   std::printf("%d calls of update() per case, times in microseconds\n", static_cast<int>(kCalls));
-  std::printf("%-44s %9s %9s %9s\n", "case", "median", "p99.9", "max");
+  std::printf("%-48s %9s %9s %9s\n", "case", "median", "p99.9", "max");
   std::vector<long> ns(static_cast<std::size_t>(kCalls));
   for (const Case& c : cases) run(c, ns);
   return 0;
