@@ -14,8 +14,9 @@
 // alpha beta / K_c (0.025 rad instead of 1.8e-4 rad on the PERA's joint 3 at 1 kHz).
 //
 // Real-time contract of update(): noexcept, no allocation, bounded time whatever the gains and
-// the time since the last tick (see integrate_controller_state), and the torque is always
-// finite and within the limits. Bad input (wrong size, NaN/inf in q or t, t going back) or a
+// the time since the last tick (the x_c step: advance_joint and stiff_advance in the .cpp; the
+// measured costs: docs/controller_realtime.md), and the torque is always finite and within the
+// limits. Bad input (wrong size, NaN/inf in q or t, t going back) or a
 // non-finite result of the law latches a fault: from then on every tick reports the fault kind
 // and applies the safe torque, gravity compensation dV/dq at the latest finite q_measured of the
 // right size (zero torque if there has been none since the last reset), clamped to the limits.
