@@ -30,6 +30,10 @@ pera_test(model_tests
   model/robot_description_test.cpp
   model/urdf_robot_model_test.cpp
 )
+# Its own executable: it replaces the global operator new/delete to count allocations.
+pera_test(controller_fault_tests
+  controller/controller_faults_test.cpp
+)
 pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/bullet_plant_test.cpp
@@ -65,6 +69,11 @@ if(PERA_BUILD_BENCHMARKS)
   else()
     message(STATUS "MuJoCo not found (libmujoco-dev): the mujoco_yardstick benchmark is not built")
   endif()
+  # Worst-case and tail latency of one controller update: a plain program (percentiles of
+  # individually timed calls, which Google Benchmark's averages do not give).
+  add_executable(controller_latency benchmarks/controller_latency.cpp)
+  target_link_libraries(controller_latency PRIVATE pera_app pera_warnings)
+  target_compile_definitions(controller_latency PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The renderer (its own folder: headless GL tests with their LeakSanitizer suppressions).
