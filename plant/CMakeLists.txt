@@ -10,6 +10,7 @@ find_package(assimp REQUIRED CONFIG)
 add_library(pera_plant
   src/bullet_plant.cpp
   src/joint_friction.cpp
+  src/joint_stops.cpp
   src/model_plant.cpp
   src/robot_description.cpp
   src/sensed_plant.cpp

@@ -29,6 +29,7 @@ pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/robot_description_test.cpp
   plant/bullet_plant_test.cpp
+  plant/joint_stops_test.cpp
   plant/sensed_plant_test.cpp
 )
 pera_test(app_tests

@@ -96,6 +96,12 @@ BulletPlant::BulletPlant(const RobotDescription& description, const BulletPlantO
     effort_limits_ = options_.effort_limits;
   }
   options_.friction.validate(n_);
+  if (options_.joint_limits) {
+    stops_ = options_.joint_stops
+                 ? *options_.joint_stops
+                 : JointStops::from_description(description, options_.physics_step);
+    stops_->validate(n_);
+  }
 
   const std::vector<ChainBody> bodies = description.chain_bodies();
   Bullet& b = *bullet_;
@@ -221,6 +227,7 @@ void BulletPlant::reset(const Vector& q0, const Vector& v0) {
   t_ = 0.0;
   steps_ = 0;
   clamped_steps_ = 0;
+  contacts_.reset(n_);
   applied_ = Vector::Zero(n_);
   read_state();
 }
@@ -253,9 +260,15 @@ void BulletPlant::step(const Vector& u, double dt) {
   clamped_steps_ += clamped ? 1 : 0;
   btMultiBody& body = *bullet_->body;
   const bool friction = options_.friction.active();
+  contacts_.begin_step();
   for (int s = 0; s < steps; ++s) {
     // Bullet clears joint torques after every internal step: add them before each one.
-    const Vector tau = friction ? Vector(applied_ + options_.friction.torque(v_)) : applied_;
+    Vector tau = friction ? Vector(applied_ + options_.friction.torque(v_)) : applied_;
+    if (stops_) {
+      // Inside the limits the stop torque is exactly 0: the sum is bit-identical to none.
+      tau += stops_->torque(q_, v_);
+      contacts_.record(stops_->penetration(q_));
+    }
     for (int i = 0; i < n_; ++i) body.addJointTorque(i, tau(i));
     // maxSubSteps = 0: exactly one internal step of h (the default arguments would run fixed
     // 1/60 s steps and drop the torques of calls that do not tick).
@@ -267,6 +280,7 @@ void BulletPlant::step(const Vector& u, double dt) {
     ++steps_;
     read_state();
   }
+  contacts_.end_step();
   t_ = static_cast<double>(steps_) * h;
 }
 

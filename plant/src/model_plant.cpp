@@ -8,13 +8,15 @@
 
 namespace pera::plant {
 
-ModelPlant::ModelPlant(std::shared_ptr<const EquationsOfMotion> model, double max_substep)
-    : model_(std::move(model)), max_substep_(max_substep) {
+ModelPlant::ModelPlant(std::shared_ptr<const EquationsOfMotion> model, double max_substep,
+                       std::optional<JointStops> stops)
+    : model_(std::move(model)), max_substep_(max_substep), stops_(std::move(stops)) {
   if (!model_) throw std::invalid_argument("model plant: no equations of motion");
   if (!(max_substep_ > 0.0) || !std::isfinite(max_substep_)) {
     throw std::invalid_argument("model plant: substep must be positive (not " +
                                 std::to_string(max_substep_) + ")");
   }
+  if (stops_) stops_->validate(model_->dof());
   reset(Vector::Zero(model_->dof()), Vector::Zero(model_->dof()));
 }
 
@@ -27,6 +29,7 @@ void ModelPlant::reset(const Vector& q0, const Vector& v0) {
   q_ = q0;
   v_ = v0;
   t_ = 0.0;
+  contacts_.reset(n);
 }
 
 int ModelPlant::substeps_for(double dt) const {
@@ -51,17 +54,24 @@ void ModelPlant::step(const Vector& u, double dt) {
   }
   const int steps = substeps_for(dt);
   const double h = dt / steps;
+  contacts_.begin_step();
   for (int s = 0; s < steps; ++s) {
-    const Vector a1 = acceleration(q_, v_, u);
+    Vector u_step = u;
+    if (stops_) {
+      u_step += stops_->torque(q_, v_);
+      contacts_.record(stops_->penetration(q_));
+    }
+    const Vector a1 = acceleration(q_, v_, u_step);
     const Vector v2 = v_ + 0.5 * h * a1;
-    const Vector a2 = acceleration(q_ + 0.5 * h * v_, v2, u);
+    const Vector a2 = acceleration(q_ + 0.5 * h * v_, v2, u_step);
     const Vector v3 = v_ + 0.5 * h * a2;
-    const Vector a3 = acceleration(q_ + 0.5 * h * v2, v3, u);
+    const Vector a3 = acceleration(q_ + 0.5 * h * v2, v3, u_step);
     const Vector v4 = v_ + h * a3;
-    const Vector a4 = acceleration(q_ + h * v3, v4, u);
+    const Vector a4 = acceleration(q_ + h * v3, v4, u_step);
     q_ += h / 6.0 * (v_ + 2.0 * v2 + 2.0 * v3 + v4);
     v_ += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
+  contacts_.end_step();
   t_ += dt;
 }
 

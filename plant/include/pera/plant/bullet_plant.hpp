@@ -3,14 +3,17 @@
 // "Bullet facts"): no link damping, no coordinate-velocity clamp, no sleeping, gyroscopic term
 // kept. step(u, dt) runs a whole number of fixed physics steps, each one exactly one internal
 // Bullet step (stepSimulation(h, 0): never zero, never extra), with the actuator torques
-// (clamped to the effort limits) and the friction torques added before every one of them.
+// (clamped to the effort limits), the friction torques and the joint-stop torques (the URDF's
+// position limits, see joint_stops.hpp) added before every one of them.
 //
 // Bullet's headers stay inside the implementation: this header needs Eigen only.
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "pera/plant/joint_friction.hpp"
+#include "pera/plant/joint_stops.hpp"
 #include "pera/plant/plant.hpp"
 #include "pera/plant/robot_description.hpp"
 
@@ -36,6 +39,11 @@ struct BulletPlantOptions {
   /// Per-joint |u| bound [N m]; empty: the description's effort limits. Must not exceed them.
   Vector effort_limits;
   JointFriction friction;  ///< off by default
+  /// Enforce the URDF's joint position limits with end stops (JointStops). On by default.
+  bool joint_limits = true;
+  /// With joint_limits: these stops instead of JointStops::from_description(description,
+  /// physics_step). Ignored without joint_limits.
+  std::optional<JointStops> joint_stops;
   /// Convex-hull colliders from the collision meshes (one per body). Self-collision stays off:
   /// the links' meshes touch at the joints. Off by default.
   bool collision_shapes = false;
@@ -45,7 +53,7 @@ struct BulletPlantOptions {
 class BulletPlant final : public Plant {
  public:
   /// Throws std::invalid_argument for a non-positive physics step, effort limits above the
-  /// description's (or of the wrong size), invalid friction.
+  /// description's (or of the wrong size), invalid friction or joint stops.
   BulletPlant(const RobotDescription& description, const BulletPlantOptions& options = {});
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
@@ -59,6 +67,9 @@ class BulletPlant final : public Plant {
   const Vector& positions() const override { return q_; }
   const Vector& velocities() const override { return v_; }
   double time() const override { return t_; }
+  LimitContacts limit_contacts() const override {
+    return stops_ ? contacts_.contacts() : LimitContacts{};
+  }
 
   /// Physics steps per step(u, dt).
   int substeps_for(double dt) const;
@@ -70,6 +81,8 @@ class BulletPlant final : public Plant {
   /// Steps at which some joint's command was clamped, since the last reset.
   long clamped_steps() const { return clamped_steps_; }
   const BulletPlantOptions& options() const { return options_; }
+  /// The stops in force; empty with joint_limits off.
+  const std::optional<JointStops>& joint_stops() const { return stops_; }
 
  private:
   struct Bullet;  // the Bullet world and multibody
@@ -78,6 +91,8 @@ class BulletPlant final : public Plant {
   BulletPlantOptions options_;
   int n_;
   Vector effort_limits_;
+  std::optional<JointStops> stops_;
+  LimitContactRecorder contacts_;
   std::unique_ptr<Bullet> bullet_;
   Vector q_, v_, applied_;
   double t_ = 0.0;

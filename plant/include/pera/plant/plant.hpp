@@ -2,9 +2,20 @@
 // angles. Every plant (the model plant, the Bullet multibody) implements this one interface.
 #pragma once
 
+#include <vector>
+
 #include "pera/plant/types.hpp"
 
 namespace pera::plant {
+
+/// How often and how deep the joints went beyond their position limits since the last reset.
+struct LimitContacts {
+  /// Per joint: step() calls (control ticks) during which the joint was beyond a limit at the
+  /// start of some physics step, i.e. while its end stop pushed.
+  std::vector<long> steps;
+  /// Per joint: the largest |penetration| beyond a limit seen at a physics step [rad].
+  Vector max_penetration;
+};
 
 class Plant {
  public:
@@ -24,6 +35,9 @@ class Plant {
   virtual const Vector& velocities() const = 0;
   /// Time since the last reset [s].
   virtual double time() const = 0;
+
+  /// Contacts with the joint position limits; empty (no entries) for a plant without limits.
+  virtual LimitContacts limit_contacts() const { return {}; }
 };
 
 }  // namespace pera::plant

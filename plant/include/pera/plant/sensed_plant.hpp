@@ -43,6 +43,7 @@ class SensedPlant final : public Plant {
   const Vector& positions() const override { return plant_->positions(); }
   const Vector& velocities() const override { return plant_->velocities(); }
   double time() const override { return plant_->time(); }
+  LimitContacts limit_contacts() const override { return plant_->limit_contacts(); }
 
   /// Encoder resolution [rad]; 0 without quantization.
   double resolution() const { return resolution_; }
