@@ -33,6 +33,15 @@ ModelPlant reference_plant() {
   return ModelPlant(std::make_shared<app::RobotModelDynamics>(urdf_model()), 1e-4);
 }
 
+// The free dynamics of the chain: the 5 s free swing, the sine run and the yaw spin pass
+// joint limits, which the reference model plant does not have. The stops are tested in
+// joint_stops_test.cpp.
+BulletPlantOptions without_limits() {
+  BulletPlantOptions o;
+  o.joint_limits = false;
+  return o;
+}
+
 Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
 const Vector kSwingStart = v3(0.3, 0.2, 1.0);
 
@@ -75,7 +84,7 @@ TorqueLaw pd_law() {
 // DESIGN.md measured Bullet RK4 at 1e-3 s 1.5e-9 rad off an exact reference after 1 s; the
 // bound 1e-6 leaves margin for the sine and PD runs, and is 4 orders below Euler's error.
 TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
-  BulletPlant bullet(pera());
+  BulletPlant bullet(pera(), without_limits());
   ModelPlant model = reference_plant();
   const double free_swing = max_deviation(bullet, model, kFree, 1.0);
   const double sine = max_deviation(bullet, model, kSine, 1.0);
@@ -97,7 +106,7 @@ TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
 // drifts ~1e-9 J in 5 s (DESIGN.md); 1e-6 J is the bound, still 4 orders below Euler's
 // 3e-2 J and far below the 0.04 damping's loss (next test).
 TEST(BulletPlant, FreeSwingConservesEnergy) {
-  BulletPlant bullet(pera());
+  BulletPlant bullet(pera(), without_limits());
   bullet.reset(kSwingStart, v3(0.5, -1.0, 2.0));
   const app::RobotModelDynamics dynamics(urdf_model());
   EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-12);
@@ -135,7 +144,7 @@ TEST(BulletPlant, EulerIsFirstOrder) {
 // far more than the conservation bound above (this is what that bound would catch).
 TEST(BulletPlant, LinkDampingIsOff) {
   auto energy_change = [](double damping) {
-    BulletPlantOptions o;
+    BulletPlantOptions o = without_limits();
     o.non_physical.link_damping = damping;
     BulletPlant bullet(pera(), o);
     bullet.reset(kSwingStart, Vector::Zero(3));
@@ -152,7 +161,7 @@ TEST(BulletPlant, LinkDampingIsOff) {
 // must follow the model there; Bullet's default clamp at 100 rad/s would not.
 TEST(BulletPlant, NoVelocityClamp) {
   auto final_speed = [](double max_velocity) {
-    BulletPlantOptions o;
+    BulletPlantOptions o = without_limits();
     o.non_physical.max_coordinate_velocity = max_velocity;
     BulletPlant bullet(pera(), o);
     bullet.reset(Vector::Zero(3), Vector::Zero(3));
