@@ -143,6 +143,38 @@ void BM_BulletStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletStep)->Arg(0)->Arg(1);
 
+// The cost of the joint stops on a 1 ms RK4 Bullet step: limits off (arg 0), on with the joints
+// inside their limits (arg 1: the free swing of BM_BulletStep's start, no torque), on with the
+// elbow pressed into its 2.8 rad stop at full effort (arg 2: the stop torque every step).
+void BM_BulletStepJointStops(benchmark::State& state) {
+  const auto description =
+      pera::plant::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
+  pera::plant::BulletPlantOptions o;
+  o.joint_limits = state.range(0) != 0;
+  pera::plant::BulletPlant plant(description, o);
+  const bool pressed = state.range(0) == 2;
+  Vector q0(3), u(3);
+  if (pressed) {
+    q0 << 0.0, 0.0, 2.8005;
+    u << 0.0, 0.0, 7.72;
+  } else {
+    q0 << 0.3, 0.2, 1.0;
+    u << 0.0, 0.0, 0.0;
+  }
+  // Restart every 1000 steps, so that the free swing stays a 1 s swing (no limit reached) and
+  // the pressed elbow stays pressed.
+  long k = 0;
+  plant.reset(q0, Vector::Zero(3));
+  for (auto _ : state) {
+    if (++k % 1000 == 0) plant.reset(q0, Vector::Zero(3));
+    plant.step(u, 1e-3);
+    benchmark::DoNotOptimize(plant.positions());
+  }
+  const char* labels[] = {"limits off", "limits on, inside", "limits on, in contact"};
+  state.SetLabel(labels[state.range(0)]);
+}
+BENCHMARK(BM_BulletStepJointStops)->Arg(0)->Arg(1)->Arg(2);
+
 const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
 
 // Closed-loop ticks on the Bullet plant (controller + plant + metrics + Lyapunov + a recorded
