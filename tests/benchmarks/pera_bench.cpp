@@ -175,6 +175,23 @@ void BM_BulletStepJointStops(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletStepJointStops)->Arg(0)->Arg(1)->Arg(2);
 
+// What the stops add to a physics step by themselves: their torque and the contact record's
+// penetration, for the PERA's three joints, one of them in contact.
+void BM_JointStopTorque(benchmark::State& state) {
+  const auto description =
+      pera::plant::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf");
+  const auto stops = pera::plant::JointStops::from_description(description, 1e-3);
+  Vector q(3), v(3);
+  q << 0.3, 0.2, 2.81;
+  v << 0.1, -0.2, 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(stops.torque(q, v));
+    benchmark::DoNotOptimize(stops.penetration(q));
+  }
+}
+BENCHMARK(BM_JointStopTorque);
+
 const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
 
 // Closed-loop ticks on the Bullet plant (controller + plant + metrics + Lyapunov + a recorded
