@@ -4,10 +4,11 @@
 //   tau = -k p - d q_dot, clamped so that it only ever pushes the joint out of the stop;
 // zero inside the limits, so a motion that never reaches a limit is exactly the unlimited one.
 //
-// Why not Bullet's btMultiBodyJointLimitConstraint: under btMultiBody's RK4 integration
-// (the plant's default) Bullet 3.24 computes the position update before its solver runs and
-// skips the constraint-force pass, so a limit arrives only as a velocity impulse and the joint
-// overshoots its stop (docs/joint_limits.md); the solver also costs time every step.
+// Why not Bullet's btMultiBodyJointLimitConstraint (measured, docs/joint_limits.md): without
+// colliders (the plant's default) Bullet does not solve it at all; with them, under RK4 it acts
+// only after the step's position update, as a velocity impulse, and the model plant cannot use
+// it. The stops work the same in both plants, with or without colliders, with a known
+// stiffness and damping.
 //
 // Stiffness and damping (for_inertia): the plant holds the torque over a step of h (Bullet
 // cannot re-evaluate it inside its RK4 stages), so the stop is a sampled-data loop around a
