@@ -60,7 +60,9 @@ struct JointStops {
   /// Per joint, a lower bound of M_ii(q) valid for every configuration: the joint's own body
   /// about the joint axis (exact: that body is rigid on the axis) plus, for every body beyond
   /// it, its smallest principal moment about its COM (its inertia about any line is at least
-  /// that; the parallel-axis term m d^2 >= 0 is dropped). [kg m^2]
+  /// that; the parallel-axis term m d^2 >= 0 is dropped). [kg m^2] The stability argument needs
+  /// it below twice 1 / (M^-1)_ii (the other joints free) where the joint meets its limits;
+  /// that is not implied (docs/joint_limits.md): true for the PERA, checked by the tests.
   static Vector effective_inertia_bound(const RobotDescription& description);
 
   int dof() const { return static_cast<int>(lower.size()); }
