@@ -36,7 +36,7 @@ class ModelPlant final : public Plant {
 
   /// Number of RK4 steps taken for one step(u, dt).
   int substeps_for(double dt) const;
-  /// The model's energy (the stops' elastic energy not included: JointStops::energy).
+  /// The model's kinetic plus potential energy [J]; the stops' elastic energy is not in it.
   double energy() const { return model_->energy(q_, v_); }
   const std::optional<JointStops>& joint_stops() const { return stops_; }
 
