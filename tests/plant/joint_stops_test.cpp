@@ -17,6 +17,7 @@
 #include "pera/app/urdf_robot_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/plant/sensed_plant.hpp"
 
 namespace pera::plant {
 namespace {
@@ -281,6 +282,20 @@ TEST(BulletPlantJointStops, ElbowAtFullEffortStopsAtItsLimit) {
   EXPECT_EQ(c.steps[1], 0);
   EXPECT_GT(c.steps[kElbow], 800);  // pressed into the stop from ~0.17 s to the end of 1 s
   EXPECT_NEAR(c.max_penetration(kElbow), r.max_penetration, 1e-15);
+}
+
+// The runner sees the plant through the sensor decorator: the contacts must come through it.
+TEST(BulletPlantJointStops, SensedPlantReportsItsPlantsContacts) {
+  SensorOptions encoders;
+  encoders.counts_per_revolution = 65536;
+  SensedPlant sensed(std::make_unique<BulletPlant>(pera()), encoders);
+  drive_elbow_into_stop(sensed, 0.3);
+  const LimitContacts c = sensed.limit_contacts();
+  const LimitContacts inner = sensed.inner().limit_contacts();
+  ASSERT_EQ(c.steps.size(), 3u);
+  EXPECT_GT(c.steps[kElbow], 0);
+  EXPECT_EQ(c.steps, inner.steps);
+  EXPECT_EQ(c.max_penetration, inner.max_penetration);
 }
 
 TEST(BulletPlantJointStops, WithoutLimitsTheElbowPassesItsStop) {
