@@ -9,6 +9,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(pera_plant
   src/bullet_plant.cpp
   src/joint_friction.cpp
+  src/joint_stops.cpp
   src/model_plant.cpp
   src/sensed_plant.cpp
 )

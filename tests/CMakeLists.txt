@@ -37,6 +37,7 @@ pera_test(controller_fault_tests
 pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/bullet_plant_test.cpp
+  plant/joint_stops_test.cpp
   plant/sensed_plant_test.cpp
 )
 pera_test(app_tests

@@ -36,6 +36,15 @@ ModelPlant reference_plant() {
   return ModelPlant(std::make_shared<model::EquationsOfMotion>(urdf_model()), 1e-4);
 }
 
+// The free dynamics of the chain: the 5 s free swing, the sine run and the yaw spin pass
+// joint limits, which the reference model plant does not have. The stops are tested in
+// joint_stops_test.cpp.
+BulletPlantOptions without_limits() {
+  BulletPlantOptions o;
+  o.joint_limits = false;
+  return o;
+}
+
 Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished(); }
 const Vector kSwingStart = v3(0.3, 0.2, 1.0);
 
@@ -81,7 +90,7 @@ TorqueLaw pd_law() {
 // above round-off, so they do not move with compiler flags. An independent reference measured
 // 1.5e-9 rad after 1 s for Bullet RK4 (docs/bullet.md); Euler is off by 5.3e-3 rad here.
 TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
-  BulletPlant bullet(pera());
+  BulletPlant bullet(pera(), without_limits());
   ModelPlant model = reference_plant();
   const double free_swing = max_deviation(bullet, model, kFree, 1.0);
   const double sine = max_deviation(bullet, model, kSine, 1.0);
@@ -105,7 +114,7 @@ TEST(BulletPlant, Rk4MatchesTheRigidBodyModel) {
 // docs/bullet.md); bound 4e-9 J (2.6x), 7 orders below Euler's 3e-2 J and the 0.04 link
 // damping's 0.62 J (next test).
 TEST(BulletPlant, FreeSwingConservesEnergy) {
-  BulletPlant bullet(pera());
+  BulletPlant bullet(pera(), without_limits());
   bullet.reset(kSwingStart, v3(0.5, -1.0, 2.0));
   const model::EquationsOfMotion dynamics(urdf_model());
   EXPECT_NEAR(bullet.energy(), dynamics.energy(bullet.positions(), bullet.velocities()), 1e-14);
@@ -147,7 +156,7 @@ TEST(BulletPlant, EulerIsFirstOrder) {
 // 5 s; bound 2.5e-9 J, 3x): this is what the conservation bound above would catch.
 TEST(BulletPlant, LinkDampingIsOff) {
   auto energy_change = [](double damping) {
-    BulletPlantOptions o;
+    BulletPlantOptions o = without_limits();
     o.non_physical.link_damping = damping;
     BulletPlant bullet(pera(), o);
     bullet.reset(kSwingStart, Vector::Zero(3));
@@ -164,7 +173,7 @@ TEST(BulletPlant, LinkDampingIsOff) {
 // must follow the model there; Bullet's default clamp at 100 rad/s would not.
 TEST(BulletPlant, NoVelocityClamp) {
   auto final_speed = [](double max_velocity) {
-    BulletPlantOptions o;
+    BulletPlantOptions o = without_limits();
     o.non_physical.max_coordinate_velocity = max_velocity;
     BulletPlant bullet(pera(), o);
     bullet.reset(Vector::Zero(3), Vector::Zero(3));

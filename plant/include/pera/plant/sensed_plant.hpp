@@ -5,7 +5,8 @@
 // (positions(), velocities()) is passed through untouched for logging and metrics.
 //
 // Why it matters: a tick of delay makes the error the controller sees stale by about
-// q_d_dot h, which the saturated law amplifies like the sampling misalignment of docs/control_law.md ("Sampling alignment").
+// q_d_dot h, which the saturated law amplifies like the sampling misalignment of
+// docs/control_law.md ("Sampling alignment").
 #pragma once
 
 #include <cstdint>
@@ -43,6 +44,7 @@ class SensedPlant final : public Plant {
   const Vector& positions() const override { return plant_->positions(); }
   const Vector& velocities() const override { return plant_->velocities(); }
   double time() const override { return plant_->time(); }
+  LimitContacts limit_contacts() const override { return plant_->limit_contacts(); }
 
   /// Encoder resolution [rad]; 0 without quantization.
   double resolution() const { return resolution_; }
