@@ -5,11 +5,13 @@ add_library(pera_app
   src/robot_model_dynamics.cpp
   src/run_metrics.cpp
   src/run_figures.cpp
+  src/run_folder.cpp
   src/run_output.cpp
   src/runner.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
   src/trajectory_csv.cpp
+  src/trajectory_csv_writer.cpp
   src/urdf_robot_model.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

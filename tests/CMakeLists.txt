@@ -33,8 +33,10 @@ pera_test(plant_tests
 )
 pera_test(app_tests
   app/cli_test.cpp
+  app/cli_outputs_test.cpp
   app/determinism_test.cpp
   app/paper_regression_test.cpp
+  app/run_folder_test.cpp
   app/runner_test.cpp
   app/scenario_loader_test.cpp
   app/urdf_robot_model_test.cpp

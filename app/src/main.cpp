@@ -1,13 +1,19 @@
 // The `pera` command: run PERA tracking scenarios from YAML files.
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pera/app/run_folder.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
+#include "pera/app/trajectory_csv_writer.hpp"
 #include "pera/render/render_command.hpp"
 #include "pera/render/run_pictures.hpp"
 
@@ -18,6 +24,7 @@ constexpr int kOk = 0;
 constexpr int kBadInput = 1;
 constexpr int kRunFailed = 2;
 constexpr int kOutputError = 3;
+constexpr int kSignalBase = 128;  // 130 for SIGINT, 143 for SIGTERM, as shells report them
 
 const char* const kMainHelp =
     R"(pera: a simulation bench for the PERA arm and passivity-based tracking controllers
@@ -35,15 +42,25 @@ Commands:
   render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
   check   validate the scenario (with its overrides) and print what would run
 
-Exit codes: 0 success; 1 invalid scenario or arguments (nothing written); 2 the run failed
-numerically (what was recorded is kept); 3 the outputs could not be written.
+Exit codes:
+  0    success
+  1    invalid scenario or arguments, or an output folder that cannot be used (not creatable,
+       not writable, or not empty and not a pera run folder): found before simulating, nothing
+       written
+  2    the run failed after it started (NaN, divergence, an exception, out of memory): what was
+       recorded is kept, summary.yaml says status: failed and why
+  3    the outputs could not be written (e.g. disk full): the previous outputs are intact
+  130  interrupted by SIGINT (143: SIGTERM): what was recorded is kept, status: interrupted
 )";
 
 const char* const kRunHelp = R"(pera run SCENARIO.yaml [options]
 
 Simulates the scenario: at every control period the controller reads the plant's joint angles
 and its torque is applied over the period. Outputs go to the scenario's output.dir (default
-runs/<name>), each file written completely or not at all.
+runs/<name>), each file written completely or not at all. The folder must be new, empty or a
+previous pera run folder (it has a .pera-run manifest); a run replaces a previous run's files
+as a whole. Ctrl-C (SIGINT) or SIGTERM stops the run at the next tick and keeps what was
+recorded; a second one ends pera at once.
 
 Options:
   --out DIR               write the run folder here instead of output.dir
@@ -54,13 +71,16 @@ Options:
   --quiet                 print nothing but errors
   -h, --help              this text
 
+Exit codes: 0 success; 1 invalid input or unusable output folder (nothing written); 2 the run
+failed after it started (recording kept); 3 outputs not written; 130/143 SIGINT/SIGTERM.
+
 See README.md for the scenario keys and the output columns.
 )";
 
 struct Args {
   std::string command;
   std::string scenario;
-  std::string out_dir;
+  std::optional<std::string> out_dir;
   std::vector<pera::app::Override> overrides;
   bool quiet = false;
   bool help = false;
@@ -88,12 +108,14 @@ std::string parse_args(int argc, char** argv, Args& a) {
       a.help = true;
     } else if (s == "--out") {
       a.out_dir = value("--out");
+      if (a.out_dir->empty()) return "--out needs a folder, not an empty string";
     } else if (s == "--set") {
       a.overrides.push_back({value("--set")});
     } else if (s.rfind("--set=", 0) == 0) {
       a.overrides.push_back({s.substr(6)});
     } else if (s.rfind("--out=", 0) == 0) {
       a.out_dir = s.substr(6);
+      if (a.out_dir->empty()) return "--out needs a folder, not an empty string";
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -124,8 +146,12 @@ void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
   std::printf("%s: %ld ticks, %.6g s simulated in %.3f s (real-time factor %.0f)\n", s.name.c_str(),
               m.ticks, m.simulated_time, r.wall_time_s,
               r.wall_time_s > 0 ? m.simulated_time / r.wall_time_s : 0.0);
-  std::printf("  max |error| after %.6g s: %s rad\n", m.settle_time,
-              list(m.max_abs_error_after_settle, "%.3g").c_str());
+  if (m.ticks_after_settle > 0) {
+    std::printf("  max |error| after %.6g s: %s rad\n", m.settle_time,
+                list(m.max_abs_error_after_settle, "%.3g").c_str());
+  } else {
+    std::printf("  max |error| after %.6g s: none (no tick after it)\n", m.settle_time);
+  }
   std::printf("  max |command|:           %s N m (limits %s)\n",
               list(m.max_abs_command, "%.3g").c_str(), list(m.torque_limit, "%.4g").c_str());
   long clamps = 0;
@@ -134,9 +160,133 @@ void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
   std::printf("  outputs:                 %s/\n", dir.c_str());
 }
 
-}  // namespace
+// The stop flag a signal sets and the runner reads: a lock-free atomic, so that storing it
+// is async-signal-safe. The library has no global: main owns the flag and passes it in.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free);
 
-int main(int argc, char** argv) {
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true, std::memory_order_relaxed);
+}
+
+// SA_RESETHAND: the first signal asks the run to stop and keep its recording; a second one has
+// the default effect (ends pera at once), for a user who does not want to wait.
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
+
+int check_command(const pera::app::Scenario& scenario) {
+  std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
+            << scenario.control_period << " s, outputs to " << scenario.output_dir << "/\n";
+  return kOk;
+}
+
+void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet) {
+  for (const std::string& line : pictures.lines) {
+    if (pictures.failed) {
+      std::cerr << "pera: " << line << "\n";
+    } else if (!quiet) {
+      std::cout << "  " << line << "\n";
+    }
+  }
+}
+
+// After the loop: the recording, the summary and the pictures go into the folder, then its
+// manifest; the exit code says how the run ended.
+int write_outputs(const Args& args, const pera::app::Scenario& scenario,
+                  pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
+                  const pera::app::Result& result) {
+  const std::string& dir = scenario.output_dir;
+  std::vector<std::string> files;
+  pera::render::RunPicturesReport pictures;
+  try {
+    files = pera::app::commit_run_files(folder, scenario, result, &writer.finish());
+    if (!args.quiet) print_summary(scenario, result, dir);
+    if (!result.status.interrupted && !g_stop.load()) {
+      pictures = pera::render::make_run_pictures(dir, scenario, result.trajectory);
+      print_pictures(pictures, args.quiet);
+    }
+    files.insert(files.end(), pictures.files.begin(), pictures.files.end());
+    folder.commit_manifest(files, [](const std::string&) { return true; });
+  } catch (const std::exception& e) {
+    folder.unlock();
+    std::cerr << "pera: " << scenario.name << ": the outputs could not be written to " << dir
+              << "/ (" << e.what() << "); the previous outputs there are intact\n";
+    return kOutputError;
+  }
+  folder.unlock();
+
+  const pera::app::RunStatus& st = result.status;
+  if (g_signal != 0) {
+    std::cerr << "pera: " << scenario.name << ": " << signal_name(g_signal);
+    if (st.interrupted) {
+      std::cerr << ": run stopped at t = " << (st.failure_time ? *st.failure_time : 0.0)
+                << " s (the recording up to then is in " << dir << "/)\n";
+    } else {
+      std::cerr << " after the run: its outputs are in " << dir << "/\n";
+    }
+    return kSignalBase + g_signal;
+  }
+  if (!st.completed) {
+    std::cerr << "pera: " << scenario.name
+              << ": run stopped at t = " << (st.failure_time ? *st.failure_time : 0.0)
+              << " s: " << st.message << " (the recording up to then is in " << dir << "/)\n";
+    return kRunFailed;
+  }
+  // A run that failed says so above with its own exit code; pictures are extra.
+  return pictures.failed ? kOutputError : kOk;
+}
+
+int run_command(const Args& args) {
+  // Before simulating: every problem is exit 1 and leaves nothing behind.
+  pera::app::Scenario scenario;
+  try {
+    scenario = pera::app::load_scenario(args.scenario, args.overrides);
+  } catch (const pera::app::ScenarioError& e) {
+    std::cerr << "pera: " << e.what() << "\n";
+    return kBadInput;
+  }
+  if (args.out_dir) scenario.output_dir = *args.out_dir;
+  if (args.command == "check") return check_command(scenario);
+
+  pera::app::ScenarioParts parts;
+  std::optional<pera::app::RunFolder> folder;
+  std::optional<pera::app::TrajectoryCsvWriter> writer;
+  try {
+    parts = pera::app::make_scenario_parts(scenario);
+    folder.emplace(pera::app::RunFolder::open_for_run(scenario.output_dir));
+    writer.emplace(pera::app::TempFile(folder->path() / "trajectory.csv"),
+                   pera::app::trajectory_columns(scenario.dof()));
+  } catch (const std::exception& e) {
+    std::cerr << "pera: " << scenario.source << ": cannot run: " << e.what() << "\n";
+    return kBadInput;
+  }
+
+  // The run: simulate() turns whatever goes wrong in the loop into a failed status.
+  install_stop_handlers();
+  pera::app::RunSettings settings = pera::app::run_settings(scenario);
+  settings.stop = &g_stop;
+  settings.rows = &*writer;
+  // The rows stay in memory only for the snapshots, which draw the whole trace; the figures'
+  // script reads trajectory.csv.
+  settings.keep_rows = pera::render::wants_snapshots(scenario);
+  pera::app::Result result = pera::app::run_scenario(scenario, parts, settings);
+  if (result.status.interrupted) {
+    result.status.message = std::string("interrupted by ") + signal_name(g_signal);
+  }
+  return write_outputs(args, scenario, *folder, *writer, result);
+}
+
+int dispatch(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "render") {
     return pera::render::render_command(std::vector<std::string>(argv + 2, argv + argc));
   }
@@ -155,53 +305,22 @@ int main(int argc, char** argv) {
     std::cout << (args.command == "run" ? kRunHelp : kMainHelp);
     return kOk;
   }
+  return run_command(args);
+}
 
-  pera::app::Scenario scenario;
-  try {
-    scenario = pera::app::load_scenario(args.scenario, args.overrides);
-  } catch (const pera::app::ScenarioError& e) {
-    std::cerr << "pera: " << e.what() << "\n";
-    return kBadInput;
-  }
-  if (!args.out_dir.empty()) scenario.output_dir = args.out_dir;
+}  // namespace
 
-  if (args.command == "check") {
-    std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
-              << scenario.control_period << " s, outputs to " << scenario.output_dir << "/\n";
-    return kOk;
-  }
-
-  pera::app::Result result;
+// Nothing escapes: run_command maps the failures of each phase to its exit code, and what
+// still gets here happened before any run started.
+int main(int argc, char** argv) {
   try {
-    result = pera::app::run_scenario(scenario);
-  } catch (const std::exception& e) {
-    std::cerr << "pera: " << scenario.source << ": cannot run: " << e.what() << "\n";
-    return kBadInput;
-  }
-  try {
-    pera::app::write_run_folder(scenario.output_dir, scenario, result);
+    return dispatch(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pera: out of memory\n";
   } catch (const std::exception& e) {
     std::cerr << "pera: " << e.what() << "\n";
-    return kOutputError;
+  } catch (...) {
+    std::cerr << "pera: an unknown error\n";
   }
-  if (!args.quiet) print_summary(scenario, result, scenario.output_dir);
-  const pera::render::RunPicturesReport pictures =
-      pera::render::make_run_pictures(scenario.output_dir, scenario, result.trajectory);
-  for (const std::string& line : pictures.lines) {
-    if (pictures.failed) {
-      std::cerr << "pera: " << line << "\n";
-    } else if (!args.quiet) {
-      std::cout << "  " << line << "\n";
-    }
-  }
-  // A run that failed numerically says so below with its own exit code; pictures are extra.
-  if (pictures.failed && result.status.completed) return kOutputError;
-  if (!result.status.completed) {
-    std::cerr << "pera: " << scenario.name << ": run stopped at t = "
-              << (result.status.failure_time ? *result.status.failure_time : 0.0)
-              << " s: " << result.status.message << " (the recording up to then is in "
-              << scenario.output_dir << "/)\n";
-    return kRunFailed;
-  }
-  return kOk;
+  return kBadInput;
 }

@@ -2,35 +2,21 @@
 
 #include "pera/app/number_text.hpp"
 
-#include <charconv>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
+#include <optional>
+
+#include "pera/app/trajectory_csv_writer.hpp"
 
 namespace pera::app {
 
+namespace fs = std::filesystem;
+
 std::string format_trajectory_csv(const RecordedTable& table) {
   std::string out;
-  const std::size_t cols = table.cols();
   // ~12 characters a number: one allocation for the whole file.
-  out.reserve((table.rows() + 1) * cols * 13);
-  for (std::size_t c = 0; c < cols; ++c) {
-    if (c) out += ',';
-    out += table.columns()[c];
-  }
-  out += '\n';
-  char buf[32];
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    const double* row = table.row(r);
-    for (std::size_t c = 0; c < cols; ++c) {
-      if (c) out += ',';
-      const auto res = std::to_chars(buf, buf + sizeof buf, row[c]);
-      out.append(buf, res.ptr);
-    }
-    out += '\n';
-  }
+  out.reserve((table.rows() + 1) * table.cols() * 13);
+  append_csv_header(out, table.columns());
+  for (std::size_t r = 0; r < table.rows(); ++r) append_csv_row(out, table.row(r), table.cols());
   return out;
 }
 
@@ -72,8 +58,16 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
   std::string s;
   s += "# pera run summary: deterministic figures of one run (units: SI, angles in rad).\n";
   s += "scenario: " + yaml_quoted(scenario.name) + "\n";
-  s += "status: " + std::string(result.status.completed ? "completed" : "failed") + "\n";
-  if (!result.status.completed) {
+  const RunStatus& st = result.status;
+  s += "status: " +
+       std::string(st.completed     ? "completed"
+                   : st.interrupted ? "interrupted"
+                                    : "failed") +
+       "\n";
+  if (st.interrupted) {
+    s += "interruption: " + yaml_quoted(st.message) + "\n";
+    s += "interrupted_at_s: " + optional_number(st.failure_time) + "\n";
+  } else if (!st.completed) {
     s += "failure: " + yaml_quoted(result.status.message) + "\n";
     s += "failure_time_s: " + optional_number(result.status.failure_time) + "\n";
   }
@@ -82,8 +76,12 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
   s += "simulated_time_s: " + format_number(m.simulated_time) + "\n";
   s += "settle_time_s: " + format_number(m.settle_time) + "\n";
   s += "tracking_error:\n";
-  s += "  max_abs_after_settle_rad: " + yaml_list(m.max_abs_error_after_settle) + "\n";
-  s += "  rms_after_settle_rad: " + yaml_list(m.rms_error_after_settle) + "\n";
+  // No tick at or after the settle time (a run stopped early): no figure, rather than zeros.
+  const bool settled = m.ticks_after_settle > 0;
+  s += "  max_abs_after_settle_rad: " +
+       (settled ? yaml_list(m.max_abs_error_after_settle) : std::string("null")) + "\n";
+  s += "  rms_after_settle_rad: " +
+       (settled ? yaml_list(m.rms_error_after_settle) : std::string("null")) + "\n";
   s += "  max_abs_whole_run_rad: " + yaml_list(m.max_abs_error) + "\n";
   s += "torque:\n";
   s += "  limit_Nm: " + yaml_list(m.torque_limit) + "\n";
@@ -122,35 +120,36 @@ std::string format_timing_yaml(const Scenario& scenario, const Result& result) {
   return s;
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("failed writing " + tmp);
-    }
+std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
+                                          const Result& result, TempFile* trajectory) {
+  const fs::path d = folder.path();
+  std::optional<TempFile> in_memory;
+  if (!trajectory) {
+    in_memory.emplace(d / "trajectory.csv");
+    const std::string csv = format_trajectory_csv(result.trajectory);
+    in_memory->write(csv.data(), csv.size());
+    trajectory = &*in_memory;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
-  }
+  std::vector<TempFile> files;
+  auto add = [&](const char* name, const std::string& content) {
+    files.emplace_back(d / name);
+    files.back().write(content.data(), content.size());
+  };
+  add("scenario.yaml", scenario.resolved_yaml);
+  add("summary.yaml", format_summary_yaml(scenario, result));
+  add("timing.yaml", format_timing_yaml(scenario, result));
+  // Everything is written and only renames are left: take the lock for them.
+  folder.lock();
+  trajectory->commit();
+  for (TempFile& f : files) f.commit();
+  return {"scenario.yaml", "summary.yaml", "timing.yaml", "trajectory.csv"};
 }
 
 void write_run_folder(const std::string& dir, const Scenario& scenario, const Result& result) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create the run folder " + dir + ": " + ec.message());
-  const std::filesystem::path d(dir);
-  write_file_atomically((d / "scenario.yaml").string(), scenario.resolved_yaml);
-  write_file_atomically((d / "trajectory.csv").string(), format_trajectory_csv(result.trajectory));
-  write_file_atomically((d / "summary.yaml").string(), format_summary_yaml(scenario, result));
-  write_file_atomically((d / "timing.yaml").string(), format_timing_yaml(scenario, result));
+  RunFolder folder = RunFolder::open_for_run(dir);
+  const std::vector<std::string> written = commit_run_files(folder, scenario, result, nullptr);
+  folder.commit_manifest(written, [](const std::string&) { return true; });
+  folder.unlock();
 }
 
 }  // namespace pera::app

@@ -57,58 +57,83 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   const int n = plant.dof();
   Result result;
   result.trajectory = RecordedTable(trajectory_columns(n));
-  result.trajectory.reserve(static_cast<std::size_t>(settings.periods / settings.decimation + 1));
+  const std::size_t cols = result.trajectory.cols();
   MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
-
-  plant.reset(q0, q_dot0);
-  controller.reset();
+  // The row being recorded when the rows are not kept (one allocation for the run).
+  std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
+  double t = 0.0;
 
-  for (long k = 0; k <= settings.periods; ++k) {
-    // k * h rather than a running sum: tick times stay exact multiples of the period.
-    const double t = static_cast<double>(k) * h;
-    const Vector q_measured = plant.measured_positions();
-    const control::ControlOutput& out = controller.update(t, q_measured);
-    if (!out.command.allFinite()) {
-      result.status = {false, "the controller's command is not finite", t};
-      break;
+  try {
+    if (settings.keep_rows) {
+      result.trajectory.reserve(
+          static_cast<std::size_t>(settings.periods / settings.decimation + 1));
     }
-    const Vector& q = plant.positions();
-    const Vector& v = plant.velocities();
-    const control::TrajectorySample desired = trajectory.sample(t);
-    const Vector error = q - desired.q;
-    const std::optional<double> lyapunov = controller.lyapunov(q, v);
-    metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
+    plant.reset(q0, q_dot0);
+    controller.reset();
+    start = std::chrono::steady_clock::now();
+    for (long k = 0; k <= settings.periods; ++k) {
+      // k * h rather than a running sum: tick times stay exact multiples of the period.
+      t = static_cast<double>(k) * h;
+      const Vector q_measured = plant.measured_positions();
+      const control::ControlOutput& out = controller.update(t, q_measured);
+      if (!out.command.allFinite()) {
+        result.status = {false, false, "the controller's command is not finite", t};
+        break;
+      }
+      const Vector& q = plant.positions();
+      const Vector& v = plant.velocities();
+      const control::TrajectorySample desired = trajectory.sample(t);
+      const Vector error = q - desired.q;
+      const std::optional<double> lyapunov = controller.lyapunov(q, v);
+      metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
 
-    if (k % settings.decimation == 0) {
-      const Vector x_c = controller.internal_state();
-      double* row = result.trajectory.append_row();
-      *row++ = t;
-      auto put = [&row](const Vector& x) {
-        for (Eigen::Index i = 0; i < x.size(); ++i) *row++ = x(i);
-      };
-      put(q);
-      put(q_measured);
-      put(desired.q);
-      put(error);
-      put(v);
-      put(desired.q_dot);
-      put(out.command);
-      put(out.torque);
-      put(x_c);
-      for (int i = 0; i < n; ++i) *row++ = (out.clamped_joints >> i) & 1u ? 1.0 : 0.0;
-      *row = lyapunov ? *lyapunov : std::nan("");
-    }
+      if (k % settings.decimation == 0) {
+        const Vector x_c = controller.internal_state();
+        double* const first =
+            settings.keep_rows ? result.trajectory.append_row() : row_buffer.data();
+        double* row = first;
+        *row++ = t;
+        auto put = [&row](const Vector& x) {
+          for (Eigen::Index i = 0; i < x.size(); ++i) *row++ = x(i);
+        };
+        put(q);
+        put(q_measured);
+        put(desired.q);
+        put(error);
+        put(v);
+        put(desired.q_dot);
+        put(out.command);
+        put(out.torque);
+        put(x_c);
+        for (int i = 0; i < n; ++i) *row++ = (out.clamped_joints >> i) & 1u ? 1.0 : 0.0;
+        *row = lyapunov ? *lyapunov : std::nan("");
+        if (settings.rows && !settings.rows->add_row(first, cols)) {
+          result.status = {false, false, "the recording could not be written", t};
+          break;
+        }
+      }
 
-    if (k == settings.periods) break;
-    plant.step(out.torque, h);
-    const std::string problem =
-        format_state_problem(plant.positions(), plant.velocities(), settings.divergence_speed);
-    if (!problem.empty()) {
-      result.status = {false, "diverged: " + problem, t + h};
-      break;
+      if (k == settings.periods) break;
+      if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
+        result.status = {false, true, "interrupted", t};
+        break;
+      }
+      plant.step(out.torque, h);
+      const std::string problem =
+          format_state_problem(plant.positions(), plant.velocities(), settings.divergence_speed);
+      if (!problem.empty()) {
+        result.status = {false, false, "diverged: " + problem, t + h};
+        break;
+      }
     }
+  } catch (const std::bad_alloc&) {
+    result.status = {false, false, "out of memory", t};
+  } catch (const std::exception& e) {
+    result.status = {false, false, std::string("exception: ") + e.what(), t};
+  } catch (...) {
+    result.status = {false, false, "an unknown exception", t};
   }
 
   result.wall_time_s =
@@ -127,14 +152,24 @@ RunSettings run_settings(const Scenario& scenario) {
   return settings;
 }
 
-Result run_scenario(const Scenario& scenario) {
-  const auto trajectory = make_trajectory(scenario);
-  const auto plant = make_plant(scenario);
-  const auto controller = make_controller(scenario, trajectory);
-  Result r = simulate(*plant, *controller, *trajectory, scenario.q0, scenario.q_dot0,
-                      run_settings(scenario));
+ScenarioParts make_scenario_parts(const Scenario& scenario) {
+  ScenarioParts parts;
+  parts.trajectory = make_trajectory(scenario);
+  parts.plant = make_plant(scenario);
+  parts.controller = make_controller(scenario, parts.trajectory);
+  return parts;
+}
+
+Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSettings& settings) {
+  Result r = simulate(*parts.plant, *parts.controller, *parts.trajectory, scenario.q0,
+                      scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   return r;
+}
+
+Result run_scenario(const Scenario& scenario) {
+  ScenarioParts parts = make_scenario_parts(scenario);
+  return run_scenario(scenario, parts, run_settings(scenario));
 }
 
 }  // namespace pera::app

@@ -3,9 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <new>
+#include <stdexcept>
+#include <vector>
+
+#include "pera/app/run_output.hpp"
 
 #include "pera/controller/constant_trajectory.hpp"
 
@@ -124,6 +130,125 @@ TEST(Runner, NonFiniteStateStopsTheRunAndKeepsTheRecording) {
   EXPECT_NE(r.status.message.find("joint 2 state is not finite"), std::string::npos)
       << r.status.message;
   EXPECT_EQ(r.trajectory.rows(), 31u);  // t = 0 .. 0.30, all before the failure
+}
+
+// The plant of ScriptedPlant's kind that throws (or raises a stop flag) in the step that ends
+// at `at`: an exception in the middle of a run, or a signal arriving then.
+class FaultyPlant final : public plant::Plant {
+ public:
+  enum class Fault { kThrow, kBadAlloc, kStop };
+  FaultyPlant(double at, Fault fault, std::atomic<bool>* stop = nullptr)
+      : at_(at), fault_(fault), stop_(stop) {}
+  int dof() const override { return 2; }
+  void reset(const Vector&, const Vector&) override {
+    steps_ = 0;
+    q_ = Vector::Zero(2);
+    v_ = Vector::Zero(2);
+  }
+  void step(const Vector&, double dt) override {
+    ++steps_;
+    if (steps_ * dt > at_ - 1e-12) {
+      if (fault_ == Fault::kThrow) throw std::runtime_error("the plant broke");
+      if (fault_ == Fault::kBadAlloc) throw std::bad_alloc();
+      stop_->store(true);
+    }
+  }
+  Vector measured_positions() const override { return q_; }
+  const Vector& positions() const override { return q_; }
+  const Vector& velocities() const override { return v_; }
+  double time() const override { return 0.0; }
+
+ private:
+  double at_;
+  Fault fault_;
+  std::atomic<bool>* stop_;
+  int steps_ = 0;
+  Vector q_, v_;
+};
+
+TEST(Runner, AnExceptionInTheLoopFailsTheRunAndKeepsTheRecording) {
+  for (const auto fault : {FaultyPlant::Fault::kThrow, FaultyPlant::Fault::kBadAlloc}) {
+    FaultyPlant plant(0.2, fault);
+    EchoController controller;
+    const control::ConstantTrajectory zero(Vector::Zero(2));
+    const Result r =
+        simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
+    EXPECT_FALSE(r.status.completed);
+    EXPECT_FALSE(r.status.interrupted);
+    EXPECT_EQ(r.status.message,
+              fault == FaultyPlant::Fault::kThrow ? "exception: the plant broke" : "out of memory");
+    // The step from t = 0.19 threw: ticks 0..0.19 are recorded and measured.
+    EXPECT_EQ(r.trajectory.rows(), 20u);
+    EXPECT_EQ(r.metrics.ticks, 20);
+    ASSERT_TRUE(r.status.failure_time.has_value());
+    EXPECT_NEAR(*r.status.failure_time, 0.19, 1e-12);
+  }
+}
+
+// A stop flag raised during the step that ends at t = 0.2 ends the run after the tick at 0.2:
+// the flag is read once a tick, after the tick is recorded. Its settle time (0.5) was never
+// reached, so the summary has no after-settle figures rather than zeros.
+TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
+  std::atomic<bool> stop{false};
+  FaultyPlant plant(0.2, FaultyPlant::Fault::kStop, &stop);
+  EchoController controller;
+  const control::ConstantTrajectory zero(Vector::Zero(2));
+  RunSettings s = settings(100, 1, 0.5);
+  s.stop = &stop;
+  const Result r = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  EXPECT_FALSE(r.status.completed);
+  EXPECT_TRUE(r.status.interrupted);
+  EXPECT_EQ(r.trajectory.rows(), 21u);  // t = 0 .. 0.2
+  EXPECT_NEAR(*r.status.failure_time, 0.2, 1e-12);
+  EXPECT_EQ(r.metrics.ticks_after_settle, 0);
+  Scenario scenario;
+  scenario.name = "stopped";
+  scenario.control_period = 0.01;
+  const std::string summary = format_summary_yaml(scenario, r);
+  EXPECT_NE(summary.find("status: interrupted\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("max_abs_after_settle_rad: null\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("rms_after_settle_rad: null\n"), std::string::npos) << summary;
+}
+
+// Collects what a sink is given.
+class CollectingSink final : public RowSink {
+ public:
+  explicit CollectingSink(long accept) : accept_(accept) {}
+  bool add_row(const double* row, std::size_t cols) override {
+    values.insert(values.end(), row, row + cols);
+    return --accept_ > 0;
+  }
+  std::vector<double> values;
+
+ private:
+  long accept_;
+};
+
+TEST(Runner, ASinkGetsTheRowsTheTableWouldHold) {
+  ScriptedPlant plant(1e9);
+  EchoController controller;
+  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const Result kept =
+      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
+  CollectingSink sink(1000);
+  RunSettings s = settings(100, 7, 0.5);
+  s.rows = &sink;
+  s.keep_rows = false;
+  const Result streamed = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  EXPECT_TRUE(streamed.status.completed);
+  EXPECT_EQ(streamed.trajectory.rows(), 0u);
+  ASSERT_EQ(sink.values.size(), kept.trajectory.rows() * kept.trajectory.cols());
+  for (std::size_t i = 0; i < sink.values.size(); ++i) {
+    const double a = sink.values[i], b = kept.trajectory.row(0)[i];
+    EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << i;
+  }
+  // A sink that refuses (a full disk) stops the run.
+  CollectingSink full(3);
+  s.rows = &full;
+  const Result refused = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  EXPECT_FALSE(refused.status.completed);
+  EXPECT_EQ(refused.status.message, "the recording could not be written");
+  EXPECT_EQ(full.values.size(), 3 * kept.trajectory.cols());
 }
 
 TEST(Runner, ColumnsCarryUnits) {

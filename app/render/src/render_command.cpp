@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "pera/app/run_folder.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
 #include "pera/render/run_rendering.hpp"
@@ -26,7 +27,9 @@ Renders pictures of a finished run from RUN_DIR/trajectory.csv and RUN_DIR/scena
 without simulating again. Off-screen (OSMesa): no display or GPU needed.
 
 Without options it writes the snapshots the scenario's output.snapshots asks for (default: a
-final 3d and side view with the whole trace) to RUN_DIR/snapshots/.
+final 3d and side view with the whole trace) to RUN_DIR/snapshots/, replacing the snapshots
+there; --frames replaces the frame sequence; --at adds one snapshot. RUN_DIR must be a pera
+run folder (it has a .pera-run manifest, which lists the new pictures).
 
 Options:
   --view 3d|side   only this view (3d: perspective, oblique; side: orthographic along the
@@ -35,6 +38,8 @@ Options:
   --frames FPS     a frame sequence RUN_DIR/frames/frame_00000.png ... at FPS frames per
                    simulated second, from one view (default 3d)
   -h, --help       this text
+
+Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could not be written.
 )";
 
 std::optional<double> parse_number(const std::string& s) {
@@ -100,9 +105,11 @@ int render_command(const std::vector<std::string>& args) {
   }
 
   const std::filesystem::path dir(run_dir);
+  std::optional<app::RunFolder> folder;
   app::Scenario scenario;
   app::RecordedTable table;
   try {
+    folder.emplace(app::RunFolder::open_existing(run_dir));
     scenario = app::load_scenario((dir / "scenario.yaml").string());
     table = app::read_trajectory_csv((dir / "trajectory.csv").string());
   } catch (const std::exception& e) {
@@ -113,31 +120,55 @@ int render_command(const std::vector<std::string>& args) {
     std::cerr << "pera: render: " << (dir / "trajectory.csv").string() << " has no rows\n";
     return kBadInput;
   }
+  // Under the folder's lock, so that a run into the same folder does not interleave with it.
+  // Each mode replaces its own earlier pictures: the manifest lists the new ones and the files
+  // of the previous set that are not written again are removed.
   try {
+    folder->lock();
+    std::vector<std::string> written;
+    std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
+    RenderTiming t;
     if (fps) {
-      const RenderTiming t =
-          render_frames(run_dir, scenario, table, *fps, view.empty() ? "3d" : view);
+      t = render_frames(run_dir, scenario, table, *fps, view.empty() ? "3d" : view);
+      for (int k = 0; k < t.pictures; ++k) {
+        char name[40];
+        std::snprintf(name, sizeof name, "frames/frame_%05d.png", k);
+        written.emplace_back(name);
+      }
+      replaced_prefix = "frames/";
+    } else {
+      app::SnapshotSpec spec = scenario.snapshots;
+      if (!view.empty()) spec.views = {view};
+      const double end = table.at(table.rows() - 1, table.column_index("t_s"));
+      if (at) {
+        spec.times = {std::min(*at, end)};
+        spec.every = 0.0;
+        spec.final = false;
+      } else {
+        replaced_prefix = "snapshots/";
+      }
+      const auto requests = snapshot_requests(spec, end);
+      t = render_snapshots(run_dir, scenario, table, requests);
+      for (const SnapshotRequest& r : requests) written.push_back("snapshots/" + r.file);
+    }
+    folder->commit_manifest(written, [&](const std::string& f) {
+      return !replaced_prefix.empty() && f.rfind(replaced_prefix, 0) == 0;
+    });
+    folder->unlock();
+    if (fps) {
       std::printf(
           "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
           "encoding on a second thread)\n",
           t.pictures, run_dir.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
           1e3 * t.encode_s / t.pictures);
-      return kOk;
+    } else {
+      std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n",
+                  t.pictures, run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
+                  1e3 * t.encode_s / std::max(1, t.pictures));
     }
-    app::SnapshotSpec spec = scenario.snapshots;
-    if (!view.empty()) spec.views = {view};
-    const double end = table.at(table.rows() - 1, table.column_index("t_s"));
-    if (at) {
-      spec.times = {std::min(*at, end)};
-      spec.every = 0.0;
-      spec.final = false;
-    }
-    const RenderTiming t = render_snapshots(run_dir, scenario, table, snapshot_requests(spec, end));
-    std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n", t.pictures,
-                run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
-                1e3 * t.encode_s / std::max(1, t.pictures));
     return kOk;
   } catch (const std::exception& e) {
+    folder->unlock();
     std::cerr << "pera: render: " << e.what() << "\n";
     return kOutputError;
   }

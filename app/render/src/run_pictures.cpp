@@ -1,16 +1,46 @@
 #include "pera/render/run_pictures.hpp"
 
+#include <sys/stat.h>
+#include <time.h>
+
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "pera/app/run_figures.hpp"
 #include "pera/render/run_rendering.hpp"
 
 namespace pera::render {
 
+namespace {
+
+// A regular file modified at or after `since`: written by this step, not left by an earlier run.
+bool written_since(const std::filesystem::path& p, const timespec& since) {
+  struct stat st {};
+  if (::lstat(p.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  return st.st_mtim.tv_sec > since.tv_sec ||
+         (st.st_mtim.tv_sec == since.tv_sec && st.st_mtim.tv_nsec >= since.tv_nsec);
+}
+
+timespec now() {
+  timespec t{};
+  // The coarse clock is the one the kernel stamps files with: a file written after this call
+  // never looks older than it.
+  ::clock_gettime(CLOCK_REALTIME_COARSE, &t);
+  return t;
+}
+
+}  // namespace
+
+bool wants_snapshots(const app::Scenario& scenario) {
+  const app::SnapshotSpec& s = scenario.snapshots;
+  return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
+}
+
 RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scenario& scenario,
                                     const app::RecordedTable& table) {
   RunPicturesReport report;
+  const timespec start = now();
   if (table.rows() > 0) {
     const double end = table.at(table.rows() - 1, table.column_index("t_s"));
     const auto requests = snapshot_requests(scenario.snapshots, end);
@@ -21,13 +51,26 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scena
         std::snprintf(line, sizeof line, "%d snapshots in %s/snapshots/ (%.0f ms each)", t.pictures,
                       run_dir.c_str(), 1e3 * t.wall_s / t.pictures);
         report.lines.emplace_back(line);
+        for (const SnapshotRequest& r : requests) report.files.push_back("snapshots/" + r.file);
       } catch (const std::exception& e) {
         report.lines.push_back(std::string("no snapshots: ") + e.what());
         report.failed = true;
+        for (const SnapshotRequest& r : requests) {
+          const std::string f = "snapshots/" + r.file;
+          if (written_since(std::filesystem::path(run_dir) / f, start)) report.files.push_back(f);
+        }
       }
     }
   }
-  if (scenario.figures) report.lines.push_back(app::make_run_figures(run_dir).message);
+  if (scenario.figures) {
+    report.lines.push_back(app::make_run_figures(run_dir).message);
+    // tools/plot_run.py's files, those it wrote now even if it failed later: an older one is
+    // left out, so that committing the manifest removes it.
+    for (const char* name : {"joints.png", "errors.png", "torques.png"}) {
+      const std::string f = std::string("figures/") + name;
+      if (written_since(std::filesystem::path(run_dir) / f, start)) report.files.push_back(f);
+    }
+  }
   return report;
 }
 

@@ -1,5 +1,5 @@
-// The files of a run folder. Every file is written to a temporary name and renamed when
-// complete, so a reader never sees half a file:
+// The files of a run folder. Every file is written to a unique temporary name, synced and
+// renamed when complete, so a reader never sees half a file (run_folder.hpp):
 //   trajectory.csv  the recorded rows, header with SI units in the column names
 //   summary.yaml    deterministic metrics only (bit-identical across reruns)
 //   timing.yaml     wall time and real-time factor (not deterministic)
@@ -7,7 +7,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "pera/app/run_folder.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario.hpp"
 
@@ -17,10 +19,17 @@ std::string format_trajectory_csv(const RecordedTable& table);
 std::string format_summary_yaml(const Scenario& scenario, const Result& result);
 std::string format_timing_yaml(const Scenario& scenario, const Result& result);
 
-/// Writes `content` to `path` through a temporary file and a rename. Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::string& content);
+/// Writes scenario.yaml, summary.yaml and timing.yaml to temporary files, then takes the
+/// folder's lock and renames them and the trajectory into place: `trajectory` is the streamed
+/// file (finished), or null to format result.trajectory. The lock stays held for the caller's
+/// commit_manifest. Returns the names written. Throws OutputError (the temporaries removed, the
+/// previous files intact).
+std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
+                                          const Result& result, TempFile* trajectory);
 
-/// Creates the folder if needed and writes the four files. Throws std::runtime_error.
+/// The whole run folder from an in-memory result (library callers, tests): opens it for a run
+/// (RunFolderError), writes the four files and the manifest, replacing a previous run's files
+/// (OutputError).
 void write_run_folder(const std::string& dir, const Scenario& scenario, const Result& result);
 
 }  // namespace pera::app

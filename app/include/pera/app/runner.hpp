@@ -4,10 +4,13 @@
 // sweeps can run many of them in parallel threads.
 #pragma once
 
+#include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "pera/app/recorded_table.hpp"
+#include "pera/app/row_sink.hpp"
 #include "pera/app/run_metrics.hpp"
 #include "pera/app/scenario.hpp"
 #include "pera/controller/controller.hpp"
@@ -26,19 +29,30 @@ struct RunSettings {
   /// 1000 rad/s (the PERA's motors reach a few rad/s), while a blown-up simulation gets there
   /// within a few ticks.
   double divergence_speed = 1e3;
+  /// Checked once a tick: once it reads true, the run ends after the current tick with status
+  /// interrupted (what was recorded is kept). The caller owns the flag (e.g. a signal handler
+  /// sets it); null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
+  /// Receives each recorded row as it is recorded (e.g. a file being streamed); null: none. A
+  /// sink that refuses a row stops the run (status failed).
+  RowSink* rows = nullptr;
+  /// Also keep the rows in Result::trajectory (tests, sweeps, pictures). Off with a sink, the
+  /// run's memory does not grow with its duration.
+  bool keep_rows = true;
 };
 
 struct RunStatus {
   bool completed = true;
+  bool interrupted = false;            ///< stopped through RunSettings::stop (not completed)
   std::string message;                 ///< why the run stopped early
-  std::optional<double> failure_time;  ///< [s]
+  std::optional<double> failure_time;  ///< when [s]: the failing step's end, or the last tick
 };
 
 struct Result {
   std::string scenario_name;
   RunStatus status;
   RunMetrics metrics;
-  RecordedTable trajectory;  ///< the recorded rows (every `decimation` ticks)
+  RecordedTable trajectory;  ///< the recorded rows (every `decimation` ticks) if keep_rows
   double wall_time_s = 0.0;  ///< the closed loop only, not setup or file output
 };
 
@@ -46,6 +60,9 @@ struct Result {
 std::vector<std::string> trajectory_columns(int dof);
 
 /// Runs the loop on given parts. The plant is reset to (q0, q_dot0) and the controller reset.
+/// Does not throw for what happens in the loop: an exception thrown by the plant, the
+/// controller or the recording (std::bad_alloc included) ends the run with status failed, the
+/// metrics and rows up to then kept.
 Result simulate(plant::Plant& plant, control::Controller& controller,
                 const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
@@ -53,7 +70,20 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
 /// The loop settings a scenario asks for.
 RunSettings run_settings(const Scenario& scenario);
 
-/// Builds the parts of a validated scenario and runs it.
+/// The objects a scenario runs on. Building them may throw (e.g. a URDF that cannot be read):
+/// that is before the run starts.
+struct ScenarioParts {
+  std::shared_ptr<const control::Trajectory> trajectory;
+  std::unique_ptr<plant::Plant> plant;
+  std::unique_ptr<control::Controller> controller;
+};
+ScenarioParts make_scenario_parts(const Scenario& scenario);
+
+/// Runs a scenario on its parts with the given settings (from run_settings(scenario), plus a
+/// stop flag or a row sink).
+Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSettings& settings);
+
+/// Builds the parts of a validated scenario and runs it, keeping the rows in memory.
 Result run_scenario(const Scenario& scenario);
 
 }  // namespace pera::app

@@ -14,7 +14,13 @@ namespace pera::render {
 struct RunPicturesReport {
   std::vector<std::string> lines;  ///< what was written, or why not
   bool failed = false;             ///< snapshots were asked for and could not be written
+  /// The files written, relative to the run folder (snapshots/..., figures/...), for its
+  /// manifest. After a failure: those written before it.
+  std::vector<std::string> files;
 };
+
+/// True if the scenario asks for snapshots (then `pera run` keeps the rows in memory for them).
+bool wants_snapshots(const app::Scenario& scenario);
 
 RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scenario& scenario,
                                     const app::RecordedTable& table);

@@ -1,0 +1,352 @@
+#include "pera/app/run_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace pera::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string errno_text(int err) { return std::strerror(err); }
+
+// A random suffix for temporary names: unpredictable (a name planted in advance is unlikely to
+// be hit, and one that is gets EEXIST, never followed) and distinct across threads and processes.
+std::string random_suffix() {
+  thread_local std::mt19937_64 gen([] {
+    std::random_device rd;
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    return (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ static_cast<std::uint64_t>(now) ^
+           (static_cast<std::uint64_t>(getpid()) << 16);
+  }());
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(gen()));
+  return buf;
+}
+
+bool is_regular_no_follow(const fs::path& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool is_directory_no_follow(const fs::path& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+void sync_directory(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // the renames are done; durability of the folder entry is best effort
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// True if the folder holds anything but pera's lock file (and, with `temporaries_too`, pera's
+// temporary files: those of another run claiming the folder at this moment).
+bool has_foreign_entries(const fs::path& dir, bool temporaries_too) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name == kLockFile) continue;
+    if (temporaries_too && name.rfind(".pera-tmp.", 0) == 0) continue;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+TempFile::TempFile(fs::path target) : target_(std::move(target)) {
+  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    fs::path candidate = dir / (".pera-tmp." + target_.filename().string() + "." + random_suffix());
+    fd_ = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd_ >= 0) {
+      temp_ = std::move(candidate);
+      return;
+    }
+    if (errno != EEXIST) {
+      throw OutputError("cannot create a file in " + dir.string() + ": " + errno_text(errno));
+    }
+  }
+  throw OutputError("cannot create a temporary file in " + dir.string() + ": every name taken");
+}
+
+TempFile::~TempFile() { discard(); }
+
+TempFile::TempFile(TempFile&& o) noexcept
+    : fd_(o.fd_), target_(std::move(o.target_)), temp_(std::move(o.temp_)) {
+  o.fd_ = -1;
+  o.temp_.clear();
+}
+
+TempFile& TempFile::operator=(TempFile&& o) noexcept {
+  if (this != &o) {
+    discard();
+    fd_ = o.fd_;
+    target_ = std::move(o.target_);
+    temp_ = std::move(o.temp_);
+    o.fd_ = -1;
+    o.temp_.clear();
+  }
+  return *this;
+}
+
+void TempFile::write(const char* data, std::size_t size) {
+  if (fd_ < 0) throw OutputError("write to a closed file " + target_.string());
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw OutputError("cannot write " + target_.string() + ": " + errno_text(errno));
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+void TempFile::commit() {
+  if (fd_ < 0) throw OutputError("commit of a closed file " + target_.string());
+  if (::fsync(fd_) != 0) {
+    const int err = errno;
+    discard();
+    throw OutputError("cannot sync " + target_.string() + ": " + errno_text(err));
+  }
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int err = errno;
+    discard();
+    throw OutputError("cannot close " + target_.string() + ": " + errno_text(err));
+  }
+  // rename() replaces a symlink at the target itself, never what it points to.
+  if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+    const int err = errno;
+    discard();
+    throw OutputError("cannot rename onto " + target_.string() + ": " + errno_text(err));
+  }
+  temp_.clear();
+}
+
+void TempFile::discard() noexcept {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    temp_.clear();
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  TempFile f{fs::path(path)};
+  f.write(content.data(), content.size());
+  f.commit();
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::string format_manifest(const std::vector<std::string>& files) {
+  std::string s =
+      "# pera run folder: pera wrote the files below and replaces them as a whole on the next "
+      "run\n";
+  s += "format: " + std::to_string(kManifestFormat) + "\n";
+  s += "files:\n";
+  for (const std::string& f : files) s += "  - " + f + "\n";
+  return s;
+}
+
+std::vector<std::string> parse_manifest(const std::string& text, const std::string& source) {
+  std::vector<std::string> files;
+  std::istringstream in(text);
+  std::string line;
+  bool format_seen = false;
+  int n = 0;
+  auto fail = [&](const std::string& what) {
+    return RunFolderError(source + ":" + std::to_string(n) + ": " + what);
+  };
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#' || line == "files:") continue;
+    if (line.rfind("format: ", 0) == 0) {
+      if (line != "format: " + std::to_string(kManifestFormat)) {
+        throw fail("manifest format '" + line.substr(8) + "' is not one this pera reads (" +
+                   std::to_string(kManifestFormat) + ")");
+      }
+      format_seen = true;
+      continue;
+    }
+    if (line.rfind("  - ", 0) != 0) throw fail("not a manifest line: '" + line + "'");
+    const std::string name = line.substr(4);
+    const fs::path p(name);
+    bool inside = !name.empty() && p.is_relative() && name.back() != '/' &&
+                  name.find("//") == std::string::npos;
+    for (const auto& part : p) {
+      if (part.empty() || part == ".." || part == ".") inside = false;
+    }
+    if (!inside) throw fail("'" + name + "' is not a path inside the run folder");
+    files.push_back(name);
+  }
+  if (!format_seen) throw RunFolderError(source + ": not a pera manifest (no format line)");
+  return files;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+RunFolder::RunFolder(RunFolder&& o) noexcept : dir_(std::move(o.dir_)), lock_fd_(o.lock_fd_) {
+  o.lock_fd_ = -1;
+}
+
+RunFolder& RunFolder::operator=(RunFolder&& o) noexcept {
+  if (this != &o) {
+    unlock();
+    dir_ = std::move(o.dir_);
+    lock_fd_ = o.lock_fd_;
+    o.lock_fd_ = -1;
+  }
+  return *this;
+}
+
+RunFolder::~RunFolder() { unlock(); }
+
+RunFolder RunFolder::open_for_run(const std::string& dir) {
+  if (dir.empty()) throw RunFolderError("the run folder path is empty");
+  const fs::path d(dir);
+  std::error_code ec;
+  const bool existed = fs::exists(d, ec);
+  if (!existed) {
+    fs::create_directories(d, ec);
+    if (ec) throw RunFolderError("cannot create the run folder " + dir + ": " + ec.message());
+  }
+  if (!fs::is_directory(d, ec)) throw RunFolderError(dir + " is not a folder");
+  const fs::path manifest = d / kManifestFile;
+  auto refuse = [&] {
+    return RunFolderError(dir + " is not empty and is not a pera run folder (it has no " +
+                          kManifestFile +
+                          "); pera writes only into folders it made: choose another --out or "
+                          "output.dir");
+  };
+  // Before writing anything (not even the lock file): a user's folder is left as it is. Another
+  // run may be claiming the folder now (its temporary manifest is there): the check under the
+  // lock decides.
+  if (!is_regular_no_follow(manifest) && has_foreign_entries(d, true)) throw refuse();
+  if (::access(d.c_str(), W_OK | X_OK) != 0) {
+    throw RunFolderError("the run folder " + dir + " is not writable: " + errno_text(errno));
+  }
+  RunFolder folder(d);
+  try {
+    folder.lock();
+    if (!is_regular_no_follow(manifest)) {
+      // Under the lock no claim is under way: anything here but the lock file is not pera's.
+      if (has_foreign_entries(d, false)) throw refuse();
+      write_file_atomically(manifest.string(), format_manifest({}));
+      sync_directory(d);
+    } else {
+      folder.listed_files();  // a malformed manifest is an error now, not after the run
+    }
+  } catch (const OutputError& e) {
+    folder.unlock();
+    if (!existed) fs::remove_all(d, ec);
+    throw RunFolderError(std::string("the run folder cannot be used: ") + e.what());
+  }
+  folder.unlock();
+  return folder;
+}
+
+RunFolder RunFolder::open_existing(const std::string& dir) {
+  if (dir.empty()) throw RunFolderError("the run folder path is empty");
+  const fs::path d(dir);
+  if (!is_regular_no_follow(d / kManifestFile)) {
+    throw RunFolderError(dir + " is not a pera run folder (it has no " + kManifestFile + ")");
+  }
+  RunFolder folder(d);
+  folder.listed_files();
+  return folder;
+}
+
+void RunFolder::lock() {
+  if (lock_fd_ >= 0) return;
+  const fs::path p = dir_ / kLockFile;
+  const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) throw OutputError("cannot open " + p.string() + ": " + errno_text(errno));
+  while (::flock(fd, LOCK_EX) != 0) {
+    if (errno != EINTR) {
+      const int err = errno;
+      ::close(fd);
+      throw OutputError("cannot lock " + p.string() + ": " + errno_text(err));
+    }
+  }
+  lock_fd_ = fd;
+}
+
+void RunFolder::unlock() noexcept {
+  if (lock_fd_ < 0) return;
+  ::flock(lock_fd_, LOCK_UN);
+  ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
+std::vector<std::string> RunFolder::listed_files() const {
+  const fs::path p = dir_ / kManifestFile;
+  if (!is_regular_no_follow(p)) return {};
+  return parse_manifest(read_text(p), p.string());
+}
+
+void RunFolder::commit_manifest(const std::vector<std::string>& files,
+                                const std::function<bool(const std::string&)>& replaced) {
+  if (lock_fd_ < 0) throw OutputError("commit_manifest without the folder's lock");
+  std::vector<std::string> previous;
+  try {
+    previous = listed_files();
+  } catch (const RunFolderError& e) {
+    throw OutputError(e.what());
+  }
+  const std::set<std::string> now(files.begin(), files.end());
+  std::vector<std::string> listed = files;
+  std::set<fs::path> emptied;
+  for (const std::string& f : previous) {
+    if (now.count(f)) continue;
+    if (!replaced(f)) {
+      listed.push_back(f);
+      continue;
+    }
+    // Only inside real folders of the run folder: a symlinked subfolder is not followed.
+    const fs::path p = dir_ / f;
+    bool real_parents = true;
+    for (fs::path q = fs::path(f).parent_path(); !q.empty(); q = q.parent_path()) {
+      if (!is_directory_no_follow(dir_ / q)) real_parents = false;
+    }
+    if (real_parents && ::unlink(p.c_str()) == 0 && fs::path(f).has_parent_path()) {
+      emptied.insert(p.parent_path());
+    }
+  }
+  for (const fs::path& d : emptied) ::rmdir(d.c_str());  // fails, harmlessly, if not empty
+  std::sort(listed.begin(), listed.end());
+  listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
+  write_file_atomically((dir_ / kManifestFile).string(), format_manifest(listed));
+  sync_directory(dir_);
+}
+
+}  // namespace pera::app

@@ -1,0 +1,293 @@
+// What `pera run` leaves in its folder when things go wrong around it: a full disk (exit 3, the
+// previous outputs intact), a signal (130 / 143, the recording kept), another run into the same
+// folder at the same time (one consistent set), a user's folder (refused, untouched), stale
+// pictures of a previous run (removed), planted symlinks (not followed); and that its memory
+// does not grow with the run's length.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+struct Child {
+  pid_t pid = -1;
+  fs::path err;  // its stderr
+};
+
+// `pera run <paper_simulation.yaml> --out <out> <args>` in a child process, stdout and stderr to
+// files of the test's output folder. `file_size_limit` sets RLIMIT_FSIZE in the child (with SIGXFSZ
+// ignored, so that a write past it fails with EFBIG instead of killing the process: a full disk).
+Child start_pera(const fs::path& out, const std::vector<std::string>& args,
+                 std::optional<rlim_t> file_size_limit = std::nullopt) {
+  static int counter = 0;
+  const fs::path streams =
+      fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" / ("streams" + std::to_string(++counter));
+  fs::create_directories(streams);
+  std::vector<std::string> argv{PERA_BINARY, "run",
+                                std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
+                                "--out", out.string(), "--quiet",
+                                // valid for every duration below; a test may set another
+                                "--set", "metrics.settle_time=0"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const std::string out_path = (streams / "out").string(), err_path = (streams / "err").string();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    if (file_size_limit) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit lim{*file_size_limit, *file_size_limit};
+      setrlimit(RLIMIT_FSIZE, &lim);
+    }
+    std::vector<char*> c;
+    for (auto& a : argv) c.push_back(a.data());
+    c.push_back(nullptr);
+    execv(c[0], c.data());
+    _exit(127);
+  }
+  return {pid, streams / "err"};
+}
+
+struct Ended {
+  int exit_code = -1;
+  long max_rss_kb = 0;
+  std::string err;
+};
+
+Ended wait_for(const Child& c) {
+  int status = 0;
+  rusage usage{};
+  while (wait4(c.pid, &status, 0, &usage) < 0) {
+  }
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss, slurp(c.err)};
+}
+
+Ended run_pera(const fs::path& out, const std::vector<std::string>& args,
+               std::optional<rlim_t> file_size_limit = std::nullopt) {
+  return wait_for(start_pera(out, args, file_size_limit));
+}
+
+// No pictures: these tests are about the recording (the snapshots test asks for tiny ones).
+const std::vector<std::string> kNoPictures{"--set", "output.snapshots.final=false", "--set",
+                                           "output.figures=false"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(".pera-tmp.", 0) == 0 || name.find(".tmp") != std::string::npos) {
+      out.push_back(name);
+    }
+  }
+  return out;
+}
+
+// The value of a top-level `key: value` line of summary.yaml.
+std::string summary_value(const std::string& summary, const std::string& key) {
+  const std::size_t at = summary.find("\n" + key + ": ");
+  if (at == std::string::npos) return {};
+  const std::size_t start = at + key.size() + 3;
+  return summary.substr(start, summary.find('\n', start) - start);
+}
+
+TEST(CliOutputs, AnEmptyOutIsAnError) {
+  const Ended e = run_pera("", kNoPictures);
+  EXPECT_EQ(e.exit_code, 1);
+  EXPECT_NE(e.err.find("--out needs a folder"), std::string::npos) << e.err;
+}
+
+TEST(CliOutputs, AUsersFolderIsRefusedBeforeSimulatingAndLeftUntouched) {
+  const fs::path out = scratch("foreign");
+  fs::create_directories(out);
+  std::ofstream(out / "thesis.tex") << "mine";
+  const Ended e = run_pera(out, with({"--set", "duration=1"}, kNoPictures));
+  EXPECT_EQ(e.exit_code, 1);
+  EXPECT_NE(e.err.find("not a pera run folder"), std::string::npos) << e.err;
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  EXPECT_EQ(slurp(out / "thesis.tex"), "mine");
+  // A folder path under a file cannot be made: also before simulating.
+  const Ended under_file = run_pera(out / "thesis.tex" / "run", kNoPictures);
+  EXPECT_EQ(under_file.exit_code, 1) << under_file.err;
+}
+
+// A run with snapshots at 1 s and at the end, then one without pictures: the second leaves no
+// snapshot of the first (the manifest listed them) and lists only its own files.
+TEST(CliOutputs, ARunRemovesThePreviousRunsSnapshots) {
+  const fs::path out = scratch("stale");
+  const std::vector<std::string> tiny{"--set", "duration=2",
+                                      "--set", "output.figures=false",
+                                      "--set", "output.snapshots.times=[1]",
+                                      "--set", "output.snapshots.views=[side]",
+                                      "--set", "output.snapshots.width=64",
+                                      "--set", "output.snapshots.height=48"};
+  const Ended first = run_pera(out, tiny);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::is_regular_file(out / "snapshots/side_t0001.000.png"));
+  ASSERT_TRUE(fs::is_regular_file(out / "snapshots/side_final.png"));
+  EXPECT_NE(slurp(out / ".pera-run").find("  - snapshots/side_final.png\n"), std::string::npos);
+  const Ended second = run_pera(out, with({"--set", "duration=1"}, kNoPictures));
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_FALSE(fs::exists(out / "snapshots"));
+  EXPECT_EQ(slurp(out / ".pera-run").find("snapshots/"), std::string::npos);
+  EXPECT_TRUE(temporaries(out).empty());
+}
+
+// Symlinks where the previous code put its temporary files and at a final name, pointing at a
+// file outside the folder: the run writes neither through them.
+TEST(CliOutputs, PlantedSymlinksAreNotFollowed) {
+  const fs::path out = scratch("symlinks");
+  ASSERT_EQ(run_pera(out, with({"--set", "duration=1"}, kNoPictures)).exit_code, 0);
+  const fs::path victim = out.parent_path() / "symlinks_victim.txt";
+  std::ofstream(victim) << "precious";
+  for (const char* name :
+       {"trajectory.csv.tmp", "summary.yaml.tmp", "timing.yaml.tmp", "scenario.yaml.tmp"}) {
+    fs::create_symlink(victim, out / name);
+  }
+  fs::remove(out / "timing.yaml");
+  fs::create_symlink(victim, out / "timing.yaml");
+  const Ended e = run_pera(out, with({"--set", "duration=1"}, kNoPictures));
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_EQ(slurp(victim), "precious");
+  EXPECT_FALSE(fs::is_symlink(out / "timing.yaml"));
+  EXPECT_NE(slurp(out / "timing.yaml").find("wall_time_s"), std::string::npos);
+}
+
+// A disk that fills during the run (RLIMIT_FSIZE below the trajectory's size): exit 3, no
+// temporary left, the previous run's files byte for byte as they were.
+TEST(CliOutputs, AFullDiskExits3AndKeepsThePreviousOutputs) {
+  const fs::path out = scratch("full_disk");
+  ASSERT_EQ(run_pera(out, with({"--set", "duration=1"}, kNoPictures)).exit_code, 0);
+  const std::string csv = slurp(out / "trajectory.csv"), summary = slurp(out / "summary.yaml");
+  // 2 s of rows are about 1.1 MB; the limit stops the trajectory at 300 kB.
+  const Ended e = run_pera(out, with({"--set", "duration=2"}, kNoPictures), 300 * 1024);
+  EXPECT_EQ(e.exit_code, 3) << e.err;
+  EXPECT_NE(e.err.find("the outputs could not be written"), std::string::npos) << e.err;
+  EXPECT_TRUE(slurp(out / "trajectory.csv") == csv);
+  EXPECT_TRUE(slurp(out / "summary.yaml") == summary);
+  EXPECT_TRUE(temporaries(out).empty());
+}
+
+// SIGINT / SIGTERM during a 300 s run, once its trajectory is being written: the run stops at
+// the next tick, its recording and summary are kept and say interrupted, before the settle time
+// (290 s) the after-settle errors are null, and the exit code is 128 + the signal.
+TEST(CliOutputs, ASignalStopsTheRunAndKeepsTheRecording) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path out = scratch(sig == SIGINT ? "sigint" : "sigterm");
+    const Child c = start_pera(
+        out, with({"--set", "duration=300", "--set", "metrics.settle_time=290"}, kNoPictures));
+    // Wait until the streamed trajectory has passed its first chunk (the loop is running).
+    bool running = false;
+    for (int i = 0; i < 3000 && !running; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(out, ec)) {
+        if (e.path().filename().string().rfind(".pera-tmp.trajectory.csv.", 0) == 0 &&
+            e.file_size(ec) > 300 * 1024) {
+          running = true;
+        }
+      }
+    }
+    kill(c.pid, sig);
+    const Ended e = wait_for(c);
+    ASSERT_TRUE(running) << "the run never started writing";
+    EXPECT_EQ(e.exit_code, 128 + sig) << e.err;
+    const std::string summary = slurp(out / "summary.yaml");
+    EXPECT_EQ(summary_value(summary, "status"), "interrupted") << summary;
+    EXPECT_EQ(summary_value(summary, "interruption"),
+              sig == SIGINT ? "\"interrupted by SIGINT\"" : "\"interrupted by SIGTERM\"");
+    EXPECT_NE(summary.find("max_abs_after_settle_rad: null\n"), std::string::npos) << summary;
+    // Every tick is a row (1 ms decimation at a 1 ms period), and the last one is complete.
+    const std::string csv = slurp(out / "trajectory.csv");
+    const long ticks = std::stol(summary_value(summary, "ticks"));
+    EXPECT_GT(ticks, 1000);
+    EXPECT_LT(ticks, 300001);
+    EXPECT_EQ(lines(csv), ticks + 1);
+    EXPECT_EQ(csv.back(), '\n');
+    EXPECT_TRUE(temporaries(out).empty());
+  }
+}
+
+// Two runs of different lengths into one folder at once, a few times: each time both succeed
+// and the folder holds one run's set, its summary's tick count matching its trajectory's rows
+// and its scenario.
+TEST(CliOutputs, ConcurrentRunsLeaveOneConsistentSet) {
+  const fs::path out = scratch("concurrent");
+  for (int round = 0; round < 3; ++round) {
+    const Child a = start_pera(out, with({"--set", "duration=2"}, kNoPictures));
+    const Child b = start_pera(out, with({"--set", "duration=3"}, kNoPictures));
+    const Ended ea = wait_for(a), eb = wait_for(b);
+    ASSERT_EQ(ea.exit_code, 0) << ea.err;
+    ASSERT_EQ(eb.exit_code, 0) << eb.err;
+    const std::string summary = slurp(out / "summary.yaml");
+    const long ticks = std::stol(summary_value(summary, "ticks"));
+    EXPECT_TRUE(ticks == 2001 || ticks == 3001) << ticks;
+    EXPECT_EQ(lines(slurp(out / "trajectory.csv")), ticks + 1);
+    EXPECT_NE(slurp(out / "scenario.yaml").find(ticks == 2001 ? "duration: 2" : "duration: 3"),
+              std::string::npos);
+    EXPECT_TRUE(temporaries(out).empty());
+  }
+}
+
+// The recording streams to disk: a 300 s run writes ten times the trajectory of a 30 s run
+// (about 170 MB against 17 MB) and its peak resident memory must not follow. Measured: BOUND
+TEST(CliOutputs, MemoryDoesNotGrowWithTheRunsLength) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's quarantine makes resident memory grow with allocations";
+#else
+  const fs::path out = scratch("memory");
+  const Ended short_run = run_pera(out, with({"--set", "duration=30"}, kNoPictures));
+  ASSERT_EQ(short_run.exit_code, 0) << short_run.err;
+  const Ended long_run = run_pera(out, with({"--set", "duration=300"}, kNoPictures));
+  ASSERT_EQ(long_run.exit_code, 0) << long_run.err;
+  const auto csv_kb = static_cast<long>(fs::file_size(out / "trajectory.csv") / 1024);
+  EXPECT_GT(csv_kb, 150 * 1024);
+  std::printf("peak RSS %ld kB (30 s) vs %ld kB (300 s), trajectory %ld kB\n", short_run.max_rss_kb,
+              long_run.max_rss_kb, csv_kb);
+  EXPECT_LT(long_run.max_rss_kb - short_run.max_rss_kb, 8 * 1024)
+      << "peak RSS " << short_run.max_rss_kb << " kB (30 s) vs " << long_run.max_rss_kb
+      << " kB (300 s), trajectory " << csv_kb << " kB";
+  fs::remove_all(out);
+#endif
+}
+
+}  // namespace

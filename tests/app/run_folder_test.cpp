@@ -1,0 +1,160 @@
+// Run folders belong to pera: a foreign folder is refused untouched, a run replaces the previous
+// run's files as a whole, files are written under unique names and never through a symlink, and
+// the streamed trajectory has the bytes of the in-memory one.
+#include "pera/app/run_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "pera/app/run_output.hpp"
+#include "pera/app/trajectory_csv_writer.hpp"
+
+namespace pera::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(PERA_TEST_OUTPUT_DIR) / "run_folder" / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void put(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    out.insert(fs::relative(e.path(), dir).string());
+  }
+  return out;
+}
+
+TEST(RunFolder, AForeignFolderIsRefusedAndLeftAsItIs) {
+  const fs::path dir = scratch("foreign");
+  put(dir / "notes.txt", "mine");
+  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
+  EXPECT_EQ(entries(dir), std::set<std::string>{"notes.txt"});  // not even a lock file
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+  EXPECT_THROW(RunFolder::open_for_run(""), RunFolderError);
+  EXPECT_THROW(RunFolder::open_existing(dir.string()), RunFolderError);
+  // A path under a file cannot be a folder.
+  EXPECT_THROW(RunFolder::open_for_run((dir / "notes.txt" / "run").string()), RunFolderError);
+}
+
+TEST(RunFolder, ANewOrEmptyFolderIsClaimedWithAnEmptyManifest) {
+  const fs::path dir = scratch("fresh") / "nested";
+  const RunFolder folder = RunFolder::open_for_run(dir.string());
+  EXPECT_TRUE(folder.listed_files().empty());
+  EXPECT_TRUE(fs::is_regular_file(dir / kManifestFile));
+  // Claimed: a second run may use it.
+  EXPECT_NO_THROW(RunFolder::open_for_run(dir.string()));
+}
+
+TEST(RunFolder, ACommitReplacesThePreviousFilesAsAWhole) {
+  const fs::path dir = scratch("replace");
+  RunFolder folder = RunFolder::open_for_run(dir.string());
+  for (const char* f : {"a.txt", "snapshots/3d_t0001.000.png", "snapshots/3d_final.png",
+                        "frames/frame_00000.png"}) {
+    put(dir / f, "old");
+  }
+  put(dir / "snapshots/user_note.txt", "not listed: not pera's");
+  folder.lock();
+  folder.commit_manifest(
+      {"a.txt", "snapshots/3d_t0001.000.png", "snapshots/3d_final.png", "frames/frame_00000.png"},
+      [](const std::string&) { return true; });
+  // The next set: only a.txt and one snapshot are written again.
+  folder.commit_manifest({"a.txt", "snapshots/3d_final.png"},
+                         [](const std::string&) { return true; });
+  folder.unlock();
+  EXPECT_EQ(folder.listed_files(), (std::vector<std::string>{"a.txt", "snapshots/3d_final.png"}));
+  EXPECT_FALSE(fs::exists(dir / "snapshots/3d_t0001.000.png"));
+  EXPECT_FALSE(fs::exists(dir / "frames"));  // emptied, so removed
+  EXPECT_TRUE(fs::exists(dir / "snapshots/user_note.txt"));
+  // A predicate keeps what it does not replace (pera render --frames keeps the snapshots).
+  folder.lock();
+  folder.commit_manifest({"frames/frame_00000.png"},
+                         [](const std::string& f) { return f.rfind("frames/", 0) == 0; });
+  folder.unlock();
+  EXPECT_EQ(folder.listed_files(), (std::vector<std::string>{"a.txt", "frames/frame_00000.png",
+                                                             "snapshots/3d_final.png"}));
+}
+
+TEST(RunFolder, AManifestCannotPointOutsideTheFolder) {
+  for (const char* bad : {"  - ../outside.txt", "  - /etc/passwd", "  - a//b", "  - ./a"}) {
+    EXPECT_THROW(parse_manifest(format_manifest({}) + bad + "\n", "m"), RunFolderError) << bad;
+  }
+  EXPECT_THROW(parse_manifest("files:\n  - a.txt\n", "m"), RunFolderError);  // no format line
+  EXPECT_THROW(parse_manifest("format: 99\nfiles:\n", "m"), RunFolderError);
+  EXPECT_EQ(parse_manifest(format_manifest({"a", "snapshots/b.png"}), "m"),
+            (std::vector<std::string>{"a", "snapshots/b.png"}));
+}
+
+TEST(TempFile, ASymlinkAtTheTargetIsReplacedNotFollowed) {
+  const fs::path dir = scratch("symlink");
+  fs::create_directories(dir);
+  put(dir / "victim.txt", "precious");
+  fs::create_symlink(dir / "victim.txt", dir / "summary.yaml");
+  // The name today's code used for its temporary file, planted too.
+  fs::create_symlink(dir / "victim.txt", dir / "summary.yaml.tmp");
+  write_file_atomically((dir / "summary.yaml").string(), "new");
+  EXPECT_EQ(slurp(dir / "victim.txt"), "precious");
+  EXPECT_FALSE(fs::is_symlink(dir / "summary.yaml"));
+  EXPECT_EQ(slurp(dir / "summary.yaml"), "new");
+}
+
+TEST(TempFile, AnUncommittedFileLeavesNothingAndTheTargetIntact) {
+  const fs::path dir = scratch("uncommitted");
+  fs::create_directories(dir);
+  put(dir / "trajectory.csv", "old");
+  {
+    TempFile a(dir / "trajectory.csv");
+    TempFile b(dir / "trajectory.csv");  // a second writer gets its own name
+    EXPECT_NE(a.temp_path(), b.temp_path());
+    a.write("new", 3);
+    EXPECT_EQ(entries(dir).size(), 3u);
+  }
+  EXPECT_EQ(entries(dir), std::set<std::string>{"trajectory.csv"});
+  EXPECT_EQ(slurp(dir / "trajectory.csv"), "old");
+}
+
+// The streamed CSV is byte for byte the in-memory one, across several chunk flushes and with
+// the values that stress the formatting (NaN, negative zero, denormals, long mantissas).
+TEST(TrajectoryCsvWriter, StreamsTheBytesOfTheInMemoryTable) {
+  const fs::path dir = scratch("stream");
+  fs::create_directories(dir);
+  const std::vector<std::string> columns{"t_s", "a", "b", "c"};
+  RecordedTable table(columns);
+  TrajectoryCsvWriter writer(TempFile(dir / "trajectory.csv"), columns);
+  const double specials[] = {std::nan(""), -0.0, 5e-324, 0.1, 1.0 / 3.0, -123456.789e-12};
+  for (int k = 0; k < 40000; ++k) {  // about 1.5 MB: six chunks
+    double* row = table.append_row();
+    row[0] = k * 1e-3;
+    row[1] = specials[k % 6];
+    row[2] = std::sin(k * 0.37);
+    row[3] = -k;
+    EXPECT_TRUE(writer.add_row(row, columns.size()));
+  }
+  writer.finish().commit();
+  EXPECT_TRUE(slurp(dir / "trajectory.csv") == format_trajectory_csv(table));
+}
+
+}  // namespace
+}  // namespace pera::app
