@@ -269,7 +269,10 @@ TEST(CliOutputs, ConcurrentRunsLeaveOneConsistentSet) {
 }
 
 // The recording streams to disk: a 300 s run writes ten times the trajectory of a 30 s run
-// (about 170 MB against 17 MB) and its peak resident memory must not follow. Measured: BOUND
+// (168 MB against 17 MB) and its peak resident memory must not follow. Measured (Release): 60.3
+// MB for both, 0.15 MB apart; before streaming the 300 s run held its 77 MB table and the 168 MB
+// CSV string. The bound, 8 MB more for the long run, is 30 times the streaming buffer (256 KiB)
+// and a twentieth of what keeping the rows would cost, so it fails for anything that keeps them.
 TEST(CliOutputs, MemoryDoesNotGrowWithTheRunsLength) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer's quarantine makes resident memory grow with allocations";
