@@ -184,6 +184,13 @@ void install_stop_handlers() {
 
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
 
+// Whether the scenario asks for snapshots: decided here, from the scenario alone, so that the
+// renderer is needed only once there are pictures to draw.
+bool snapshots_asked(const pera::app::Scenario& scenario) {
+  const pera::app::SnapshotSpec& s = scenario.snapshots;
+  return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
+}
+
 int check_command(const pera::app::Scenario& scenario) {
   std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
             << scenario.control_period << " s, outputs to " << scenario.output_dir << "/\n";
@@ -278,7 +285,7 @@ int run_command(const Args& args) {
   settings.rows = &*writer;
   // The rows stay in memory only for the snapshots, which draw the whole trace; the figures'
   // script reads trajectory.csv.
-  settings.keep_rows = pera::render::wants_snapshots(scenario);
+  settings.keep_rows = snapshots_asked(scenario);
   pera::app::Result result = pera::app::run_scenario(scenario, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);

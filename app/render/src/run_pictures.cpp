@@ -32,11 +32,6 @@ timespec now() {
 
 }  // namespace
 
-bool wants_snapshots(const app::Scenario& scenario) {
-  const app::SnapshotSpec& s = scenario.snapshots;
-  return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
-}
-
 RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scenario& scenario,
                                     const app::RecordedTable& table) {
   RunPicturesReport report;

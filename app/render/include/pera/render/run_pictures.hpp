@@ -19,9 +19,6 @@ struct RunPicturesReport {
   std::vector<std::string> files;
 };
 
-/// True if the scenario asks for snapshots (then `pera run` keeps the rows in memory for them).
-bool wants_snapshots(const app::Scenario& scenario);
-
 RunPicturesReport make_run_pictures(const std::string& run_dir, const app::Scenario& scenario,
                                     const app::RecordedTable& table);
 
