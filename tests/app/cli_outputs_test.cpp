@@ -14,6 +14,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -170,6 +171,26 @@ TEST(CliOutputs, ARunRemovesThePreviousRunsSnapshots) {
   EXPECT_FALSE(fs::exists(out / "snapshots"));
   EXPECT_EQ(slurp(out / ".pera-run").find("snapshots/"), std::string::npos);
   EXPECT_TRUE(temporaries(out).empty());
+}
+
+// pera render --frames replaces its earlier frame sequence: 2 s at 4 frames a second is frames
+// 0..8, then at 1 frame a second 0..2; frames 3..8 are removed, the run's files stay listed.
+TEST(CliOutputs, RenderReplacesItsEarlierFrames) {
+  const fs::path out = scratch("frames");
+  const Ended run = run_pera(out, with({"--set", "duration=2", "--set", "output.snapshots.width=64",
+                                        "--set", "output.snapshots.height=48"},
+                                       kNoPictures));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string render = std::string(PERA_BINARY) + " render " + out.string() + " --frames ";
+  ASSERT_EQ(std::system((render + "4 >/dev/null").c_str()), 0);
+  ASSERT_TRUE(fs::is_regular_file(out / "frames/frame_00008.png"));
+  ASSERT_EQ(std::system((render + "1 >/dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::is_regular_file(out / "frames/frame_00002.png"));
+  EXPECT_FALSE(fs::exists(out / "frames/frame_00003.png"));
+  const std::string manifest = slurp(out / ".pera-run");
+  EXPECT_NE(manifest.find("  - frames/frame_00002.png\n"), std::string::npos) << manifest;
+  EXPECT_EQ(manifest.find("frame_00003"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("  - trajectory.csv\n"), std::string::npos) << manifest;
 }
 
 // Symlinks where the previous code put its temporary files and at a final name, pointing at a

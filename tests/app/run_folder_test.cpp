@@ -59,6 +59,23 @@ TEST(RunFolder, AForeignFolderIsRefusedAndLeftAsItIs) {
   EXPECT_THROW(RunFolder::open_for_run((dir / "notes.txt" / "run").string()), RunFolderError);
 }
 
+// pera's own names planted as symlinks to a file outside: the lock file is opened O_NOFOLLOW (the
+// folder cannot be used), a symlinked manifest is not a manifest (the folder is not pera's).
+TEST(RunFolder, SymlinksAtPerasOwnNamesAreNotFollowed) {
+  const fs::path dir = scratch("planted");
+  const fs::path victim = dir.parent_path() / "planted_victim.txt";
+  put(victim, "precious");
+  RunFolder::open_for_run(dir.string());
+  fs::remove(dir / kLockFile);
+  fs::create_symlink(victim, dir / kLockFile);
+  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
+  fs::remove(dir / kLockFile);
+  fs::rename(dir / kManifestFile, dir / "manifest.bak");
+  fs::create_symlink(dir / "manifest.bak", dir / kManifestFile);
+  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
+  EXPECT_EQ(slurp(victim), "precious");
+}
+
 TEST(RunFolder, ANewOrEmptyFolderIsClaimedWithAnEmptyManifest) {
   const fs::path dir = scratch("fresh") / "nested";
   const RunFolder folder = RunFolder::open_for_run(dir.string());
