@@ -215,8 +215,10 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
   const std::string& dir = scenario.output_dir;
   std::vector<std::string> files;
   pera::render::RunPicturesReport pictures;
+  bool renamed = false;  // the run's four files replaced the previous ones
   try {
     files = pera::app::commit_run_files(folder, scenario, result, &writer.finish());
+    renamed = true;
     if (!args.quiet) print_summary(scenario, result, dir);
     if (!result.status.interrupted && !g_stop.load()) {
       pictures = pera::render::make_run_pictures(dir, scenario, result.trajectory);
@@ -227,7 +229,10 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
   } catch (const std::exception& e) {
     folder.unlock();
     std::cerr << "pera: " << scenario.name << ": the outputs could not be written to " << dir
-              << "/ (" << e.what() << "); the previous outputs there are intact\n";
+              << "/ (" << e.what() << "); "
+              << (renamed ? "the run's files are there, its pictures or manifest incomplete"
+                          : "the previous outputs there are intact")
+              << "\n";
     return kOutputError;
   }
   folder.unlock();
