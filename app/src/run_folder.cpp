@@ -246,7 +246,7 @@ RunFolder RunFolder::open_for_run(const std::string& dir) {
     return RunFolderError(dir + " is not empty and is not a pera run folder (it has no " +
                           kManifestFile +
                           "); pera writes only into folders it made: choose another --out or "
-                          "output.dir");
+                          "output.dir (a folder of a pera older than run manifests: delete it)");
   };
   // Before writing anything (not even the lock file): a user's folder is left as it is. Another
   // run may be claiming the folder now (its temporary manifest is there): the check under the
