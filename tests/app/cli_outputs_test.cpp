@@ -268,12 +268,13 @@ TEST(CliOutputs, ASignalStopsTheRunAndKeepsTheRecording) {
   }
 }
 
-// Two runs of different lengths into one folder at once, a few times: each time both succeed
+// Two runs of different lengths into one folder at once, six times (the previous version, with
+// fixed temporary names and no lock, left a mix in 2 of 10 tries): each time both succeed
 // and the folder holds one run's set, its summary's tick count matching its trajectory's rows
 // and its scenario.
 TEST(CliOutputs, ConcurrentRunsLeaveOneConsistentSet) {
   const fs::path out = scratch("concurrent");
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 6; ++round) {
     const Child a = start_pera(out, with({"--set", "duration=2"}, kNoPictures));
     const Child b = start_pera(out, with({"--set", "duration=3"}, kNoPictures));
     const Ended ea = wait_for(a), eb = wait_for(b);
