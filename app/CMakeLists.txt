@@ -9,10 +9,12 @@ add_subdirectory(render)
 add_library(pera_app
   src/run_metrics.cpp
   src/run_figures.cpp
+  src/run_folder.cpp
   src/run_output.cpp
   src/runner.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
+  src/trajectory_csv_writer.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording

@@ -15,6 +15,9 @@ namespace pera::app {
 struct RunPicturesReport {
   std::vector<std::string> lines;  ///< what was written, or why not
   bool failed = false;  ///< snapshots were asked for and could not be written (or no renderer)
+  /// The files written, relative to the run folder (snapshots/..., figures/...), for its
+  /// manifest. After a failure: those written before it.
+  std::vector<std::string> files;
 };
 
 RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
