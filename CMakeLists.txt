@@ -37,6 +37,7 @@ add_subdirectory(model)
 add_subdirectory(controller)
 add_subdirectory(plant)
 add_subdirectory(app)
+include(cmake/pera_install.cmake)
 
 if(PERA_BUILD_TESTS)
   enable_testing()

@@ -10,4 +10,5 @@ add_library(pera_controller
 add_library(pera::controller ALIAS pera_controller)
 target_include_directories(pera_controller PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(pera_controller PUBLIC pera_model PRIVATE $<BUILD_INTERFACE:pera_warnings>)
+target_link_libraries(pera_controller PUBLIC pera_model
+  PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

@@ -5,6 +5,11 @@
 #   pera_urdf         a URDF robot description (urdfdom) and its rigid-chain model.
 #   pera_urdf_meshes  the description's triangles (assimp): for the renderer and the Bullet
 #                     plant's colliders, not for model-only users.
+# Eigen is found here too, so that model/ can be added to another project on its own.
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+endif()
+
 add_library(pera_model
   src/equations_of_motion.cpp
   src/paper_model.cpp
@@ -15,7 +20,9 @@ add_library(pera_model
 add_library(pera::model ALIAS pera_model)
 target_include_directories(pera_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(pera_model PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:pera_warnings>)
+# The warnings target is this project's: a project that adds these folders builds without it.
+target_link_libraries(pera_model PUBLIC Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
@@ -29,9 +36,9 @@ add_library(pera::urdf ALIAS pera_urdf)
 target_include_directories(pera_urdf PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/urdf/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_urdf PUBLIC pera_model
-  PRIVATE PkgConfig::URDFDOM $<BUILD_INTERFACE:pera_warnings>)
+  PRIVATE PkgConfig::URDFDOM $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 
 add_library(pera_urdf_meshes urdf/src/robot_meshes.cpp)
 add_library(pera::urdf_meshes ALIAS pera_urdf_meshes)
 target_link_libraries(pera_urdf_meshes PUBLIC pera_urdf
-  PRIVATE assimp::assimp $<BUILD_INTERFACE:pera_warnings>)
+  PRIVATE assimp::assimp $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

@@ -17,4 +17,5 @@ target_include_directories(pera_plant PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_plant
   PUBLIC pera_model pera_urdf
-  PRIVATE pera_urdf_meshes PkgConfig::BULLET $<BUILD_INTERFACE:pera_warnings>)
+  PRIVATE pera_urdf_meshes PkgConfig::BULLET
+  $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

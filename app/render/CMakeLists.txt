@@ -28,5 +28,3 @@ target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(pera_render
   PUBLIC pera_app pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
   PRIVATE PNG::PNG Freetype::Freetype pera_warnings)
-# The PERA's URDF and meshes are read from this source tree.
-target_compile_definitions(pera_render PRIVATE PERA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

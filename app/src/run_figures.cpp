@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "pera/app/resource_paths.hpp"
+
 extern char** environ;
 
 namespace pera::app {
@@ -42,7 +44,7 @@ bool run(const std::vector<std::string>& args, bool quiet) {
 
 }  // namespace
 
-std::string plot_script_path() { return std::string(PERA_TOOLS_DIR) + "/plot_run.py"; }
+std::string plot_script_path() { return tools_dir() + "/plot_run.py"; }
 
 std::optional<std::string> find_matplotlib_python() {
   std::vector<std::string> candidates;

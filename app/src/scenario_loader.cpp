@@ -1,6 +1,7 @@
 #include "pera/app/scenario_loader.hpp"
 
 #include "pera/app/number_text.hpp"
+#include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_setup.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -244,7 +245,8 @@ Vector pera_motor_limits() {
 
 // A URDF path as written in a scenario: absolute, or relative to the scenario file's folder or
 // one of its parents (so "assets/pera/pera.urdf" works from configs/ and from tests/ alike),
-// or to the working directory. The default is the PERA's.
+// to the working directory, or to the data folder (so that the installed pera finds the
+// installed PERA's from anywhere). The default is the PERA's.
 constexpr const char* kDefaultUrdf = "assets/pera/pera.urdf";
 
 std::string resolve_urdf(const std::string& written, const Context& ctx) {
@@ -256,6 +258,11 @@ std::string resolve_urdf(const std::string& written, const Context& ctx) {
        dir = dir.parent_path()) {
     if (fs::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal().string();
     if (dir == dir.parent_path()) break;
+  }
+  if (!fs::is_regular_file(p, ec)) {
+    if (const fs::path data = fs::path(data_dir()) / p; fs::is_regular_file(data, ec)) {
+      return data.lexically_normal().string();
+    }
   }
   return fs::absolute(p, ec).lexically_normal().string();
 }

@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "pera/app/resource_paths.hpp"
 #include "pera/render/png_writer.hpp"
 
 namespace pera::render {
@@ -85,7 +86,7 @@ class FrameQueue {
 
 }  // namespace
 
-std::string default_robot_urdf() { return std::string(PERA_ASSETS_DIR) + "/pera/pera.urdf"; }
+std::string default_robot_urdf() { return app::assets_dir() + "/pera/pera.urdf"; }
 
 std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const app::Scenario& scenario) {
   // The scenario's description is parsed only; drawing needs its triangles.

@@ -1,0 +1,26 @@
+// Where the pera command finds its data (the PERA's URDF and meshes, the plotting script):
+// next to the running executable when it is installed, in the source tree when it runs from
+// the build tree.
+//
+//   installed:  <prefix>/bin/pera, <prefix>/share/pera/{assets,tools,configs},
+//               <prefix>/lib/pera/ (plugins)
+//   build tree: <build>/app/pera; data from the source tree it was configured from
+#pragma once
+
+#include <string>
+
+namespace pera::app {
+
+/// The folder of the running executable (/proc/self/exe), empty when it cannot be read.
+std::string executable_dir();
+
+/// The data folder: <exe_dir>/../share/pera when it exists, else the source tree.
+std::string data_dir();
+
+/// data_dir()/assets: the PERA's URDF and meshes (assets/pera/pera.urdf).
+std::string assets_dir();
+
+/// data_dir()/tools: plot_run.py.
+std::string tools_dir();
+
+}  // namespace pera::app

@@ -1,0 +1,63 @@
+# Install rules: headers, the libraries and their CMake package (find_package(pera CONFIG)), the
+# pera command with its data. Included from the top-level CMakeLists.txt after the targets exist.
+#
+# Layout under the prefix (resource_paths.cpp finds the data relative to bin/pera):
+#   bin/pera
+#   include/pera/{model,urdf,controller,plant}/
+#   lib/libpera_*.a, lib/cmake/pera/
+#   share/pera/assets/pera/   the PERA's URDF and meshes
+#   share/pera/tools/plot_run.py
+#   share/pera/configs/       the example scenarios
+#
+# The libraries are static with position-independent code (BUILD_SHARED_LIBS=ON gives shared
+# ones): the installed pera and a consumer's controller are self-contained binaries with no
+# run-time search path to get right when the prefix moves, the build tree's benchmarks measure
+# the same code as before, and PIC lets them still go into a shared object (a plugin). The price
+# is that a static library's private dependencies are link dependencies of whoever links it:
+# peraConfig.cmake finds them, per component, only for the components asked for.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(PERA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pera)
+
+# One export set per component, so that a consumer loads (and finds the dependencies of) only
+# the components it asks for.
+set(_pera_components model controller urdf urdf_meshes plant)
+foreach(component IN LISTS _pera_components)
+  set_target_properties(pera_${component} PROPERTIES
+    EXPORT_NAME ${component}
+    POSITION_INDEPENDENT_CODE ON)
+  # The headers need C++20; a consumer gets the requirement with the target.
+  target_compile_features(pera_${component} PUBLIC cxx_std_20)
+  install(TARGETS pera_${component} EXPORT pera_${component}_targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION bin)
+  install(EXPORT pera_${component}_targets
+    NAMESPACE pera::
+    FILE pera_${component}_targets.cmake
+    DESTINATION ${PERA_INSTALL_CMAKEDIR})
+endforeach()
+
+# pera_urdf_meshes has no headers of its own: robot_meshes.hpp sits with the URDF reader's.
+foreach(dir model/include model/urdf/include controller/include plant/include)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/peraConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/peraConfig.cmake
+  INSTALL_DESTINATION ${PERA_INSTALL_CMAKEDIR})
+# 0.x: a minor version may break the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/peraConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/peraConfig.cmake ${PROJECT_BINARY_DIR}/peraConfigVersion.cmake
+  DESTINATION ${PERA_INSTALL_CMAKEDIR})
+
+# The command and its data. bin/ and share/pera/ are fixed (not GNUInstallDirs' BINDIR and
+# DATADIR): resource_paths.cpp looks for ../share/pera next to the binary.
+install(TARGETS pera RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/pera DESTINATION share/pera/assets)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION share/pera/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/pera/configs
+  FILES_MATCHING PATTERN "*.yaml")
