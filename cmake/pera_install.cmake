@@ -27,8 +27,6 @@ foreach(component IN LISTS _pera_components)
   set_target_properties(pera_${component} PROPERTIES
     EXPORT_NAME ${component}
     POSITION_INDEPENDENT_CODE ON)
-  # The headers need C++20; a consumer gets the requirement with the target.
-  target_compile_features(pera_${component} PUBLIC cxx_std_20)
   install(TARGETS pera_${component} EXPORT pera_${component}_targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,6 +8,7 @@ add_library(pera_controller
   src/port_hamiltonian.cpp
 )
 add_library(pera::controller ALIAS pera_controller)
+target_compile_features(pera_controller PUBLIC cxx_std_20)
 target_include_directories(pera_controller PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_controller PUBLIC pera_model

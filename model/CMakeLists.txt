@@ -18,6 +18,9 @@ add_library(pera_model
   src/types.cpp
 )
 add_library(pera::model ALIAS pera_model)
+# C++20 for whoever links it (the headers need it): this project, a project that adds the
+# folder, or a consumer of the installed package.
+target_compile_features(pera_model PUBLIC cxx_std_20)
 target_include_directories(pera_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # The warnings target is this project's: a project that adds these folders builds without it.

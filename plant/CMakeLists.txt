@@ -13,6 +13,7 @@ add_library(pera_plant
   src/sensed_plant.cpp
 )
 add_library(pera::plant ALIAS pera_plant)
+target_compile_features(pera_plant PUBLIC cxx_std_20)
 target_include_directories(pera_plant PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_plant

@@ -54,3 +54,24 @@ endif()
 
 # The renderer (its own folder: headless GL tests with their LeakSanitizer suppressions).
 add_subdirectory(render)
+
+# The installed package (tests/consumer/install_test.sh): a fresh install into the build tree,
+# then an outside project built against it and the installed pera command run from elsewhere.
+set(PERA_TEST_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/install_test/prefix)
+set(PERA_INSTALL_TEST ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_test.sh)
+add_test(NAME install_tree
+         COMMAND ${PERA_INSTALL_TEST} install ${PROJECT_BINARY_DIR} ${PERA_TEST_PREFIX})
+set_tests_properties(install_tree PROPERTIES FIXTURES_SETUP pera_installed)
+add_test(NAME install_consumer
+         COMMAND ${PERA_INSTALL_TEST} consumer ${PERA_TEST_PREFIX}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CXX_COMPILER} ${PERA_SANITIZE})
+add_test(NAME install_command COMMAND ${PERA_INSTALL_TEST} command ${PERA_TEST_PREFIX})
+# The consumer compiles Eigen code at -O2 (about 20 s here on a free core).
+set_tests_properties(install_consumer install_command PROPERTIES
+  FIXTURES_REQUIRED pera_installed TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  # ccache for the consumer too (CMake reads the variable from the environment).
+  set_property(TEST install_consumer APPEND PROPERTY
+    ENVIRONMENT "CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif()

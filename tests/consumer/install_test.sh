@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# The installed package, as ctest runs it (tests/CMakeLists.txt):
+#   install_test.sh install  BUILD_DIR PREFIX
+#       a fresh `cmake --install BUILD_DIR --prefix PREFIX`, and the files the layout promises
+#   install_test.sh consumer PREFIX CONSUMER_SRC CXX [SANITIZE]
+#       configure tests/consumer against PREFIX alone, with the lookups of everything a
+#       model-and-controller consumer must not need disabled; build it, run its closed loop,
+#       and check its link line and loaded libraries. Exits 77 (skipped) when SANITIZE is ON:
+#       the sanitizer flags and runtime are not passed to an outside project.
+#   install_test.sh command  PREFIX
+#       the installed pera, run from a folder outside any source tree, finds its data
+set -euo pipefail
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+# A scratch folder outside the source and build trees: resolve_urdf() searches a scenario's
+# parent folders, and the source tree's assets/ must not be what a run finds.
+scratch() {
+  local dir
+  dir=$(mktemp -d "${TMPDIR:-/tmp}/pera_install_test.XXXXXX")
+  for d in "$dir" $(cd "$dir" && while [ "$PWD" != / ]; do cd ..; echo "$PWD"; done); do
+    [ ! -e "$d/assets/pera/pera.urdf" ] || fail "$d/assets/pera/pera.urdf is above the scratch folder"
+  done
+  echo "$dir"
+}
+
+mode=${1:?mode}
+shift
+case "$mode" in
+install)
+  build=${1:?build dir} prefix=${2:?prefix}
+  rm -rf "$prefix"
+  cmake --install "$build" --prefix "$prefix" >/dev/null
+  for f in bin/pera lib/cmake/pera/peraConfig.cmake lib/cmake/pera/peraConfigVersion.cmake \
+    include/pera/model/equations_of_motion.hpp include/pera/controller/passivity_controller.hpp \
+    include/pera/urdf/robot_description.hpp include/pera/plant/model_plant.hpp \
+    share/pera/assets/pera/pera.urdf share/pera/tools/plot_run.py \
+    share/pera/configs/paper_simulation.yaml; do
+    [ -f "$prefix/$f" ] || fail "not installed: $f"
+  done
+  echo "installed into $prefix"
+  ;;
+
+consumer)
+  prefix=${1:?prefix} src=${2:?consumer source} cxx=${3:?compiler} sanitize=${4:-OFF}
+  case "$sanitize" in ON | on | TRUE | true | 1)
+    echo "skipped: sanitizer build (flags not passed to the outside project)"
+    exit 77
+    ;;
+  esac
+  work=$(scratch)
+  trap 'rm -rf "$work"' EXIT
+  # Only the prefix is searched; pkg-config (urdfdom, Bullet), assimp and yaml-cpp cannot be
+  # found at all, so a package that needs them for model and controller fails to configure.
+  env -u CMAKE_PREFIX_PATH -u PKG_CONFIG_PATH cmake -S "$src" -B "$work/build" \
+    -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release \
+    ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER="$CMAKE_CXX_COMPILER_LAUNCHER"} \
+    -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+    -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_DISABLE_FIND_PACKAGE_Bullet=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON >"$work/configure.log" 2>&1 ||
+    { cat "$work/configure.log"; fail "the consumer does not configure"; }
+  cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
+  link="$work/build/CMakeFiles/pera_consumer.dir/link.txt"
+  if grep -Eio 'bullet|yaml|assimp|urdfdom|pera_urdf|pera_plant|pera_app' "$link"; then
+    fail "the consumer's link line has more than pera_model and pera_controller: $(cat "$link")"
+  fi
+  if ldd "$work/build/pera_consumer" | grep -Ei 'bullet|yaml|assimp|urdf'; then
+    fail "the consumer loads a library it does not use"
+  fi
+  "$work/build/pera_consumer" || fail "the consumer's closed loop"
+  ;;
+
+command)
+  prefix=${1:?prefix}
+  work=$(scratch)
+  trap 'rm -rf "$work"' EXIT
+  cd "$work"
+  quiet_run=(--set output.snapshots.final=false --set output.figures=false --quiet)
+  "$prefix/bin/pera" run "$prefix/share/pera/configs/paper_simulation.yaml" --out paper \
+    "${quiet_run[@]}" || fail "pera run paper_simulation.yaml"
+  grep -q '^status: completed' paper/summary.yaml || fail "paper_simulation did not complete"
+
+  # A Bullet scenario without plant.urdf takes the PERA's: the installed one.
+  sed '/^  urdf: /d' "$prefix/share/pera/configs/bullet_paper_model.yaml" >bullet.yaml
+  ! grep -q 'urdf:' bullet.yaml || fail "bullet.yaml still names a URDF"
+  "$prefix/bin/pera" run bullet.yaml --out bullet --set duration=0.5 \
+    --set metrics.settle_time=0.1 "${quiet_run[@]}" || fail "pera run bullet.yaml"
+  grep -q '^status: completed' bullet/summary.yaml || fail "the Bullet run did not complete"
+
+  # The lookup is relative to the binary: a moved copy still finds its data, and finds nothing
+  # once its URDF is gone (so it was never the source tree's that was read).
+  cp -a "$prefix" moved
+  moved/bin/pera check bullet.yaml >/dev/null || fail "a moved install does not find its URDF"
+  rm moved/share/pera/assets/pera/pera.urdf
+  if moved/bin/pera check bullet.yaml >/dev/null 2>&1; then
+    fail "pera found a URDF that is not the installed one"
+  fi
+  echo "the installed pera ran from $work with its own data"
+  ;;
+
+*) fail "unknown mode $mode" ;;
+esac
