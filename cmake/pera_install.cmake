@@ -10,11 +10,11 @@
 #   share/pera/configs/       the example scenarios
 #
 # The libraries are static with position-independent code (BUILD_SHARED_LIBS=ON gives shared
-# ones): the installed pera and a consumer's controller are self-contained binaries with no
-# run-time search path to get right when the prefix moves, the build tree's benchmarks measure
-# the same code as before, and PIC lets them still go into a shared object (a plugin). The price
-# is that a static library's private dependencies are link dependencies of whoever links it:
-# peraConfig.cmake finds them, per component, only for the components asked for.
+# ones, untested): the installed pera and a consumer's controller are self-contained binaries
+# with no run-time search path to get right when the prefix moves, and PIC lets the libraries
+# still go into a shared object (a plugin). The price is that a static library's private
+# dependencies are link dependencies of whoever links it: peraConfig.cmake finds them, per
+# component, only for the components asked for (docs/install.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

@@ -22,7 +22,7 @@ scratch() {
   local dir
   dir=$(mktemp -d "${TMPDIR:-/tmp}/pera_install_test.XXXXXX")
   for d in "$dir" $(cd "$dir" && while [ "$PWD" != / ]; do cd ..; echo "$PWD"; done); do
-    [ ! -e "$d/assets/pera/pera.urdf" ] || fail "$d/assets/pera/pera.urdf is above the scratch folder"
+    [ ! -e "$d/assets/pera/pera.urdf" ] || fail "$d/assets/pera/pera.urdf is above $dir"
   done
   echo "$dir"
 }
