@@ -65,13 +65,16 @@ set_tests_properties(install_tree PROPERTIES FIXTURES_SETUP pera_installed)
 add_test(NAME install_consumer
          COMMAND ${PERA_INSTALL_TEST} consumer ${PERA_TEST_PREFIX}
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CXX_COMPILER} ${PERA_SANITIZE})
+add_test(NAME install_plant_consumer
+         COMMAND ${PERA_INSTALL_TEST} plant_consumer ${PERA_TEST_PREFIX}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer/plant ${CMAKE_CXX_COMPILER} ${PERA_SANITIZE})
 add_test(NAME install_command COMMAND ${PERA_INSTALL_TEST} command ${PERA_TEST_PREFIX})
-# The consumer compiles Eigen code at -O2 (about 20 s here on a free core).
-set_tests_properties(install_consumer install_command PROPERTIES
+# A consumer compiles Eigen code at -O2 (about 20 s here on a free core).
+set_tests_properties(install_consumer install_plant_consumer install_command PROPERTIES
   FIXTURES_REQUIRED pera_installed TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   # ccache for the consumer too (CMake reads the variable from the environment).
-  set_property(TEST install_consumer APPEND PROPERTY
+  set_property(TEST install_consumer install_plant_consumer APPEND PROPERTY
     ENVIRONMENT "CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()

@@ -7,6 +7,9 @@
 #       model-and-controller consumer must not need disabled; build it, run its closed loop,
 #       and check its link line and loaded libraries. Exits 77 (skipped) when SANITIZE is ON:
 #       the sanitizer flags and runtime are not passed to an outside project.
+#   install_test.sh plant_consumer PREFIX CONSUMER_SRC CXX [SANITIZE]
+#       the same for tests/consumer/plant (COMPONENTS plant: the static libraries' private
+#       dependencies found by the package), run on the installed PERA's URDF
 #   install_test.sh command  PREFIX
 #       the installed pera, run from a folder outside any source tree, finds its data
 set -euo pipefail
@@ -44,7 +47,7 @@ install)
   echo "installed into $prefix"
   ;;
 
-consumer)
+consumer | plant_consumer)
   prefix=${1:?prefix} src=${2:?consumer source} cxx=${3:?compiler} sanitize=${4:-OFF}
   case "$sanitize" in ON | on | TRUE | true | 1)
     echo "skipped: sanitizer build (flags not passed to the outside project)"
@@ -53,11 +56,20 @@ consumer)
   esac
   work=$(scratch)
   trap 'rm -rf "$work"' EXIT
+  if [ "$mode" = plant_consumer ]; then
+    env -u CMAKE_PREFIX_PATH cmake -S "$src" -B "$work/build" -DCMAKE_CXX_COMPILER="$cxx" \
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/configure.log" 2>&1 ||
+      { cat "$work/configure.log"; fail "the plant consumer does not configure"; }
+    cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
+    "$work/build/pera_plant_consumer" "$prefix/share/pera/assets/pera/pera.urdf" ||
+      fail "the plant consumer's run"
+    exit 0
+  fi
   # Only the prefix is searched; pkg-config (urdfdom, Bullet), assimp and yaml-cpp cannot be
   # found at all, so a package that needs them for model and controller fails to configure.
   env -u CMAKE_PREFIX_PATH -u PKG_CONFIG_PATH cmake -S "$src" -B "$work/build" \
     -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release \
-    ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER="$CMAKE_CXX_COMPILER_LAUNCHER"} \
     -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
     -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON \
     -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_DISABLE_FIND_PACKAGE_Bullet=ON \
