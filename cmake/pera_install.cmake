@@ -12,9 +12,9 @@
 # The libraries are static with position-independent code (BUILD_SHARED_LIBS=ON gives shared
 # ones, untested): the installed pera and a consumer's controller are self-contained binaries
 # with no run-time search path to get right when the prefix moves, and PIC lets the libraries
-# still go into a shared object (a plugin). The price is that a static library's private
-# dependencies are link dependencies of whoever links it: peraConfig.cmake finds them, per
-# component, only for the components asked for (docs/install.md).
+# still go into a shared object (a plugin), at no measured cost (docs/install.md). The price is
+# that a static library's private dependencies are link dependencies of whoever links it:
+# peraConfig.cmake finds them, per component, only for the components asked for.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -24,9 +24,15 @@ set(PERA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pera)
 # the components it asks for.
 set(_pera_components model controller urdf urdf_meshes plant)
 foreach(component IN LISTS _pera_components)
-  set_target_properties(pera_${component} PROPERTIES
-    EXPORT_NAME ${component}
-    POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(pera_${component} PROPERTIES EXPORT_NAME ${component})
+  if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)  # -DCMAKE_POSITION_INDEPENDENT_CODE=OFF: none
+    set_target_properties(pera_${component} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    # PIC code by default lets a shared object's global functions be replaced at load time
+    # (interposed), which costs GCC inlining and direct calls; a static library's never are.
+    if(NOT BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(pera_${component} PRIVATE -fno-semantic-interposition)
+    endif()
+  endif()
   install(TARGETS pera_${component} EXPORT pera_${component}_targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
