@@ -7,6 +7,7 @@ add_subdirectory(render)
 # pera_app: scenarios, the runner, recording. The pera command is a thin CLI over it, so that
 # tests and benchmarks call the same library.
 add_library(pera_app
+  src/resource_paths.cpp
   src/run_metrics.cpp
   src/run_figures.cpp
   src/run_folder.cpp
@@ -19,8 +20,10 @@ add_library(pera_app
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording
   pera_picture_settings yaml-cpp PRIVATE pera_warnings)
-# tools/plot_run.py draws the figures of a run (run_figures.cpp).
-target_compile_definitions(pera_app PRIVATE PERA_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+# The data (assets/, tools/plot_run.py) is found next to the installed binary; a binary of the
+# build tree falls back to this source tree (resource_paths.cpp only).
+set_source_files_properties(src/resource_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS PERA_SOURCE_TREE_FALLBACK="${PROJECT_SOURCE_DIR}")
 
 # The pictures side of the command: what a scenario's pictures show, `pera render`, and loading
 # the renderer module (dlopen) when pictures are asked for. It does not link the renderer.
@@ -31,8 +34,6 @@ add_library(pera_pictures
   src/run_pictures.cpp
 )
 target_link_libraries(pera_pictures PUBLIC pera_app PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
-# The PERA's URDF and meshes are read from this source tree.
-target_compile_definitions(pera_pictures PRIVATE PERA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(pera src/main.cpp)
 target_link_libraries(pera PRIVATE pera_pictures pera_warnings)

@@ -1,8 +1,10 @@
 #include "pera/app/picture_choices.hpp"
 
+#include "pera/app/resource_paths.hpp"
+
 namespace pera::app {
 
-std::string default_robot_urdf() { return std::string(PERA_ASSETS_DIR) + "/pera/pera.urdf"; }
+std::string default_robot_urdf() { return assets_dir() + "/pera/pera.urdf"; }
 
 std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const Scenario& scenario) {
   if (scenario.plant.model.description) return scenario.plant.model.description;
