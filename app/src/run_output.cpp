@@ -99,6 +99,17 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
     s += "  max_rise_per_tick_relative: " +
          format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
   }
+  // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
+  const plant::LimitContacts& c = result.limit_contacts;
+  if (!c.steps.empty()) {
+    Vector ticks(static_cast<Eigen::Index>(c.steps.size()));
+    for (std::size_t i = 0; i < c.steps.size(); ++i) {
+      ticks(static_cast<Eigen::Index>(i)) = static_cast<double>(c.steps[i]);
+    }
+    s += "joint_limits:\n";
+    s += "  contact_ticks: " + yaml_list(ticks) + "\n";
+    s += "  max_penetration_rad: " + yaml_list(c.max_penetration) + "\n";
+  }
   return s;
 }
 

@@ -169,6 +169,7 @@ Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSet
   Result r = simulate(*parts.plant, *parts.controller, *parts.trajectory, scenario.q0,
                       scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
+  r.limit_contacts = parts.plant->limit_contacts();
   return r;
 }
 

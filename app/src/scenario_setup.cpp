@@ -1,5 +1,7 @@
 #include "pera/app/scenario_setup.hpp"
 
+#include <optional>
+
 #include "pera/controller/approach_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
@@ -7,6 +9,7 @@
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
+#include "pera/plant/joint_stops.hpp"
 #include "pera/plant/model_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
@@ -60,10 +63,16 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
     // The actuators clamp to the scenario's limits, which the loader keeps within the URDF's.
     o.effort_limits = scenario.torque_limits;
     o.friction = spec.friction;
+    o.joint_limits = spec.joint_limits;
     p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
   } else {
     auto dynamics = std::make_shared<model::EquationsOfMotion>(make_robot_model(spec.model));
-    p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep);
+    // A URDF robot's stops, designed for the largest RK4 step (stable at any smaller one).
+    std::optional<plant::JointStops> stops;
+    if (spec.model.type == "urdf" && spec.joint_limits) {
+      stops = plant::JointStops::from_description(*spec.model.description, spec.substep);
+    }
+    p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep, std::move(stops));
   }
   if (spec.sensors.active()) p = std::make_unique<plant::SensedPlant>(std::move(p), spec.sensors);
   return p;
@@ -71,9 +80,12 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
 
 std::unique_ptr<control::Controller> make_controller(
     const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory) {
+  // The loop's period is the nominal one: a tick that comes late is reported in its status.
+  control::PassivityOptions options;
+  options.nominal_period = scenario.control_period;
   return std::make_unique<control::PassivityController>(
       make_robot_model(scenario.controller.model), std::move(trajectory), scenario.controller.gains,
-      scenario.torque_limits, scenario.controller.x_c0);
+      scenario.torque_limits, scenario.controller.x_c0, options);
 }
 
 }  // namespace pera::app

@@ -96,3 +96,32 @@ TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
 
 }  // namespace
 }  // namespace pera::app
+
+namespace pera::app {
+namespace {
+
+// plant.joint_limits reaches both URDF plants (on by default) and the summary reports the
+// contacts; the paper's analytic model has no limits to enforce.
+TEST(BulletScenario, JointLimitsReachThePlants) {
+  const std::string bullet = std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
+  const Scenario on = load_scenario(bullet);
+  EXPECT_TRUE(on.plant.joint_limits);
+  EXPECT_TRUE(dynamic_cast<plant::BulletPlant&>(*make_plant(on)).options().joint_limits);
+  const Scenario off = load_scenario(bullet, {{"plant.joint_limits=false"}});
+  EXPECT_FALSE(dynamic_cast<plant::BulletPlant&>(*make_plant(off)).options().joint_limits);
+
+  const std::string paper = std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml";
+  const Scenario urdf_model = load_scenario(paper, {{"plant.model=urdf"}});
+  EXPECT_TRUE(dynamic_cast<plant::ModelPlant&>(*make_plant(urdf_model)).joint_stops().has_value());
+  EXPECT_FALSE(load_scenario(paper).plant.joint_limits);
+  EXPECT_THROW(load_scenario(paper, {{"plant.joint_limits=true"}}), ScenarioError);
+
+  // 0.2 s of the circle stays far from the PERA's limits: contacts are counted, and zero.
+  const Result r =
+      run_scenario(load_scenario(bullet, {{"duration=0.2"}, {"metrics.settle_time=0"}}));
+  ASSERT_EQ(r.limit_contacts.steps.size(), 3u);
+  for (long c : r.limit_contacts.steps) EXPECT_EQ(c, 0);
+}
+
+}  // namespace
+}  // namespace pera::app

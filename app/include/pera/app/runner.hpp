@@ -53,6 +53,8 @@ struct Result {
   RunStatus status;
   RunMetrics metrics;
   RecordedTable trajectory;  ///< the recorded rows (every `decimation` ticks) if keep_rows
+  /// The plant's joint-limit contacts (empty when it enforces no limits).
+  plant::LimitContacts limit_contacts;
   double wall_time_s = 0.0;  ///< the closed loop only, not setup or file output
 };
 
