@@ -187,7 +187,7 @@ const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; 
 // Whether the scenario asks for snapshots: decided here, from the scenario alone, so that the
 // renderer is needed only once there are pictures to draw.
 bool snapshots_asked(const pera::app::Scenario& scenario) {
-  const pera::app::SnapshotSpec& s = scenario.snapshots;
+  const pera::app::SnapshotSpec& s = scenario.output.snapshots;
   return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
 }
 
@@ -199,7 +199,7 @@ int check_command(const pera::app::Scenario& scenario) {
     return kBadInput;
   }
   std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
-            << scenario.control_period << " s, outputs to " << scenario.output_dir << "/\n";
+            << scenario.control_period << " s, outputs to " << scenario.output.dir << "/\n";
   return kOk;
 }
 
@@ -218,7 +218,7 @@ void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
 int write_outputs(const Args& args, const pera::app::Scenario& scenario,
                   pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
                   const pera::app::Result& result) {
-  const std::string& dir = scenario.output_dir;
+  const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
   pera::app::RunPicturesReport pictures;
   bool renamed = false;  // the run's four files replaced the previous ones
@@ -273,7 +273,7 @@ int run_command(const Args& args) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  if (args.out_dir) scenario.output_dir = *args.out_dir;
+  if (args.out_dir) scenario.output.dir = *args.out_dir;
   if (args.command == "check") return check_command(scenario);
 
   pera::app::ScenarioParts parts;
@@ -281,7 +281,7 @@ int run_command(const Args& args) {
   std::optional<pera::app::TrajectoryCsvWriter> writer;
   try {
     parts = pera::app::make_scenario_parts(scenario);
-    folder.emplace(pera::app::RunFolder::open_for_run(scenario.output_dir));
+    folder.emplace(pera::app::RunFolder::open_for_run(scenario.output.dir));
     writer.emplace(pera::app::TempFile(folder->path() / "trajectory.csv"),
                    pera::app::trajectory_columns(scenario.dof()));
   } catch (const std::exception& e) {

@@ -20,7 +20,7 @@ render::PictureStyle picture_style_for(const Scenario& scenario) {
 }
 
 render::RunToDraw run_to_draw(const Scenario& scenario, const std::string& run_dir) {
-  return {run_dir, scenario.name, scenario.snapshots, picture_style_for(scenario)};
+  return {run_dir, scenario.name, scenario.output.snapshots, picture_style_for(scenario)};
 }
 
 }  // namespace pera::app

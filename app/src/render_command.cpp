@@ -147,7 +147,7 @@ int render_command(const std::vector<std::string>& args) {
       }
       replaced_prefix = "frames/";
     } else {
-      render::SnapshotSpec spec = scenario.snapshots;
+      render::SnapshotSpec spec = scenario.output.snapshots;
       if (!view.empty()) spec.views = {view};
       const double end = table.at(table.rows() - 1, table.column_index("t_s"));
       if (at) {

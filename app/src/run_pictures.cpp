@@ -39,7 +39,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
   const timespec start = now();
   if (table.rows() > 0) {
     const double end = table.at(table.rows() - 1, table.column_index("t_s"));
-    const auto requests = render::snapshot_requests(scenario.snapshots, end);
+    const auto requests = render::snapshot_requests(scenario.output.snapshots, end);
     if (!requests.empty()) {
       try {
         const render::RenderOutcome out = renderer().render_snapshots(
@@ -67,7 +67,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
       }
     }
   }
-  if (scenario.figures) {
+  if (scenario.output.figures) {
     report.lines.push_back(make_run_figures(run_dir).message);
     // tools/plot_run.py's files, those it wrote now even if it failed later: an older one is
     // left out, so that committing the manifest removes it.

@@ -152,7 +152,7 @@ RunSettings run_settings(const Scenario& scenario) {
   settings.control_period = scenario.control_period;
   settings.periods = scenario.periods();
   settings.settle_time = scenario.settle_time;
-  settings.decimation = scenario.decimation;
+  settings.decimation = scenario.output.decimation;
   settings.torque_limits = scenario.torque_limits;
   return settings;
 }

@@ -670,18 +670,18 @@ void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
     ctx.record("output.dir", dir);
     if (!dir.IsScalar() || dir.Scalar().empty())
       ctx.fail("output.dir", dir, "expected a folder path");
-    d.s.output_dir = dir.Scalar();
+    d.s.output.dir = dir.Scalar();
   }
   if (o.has("decimation")) {
     const YAML::Node k = o.node()["decimation"];
     const long n = read_integer(k, "output.decimation", ctx);
     if (n < 1 || n > 1000000) ctx.fail("output.decimation", k, "must be in 1..1000000");
-    d.s.decimation = static_cast<int>(n);
+    d.s.output.decimation = static_cast<int>(n);
   }
   if (o.has("snapshots")) {
-    d.s.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
+    d.s.output.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
   }
-  if (o.has("figures")) d.s.figures = read_bool(o.node()["figures"], "output.figures", ctx);
+  if (o.has("figures")) d.s.output.figures = read_bool(o.node()["figures"], "output.figures", ctx);
   o.finish();
 }
 
@@ -827,11 +827,11 @@ void validate_timing(Scenario& s, const Context& ctx) {
   }
   // Recording: every 1 ms by default, whatever the control period (at least every tick).
   if (!ctx.written("output.decimation")) {
-    s.decimation =
+    s.output.decimation =
         static_cast<int>(std::clamp(std::floor(1e-3 / s.control_period + 1e-9), 1.0, 1e6));
   }
-  for (std::size_t i = 0; i < s.snapshots.times.size(); ++i) {
-    const double t = s.snapshots.times[i];
+  for (std::size_t i = 0; i < s.output.snapshots.times.size(); ++i) {
+    const double t = s.output.snapshots.times[i];
     if (!(t >= 0.0 && t <= s.duration)) {
       ctx.fail_at(
           "output.snapshots.times[" + std::to_string(i) + "]",
@@ -971,7 +971,7 @@ void validate_stage(Draft& d, const Context& ctx) {
     ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
   }
   if (s.plant.model.type != "urdf") s.plant.joint_limits = false;
-  if (!ctx.written("output.dir")) s.output_dir = "runs/" + s.name;
+  if (!ctx.written("output.dir")) s.output.dir = "runs/" + s.name;
 }
 
 Scenario parse_with_context(const std::string& text, Context ctx,
@@ -1084,7 +1084,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"output.dir", ""},
         {"output.decimation", ""},
         {"output.snapshots", ""},
-        {"output.figures", boolean(s.figures)},
+        {"output.figures", boolean(s.output.figures)},
     };
   }();
   return keys;

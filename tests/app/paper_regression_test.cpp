@@ -68,7 +68,7 @@ TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
   const Scenario coarse = load_scenario(kConfigs + "paper_simulation.yaml");
   const Scenario fine =
       load_scenario(kConfigs + "paper_simulation.yaml", {{"control_period=1e-4"}});
-  ASSERT_EQ(fine.decimation, 10);  // both record every 1 ms, so rows align
+  ASSERT_EQ(fine.output.decimation, 10);  // both record every 1 ms, so rows align
   const Result a = run_scenario(coarse), b = run_scenario(fine);
   ASSERT_TRUE(a.status.completed && b.status.completed);
   ASSERT_EQ(a.trajectory.rows(), b.trajectory.rows());

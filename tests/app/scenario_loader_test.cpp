@@ -63,7 +63,7 @@ TEST(ScenarioLoader, PaperScenarioLoadsWithItsValues) {
   EXPECT_EQ(s.duration, 30.0);
   EXPECT_EQ(s.control_period, 1e-3);
   EXPECT_EQ(s.periods(), 30000);
-  EXPECT_EQ(s.decimation, 1);  // 1 ms recording at 1 kHz
+  EXPECT_EQ(s.output.decimation, 1);  // 1 ms recording at 1 kHz
   EXPECT_EQ(s.controller.gains.alpha(1), 1.7);
   EXPECT_EQ(s.controller.gains.r_c(2), 0.5);
   EXPECT_EQ(s.torque_limits(2), 7.72);
@@ -75,12 +75,12 @@ TEST(ScenarioLoader, OverridesReachTheScenario) {
       kPaper, {{"control_period=1e-4"}, {"controller.alpha=[10, 1.5, 5]"}, {"output.dir=x/y"}});
   EXPECT_EQ(s.control_period, 1e-4);
   EXPECT_EQ(s.periods(), 300000);
-  EXPECT_EQ(s.decimation, 10);  // still 1 ms recording
+  EXPECT_EQ(s.output.decimation, 10);  // still 1 ms recording
   EXPECT_EQ(s.controller.gains.alpha(0), 10.0);
-  EXPECT_EQ(s.output_dir, "x/y");
+  EXPECT_EQ(s.output.dir, "x/y");
   EXPECT_NE(s.resolved_yaml.find("control_period: 1e-4"), std::string::npos) << s.resolved_yaml;
   // A section the file does not have is created.
-  EXPECT_EQ(load_scenario(kPaper, {{"output.decimation=5"}}).decimation, 5);
+  EXPECT_EQ(load_scenario(kPaper, {{"output.decimation=5"}}).output.decimation, 5);
   // Later overrides win.
   EXPECT_EQ(load_scenario(kPaper, {{"duration=40"}, {"duration=35"}}).duration, 35.0);
 }

@@ -75,7 +75,7 @@ BENCHMARK(BM_ModelPlantStep);
 void measure_closed_loop_ticks(benchmark::State& state, const std::string& file) {
   pera::app::Scenario s =
       pera::app::load_scenario(file, {{"duration=1"}, {"metrics.settle_time=0"}});
-  s.decimation = 1;
+  s.output.decimation = 1;
   const auto trajectory = pera::app::make_trajectory(s);
   auto plant = pera::app::make_plant(s);
   auto controller = pera::app::make_controller(s, trajectory);

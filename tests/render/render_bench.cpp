@@ -39,7 +39,7 @@ void BM_RenderFrame(benchmark::State& state, const char* view) {
   PaperRun& run = paper_run();
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
                              app::picture_style_for(run.scenario));
-  const render::Camera camera = picture.camera(view, run.scenario.snapshots);
+  const render::Camera camera = picture.camera(view, run.scenario.output.snapshots);
   render::Image image;
   picture.render(0.0, camera, {}, "warm-up", image);  // compiles the shaders (~160 ms once)
   double t = 0.0;
@@ -58,7 +58,8 @@ void BM_EncodePng(benchmark::State& state) {
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
                              app::picture_style_for(run.scenario));
   render::Image image;
-  picture.render(30.0, picture.camera("3d", run.scenario.snapshots), {}, "paper_simulation", image);
+  picture.render(30.0, picture.camera("3d", run.scenario.output.snapshots), {}, "paper_simulation",
+                 image);
   std::size_t bytes = 0;
   for (auto _ : state) {
     const std::string png = render::encode_png(image, static_cast<int>(state.range(0)));

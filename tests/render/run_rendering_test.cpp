@@ -40,7 +40,7 @@ std::vector<std::string> files_in(const fs::path& dir) {
 
 // The renderer takes plain data: the scenario only gives the settings here.
 RunToDraw run_of(const app::Scenario& s, const fs::path& dir) {
-  return {dir.string(), s.name, s.snapshots, PictureStyle{}};
+  return {dir.string(), s.name, s.output.snapshots, PictureStyle{}};
 }
 
 TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
@@ -51,7 +51,7 @@ TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
   const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   const RenderTiming t =
-      render_snapshots(run_of(s, dir), table, robot, snapshot_requests(s.snapshots, 2.0));
+      render_snapshots(run_of(s, dir), table, robot, snapshot_requests(s.output.snapshots, 2.0));
   EXPECT_EQ(t.pictures, 2);
   EXPECT_EQ(files_in(dir / "snapshots"),
             (std::vector<std::string>{"side_final.png", "side_t0000.500.png"}));

@@ -43,12 +43,12 @@ std::string error_of(const std::vector<std::string>& sets) {
 
 TEST(SnapshotOptions, DefaultIsAFinal3dAndSideSnapshotAndFigures) {
   const app::Scenario s = parse();
-  EXPECT_TRUE(s.snapshots.final);
-  EXPECT_EQ(s.snapshots.views, (std::vector<std::string>{"3d", "side"}));
-  EXPECT_EQ(s.snapshots.width, 1280);
-  EXPECT_EQ(s.snapshots.height, 720);
-  EXPECT_TRUE(s.figures);
-  const auto requests = snapshot_requests(s.snapshots, 30.0);
+  EXPECT_TRUE(s.output.snapshots.final);
+  EXPECT_EQ(s.output.snapshots.views, (std::vector<std::string>{"3d", "side"}));
+  EXPECT_EQ(s.output.snapshots.width, 1280);
+  EXPECT_EQ(s.output.snapshots.height, 720);
+  EXPECT_TRUE(s.output.figures);
+  const auto requests = snapshot_requests(s.output.snapshots, 30.0);
   ASSERT_EQ(requests.size(), 2u);
   EXPECT_EQ(requests[0].file, "3d_final.png");
   EXPECT_EQ(requests[1].file, "side_final.png");
@@ -58,7 +58,7 @@ TEST(SnapshotOptions, DefaultIsAFinal3dAndSideSnapshotAndFigures) {
 TEST(SnapshotOptions, TimesAndEveryGiveOneSnapshotPerTimeAndView) {
   const app::Scenario s = parse({"output.snapshots.times=[12.5, 5]", "output.snapshots.every=10",
                                  "output.snapshots.final=false", "output.snapshots.views=[side]"});
-  const auto requests = snapshot_requests(s.snapshots, 30.0);
+  const auto requests = snapshot_requests(s.output.snapshots, 30.0);
   std::vector<std::string> files;
   for (const auto& r : requests) files.push_back(r.file);
   // 0, 5, 10, 12.5, 20, 30: sorted, and 5 s from `times` not repeated by `every`.
@@ -66,7 +66,7 @@ TEST(SnapshotOptions, TimesAndEveryGiveOneSnapshotPerTimeAndView) {
                                              "side_t0010.000.png", "side_t0012.500.png",
                                              "side_t0020.000.png", "side_t0030.000.png"}));
   // A run that stopped at 11 s has no picture after it.
-  EXPECT_EQ(snapshot_requests(s.snapshots, 11.0).size(), 3u);
+  EXPECT_EQ(snapshot_requests(s.output.snapshots, 11.0).size(), 3u);
 }
 
 TEST(SnapshotOptions, CameraKeysAreRead) {
@@ -74,14 +74,14 @@ TEST(SnapshotOptions, CameraKeysAreRead) {
       parse({"output.snapshots.camera_3d={azimuth_deg: -150, distance: 2.5, target: [0, 0, -0.4]}",
              "output.snapshots.camera_side.height=1.2", "output.snapshots.width=640",
              "output.figures=false"});
-  EXPECT_EQ(s.snapshots.camera_3d.azimuth_deg, -150.0);
-  EXPECT_EQ(*s.snapshots.camera_3d.distance, 2.5);
-  EXPECT_EQ(s.snapshots.camera_3d.target->z(), -0.4);
-  EXPECT_FALSE(s.snapshots.camera_3d.fov_deg != 35.0);
-  EXPECT_EQ(*s.snapshots.camera_side.height, 1.2);
-  EXPECT_FALSE(s.snapshots.camera_side.target.has_value());
-  EXPECT_EQ(s.snapshots.width, 640);
-  EXPECT_FALSE(s.figures);
+  EXPECT_EQ(s.output.snapshots.camera_3d.azimuth_deg, -150.0);
+  EXPECT_EQ(*s.output.snapshots.camera_3d.distance, 2.5);
+  EXPECT_EQ(s.output.snapshots.camera_3d.target->z(), -0.4);
+  EXPECT_FALSE(s.output.snapshots.camera_3d.fov_deg != 35.0);
+  EXPECT_EQ(*s.output.snapshots.camera_side.height, 1.2);
+  EXPECT_FALSE(s.output.snapshots.camera_side.target.has_value());
+  EXPECT_EQ(s.output.snapshots.width, 640);
+  EXPECT_FALSE(s.output.figures);
 }
 
 TEST(SnapshotOptions, InvalidKeysNameThePath) {

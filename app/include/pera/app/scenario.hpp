@@ -67,6 +67,16 @@ using Camera3dSpec = render::Camera3dSpec;
 using CameraSideSpec = render::CameraSideSpec;
 using SnapshotSpec = render::SnapshotSpec;
 
+/// What a run writes (output.*): its folder, how often it records, its pictures. The pictures'
+/// settings are the renderer's own type (picture_settings.hpp).
+struct OutputSpec {
+  std::string dir;         ///< run folder; default runs/<name>
+  int decimation = 1;      ///< record every N-th control tick; default: the ticks in 1 ms
+  SnapshotSpec snapshots;  ///< pictures of the run (output.snapshots)
+  bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
+};
+
+/// A scenario: the simulation (duration through metrics) and its outputs.
 struct Scenario {
   std::string name;           ///< from `name:` or the file name
   std::string source;         ///< the file it was loaded from
@@ -81,10 +91,7 @@ struct Scenario {
   ControllerSpec controller;
   Vector torque_limits;      ///< [N m], per joint; default: the URDF efforts or the PERA motors
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
-  std::string output_dir;    ///< run folder; default runs/<name>
-  SnapshotSpec snapshots;    ///< pictures of the run (output.snapshots)
-  bool figures = true;       ///< the paper's plots into <run folder>/figures (output.figures)
-  int decimation = 1;        ///< record every N-th control tick; default: the ticks in 1 ms
+  OutputSpec output;         ///< what the run writes, and where
 
   int dof() const { return static_cast<int>(q0.size()); }
   /// Number of control periods in the run; ticks happen at k * control_period, k = 0..periods.
