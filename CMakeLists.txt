@@ -25,9 +25,11 @@ if(PERA_WERROR)
 endif()
 
 if(PERA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+  # float-cast-overflow is not part of GCC's "undefined": a double-to-int cast out of range is
+  # undefined behaviour that would otherwise go unseen.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
