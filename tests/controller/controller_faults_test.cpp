@@ -13,6 +13,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "paper_setup.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/passivity_controller.hpp"
@@ -54,22 +55,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Vector vec3(double a, double b, double c) {
-  Vector v(3);
-  v << a, b, c;
-  return v;
-}
-
-PassivityGains paper_gains() {
-  PassivityGains g;
-  g.alpha = vec3(11, 1.7, 6);
-  g.beta = vec3(40, 30, 30);
-  g.k_c = vec3(1, 2, 0.1);
-  g.r_c = vec3(0.4, 0.11, 0.5);
-  return g;
-}
-
-Vector pera_limits() { return vec3(18.77, 3.32, 7.72); }
+using testing::paper_gains;
+using testing::pera_limits;
+using testing::vec3;
 
 // The paper's model with a gravity torque that overflows for q1 > 1: the law's command then
 // comes out infinite although every input is finite.

@@ -1,5 +1,6 @@
 // The control law's discrete-time behaviour, clamping and interface.
 #include "pera/controller/passivity_controller.hpp"
+#include "paper_setup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,22 +21,9 @@ namespace pera::control {
 using namespace pera::model;  // the robot models and their dynamics
 namespace {
 
-Vector vec3(double a, double b, double c) {
-  Vector v(3);
-  v << a, b, c;
-  return v;
-}
-
-PassivityGains paper_gains() {
-  PassivityGains g;
-  g.alpha = vec3(11, 1.7, 6);
-  g.beta = vec3(40, 30, 30);
-  g.k_c = vec3(1, 2, 0.1);
-  g.r_c = vec3(0.4, 0.11, 0.5);
-  return g;
-}
-
-Vector pera_limits() { return vec3(18.77, 3.32, 7.72); }
+using testing::paper_gains;
+using testing::pera_limits;
+using testing::vec3;
 
 // The signature is the guarantee that no velocity reaches the law: update(t, q) only.
 static_assert(std::is_same_v<decltype(&Controller::update),

@@ -435,32 +435,18 @@ int RobotDescription::link_index(const std::string& name) const {
   return -1;
 }
 
-Vector RobotDescription::lower_limits() const {
-  Vector limits(dof());
+Vector RobotDescription::moving_joint_values(double Joint::*field) const {
+  Vector values(dof());
   for (int i = 0; i < dof(); ++i) {
-    limits(i) =
-        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].lower;
+    values(i) =
+        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].*field;
   }
-  return limits;
+  return values;
 }
 
-Vector RobotDescription::upper_limits() const {
-  Vector limits(dof());
-  for (int i = 0; i < dof(); ++i) {
-    limits(i) =
-        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].upper;
-  }
-  return limits;
-}
-
-Vector RobotDescription::effort_limits() const {
-  Vector limits(dof());
-  for (int i = 0; i < dof(); ++i) {
-    limits(i) =
-        joints_[static_cast<std::size_t>(moving_joints_[static_cast<std::size_t>(i)])].effort_limit;
-  }
-  return limits;
-}
+Vector RobotDescription::lower_limits() const { return moving_joint_values(&Joint::lower); }
+Vector RobotDescription::upper_limits() const { return moving_joint_values(&Joint::upper); }
+Vector RobotDescription::effort_limits() const { return moving_joint_values(&Joint::effort_limit); }
 
 std::vector<ChainBody> RobotDescription::chain_bodies() const {
   // Per link: the body it rides on (q index, -1 for the root's) and its pose in that body's

@@ -134,6 +134,8 @@ class RobotDescription {
 
  private:
   friend RobotDescription load_meshes(RobotDescription description);
+  /// One field of every moving joint, in q order.
+  Vector moving_joint_values(double Joint::*field) const;
 
   std::string name_, source_;
   std::vector<Link> links_;
