@@ -82,6 +82,28 @@ std::string format_short(double x) {
   return buf;
 }
 
+// A value or key from the input as a message shows it: bytes that are not printable ASCII
+// escaped (\xNN), so that a message stays one line of plain text whatever the file holds, and
+// cut after 64 characters, so that a 10 MB value does not become a 10 MB message.
+std::string shown(const std::string& text) {
+  constexpr std::size_t kMax = 64;
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= kMax) return out + "...";
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\\') {
+      out += "\\\\";
+    } else if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
@@ -89,7 +111,7 @@ std::string join(const std::string& path, const std::string& key) {
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return "'" + shown(node.Scalar()) + "'";
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:
@@ -143,7 +165,7 @@ class MapReader {
     std::set<std::string> seen;  // a set: a mapping of 1e5 keys must not take seconds
     for (const auto& kv : node_) {
       const std::string key = kv.first.Scalar();
-      if (!seen.insert(key).second) ctx_.fail(join(path_, key), kv.first, "duplicate key");
+      if (!seen.insert(key).second) ctx_.fail(join(path_, shown(key)), kv.first, "duplicate key");
     }
   }
 
@@ -160,7 +182,7 @@ class MapReader {
         const std::string other = kv.first.Scalar();
         if (edit_distance(other, key) <= 2) {
           ctx_.fail(join(path_, key), kv.first,
-                    "missing (required); is '" + other + "' a misspelling of it?");
+                    "missing (required); is '" + shown(other) + "' a misspelling of it?");
         }
       }
       ctx_.fail(join(path_, key), node_, "missing (required)");
@@ -186,7 +208,8 @@ class MapReader {
       if (!known) {
         std::string expected;
         for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
-        ctx_.fail(join(path_, key), kv.first, "unknown key (expected one of: " + expected + ")");
+        ctx_.fail(join(path_, shown(key)), kv.first,
+                  "unknown key (expected one of: " + expected + ")");
       }
     }
   }
@@ -208,15 +231,17 @@ double read_number(const YAML::Node& node, const std::string& path, const Contex
   if (first != last && *first == '+') ++first;
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || ptr != last || first == last) {
-    ctx.fail(path, node, "expected a number, got '" + s + "'");
+    ctx.fail(path, node, "expected a number, got '" + shown(s) + "'");
   }
-  if (!std::isfinite(value)) ctx.fail(path, node, "expected a finite number, got '" + s + "'");
+  if (!std::isfinite(value)) {
+    ctx.fail(path, node, "expected a finite number, got '" + shown(s) + "'");
+  }
   return value;
 }
 
 double read_positive(const YAML::Node& node, const std::string& path, const Context& ctx) {
   const double v = read_number(node, path, ctx);
-  if (!(v > 0.0)) ctx.fail(path, node, "must be positive (not " + node.Scalar() + ")");
+  if (!(v > 0.0)) ctx.fail(path, node, "must be positive (not " + shown(node.Scalar()) + ")");
   return v;
 }
 
@@ -227,7 +252,7 @@ long read_integer(const YAML::Node& node, const std::string& path, const Context
   long value = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) {
-    ctx.fail(path, node, "expected a whole number, got '" + s + "'");
+    ctx.fail(path, node, "expected a whole number, got '" + shown(s) + "'");
   }
   return value;
 }
@@ -242,7 +267,7 @@ std::string read_word(const YAML::Node& node, const std::string& path, const Con
     if (c == s) return s;
     list += (list.empty() ? "" : ", ") + c;
   }
-  ctx.fail(path, node, "unknown value '" + s + "' (expected one of: " + list + ")");
+  ctx.fail(path, node, "unknown value '" + shown(s) + "' (expected one of: " + list + ")");
 }
 
 enum class Sign { kAny, kPositive, kNonNegative };
@@ -267,10 +292,10 @@ Vector read_numbers(const YAML::Node& node, const std::string& path, const Conte
     v(static_cast<Eigen::Index>(i)) = read_number(item, p, ctx);
     const double x = v(static_cast<Eigen::Index>(i));
     if (sign == Sign::kPositive && !(x > 0.0)) {
-      ctx.fail(p, item, "must be positive (not " + item.Scalar() + ")");
+      ctx.fail(p, item, "must be positive (not " + shown(item.Scalar()) + ")");
     }
     if (sign == Sign::kNonNegative && !(x >= 0.0)) {
-      ctx.fail(p, item, "must not be negative (not " + item.Scalar() + ")");
+      ctx.fail(p, item, "must not be negative (not " + shown(item.Scalar()) + ")");
     }
   }
   return v;
@@ -420,7 +445,7 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
 
 // Applies `--set a.b.c=value` to the document: creates missing mappings along the path.
 void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
-  const std::string location = "--set " + o.text;
+  const std::string location = "--set " + shown(o.text);
   const auto eq = o.text.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ScenarioError(location, "", "expected key.path=value");

@@ -106,6 +106,23 @@ TEST(ScenarioLoader, BadOverridesNameTheKeyPath) {
   EXPECT_NE(e.find("metrics.settle_time: must be in [0, duration)"), std::string::npos) << e;
 }
 
+// Values and keys are echoed escaped and cut: a message stays one short line of plain text
+// whatever the input holds (newlines, escape sequences, non-ASCII bytes, a 10 MB value).
+TEST(ScenarioLoader, MessagesEscapeAndCutWhatTheInputHolds) {
+  const std::string esc = load_error(kPaper, {{"control_period=\"fast\\e[31m\\nred\""}});
+  EXPECT_NE(esc.find("expected a number, got 'fast\\x1b[31m\\x0ared'"), std::string::npos) << esc;
+  const std::string utf8 = load_error(kPaper, {{"plant.type=\"mod\u00e9l\""}});
+  EXPECT_NE(utf8.find("unknown value 'mod\\xc3\\xa9l'"), std::string::npos) << utf8;
+  const std::string key = load_error(kPaper, {{"plant.\"ty\\npe\"=model"}});
+  EXPECT_EQ(key.find('\n'), std::string::npos) << key;
+  const std::string huge = load_error(kPaper, {{"control_period=" + std::string(10'000'000, 'x')}});
+  EXPECT_LT(huge.size(), 400u);
+  EXPECT_NE(huge.find("xxx...'"), std::string::npos) << huge.substr(0, 400);
+  // A folder is not a scenario.
+  EXPECT_EQ(load_error(std::string(PERA_SOURCE_DIR) + "/configs"),
+            std::string(PERA_SOURCE_DIR) + "/configs: is a folder, not a scenario file");
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
