@@ -260,7 +260,10 @@ TEST(CliOutputs, ASignalStopsTheRunAndKeepsTheRecording) {
     // Every tick is a row (1 ms decimation at a 1 ms period), and the last one is complete.
     const std::string csv = slurp(out / "trajectory.csv");
     const long ticks = std::stol(summary_value(summary, "ticks"));
-    EXPECT_GT(ticks, 1000);
+    // The signal came after the streamed file passed 300 KiB (the wait above) and before the
+    // end: the kept recording holds at least that much, and not the whole run. (A tick count
+    // would depend on the machine's speed: under the sanitizers 300 KiB is ~1000 ticks.)
+    EXPECT_GT(csv.size(), 300u * 1024u);
     EXPECT_LT(ticks, 300001);
     EXPECT_EQ(lines(csv), ticks + 1);
     EXPECT_EQ(csv.back(), '\n');

@@ -116,6 +116,20 @@ std::string read_bounded(const std::string& source, std::size_t max_bytes) {
   return model;
 }
 
+// urdfdom's links hold their children by shared_ptr: a file whose links form a cycle (a link
+// with two parents) gives a tree that never frees itself. Whatever load() finds, the child
+// lists are cleared when it is done with the model, which breaks any cycle.
+struct TreeReleaser {
+  ::urdf::ModelInterface& model;
+  ~TreeReleaser() {
+    for (auto& [name, link] : model.links_) {
+      if (!link) continue;
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+};
+
 // Each link has at most one parent joint and the joints form a tree from one root: checked on
 // the joint list before any walk (a link with two parents makes the tree walk loop forever).
 void check_link_tree(const std::string& source, const ::urdf::ModelInterface& model,
@@ -295,6 +309,7 @@ RobotDescription RobotDescription::load(const std::string& urdf_path, const Limi
   const std::string& source = urdf_path;
   if (!fs::is_regular_file(urdf_path)) fail(source, "URDF file not found");
   const ::urdf::ModelInterfaceSharedPtr model = parse_urdf(source, limits);
+  const TreeReleaser release_tree{*model};
   check_link_tree(source, *model, limits);
 
   RobotDescription d;
