@@ -1,6 +1,6 @@
 # The renderer: off-screen pictures of runs (OSMesa/llvmpipe, no display, no GPU), text with
 # FreeType. Only osmesa is linked for OpenGL: libGL or libOpenGL in the link line would take the
-# GL symbols and make every call a silent no-op (DESIGN.md, "OSMesa facts").
+# GL symbols and make every call a silent no-op (docs/osmesa.md).
 #   pera_picture_settings  header-only plain data: the picture settings, the style, the list
 #                          of snapshots, the plugin's table; what the scenario and the pera
 #                          command use without linking the renderer.

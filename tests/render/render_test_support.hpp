@@ -1,6 +1,6 @@
 // Shared helpers of the render tests: simple meshes, synthetic recordings of the paper's circle,
-// the PERA's forward kinematics written out from DESIGN.md (independent of the URDF loader and
-// the renderer), and pixel measurements.
+// the PERA's forward kinematics written out from docs/pera_models.md (independent of the URDF
+// loader and the renderer), and pixel measurements.
 #pragma once
 
 #include <png.h>
@@ -59,7 +59,7 @@ inline urdf::TriangleMesh box_mesh(const Eigen::Vector3f& half) {
   return m;
 }
 
-// DESIGN.md, "The PERA models": R1 = Ry(q1), R2 = R1 Rz(q2), R3 = R2 Ry(q3);
+// docs/pera_models.md, "Kinematics that reproduce V": R1 = Ry(q1), R2 = R1 Rz(q2), R3 = R2 Ry(q3);
 // elbow = R2 (0,0,-L1); a point at distance d below the elbow on the forearm = elbow + R3 (0,0,-d).
 constexpr double kL1 = 0.32, kL2 = 0.48;
 

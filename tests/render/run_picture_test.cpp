@@ -1,6 +1,6 @@
 // Pictures of a run show things where the kinematics and the camera put them. Every expected
-// position is computed here from the camera matrices and the PERA's kinematics as DESIGN.md
-// states them, never read back from the renderer.
+// position is computed here from the camera matrices and the PERA's kinematics as
+// docs/pera_models.md states them, never read back from the renderer.
 #include "pera/render/run_picture.hpp"
 #include "pera/urdf/robot_meshes.hpp"
 

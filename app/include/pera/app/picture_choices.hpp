@@ -14,7 +14,7 @@ namespace pera::app {
 
 /// The URDF the pictures show when the plant is not a URDF robot: the PERA's
 /// (assets/pera/pera.urdf of this source tree), whose kinematics are the paper model's
-/// (DESIGN.md, "The PERA models").
+/// (docs/pera_models.md, "Kinematics that reproduce V").
 std::string default_robot_urdf();
 
 /// The robot a scenario's pictures show, parsed (the renderer loads its meshes): the plant's

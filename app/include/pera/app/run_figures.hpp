@@ -1,7 +1,7 @@
 // The paper's figures of a run (joints vs desired, errors with the 0.05 rad band, torques with
 // the motor limits), drawn by tools/plot_run.py with matplotlib into <run folder>/figures/.
 // matplotlib is found where it is: Debian's python3-matplotlib only works with /usr/bin/python3,
-// while the python3 on PATH may be another interpreter (DESIGN.md, "Machine facts").
+// while the python3 on PATH may be another interpreter (docs/rendering.md, "Figures on their own").
 #pragma once
 
 #include <optional>

@@ -13,10 +13,10 @@ namespace pera::control {
 /// Lower-triangular W with positive diagonal and W^T W = A: the "reversed" Cholesky factor
 /// (the ordinary one of A with rows and columns in reverse order, transposed back), computed
 /// directly from the last column to the first. For A = M(q) this is exactly Psi(q)^-1, since
-/// Psi^-T Psi^-1 = M (DESIGN.md): one factorization gives Psi^-1 and, on AutoDiff scalars, all
-/// its derivatives, with no matrix inverse on the way.
-/// Returns false (w then unspecified) when A is not positive definite: the form the control path
-/// uses, which must not throw.
+/// Psi^-T Psi^-1 = M (docs/control_law.md): one factorization gives Psi^-1 and, on AutoDiff
+/// scalars, all its derivatives, with no matrix inverse on the way. Returns false (w then
+/// unspecified) when A is not positive definite: the form the control path uses, which must not
+/// throw.
 template <typename Scalar>
 bool try_reversed_cholesky_lower(const MatrixX<Scalar>& a, MatrixX<Scalar>& w) {
   using std::sqrt;

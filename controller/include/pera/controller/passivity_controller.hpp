@@ -8,9 +8,9 @@
 // alpha bounds the feedback part of each torque) or phi(z) = K_I z (Proposition 1). K_c, R_c,
 // K_I, alpha and beta are diagonal and given as vectors of their diagonals.
 //
-// Sampling (DESIGN.md, "Sampling alignment"): at a tick the law knows q(t_k) only, so over the
-// following period x_c is integrated with the error e_k = q(t_k) - q_d(t_k) held. Letting q_d
-// move inside the period instead biases z by about q_d_dot h / 2, which the loop amplifies by
+// Sampling (docs/control_law.md, "Sampling alignment"): at a tick the law knows q(t_k) only, so
+// over the following period x_c is integrated with the error e_k = q(t_k) - q_d(t_k) held. Letting
+// q_d move inside the period instead biases z by about q_d_dot h / 2, which the loop amplifies by
 // alpha beta / K_c (0.025 rad instead of 1.8e-4 rad on the PERA's joint 3 at 1 kHz).
 //
 // Real-time contract of update(): noexcept, no allocation, bounded time whatever the gains and

@@ -2,7 +2,7 @@
 // goes into a multisampled framebuffer object; finish_frame() resolves it by a blit into
 // OSMesa's own buffer and returns that buffer as an image. This is the one anti-aliasing path:
 // no GL_LINE_SMOOTH into the default framebuffer, which would break later multisampling in the
-// same context (DESIGN.md, "OSMesa facts").
+// same context (docs/osmesa.md).
 #pragma once
 
 // gl.hpp first: osmesa.h includes GL/gl.h, which must already see GL_GLEXT_PROTOTYPES.
