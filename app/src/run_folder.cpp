@@ -46,13 +46,16 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-// True if the folder holds anything but pera's lock file (and, with `temporaries_too`, pera's
-// temporary files: those of another run claiming the folder at this moment).
+// True if the folder holds anything but pera's lock file and manifest (and, with
+// `temporaries_too`, pera's temporary files: those of another run claiming the folder at this
+// moment). The manifest counts as pera's here because another run may rename it into place
+// between the caller's check for it and this scan (seen once in six concurrent rounds under
+// the sanitizers: the fresh manifest refused its own folder).
 bool has_foreign_entries(const fs::path& dir, bool temporaries_too) {
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name == kLockFile) continue;
+    if (name == kLockFile || name == kManifestFile) continue;
     if (temporaries_too && name.rfind(".pera-tmp.", 0) == 0) continue;
     return true;
   }
