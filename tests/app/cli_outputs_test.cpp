@@ -53,9 +53,11 @@ struct Child {
 // ignored, so that a write past it fails with EFBIG instead of killing the process: a full disk).
 Child start_pera(const fs::path& out, const std::vector<std::string>& args,
                  std::optional<rlim_t> file_size_limit = std::nullopt) {
+  // Named by this test process too: ctest runs the tests of this file as parallel processes,
+  // each counting from 1, and they must not write each other's streams.
   static int counter = 0;
-  const fs::path streams =
-      fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" / ("streams" + std::to_string(++counter));
+  const fs::path streams = fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" /
+                           ("streams" + std::to_string(getpid()) + "_" + std::to_string(++counter));
   fs::create_directories(streams);
   std::vector<std::string> argv{PERA_BINARY, "run",
                                 std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
