@@ -23,23 +23,16 @@
 #include <thread>
 #include <vector>
 
+#include "test_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
+  return pera::app::testing::scratch("cli_outputs", name);
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using pera::app::testing::slurp;
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 

@@ -15,24 +15,15 @@
 #include "pera/app/run_output.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 
+#include "test_files.hpp"
+
 namespace pera::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(PERA_TEST_OUTPUT_DIR) / "run_folder" / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return testing::scratch("run_folder", name); }
+using testing::slurp;
 
 void put(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
