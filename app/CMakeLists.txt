@@ -13,6 +13,8 @@ add_library(pera_app
   src/run_folder.cpp
   src/run_output.cpp
   src/runner.cpp
+  src/check_report.cpp
+  src/scenario_cost.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
   src/trajectory_csv_writer.cpp

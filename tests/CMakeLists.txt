@@ -48,6 +48,7 @@ pera_test(app_tests
   app/run_folder_test.cpp
   app/runner_test.cpp
   app/readme_keys_test.cpp
+  app/scenario_cost_test.cpp
   app/scenario_loader_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp

@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "pera/app/check_report.hpp"
 #include "pera/app/render_command.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/run_pictures.hpp"
 #include "pera/app/runner.hpp"
+#include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 
@@ -184,13 +186,6 @@ void install_stop_handlers() {
 
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
 
-// Whether the scenario asks for snapshots: decided here, from the scenario alone, so that the
-// renderer is needed only once there are pictures to draw.
-bool snapshots_asked(const pera::app::Scenario& scenario) {
-  const pera::app::SnapshotSpec& s = scenario.output.snapshots;
-  return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
-}
-
 int check_command(const pera::app::Scenario& scenario) {
   try {
     pera::app::check_builds(scenario);
@@ -198,8 +193,7 @@ int check_command(const pera::app::Scenario& scenario) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  std::cout << scenario.source << ": valid; " << scenario.periods() + 1 << " ticks of "
-            << scenario.control_period << " s, outputs to " << scenario.output.dir << "/\n";
+  std::cout << pera::app::check_report(scenario);
   return kOk;
 }
 
@@ -296,7 +290,7 @@ int run_command(const Args& args) {
   settings.rows = &*writer;
   // The rows stay in memory only for the snapshots, which draw the whole trace; the figures'
   // script reads trajectory.csv.
-  settings.keep_rows = snapshots_asked(scenario);
+  settings.keep_rows = pera::app::snapshots_asked(scenario);
   pera::app::Result result = pera::app::run_scenario(scenario, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);

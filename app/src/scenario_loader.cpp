@@ -2,6 +2,7 @@
 
 #include "pera/app/number_text.hpp"
 #include "pera/app/resource_paths.hpp"
+#include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +18,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 namespace pera::app {
@@ -43,6 +45,17 @@ struct Context {
     locations[path] = where(path, node);
   }
   bool written(const std::string& path) const { return locations.count(path) > 0; }
+
+  // Of the keys that together make a value too large (ticks = duration / control_period), the
+  // one to blame: the one a --set changed last (it is what the user just did), else `fallback`.
+  std::string blame(std::initializer_list<const char*> keys, const std::string& fallback) const {
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+      for (const char* k : keys) {
+        if (it->first == k) return k;
+      }
+    }
+    return fallback;
+  }
 
   // A check of the validate stage failed for `path`: blame where it was written, or, for a
   // default, the nearest section that was.
@@ -443,6 +456,26 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
   return spec;
 }
 
+// budget.*: each limit positive, and at most its ceiling (scenario_loader.hpp).
+void read_budget(const YAML::Node& node, const Context& ctx, BudgetSpec& budget) {
+  MapReader b(node, "budget", ctx);
+  const std::tuple<const char*, double*, double> limits[] = {
+      {"max_ticks", &budget.max_ticks, kCeilingTicks},
+      {"max_plant_steps_per_tick", &budget.max_plant_steps_per_tick, kCeilingPlantStepsPerTick},
+      {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes}};
+  for (const auto& [key, value, ceiling] : limits) {
+    if (!b.has(key)) continue;
+    const YAML::Node n = b.node()[key];
+    *value = read_positive(n, b.path(key), ctx);
+    if (*value > ceiling) {
+      ctx.fail(b.path(key), n,
+               "at most " + format_short(ceiling) + " (not " + shown(n.Scalar()) +
+                   "): beyond it the count does not fit the integers that hold it");
+    }
+  }
+  b.finish();
+}
+
 // Applies `--set a.b.c=value` to the document: creates missing mappings along the path.
 void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   const std::string location = "--set " + shown(o.text);
@@ -476,6 +509,9 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
     if (!child.IsDefined() || child.IsNull()) {
       node[keys[i]] = YAML::Node(YAML::NodeType::Map);
       child = node[keys[i]];
+      // The section exists only because of this override: an error about it (an unknown
+      // section, a missing key in it) is the override's.
+      ctx.overrides.emplace_back(so_far, location);
     } else if (!child.IsMap()) {
       throw ScenarioError(location, so_far, "is not a mapping, cannot set a key inside it");
     }
@@ -750,6 +786,7 @@ Draft parse_stage(const YAML::Node& root, const Context& ctx) {
     m.finish();
   }
   if (top.has("output")) read_output(root["output"], ctx, d);
+  if (top.has("budget")) read_budget(root["budget"], ctx, s.budget);
   top.finish();
   return d;
 }
@@ -807,16 +844,19 @@ void require_size(const Context& ctx, const std::string& path, const Vector& v, 
 }
 
 // Counts computed from doubles are range-checked before any cast (a huge ratio is not an int).
-void validate_timing(Scenario& s, const Context& ctx) {
+void validate_timing(Scenario& s, const Context& ctx, int n) {
   if (s.control_period > s.duration) {
     ctx.fail_at("control_period",
                 "must not exceed the duration (" + format_number(s.duration) + " s)");
   }
+  const BudgetSpec& budget = s.budget;
   const double ticks = s.duration / s.control_period;
-  if (!(ticks <= kMaxTicks)) {
-    ctx.fail_at(ctx.written("control_period") ? "control_period" : "duration",
-                "the run would take " + format_short(ticks) + " control ticks, more than the " +
-                    format_short(kMaxTicks) + " a run may have");
+  if (!(ticks <= budget.max_ticks)) {
+    ctx.fail_at(ctx.blame({"duration", "control_period", "budget.max_ticks"}, "duration"),
+                "duration " + format_number(s.duration) + " s at control_period " +
+                    format_number(s.control_period) + " s is " + format_short(ticks) +
+                    " control ticks, more than budget.max_ticks (" +
+                    format_short(budget.max_ticks) + "; raise it on purpose to run this)");
   }
   if (std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
     ctx.fail_at("duration",
@@ -833,17 +873,24 @@ void validate_timing(Scenario& s, const Context& ctx) {
                            ? std::string(")")
                            : ", with the default " + format_number(h) + " s: set it)"));
     }
-    if (!(steps <= kMaxPlantStepsPerTick)) {
-      ctx.fail_at("plant.physics_step", "gives " + format_short(steps) +
-                                            " physics steps per control period, more than " +
-                                            format_short(kMaxPlantStepsPerTick));
+    if (!(steps <= budget.max_plant_steps_per_tick)) {
+      ctx.fail_at(
+          ctx.blame({"plant.physics_step", "control_period", "budget.max_plant_steps_per_tick"},
+                    "plant.physics_step"),
+          "a step of " + format_number(h) + " s gives " + format_short(steps) +
+              " physics steps per control period, more than "
+              "budget.max_plant_steps_per_tick (" +
+              format_short(budget.max_plant_steps_per_tick) + "; raise it on purpose to run this)");
     }
   } else {
     const double steps = std::ceil(s.control_period / s.plant.substep);
-    if (!(steps <= kMaxPlantStepsPerTick)) {
-      ctx.fail_at("plant.substep", "gives " + format_short(steps) +
-                                       " RK4 steps per control period, more than " +
-                                       format_short(kMaxPlantStepsPerTick));
+    if (!(steps <= budget.max_plant_steps_per_tick)) {
+      ctx.fail_at(
+          ctx.blame({"plant.substep", "control_period", "budget.max_plant_steps_per_tick"},
+                    "plant.substep"),
+          "a step of " + format_number(s.plant.substep) + " s gives " + format_short(steps) +
+              " RK4 steps per control period, more than budget.max_plant_steps_per_tick (" +
+              format_short(budget.max_plant_steps_per_tick) + "; raise it on purpose to run this)");
     }
   }
   if (!(s.settle_time >= 0.0 && s.settle_time < s.duration)) {
@@ -854,6 +901,19 @@ void validate_timing(Scenario& s, const Context& ctx) {
   if (!ctx.written("output.decimation")) {
     s.output.decimation =
         static_cast<int>(std::clamp(std::floor(1e-3 / s.control_period + 1e-9), 1.0, 1e6));
+  }
+  // The recording streams to disk: its size, at most, against the budget (the typical size is
+  // about 0.7 of that bound; pera check prints both).
+  const ScenarioCost cost = scenario_cost(s, n, snapshots_asked(s));
+  if (!(cost.csv_bytes_at_most <= budget.max_output_bytes)) {
+    ctx.fail_at(
+        ctx.blame({"duration", "control_period", "output.decimation", "budget.max_output_bytes"},
+                  ctx.written("output.decimation") ? "output.decimation" : "duration"),
+        "trajectory.csv would take up to " + format_bytes(cost.csv_bytes_at_most) + " (" +
+            format_short(cost.rows) + " rows of " + std::to_string(cost.columns) +
+            " values), more than budget.max_output_bytes (" +
+            format_bytes(budget.max_output_bytes) +
+            "): record less often (output.decimation) or raise the budget on purpose");
   }
   for (std::size_t i = 0; i < s.output.snapshots.times.size(); ++i) {
     const double t = s.output.snapshots.times[i];
@@ -987,7 +1047,7 @@ void validate_torque_limits(Scenario& s, const Context& ctx, int n) {
 void validate_stage(Draft& d, const Context& ctx) {
   Scenario& s = d.s;
   const int n = model_dof(s.plant.model);
-  validate_timing(s, ctx);
+  validate_timing(s, ctx, n);
   validate_sizes(s, ctx, n);
   validate_trajectory(s, ctx, n);
   validate_initial_state(d, ctx, n);
@@ -1110,6 +1170,10 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"output.decimation", ""},
         {"output.snapshots", ""},
         {"output.figures", boolean(s.output.figures)},
+        {"budget", ""},
+        {"budget.max_ticks", number(s.budget.max_ticks)},
+        {"budget.max_plant_steps_per_tick", number(s.budget.max_plant_steps_per_tick)},
+        {"budget.max_output_bytes", number(s.budget.max_output_bytes)},
     };
   }();
   return keys;

@@ -33,10 +33,9 @@ void require_gain(const Vector& v, int n, const char* name, bool allow_infinite 
 // RK4 on a linear mode is about (h rate)^5 / 120, i.e. < 3e-6 here.
 constexpr double kMaxStepTimesRate = 0.2;
 
-// The most RK4 substeps a period may take before the stiff path (see advance_joint) takes over.
-// A 1 kHz period needs one (the paper's gains: h rate <= 0.18); 64 keep a 50 ms period of those
-// gains (45 substeps on joint 1) on the accurate path. 64 substeps of 3 joints cost 768 tanh.
-constexpr int kMaxRk4Substeps = 64;
+// kMaxRk4Substeps (the header): a 1 kHz period needs one substep (the paper's gains: h rate <=
+// 0.18); 64 keep a 50 ms period of those gains (45 substeps on joint 1) on the accurate path.
+// 64 substeps of 3 joints cost 768 tanh.
 
 // Backward-Euler steps of the stiff path's coarse solution (its fine one takes twice as many).
 constexpr int kImplicitSteps = 16;
@@ -150,14 +149,19 @@ double PassivityController::rk4_step(int i, double x, double e, double h,
 // with L = rate >= |f'| and f(x*) = 0, |f(y)| <= L |x* - y|, so for x < x* every stage point
 // stays below x + h L (x* - x) < x* (h L <= 1), every stage slope lies in (0, L (x* - x)], and the
 // step ends in (x, x + 0.2 (x* - x)] (mirrored for x > x*).
-double PassivityController::advance_joint(int i, double x, double e, double phi0,
-                                          double dt) const noexcept {
-  if (!(dt > 0.0)) return x;
+int PassivityController::x_c_substeps(int i, double dt) const noexcept {
   // In double: dt * rate may be +inf (a huge gap or gain) or NaN (inf * 0); neither converts to
   // int below, since both fail the comparison.
   const double substeps = std::ceil(dt * rate_bound_(i) / kMaxStepTimesRate);
-  if (!(substeps <= kMaxRk4Substeps)) return stiff_advance(i, x, e, dt);
-  const int steps = std::max(1, static_cast<int>(substeps));
+  if (!(substeps <= kMaxRk4Substeps)) return 0;
+  return std::max(1, static_cast<int>(substeps));
+}
+
+double PassivityController::advance_joint(int i, double x, double e, double phi0,
+                                          double dt) const noexcept {
+  if (!(dt > 0.0)) return x;
+  const int steps = x_c_substeps(i, dt);
+  if (steps == 0) return stiff_advance(i, x, e, dt);
   const double h = dt / steps;
   for (int s = 0; s < steps; ++s) {
     // The first stage's phi(e + x_c) is the one the command of the last tick used.

@@ -108,6 +108,25 @@ TEST(Cli, RunWritesTheFourFilesCompletely) {
   EXPECT_NE(slurp(out / "scenario.yaml").find("duration: 2"), std::string::npos);
 }
 
+// pera check: valid, with the cost of the run; nothing is written.
+TEST(Cli, CheckPrintsTheCostOfTheRun) {
+  const fs::path out = scratch("check_cost");
+  const Outcome o = run_pera(
+      "check configs/paper_simulation.yaml --set duration=2 --set "
+      "metrics.settle_time=1 --out " +
+          out.string(),
+      "check_cost");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* line :
+       {"configs/paper_simulation.yaml: valid\n", "  ticks:          2001 of 0.001 s over 2 s",
+        "  plant:          2000 RK4 steps, 1 a tick", "  controller:     [1, 1, 1] x_c substeps",
+        "  recorded:       2001 rows of 32 values, every 1 tick", "  trajectory.csv: about ",
+        "  memory:         512 kB of rows kept for the snapshots"}) {
+    EXPECT_NE(o.out.find(line), std::string::npos) << line << "\n" << o.out;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // A numerically hopeless set-up: enormous gains, no torque limit to speak of, and one RK4 step of
 // 50 ms per period. It must stop with exit code 2, say when, and keep what it recorded.
 TEST(Cli, DivergenceStopsTheRunAndKeepsTheRecording) {

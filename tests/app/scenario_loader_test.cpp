@@ -123,6 +123,69 @@ TEST(ScenarioLoader, MessagesEscapeAndCutWhatTheInputHolds) {
             std::string(PERA_SOURCE_DIR) + "/configs: is a folder, not a scenario file");
 }
 
+// An override that creates a section is blamed for what is wrong with that section.
+TEST(ScenarioLoader, OverrideThatCreatesASectionIsBlamed) {
+  EXPECT_EQ(load_error(kPaper, {{"foo.bar=1"}}).rfind("--set foo.bar=1: foo: unknown key", 0), 0u)
+      << load_error(kPaper, {{"foo.bar=1"}});
+  EXPECT_EQ(load_error(kPaper, {{"budget.max_tick=1"}})
+                .rfind("--set budget.max_tick=1: budget.max_tick: unknown key", 0),
+            0u);
+}
+
+// The work budget names the key that makes the run too large: the one an override just changed,
+// else duration; and a documented key raises a limit on purpose, up to a ceiling.
+TEST(ScenarioLoader, WorkBudgetNamesTheKeyAndCanBeRaised) {
+  EXPECT_EQ(load_error(kPaper, {{"duration=1e9"}}),
+            "--set duration=1e9: duration: duration 1e+09 s at control_period 0.001 s is 1e+12 "
+            "control ticks, more than budget.max_ticks (1e+08; raise it on purpose to run this)");
+  EXPECT_EQ(load_error(kPaper, {{"control_period=1e-9"}})
+                .rfind("--set control_period=1e-9: control_period: duration 30 s at control_period "
+                       "1e-09 s is 3e+10 control ticks",
+                       0),
+            0u);
+  // 3e5 ticks with a budget of 1e5: refused, naming the budget that was just lowered.
+  EXPECT_EQ(load_error(kPaper, {{"control_period=1e-4"}, {"budget.max_ticks=1e5"}})
+                .rfind("--set budget.max_ticks=1e5: budget.max_ticks: ", 0),
+            0u);
+  // 2e8 ticks: past the default budget, accepted once it is raised (recorded every 10 s, so
+  // that the output budget holds too).
+  const std::vector<Override> long_run = {
+      {"duration=2e5"}, {"output.decimation=10000"}, {"output.snapshots=false"}};
+  EXPECT_NE(load_error(kPaper, long_run).find("more than budget.max_ticks"), std::string::npos);
+  std::vector<Override> raised = long_run;
+  raised.push_back({"budget.max_ticks=1e9"});
+  EXPECT_EQ(load_scenario(kPaper, raised).budget.max_ticks, 1e9);
+  // Beyond the ceiling, no budget helps: the count would not fit its integer.
+  EXPECT_EQ(load_error(kPaper, {{"budget.max_ticks=1e13"}}),
+            "--set budget.max_ticks=1e13: budget.max_ticks: at most 1e+12 (not 1e13): beyond it "
+            "the count does not fit the integers that hold it");
+  EXPECT_NE(load_error(kPaper, {{"budget.max_output_bytes=0"}}).find("must be positive"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, PlantStepBudgetNamesTheStepKey) {
+  EXPECT_EQ(load_error(kPaper, {{"plant.substep=1e-9"}}),
+            "--set plant.substep=1e-9: plant.substep: a step of 1e-09 s gives 1e+06 RK4 steps per "
+            "control period, more than budget.max_plant_steps_per_tick (10000; raise it on "
+            "purpose to run this)");
+  EXPECT_EQ(load_scenario(kPaper, {{"plant.substep=1e-7"}, {"budget.max_plant_steps_per_tick=1e5"}})
+                .plant.substep,
+            1e-7);
+}
+
+// The recording's size is bounded before the run: 1e8 rows of 32 values at 25 bytes each (80
+// GB) are refused; recorded every 100 ticks the same run fits (800 MB).
+TEST(ScenarioLoader, OutputBudgetBoundsTheRecording) {
+  EXPECT_EQ(load_error(kPaper, {{"duration=1e5"}}),
+            "--set duration=1e5: duration: trajectory.csv would take up to 80 GB (1e+08 rows of "
+            "32 values), more than budget.max_output_bytes (10 GB): record less often "
+            "(output.decimation) or raise the budget on purpose");
+  EXPECT_EQ(load_scenario(kPaper, {{"duration=1e5"}, {"output.decimation=100"}}).duration, 1e5);
+  EXPECT_NE(load_error(kPaper, {{"budget.max_output_bytes=1e6"}})
+                .find("--set budget.max_output_bytes=1e6: budget.max_output_bytes: "),
+            std::string::npos);
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }

@@ -76,6 +76,16 @@ struct OutputSpec {
   bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
 };
 
+/// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key
+/// that makes it so. The defaults keep a mistyped value from running for hours or filling the
+/// disk; a user who means it raises a limit here, on purpose. The hard ceilings
+/// (scenario_loader.hpp) keep every count representable.
+struct BudgetSpec {
+  double max_ticks = 1e8;                 ///< control ticks in a run (~28 h simulated at 1 kHz)
+  double max_plant_steps_per_tick = 1e4;  ///< physics (Bullet) or RK4 (model) steps per period
+  double max_output_bytes = 1e10;         ///< trajectory.csv, at most this large (10 GB)
+};
+
 /// A scenario: the simulation (duration through metrics) and its outputs.
 struct Scenario {
   std::string name;           ///< from `name:` or the file name
@@ -92,6 +102,7 @@ struct Scenario {
   Vector torque_limits;      ///< [N m], per joint; default: the URDF efforts or the PERA motors
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
   OutputSpec output;         ///< what the run writes, and where
+  BudgetSpec budget;         ///< the limits the run is checked against
 
   int dof() const { return static_cast<int>(q0.size()); }
   /// Number of control periods in the run; ticks happen at k * control_period, k = 0..periods.

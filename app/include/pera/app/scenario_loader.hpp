@@ -34,11 +34,12 @@ class ScenarioError : public std::runtime_error {
   std::string location_, key_path_, detail_;
 };
 
-/// The work budget: a scenario beyond these is refused, naming the key. 1e8 ticks is about
-/// 28 h simulated at 1 kHz (minutes of wall time); more physics steps than 1e4 per control
-/// period means a step far below what the controller can use.
-inline constexpr double kMaxTicks = 1e8;
-inline constexpr double kMaxPlantStepsPerTick = 1e4;
+/// The ceilings a budget (budget.*, scenario.hpp) may be raised to: beyond them a count no
+/// longer fits the integers that hold it (ticks in a long, steps per period in an int, bytes in
+/// a file offset), whatever the user asks for.
+inline constexpr double kCeilingTicks = 1e12;
+inline constexpr double kCeilingPlantStepsPerTick = 1e9;
+inline constexpr double kCeilingOutputBytes = 1e15;
 /// A scenario file is a few kB; reading stops past this.
 inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 

@@ -80,6 +80,11 @@ class PassivityController final : public Controller {
   const PassivityOptions& options() const { return options_; }
   /// The latched fault, or ControlStatus::kOk when there is none.
   ControlStatus fault() const { return fault_; }
+  /// What integrating joint i's x_c over a gap dt costs: the RK4 substeps it takes (1 to
+  /// kMaxRk4Substeps), or 0 when the bounded implicit path takes over (see advance_joint).
+  int x_c_substeps(int i, double dt) const noexcept;
+  /// The most RK4 substeps a period may take before the implicit path takes over.
+  static constexpr int kMaxRk4Substeps = 64;
 
  private:
   double phi(int i, double z) const noexcept;

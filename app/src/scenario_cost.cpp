@@ -1,0 +1,34 @@
+#include "pera/app/scenario_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pera/app/runner.hpp"
+
+namespace pera::app {
+
+ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
+  ScenarioCost c;
+  const double periods = std::round(s.duration / s.control_period);
+  c.ticks = periods + 1.0;
+  c.plant_steps_per_tick = s.plant.type == "bullet"
+                               ? std::round(s.control_period / s.plant.bullet.physics_step)
+                               : std::max(1.0, std::ceil(s.control_period / s.plant.substep));
+  c.plant_steps = periods * c.plant_steps_per_tick;
+  // The runner records tick k when k % decimation == 0: k = 0, d, 2d, ... <= periods.
+  c.rows = std::floor(periods / s.output.decimation) + 1.0;
+  c.columns = static_cast<int>(trajectory_columns(dof).size());
+  const double values = c.rows * c.columns;
+  const double header = 24.0 * c.columns;  // column names are at most ~20 characters
+  c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;
+  c.csv_bytes_at_most = header + values * kCsvBytesPerValueAtMost;
+  c.kept_rows_bytes = keeps_rows ? values * 8.0 : 0.0;
+  return c;
+}
+
+bool snapshots_asked(const Scenario& scenario) {
+  const SnapshotSpec& s = scenario.output.snapshots;
+  return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
+}
+
+}  // namespace pera::app
