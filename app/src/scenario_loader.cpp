@@ -4,6 +4,7 @@
 #include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
+#include "pera/model/bounded_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -1097,13 +1098,13 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
     throw ScenarioError(path, "", "is not a regular file");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, "", "cannot open the scenario file");
   // Bounded: a scenario is a few kB; reading stops past the limit instead of filling memory.
-  std::string text(kMaxScenarioBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxScenarioBytes) {
+  std::string text;
+  const BoundedRead read = read_bounded_file(path, kMaxScenarioBytes, text);
+  if (read == BoundedRead::kCannotOpen) {
+    throw ScenarioError(path, "", "cannot open the scenario file");
+  }
+  if (read == BoundedRead::kTooLarge) {
     throw ScenarioError(
         path, "",
         "larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MB: not a scenario file");

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -184,6 +185,21 @@ TEST(ScenarioLoader, OutputBudgetBoundsTheRecording) {
   EXPECT_NE(load_error(kPaper, {{"budget.max_output_bytes=1e6"}})
                 .find("--set budget.max_output_bytes=1e6: budget.max_output_bytes: "),
             std::string::npos);
+}
+
+// A scenario is read up to 1 MB: an endless file stops there, a file of exactly 1 MB loads.
+TEST(ScenarioLoader, ReadsAtMostOneMegabyte) {
+  EXPECT_EQ(load_error("/dev/zero"), "/dev/zero: is not a regular file");
+  std::ifstream in(kPaper);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "#";
+  text.resize(kMaxScenarioBytes - 1, 'x');
+  text += "\n";  // a comment fills the file to exactly the limit
+  const std::string path = ::testing::TempDir() + "one_megabyte.yaml";
+  std::ofstream(path, std::ios::binary) << text;
+  EXPECT_EQ(load_scenario(path).duration, 30.0);
+  std::ofstream(path, std::ios::binary | std::ios::app) << "\n";
+  EXPECT_EQ(load_error(path), path + ": larger than 1 MB: not a scenario file");
 }
 
 TEST(ScenarioLoader, MissingFileIsAnError) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "pera/app/check_report.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
@@ -210,6 +211,34 @@ void BM_BulletPaperModelRun(benchmark::State& state) {
   measure_whole_runs(state, pera::app::load_scenario(kBulletPaper));
 }
 BENCHMARK(BM_BulletPaperModelRun)->Unit(benchmark::kMillisecond);
+
+// What `pera check` costs beyond starting the process, per config (arg: index below): the
+// loader's stages (parse, resolve, validate: the budget and cost checks included), the cost
+// report (it builds a controller), and the build stage (plant, controller, trajectory: Bullet
+// plants load their meshes).
+const char* const kCheckConfigs[] = {"paper_simulation", "paper_prop1", "bullet_paper_model",
+                                     "bullet_urdf_model", "bullet_experiment"};
+std::string check_config(const benchmark::State& state) {
+  return std::string(PERA_SOURCE_DIR) + "/configs/" + kCheckConfigs[state.range(0)] + ".yaml";
+}
+void BM_CheckLoad(benchmark::State& state) {
+  const std::string file = check_config(state);
+  for (auto _ : state) benchmark::DoNotOptimize(pera::app::load_scenario(file));
+  state.SetLabel(kCheckConfigs[state.range(0)]);
+}
+BENCHMARK(BM_CheckLoad)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+void BM_CheckReport(benchmark::State& state) {
+  const pera::app::Scenario s = pera::app::load_scenario(check_config(state));
+  for (auto _ : state) benchmark::DoNotOptimize(pera::app::check_report(s));
+  state.SetLabel(kCheckConfigs[state.range(0)]);
+}
+BENCHMARK(BM_CheckReport)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+void BM_CheckBuilds(benchmark::State& state) {
+  const pera::app::Scenario s = pera::app::load_scenario(check_config(state));
+  for (auto _ : state) pera::app::check_builds(s);
+  state.SetLabel(kCheckConfigs[state.range(0)]);
+}
+BENCHMARK(BM_CheckBuilds)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

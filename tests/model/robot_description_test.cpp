@@ -252,6 +252,22 @@ TEST(RobotDescription, RejectsDeepNestingBeforeParsing) {
   EXPECT_THROW(RobotDescription::load(kPeraUrdf, shallow), DescriptionError);
 }
 
+// Reading is bounded: an endless file (/dev/zero) stops one byte past the limit, and the limit
+// is the caller's to lower or raise.
+TEST(RobotDescription, ReadsAtMostTheFileLimit) {
+  expect_error("/dev/zero", "is not a regular file");
+  const std::string big = ::testing::TempDir() + "big.urdf";
+  std::ofstream(big) << "<robot name=\"big\">";
+  std::filesystem::resize_file(big, (std::size_t{16} << 20) + 1);  // sparse: no 16 MB written
+  expect_error(big, "larger than 16 MB (RobotDescription::Limits::max_file_bytes)");
+  const auto size = static_cast<std::size_t>(std::filesystem::file_size(kPeraUrdf));
+  RobotDescription::Limits exact;
+  exact.max_file_bytes = size;  // a file of exactly the limit is read
+  EXPECT_EQ(RobotDescription::load(kPeraUrdf, exact).dof(), 3);
+  exact.max_file_bytes = size - 1;
+  EXPECT_THROW(RobotDescription::load(kPeraUrdf, exact), DescriptionError);
+}
+
 }  // namespace
 }  // namespace pera::urdf
 

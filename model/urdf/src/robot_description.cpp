@@ -13,6 +13,8 @@
 #include <map>
 #include <mutex>
 
+#include "pera/model/bounded_file.hpp"
+
 namespace pera::urdf {
 
 namespace {
@@ -75,12 +77,10 @@ std::size_t xml_depth(const std::string& text) {
 }
 
 std::string read_bounded(const std::string& source, std::size_t max_bytes) {
-  std::ifstream in(source, std::ios::binary);
-  if (!in) fail(source, "cannot open the URDF file");
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > max_bytes) {
+  std::string text;
+  const BoundedRead read = read_bounded_file(source, max_bytes, text);
+  if (read == BoundedRead::kCannotOpen) fail(source, "cannot open the URDF file");
+  if (read == BoundedRead::kTooLarge) {
     fail(source, "larger than " + std::to_string(max_bytes >> 20) +
                      " MB (RobotDescription::Limits::max_file_bytes)");
   }
@@ -307,7 +307,10 @@ const char* joint_type_name(int type) {
 
 RobotDescription RobotDescription::load(const std::string& urdf_path, const Limits& limits) {
   const std::string& source = urdf_path;
-  if (!fs::is_regular_file(urdf_path)) fail(source, "URDF file not found");
+  std::error_code ec;
+  if (!fs::exists(urdf_path, ec)) fail(source, "URDF file not found");
+  // A device or a pipe (/dev/zero, a FIFO) is not a robot description, and may never end.
+  if (!fs::is_regular_file(urdf_path, ec)) fail(source, "is not a regular file");
   const ::urdf::ModelInterfaceSharedPtr model = parse_urdf(source, limits);
   const TreeReleaser release_tree{*model};
   check_link_tree(source, *model, limits);
