@@ -14,6 +14,7 @@ add_library(pera_app
   src/run_output.cpp
   src/runner.cpp
   src/check_report.cpp
+  src/picture_rows.cpp
   src/scenario_cost.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp

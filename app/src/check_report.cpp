@@ -54,7 +54,7 @@ std::string check_report(const Scenario& s) {
       << format_bytes(c.csv_bytes_at_most) << " (budget.max_output_bytes "
       << format_bytes(b.max_output_bytes) << ")\n";
   if (c.kept_rows_bytes > 0.0) {
-    out << "  memory:         " << format_bytes(c.kept_rows_bytes)
+    out << "  memory:         at most " << format_bytes(c.kept_rows_bytes)
         << " of rows kept for the snapshots\n";
   }
   out << "  outputs to:     " << s.output.dir << "/\n";

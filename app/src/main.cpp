@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pera/app/check_report.hpp"
+#include "pera/app/picture_rows.hpp"
 #include "pera/app/render_command.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/run_output.hpp"
@@ -211,7 +212,7 @@ void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
 // manifest; the exit code says how the run ended.
 int write_outputs(const Args& args, const pera::app::Scenario& scenario,
                   pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
-                  const pera::app::Result& result) {
+                  const pera::app::Result& result, const pera::app::PictureRows* picture_rows) {
   const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
   pera::app::RunPicturesReport pictures;
@@ -221,7 +222,9 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
     renamed = true;
     if (!args.quiet) print_summary(scenario, result, dir);
     if (!result.status.interrupted && !g_stop.load()) {
-      pictures = pera::app::make_run_pictures(dir, scenario, result.trajectory);
+      pictures = pera::app::make_run_pictures(
+          dir, scenario,
+          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable());
       print_pictures(pictures, args.quiet);
     }
     files.insert(files.end(), pictures.files.begin(), pictures.files.end());
@@ -287,15 +290,25 @@ int run_command(const Args& args) {
   install_stop_handlers();
   pera::app::RunSettings settings = pera::app::run_settings(scenario);
   settings.stop = &g_stop;
+  // The rows go to trajectory.csv as they are recorded; the snapshots, which trace the whole
+  // run, keep a bounded selection of them (picture_rows.hpp); the figures' script reads the
+  // file. So memory does not grow with the duration.
+  settings.keep_rows = false;
+  std::optional<pera::app::PictureRows> picture_rows;
+  std::optional<pera::app::RowFanOut> both;
   settings.rows = &*writer;
-  // The rows stay in memory only for the snapshots, which draw the whole trace; the figures'
-  // script reads trajectory.csv.
-  settings.keep_rows = pera::app::snapshots_asked(scenario);
+  if (pera::app::snapshots_asked(scenario)) {
+    picture_rows.emplace(pera::app::trajectory_columns(scenario.dof()), scenario.dof(),
+                         pera::app::kPictureRowSpacing, pera::app::snapshot_times(scenario));
+    both.emplace(std::vector<pera::app::RowSink*>{&*writer, &*picture_rows});
+    settings.rows = &*both;
+  }
   pera::app::Result result = pera::app::run_scenario(scenario, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);
   }
-  return write_outputs(args, scenario, *folder, *writer, result);
+  return write_outputs(args, scenario, *folder, *writer, result,
+                       picture_rows ? &*picture_rows : nullptr);
 }
 
 int dispatch(int argc, char** argv) {

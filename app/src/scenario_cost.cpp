@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pera/app/picture_rows.hpp"
 #include "pera/app/runner.hpp"
 
 namespace pera::app {
@@ -22,7 +23,7 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   const double header = 24.0 * c.columns;  // column names are at most ~20 characters
   c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;
   c.csv_bytes_at_most = header + values * kCsvBytesPerValueAtMost;
-  c.kept_rows_bytes = keeps_rows ? values * 8.0 : 0.0;
+  c.kept_rows_bytes = keeps_rows ? picture_rows_at_most(s) * (1.0 + 3.0 * dof) * 8.0 : 0.0;
   return c;
 }
 

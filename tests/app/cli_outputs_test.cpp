@@ -313,4 +313,32 @@ TEST(CliOutputs, MemoryDoesNotGrowWithTheRunsLength) {
 #endif
 }
 
+// With snapshots (the default), the run keeps a bounded selection of rows for them
+// (picture_rows.hpp), so its memory stops growing once that selection is full: at 10 ms ticks,
+// 1500 s and 4500 s (1.5e5 and 4.5e5 rows) are both past it. Measured (Release): 298 MB and 313
+// MB. What stays variable is where the selection is in its thinning cycle at the end (between
+// half the bound and the bound, 65k-135k rows, and the renderer holds ~1.7 kB of geometry a
+// row): up to ~110 MB. Keeping every row would add ~900 MB for the long run (3e5 more rows of
+// the 32-value table and the renderer's geometry), so a 150 MB bound separates the two.
+TEST(CliOutputs, MemoryWithSnapshotsIsBounded) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's quarantine makes resident memory grow with allocations";
+#else
+  const fs::path out = scratch("memory_snapshots");
+  const std::vector<std::string> coarse = {"--set", "control_period=0.01",
+                                           "--set", "plant.substep=0.01",
+                                           "--set", "output.figures=false"};
+  const Ended short_run = run_pera(out, with({"--set", "duration=1500"}, coarse));
+  ASSERT_EQ(short_run.exit_code, 0) << short_run.err;
+  ASSERT_TRUE(fs::exists(out / "snapshots" / "3d_final.png"));
+  const Ended long_run = run_pera(out, with({"--set", "duration=4500"}, coarse));
+  ASSERT_EQ(long_run.exit_code, 0) << long_run.err;
+  ASSERT_TRUE(fs::exists(out / "snapshots" / "3d_final.png"));
+  EXPECT_LT(long_run.max_rss_kb - short_run.max_rss_kb, 150 * 1024)
+      << "peak RSS " << short_run.max_rss_kb << " kB (1500 s) vs " << long_run.max_rss_kb
+      << " kB (4500 s)";
+  fs::remove_all(out);
+#endif
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "pera/app/picture_rows.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
@@ -34,7 +35,13 @@ void expect_cost_matches_the_run(const std::string& config, const std::vector<Ov
   EXPECT_EQ(c.ticks, static_cast<double>(s.periods() + 1));
   EXPECT_EQ(c.rows, static_cast<double>(r.trajectory.rows()));
   EXPECT_EQ(c.columns, static_cast<int>(r.trajectory.cols()));
-  EXPECT_EQ(c.kept_rows_bytes, 8.0 * r.trajectory.rows() * r.trajectory.cols());
+  // The rows a run keeps for its snapshots, fed the run's rows, within the stated bound.
+  PictureRows kept(r.trajectory.columns(), s.dof(), kPictureRowSpacing, snapshot_times(s));
+  for (std::size_t i = 0; i < r.trajectory.rows(); ++i) {
+    kept.add_row(r.trajectory.row(i), r.trajectory.cols());
+  }
+  const RecordedTable kept_table = kept.table();
+  EXPECT_LE(8.0 * kept_table.rows() * kept_table.cols(), c.kept_rows_bytes);
   const double bytes = csv_bytes(r);
   // "At most" is a bound: it must hold for every run. "About" is an estimate: within a factor of
   // 1.5 of the real size, or it would mislead more than it tells.

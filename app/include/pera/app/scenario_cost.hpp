@@ -19,7 +19,8 @@ struct ScenarioCost {
   /// plus its separator).
   double csv_bytes_typical = 0.0;
   double csv_bytes_at_most = 0.0;
-  /// Memory the rows take when they are kept for the snapshots (8 bytes a value), else 0.
+  /// At most the memory the rows kept for the snapshots take (picture_rows.hpp: a bounded
+  /// selection of t, q, q_d, e at 8 bytes a value), else 0.
   double kept_rows_bytes = 0.0;
 };
 
@@ -27,8 +28,8 @@ struct ScenarioCost {
 inline constexpr double kCsvBytesPerValueTypical = 18.0;
 inline constexpr double kCsvBytesPerValueAtMost = 25.0;
 
-/// The cost of `s` for a robot of `dof` joints. `keeps_rows`: the run keeps its rows in memory
-/// (it draws snapshots, which trace the whole run).
+/// The cost of `s` for a robot of `dof` joints. `keeps_rows`: the run keeps rows for its
+/// snapshots, which trace the whole run.
 ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows);
 
 /// Whether the scenario asks for snapshots (which keep the rows in memory during the run).

@@ -1,0 +1,102 @@
+// The rows a run keeps for its snapshots: bounded for any duration, evenly spread, the first
+// rows (the transient) and the rows the snapshots draw kept exactly.
+#include "pera/app/picture_rows.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pera/app/runner.hpp"
+
+namespace pera::app {
+namespace {
+
+constexpr int kDof = 3;
+const std::vector<std::string> kColumns = trajectory_columns(kDof);
+
+// A row of the run's columns at tick k of period h: every value a function of (k, column), so
+// that a kept row can be checked against the row it came from.
+std::vector<double> row_at(long k, double h) {
+  std::vector<double> row(kColumns.size());
+  row[0] = static_cast<double>(k) * h;
+  for (std::size_t c = 1; c < row.size(); ++c) row[c] = std::sin(0.001 * k + c);
+  return row;
+}
+
+// The kept row whose time is t must hold the values of the run's row at t.
+void expect_row_is_the_runs(const RecordedTable& kept, std::size_t r, double h) {
+  const long k = std::lround(kept.at(r, 0) / h);
+  const std::vector<double> original = row_at(k, h);
+  for (std::size_t c = 1; c < kept.cols(); ++c) {
+    const std::size_t source = static_cast<std::size_t>(
+        std::find(kColumns.begin(), kColumns.end(), kept.columns()[c]) - kColumns.begin());
+    ASSERT_EQ(kept.at(r, c), original[source]) << "row " << r << " column " << kept.columns()[c];
+  }
+}
+
+// The last kept row at or before t (what the renderer draws a snapshot at t from).
+double kept_time_at(const RecordedTable& kept, double t) {
+  double best = -1.0;
+  for (std::size_t r = 0; r < kept.rows(); ++r) {
+    if (kept.at(r, 0) <= t + 1e-9) best = kept.at(r, 0);
+  }
+  return best;
+}
+
+TEST(PictureRows, KeepsTheColumnsTheSnapshotsDraw) {
+  PictureRows rows(kColumns, kDof, 0.005, {});
+  EXPECT_EQ(rows.table().columns(),
+            (std::vector<std::string>{"t_s", "q1_rad", "q2_rad", "q3_rad", "q_d1_rad", "q_d2_rad",
+                                      "q_d3_rad", "e1_rad", "e2_rad", "e3_rad"}));
+  EXPECT_THROW(PictureRows({"t_s", "q1_rad"}, 1, 0.005, {}), std::invalid_argument);
+  EXPECT_THROW(PictureRows(kColumns, kDof, 0.0, {}), std::invalid_argument);
+}
+
+// A short run: a row every 5 ms of a 1 kHz recording, plus the rows of off-grid snapshot times
+// and the last row.
+TEST(PictureRows, ShortRunKeepsARowEverySpacing) {
+  const double h = 1e-3;
+  const long periods = 2000;  // 2 s
+  PictureRows rows(kColumns, kDof, 0.005, {0.0123, 1.0, 2.0});
+  for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
+  const RecordedTable kept = rows.table();
+  // 401 rows on the 5 ms grid (0 to 2 s) and the row at 12 ms for the snapshot at 12.3 ms.
+  EXPECT_EQ(kept.rows(), 402u);
+  EXPECT_DOUBLE_EQ(kept_time_at(kept, 0.0123), 0.012);
+  EXPECT_DOUBLE_EQ(kept.at(kept.rows() - 1, 0), 2.0);
+  for (std::size_t r = 0; r < kept.rows(); ++r) expect_row_is_the_runs(kept, r, h);
+}
+
+// 1000 s at 1 kHz (1e6 rows): thinned to the bound, still spread over the whole run, with the
+// head, the snapshots' rows and the last row exact.
+TEST(PictureRows, LongRunStaysWithinTheBound) {
+  const double h = 1e-3;
+  const long periods = 1'000'000;
+  const std::vector<double> snapshots = {0.5, 333.3333, 999.9995, 1000.0};
+  PictureRows rows(kColumns, kDof, 0.005, snapshots);
+  for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
+  const RecordedTable kept = rows.table();
+  EXPECT_LE(kept.rows(), PictureRows::kMaxRows + PictureRows::kHeadRows + snapshots.size() + 2);
+  // More than half the bound: thinning halves the ordinary rows at most once past it.
+  EXPECT_GT(kept.rows(), PictureRows::kMaxRows / 2);
+  for (std::size_t r = 1; r < kept.rows(); ++r) ASSERT_LT(kept.at(r - 1, 0), kept.at(r, 0));
+  // The head: the first kHeadRows rows on the 5 ms grid, untouched by thinning.
+  for (std::size_t r = 0; r < PictureRows::kHeadRows; ++r) {
+    ASSERT_NEAR(kept.at(r, 0), 0.005 * static_cast<double>(r), 1e-12) << r;
+  }
+  // Spread: no gap between kept rows longer than the final spacing plus a recorded tick. 2e5
+  // candidates at 5 ms fill the bound once (at 675 s), so the spacing doubled once: 10 ms.
+  for (std::size_t r = 1; r < kept.rows(); ++r) {
+    ASSERT_LE(kept.at(r, 0) - kept.at(r - 1, 0), 0.010 + h + 1e-9) << "at " << kept.at(r, 0);
+  }
+  EXPECT_DOUBLE_EQ(kept_time_at(kept, 333.3333), 333.333);
+  EXPECT_DOUBLE_EQ(kept_time_at(kept, 999.9995), 999.999);
+  EXPECT_DOUBLE_EQ(kept.at(kept.rows() - 1, 0), 1000.0);
+  for (std::size_t r = 0; r < kept.rows(); r += 97) expect_row_is_the_runs(kept, r, h);
+}
+
+}  // namespace
+}  // namespace pera::app
