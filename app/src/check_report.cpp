@@ -53,6 +53,10 @@ std::string check_report(const Scenario& s) {
   out << "  trajectory.csv: about " << format_bytes(c.csv_bytes_typical) << ", at most "
       << format_bytes(c.csv_bytes_at_most) << " (budget.max_output_bytes "
       << format_bytes(b.max_output_bytes) << ")\n";
+  if (c.pictures > 0.0) {
+    out << "  snapshots:      " << count(c.pictures) << " (budget.max_pictures "
+        << count(b.max_pictures) << ")\n";
+  }
   if (c.kept_rows_bytes > 0.0) {
     out << "  memory:         at most " << format_bytes(c.kept_rows_bytes)
         << " of rows kept for the snapshots\n";

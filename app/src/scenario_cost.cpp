@@ -23,6 +23,11 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   const double header = 24.0 * c.columns;  // column names are at most ~20 characters
   c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;
   c.csv_bytes_at_most = header + values * kCsvBytesPerValueAtMost;
+  const SnapshotSpec& snap = s.output.snapshots;
+  c.pictures = static_cast<double>(snap.views.size()) *
+               (static_cast<double>(snap.times.size()) +
+                (snap.every > 0.0 ? std::floor(s.duration / snap.every + 1e-9) + 1.0 : 0.0) +
+                (snap.final ? 1.0 : 0.0));
   c.kept_rows_bytes = keeps_rows ? picture_rows_at_most(s) * (1.0 + 3.0 * dof) * 8.0 : 0.0;
   return c;
 }

@@ -463,7 +463,8 @@ void read_budget(const YAML::Node& node, const Context& ctx, BudgetSpec& budget)
   const std::tuple<const char*, double*, double> limits[] = {
       {"max_ticks", &budget.max_ticks, kCeilingTicks},
       {"max_plant_steps_per_tick", &budget.max_plant_steps_per_tick, kCeilingPlantStepsPerTick},
-      {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes}};
+      {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes},
+      {"max_pictures", &budget.max_pictures, kCeilingPictures}};
   for (const auto& [key, value, ceiling] : limits) {
     if (!b.has(key)) continue;
     const YAML::Node n = b.node()[key];
@@ -916,6 +917,18 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
             format_bytes(budget.max_output_bytes) +
             "): record less often (output.decimation) or raise the budget on purpose");
   }
+  // The snapshots, counted before any list of them is made (every: 0.01 over 1e5 s would be
+  // 1e7 times): at most this many, repeats and the final one included.
+  const SnapshotSpec& snap = s.output.snapshots;
+  const double pictures = cost.pictures;
+  if (!(pictures <= budget.max_pictures)) {
+    ctx.fail_at(ctx.blame({"output.snapshots.every", "output.snapshots.times", "duration",
+                           "budget.max_pictures"},
+                          snap.every > 0.0 ? "output.snapshots.every" : "output.snapshots.times"),
+                "asks for up to " + format_short(pictures) + " snapshots (about 1 s each), more " +
+                    "than budget.max_pictures (" + format_short(budget.max_pictures) +
+                    "; raise it on purpose to draw them)");
+  }
   for (std::size_t i = 0; i < s.output.snapshots.times.size(); ++i) {
     const double t = s.output.snapshots.times[i];
     if (!(t >= 0.0 && t <= s.duration)) {
@@ -1175,6 +1188,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"budget.max_ticks", number(s.budget.max_ticks)},
         {"budget.max_plant_steps_per_tick", number(s.budget.max_plant_steps_per_tick)},
         {"budget.max_output_bytes", number(s.budget.max_output_bytes)},
+        {"budget.max_pictures", number(s.budget.max_pictures)},
     };
   }();
   return keys;

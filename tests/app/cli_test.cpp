@@ -121,6 +121,7 @@ TEST(Cli, CheckPrintsTheCostOfTheRun) {
        {"configs/paper_simulation.yaml: valid\n", "  ticks:          2001 of 0.001 s over 2 s",
         "  plant:          2000 RK4 steps, 1 a tick", "  controller:     [1, 1, 1] x_c substeps",
         "  recorded:       2001 rows of 32 values, every 1 tick", "  trajectory.csv: about ",
+        "  snapshots:      2 (budget.max_pictures 1000)",
         "  memory:         at most 32.3 kB of rows kept for the snapshots"}) {
     EXPECT_NE(o.out.find(line), std::string::npos) << line << "\n" << o.out;
   }

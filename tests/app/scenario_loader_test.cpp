@@ -202,6 +202,19 @@ TEST(ScenarioLoader, ReadsAtMostOneMegabyte) {
   EXPECT_EQ(load_error(path), path + ": larger than 1 MB: not a scenario file");
 }
 
+// Snapshots are counted before they are listed: every 0.01 s of 1e4 s from two views is 2e6.
+TEST(ScenarioLoader, PictureBudgetCountsTheSnapshots) {
+  EXPECT_EQ(load_error(kPaper, {{"duration=1e4"}, {"output.snapshots.every=0.01"}}),
+            "--set output.snapshots.every=0.01: output.snapshots.every: asks for up to 2e+06 "
+            "snapshots (about 1 s each), more than budget.max_pictures (1000; raise it on purpose "
+            "to draw them)");
+  // 30 s every 0.1 s: 301 times, two views and the final one: 604 pictures fit the budget.
+  EXPECT_EQ(load_scenario(kPaper, {{"output.snapshots.every=0.1"}}).output.snapshots.every, 0.1);
+  EXPECT_NE(load_error(kPaper, {{"output.snapshots.every=0.1"}, {"budget.max_pictures=600"}})
+                .find("asks for up to 604 snapshots"),
+            std::string::npos);
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }

@@ -84,6 +84,7 @@ struct BudgetSpec {
   double max_ticks = 1e8;                 ///< control ticks in a run (~28 h simulated at 1 kHz)
   double max_plant_steps_per_tick = 1e4;  ///< physics (Bullet) or RK4 (model) steps per period
   double max_output_bytes = 1e10;         ///< trajectory.csv, at most this large (10 GB)
+  double max_pictures = 1000;             ///< snapshots a run draws (about 1 s each)
 };
 
 /// A scenario: the simulation (duration through metrics) and its outputs.

@@ -19,6 +19,8 @@ struct ScenarioCost {
   /// plus its separator).
   double csv_bytes_typical = 0.0;
   double csv_bytes_at_most = 0.0;
+  /// Snapshots the run draws, at most (every view at every time, the final one included).
+  double pictures = 0.0;
   /// At most the memory the rows kept for the snapshots take (picture_rows.hpp: a bounded
   /// selection of t, q, q_d, e at 8 bytes a value), else 0.
   double kept_rows_bytes = 0.0;
