@@ -16,6 +16,9 @@ add_library(pera_app
   src/check_report.cpp
   src/picture_rows.cpp
   src/scenario_cost.cpp
+  src/sweep.cpp
+  src/sweep_command.cpp
+  src/sweep_spec.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
   src/trajectory_csv_writer.cpp

@@ -64,6 +64,7 @@ install(TARGETS pera RUNTIME DESTINATION bin)
 # The renderer module, loaded by pera with dlopen from <bin>/../lib/pera/ when pictures are asked.
 install(TARGETS pera_render_plugin LIBRARY DESTINATION lib/pera)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/pera DESTINATION share/pera/assets)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION share/pera/tools)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
+  DESTINATION share/pera/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/pera/configs
   FILES_MATCHING PATTERN "*.yaml")

@@ -51,6 +51,7 @@ pera_test(app_tests
   app/readme_keys_test.cpp
   app/scenario_cost_test.cpp
   app/scenario_loader_test.cpp
+  app/sweep_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )

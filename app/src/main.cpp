@@ -18,6 +18,7 @@
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_loader.hpp"
+#include "pera/app/sweep_command.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 
 namespace {
@@ -36,14 +37,17 @@ Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS]
+  pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
+  pera sweep merge SHARD_DIR... --out DIR
   pera help | --help | -h
-  pera run --help | pera render --help
+  pera run --help | pera render --help | pera sweep --help
 
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
           timing.yaml, scenario.yaml, snapshots/, figures/)
   render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
-  check   validate the scenario (with its overrides) and print what would run
+  check   validate the scenario (with its overrides) and print what it will cost
+  sweep   run a scenario over a grid or random draws of its parameters, in parallel
 
 Exit codes:
   0    success
@@ -314,6 +318,9 @@ int run_command(const Args& args) {
 int dispatch(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "render") {
     return pera::app::render_command(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  if (argc > 1 && std::string(argv[1]) == "sweep") {
+    return pera::app::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   Args args;
   std::string usage_error;

@@ -57,8 +57,10 @@ std::optional<std::string> find_matplotlib_python() {
   return std::nullopt;
 }
 
-FiguresOutcome make_run_figures(const std::string& run_dir) {
-  const std::string script = plot_script_path();
+namespace {
+
+FiguresOutcome run_plot_script(const std::string& script, const std::string& dir,
+                               const std::string& produced) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
     return {false, "no figures: the plotting script " + script + " is missing"};
@@ -69,11 +71,23 @@ FiguresOutcome make_run_figures(const std::string& run_dir) {
             "no figures: no python with matplotlib (tried $PERA_PYTHON, /usr/bin/python3, python3 "
             "on PATH); install python3-matplotlib (tools/bootstrap.sh does)"};
   }
-  if (!run({*python, script, run_dir}, false)) {
+  if (!run({*python, script, dir}, false)) {
     return {false, "no figures: " + *python + " " + script + " failed"};
   }
-  return {true, "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
-                    "/ (joints.png, errors.png, torques.png)"};
+  return {true, produced};
+}
+
+}  // namespace
+
+FiguresOutcome make_run_figures(const std::string& run_dir) {
+  return run_plot_script(plot_script_path(), run_dir,
+                         "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
+                             "/ (joints.png, errors.png, torques.png)");
+}
+
+FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {
+  return run_plot_script(tools_dir() + "/plot_sweep.py", sweep_dir,
+                         "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");
 }
 
 }  // namespace pera::app

@@ -24,4 +24,7 @@ struct FiguresOutcome {
 /// Runs the script on `run_dir` (its output goes to this process's stderr).
 FiguresOutcome make_run_figures(const std::string& run_dir);
 
+/// The sweep's plots (tools/plot_sweep.py) into <sweep folder>/plots.
+FiguresOutcome make_sweep_plots(const std::string& sweep_dir);
+
 }  // namespace pera::app

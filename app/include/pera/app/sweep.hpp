@@ -1,0 +1,83 @@
+// Running a sweep (sweep_spec.hpp) and writing what it found.
+//
+// A sweep folder holds one record a run (records/run_NNNNNNN.txt: its status and the metrics of
+// its summary.yaml, flattened), written as each run ends, and, once every run has a record,
+// the sweep's outputs made from the records alone:
+//   runs.csv      one row a run: run, one column per parameter (its key path), status, then the
+//                 summary's metrics flattened with dots, vector entries as [i] (0-based)
+//   summary.yaml  how many runs passed (completed, max |error| after settle below 0.05 rad on
+//                 every joint, no clamped tick), the worst run and its parameters
+//   worst.yaml    a scenario that reproduces the worst run with `pera run`
+//   plots/        each headline metric against each numeric parameter, the error histogram
+// Because the outputs come from the records, a rerun resumes (runs with a record are not run
+// again), and shards (--shard K/N: the runs i with i % N == K) merged give the same bytes as one
+// process.
+#pragma once
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pera/app/sweep_spec.hpp"
+
+namespace pera::app {
+
+/// The 0.05 rad bound of the paper's experiment, which a run must stay below to pass.
+inline constexpr double kSweepErrorBound = 0.05;
+
+struct SweepRecord {
+  long run = 0;
+  std::string status;                                        ///< completed | failed
+  std::vector<std::pair<std::string, std::string>> metrics;  ///< flattened summary, in order
+};
+
+struct SweepOptions {
+  int threads = 0;  ///< 0: every core
+  long shard = 0, shards = 1;
+  bool quiet = false;
+  const std::atomic<bool>* stop = nullptr;  ///< set: no new run starts, the running one stops
+};
+
+struct SweepProgress {
+  long done = 0;     ///< runs with a record, before this call included
+  long resumed = 0;  ///< of those, found from an earlier call
+  bool interrupted = false;
+};
+
+/// Runs the runs of this shard that have no record in `dir` yet, on `threads` threads, writing
+/// a record for each. The folder must be new, empty, or this sweep's (SweepError otherwise).
+SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir, const SweepOptions& options);
+
+/// The records in the folders (a sweep folder or shard folders of the same sweep), one per run
+/// of the sweep; SweepError if one is missing, repeated, or from another sweep.
+std::vector<SweepRecord> collect_records(const SweepSpec& spec,
+                                         const std::vector<std::string>& dirs);
+
+/// Writes runs.csv, summary.yaml, worst.yaml and the plots into `dir` from all the records.
+/// Returns the lines to print.
+std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
+                                             const std::vector<SweepRecord>& records,
+                                             const std::string& dir);
+
+/// The bytes of runs.csv and summary.yaml (tests compare them).
+std::string format_runs_csv(const SweepSpec& spec, const std::vector<SweepRecord>& records);
+std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepRecord>& records);
+
+/// The sweep file a sweep or shard folder was made from (its marker says).
+std::string sweep_file_of(const std::string& dir);
+
+/// Copies the records of the shard folders (all the sweep's runs) into the sweep folder `out`.
+void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
+                   const std::string& out);
+
+/// The flattened metrics of a summary.yaml text (scenario and status left out).
+std::vector<std::pair<std::string, std::string>> flatten_summary(const std::string& yaml);
+
+class SweepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace pera::app

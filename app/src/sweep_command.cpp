@@ -1,0 +1,200 @@
+#include "pera/app/sweep_command.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/sweep.hpp"
+
+namespace pera::app {
+namespace {
+
+constexpr int kOk = 0, kBadInput = 1, kOutputError = 3, kSignalBase = 128;
+
+constexpr const char* kHelp =
+    R"(pera sweep: run a scenario over a grid or random draws of its parameters
+
+Usage:
+  pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
+  pera sweep merge SHARD_DIR... --out DIR
+
+A sweep file names a base scenario and the parameters to vary (any scenario key path, as for
+--set): `values: [...]` (a grid; several parameters make the product), or `uniform: [lo, hi]`,
+`log_uniform: [lo, hi]`, `normal: [mean, sd]` with `samples: N` and `seed`. See the README's
+"Sweeps" section.
+
+Options:
+  --out DIR       the sweep folder (default: sweeps/<sweep file name>); a rerun into it resumes
+  --threads N     runs in parallel (default: every core)
+  --shard K/N     run only the runs i with i % N == K (K = 0..N-1, e.g. SLURM_ARRAY_TASK_ID) into
+                  a shard folder; `pera sweep merge` joins the shards
+  --quiet         no progress
+
+DIR holds runs.csv (a row a run: parameters, status, the summary's metrics), summary.yaml (runs
+that passed, the worst run), worst.yaml (a scenario that reruns the worst run) and plots/.
+
+Exit codes: 0 done, 1 bad sweep file or folder, 3 outputs not written, 130/143 interrupted (the
+runs done are kept: rerun to resume).
+)";
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+bool parse_count(const std::string& s, long& out) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+int merge_command(const std::vector<std::string>& args) {
+  std::vector<std::string> shards;
+  std::optional<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size()) {
+      out = args[++i];
+    } else if (args[i].rfind("--", 0) == 0) {
+      std::cerr << "pera: sweep merge: unknown option '" << args[i] << "'\n";
+      return kBadInput;
+    } else {
+      shards.push_back(args[i]);
+    }
+  }
+  if (shards.empty() || !out || out->empty()) {
+    std::cerr << "pera: sweep merge: needs shard folders and --out DIR (see pera sweep --help)\n";
+    return kBadInput;
+  }
+  SweepSpec spec;
+  try {
+    spec = load_sweep(sweep_file_of(shards.front()));
+    merge_records(spec, shards, *out);
+  } catch (const std::exception& e) {
+    std::cerr << "pera: sweep merge: " << e.what() << "\n";
+    return kBadInput;
+  }
+  try {
+    for (const std::string& line : write_sweep_outputs(spec, collect_records(spec, {*out}), *out)) {
+      std::cout << line << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "pera: sweep merge: the outputs could not be written: " << e.what() << "\n";
+    return kOutputError;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int sweep_command(const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "merge") {
+    return merge_command(std::vector<std::string>(args.begin() + 1, args.end()));
+  }
+  std::string file;
+  std::optional<std::string> out;
+  SweepOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      std::cout << kHelp;
+      return kOk;
+    } else if (a == "--quiet") {
+      options.quiet = true;
+    } else if (a == "--out" && has_value) {
+      out = args[++i];
+    } else if (a == "--threads" && has_value) {
+      long n = 0;
+      if (!parse_count(args[++i], n) || n < 1 || n > 1024) {
+        std::cerr << "pera: sweep: --threads needs a number in 1..1024\n";
+        return kBadInput;
+      }
+      options.threads = static_cast<int>(n);
+    } else if (a == "--shard" && has_value) {
+      const std::string v = args[++i];
+      const auto slash = v.find('/');
+      if (slash == std::string::npos || !parse_count(v.substr(0, slash), options.shard) ||
+          !parse_count(v.substr(slash + 1), options.shards) || options.shards < 1 ||
+          options.shard < 0 || options.shard >= options.shards) {
+        std::cerr << "pera: sweep: --shard needs K/N with 0 <= K < N (not '" << v << "')\n";
+        return kBadInput;
+      }
+    } else if (a.rfind("--", 0) == 0) {
+      std::cerr << "pera: sweep: unknown option '" << a << "' (see pera sweep --help)\n";
+      return kBadInput;
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      std::cerr << "pera: sweep: one sweep file only (got '" << file << "' and '" << a << "')\n";
+      return kBadInput;
+    }
+  }
+  if (file.empty()) {
+    std::cerr << "pera: sweep: no sweep file given (see pera sweep --help)\n";
+    return kBadInput;
+  }
+  if (out && out->empty()) {
+    std::cerr << "pera: sweep: --out needs a folder, not an empty string\n";
+    return kBadInput;
+  }
+  SweepSpec spec;
+  try {
+    spec = load_sweep(file);
+  } catch (const ScenarioError& e) {
+    std::cerr << "pera: " << e.what() << "\n";
+    return kBadInput;
+  }
+  const std::string dir = out ? *out : "sweeps/" + std::filesystem::path(file).stem().string();
+  struct sigaction sa = {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  options.stop = &g_stop;
+  SweepProgress progress;
+  try {
+    progress = run_sweep(spec, dir, options);
+  } catch (const SweepError& e) {
+    std::cerr << "pera: sweep: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pera: sweep: " << e.what() << "\n";
+    return kOutputError;
+  }
+  if (progress.interrupted || g_signal != 0) {
+    std::cerr << "pera: sweep: interrupted; " << progress.done << " runs are recorded in " << dir
+              << "/ (rerun the same command to resume)\n";
+    return kSignalBase + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT);
+  }
+  if (options.shards > 1) {
+    if (!options.quiet) {
+      std::cout << "shard " << options.shard << "/" << options.shards << ": " << progress.done
+                << " runs recorded in " << dir << "/ (" << progress.resumed
+                << " from before); join the shards with pera sweep merge\n";
+    }
+    return kOk;
+  }
+  try {
+    const auto lines = write_sweep_outputs(spec, collect_records(spec, {dir}), dir);
+    if (!options.quiet) {
+      if (progress.resumed > 0) {
+        std::cout << progress.resumed << " runs found from before (resumed)\n";
+      }
+      for (const std::string& line : lines) std::cout << line << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "pera: sweep: the outputs could not be written: " << e.what() << "\n";
+    return kOutputError;
+  }
+  return kOk;
+}
+
+}  // namespace pera::app

@@ -1,0 +1,158 @@
+// pera sweep: a run's row equals what `pera run --set` gives for its parameters; the outputs do
+// not depend on threads, shards or resuming; random draws depend on (seed, run) only; bad sweep
+// files say where.
+#include "pera/app/sweep.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "pera/app/run_output.hpp"
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "test_files.hpp"
+
+namespace pera::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::scratch;
+using testing::slurp;
+
+const std::string kSweep = std::string(PERA_SOURCE_DIR) + "/tests/sweeps/paper_grid.yaml";
+
+int pera(const std::string& args) {
+  const std::string cmd = std::string(PERA_BINARY) + " " + args + " >/dev/null 2>&1 </dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Sweep, RunsAreTheGridTimesTheSamples) {
+  const SweepSpec spec = load_sweep(kSweep);
+  EXPECT_EQ(spec.runs(), 6);
+  // Run i is grid point i / samples: the first three runs have the first alpha.
+  EXPECT_EQ(spec.values(2)[0], "[11, 1.7, 6]");
+  EXPECT_EQ(spec.values(3)[0], "[9, 1.5, 5]");
+  for (long i = 0; i < spec.runs(); ++i) {
+    const double i3 = std::stod(spec.values(i)[1]);
+    EXPECT_GE(i3, 0.01);
+    EXPECT_LE(i3, 0.04);
+  }
+  // A draw depends on (seed, run) only: the same in a copy of the spec, different across runs.
+  EXPECT_EQ(load_sweep(kSweep).values(4), spec.values(4));
+  EXPECT_NE(spec.values(4)[1], spec.values(5)[1]);
+}
+
+// A sweep row holds exactly the metrics of the summary.yaml of `pera run --set` with the run's
+// values: the same scenario, run the same way.
+TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
+  const SweepSpec spec = load_sweep(kSweep);
+  const fs::path dir = scratch("sweep", "row");
+  SweepOptions options;
+  options.quiet = true;
+  run_sweep(spec, dir.string(), options);
+  const std::vector<SweepRecord> records = collect_records(spec, {dir.string()});
+  ASSERT_EQ(records.size(), 6u);
+  for (long i : {0L, 4L}) {
+    std::vector<Override> set;
+    for (const std::string& o : spec.overrides(i)) set.push_back({o});
+    const Scenario s = load_scenario(spec.base, set);
+    const Result r = run_scenario(s);
+    EXPECT_EQ(records[static_cast<std::size_t>(i)].metrics,
+              flatten_summary(format_summary_yaml(s, r)));
+    EXPECT_EQ(records[static_cast<std::size_t>(i)].status, "completed");
+  }
+}
+
+// The bytes of runs.csv and summary.yaml: one thread, two threads, four shards merged, and a
+// rerun after a run's record was lost (it resumes) are all the same.
+TEST(Sweep, OutputsDoNotDependOnThreadsShardsOrResuming) {
+  const fs::path one = scratch("sweep", "one"), two = scratch("sweep", "two");
+  ASSERT_EQ(pera("sweep " + kSweep + " --quiet --threads 1 --out " + one.string()), 0);
+  ASSERT_EQ(pera("sweep " + kSweep + " --quiet --threads 2 --out " + two.string()), 0);
+  const std::string csv = slurp(one / "runs.csv"), summary = slurp(one / "summary.yaml");
+  ASSERT_NE(csv.find("\n5,"), std::string::npos) << csv.substr(0, 300);
+  EXPECT_EQ(slurp(two / "runs.csv"), csv);
+  EXPECT_EQ(slurp(two / "summary.yaml"), summary);
+  EXPECT_EQ(slurp(two / "worst.yaml"), slurp(one / "worst.yaml"));
+
+  std::string shards;
+  for (int k = 0; k < 4; ++k) {
+    const fs::path shard = scratch("sweep", "shard" + std::to_string(k));
+    ASSERT_EQ(pera("sweep " + kSweep + " --quiet --shard " + std::to_string(k) + "/4 --out " +
+                   shard.string()),
+              0);
+    EXPECT_FALSE(fs::exists(shard / "runs.csv")) << "a shard writes records only";
+    shards += " " + shard.string();
+  }
+  const fs::path merged = scratch("sweep", "merged");
+  ASSERT_EQ(pera("sweep merge" + shards + " --out " + merged.string()), 0);
+  EXPECT_EQ(slurp(merged / "runs.csv"), csv);
+  EXPECT_EQ(slurp(merged / "summary.yaml"), summary);
+  // A shard missing: merge refuses, naming what is missing.
+  const fs::path partial = scratch("sweep", "partial");
+  EXPECT_EQ(
+      pera("sweep merge " + (fs::path(scratch("sweep", "x")).parent_path() / "shard0").string() +
+           " --out " + partial.string()),
+      1);
+
+  // Resume: the record of run 3 lost, a rerun runs it alone and writes the same bytes.
+  fs::remove(two / "records" / "run_0000003.txt");
+  fs::remove(two / "runs.csv");
+  ASSERT_EQ(pera("sweep " + kSweep + " --quiet --out " + two.string()), 0);
+  EXPECT_EQ(slurp(two / "runs.csv"), csv);
+}
+
+TEST(Sweep, AFolderOfSomethingElseIsRefused) {
+  const fs::path dir = scratch("sweep", "foreign");
+  fs::create_directories(dir);
+  std::ofstream(dir / "thesis.tex") << "mine";
+  SweepOptions options;
+  options.quiet = true;
+  EXPECT_THROW(run_sweep(load_sweep(kSweep), dir.string(), options), SweepError);
+  EXPECT_EQ(slurp(dir / "thesis.tex"), "mine");
+}
+
+std::string sweep_error(const std::string& text) {
+  const fs::path dir = scratch("sweep", "bad");
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml",
+                dir / "short_paper.yaml");
+  std::ofstream(dir / "s.yaml") << text;
+  try {
+    load_sweep((dir / "s.yaml").string());
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    return what.substr(what.find("s.yaml"));
+  }
+  return "(no error)";
+}
+
+TEST(Sweep, BadSweepFilesSayWhere) {
+  const std::string base = "base: short_paper.yaml\n";
+  EXPECT_EQ(sweep_error(base + "parameters:\n  - key: controller.alpha\n    values: [[1, 2]]\n"),
+            "s.yaml:3:5: parameters[0]: value 0 ([1, 2]): --set controller.alpha=[1, 2]: "
+            "controller.alpha: expected a list of 3 numbers (one per joint), got 2");
+  EXPECT_EQ(sweep_error(base + "parameters:\n  - key: controller.alphx\n    values: [1]\n")
+                .rfind("s.yaml:3:5: parameters[0]: value 0 (1): --set controller.alphx=1: "
+                       "controller.alphx: unknown key",
+                       0),
+            0u);
+  EXPECT_EQ(sweep_error(base + "parameters:\n  - key: duration\n    log_uniform: [0, 1]\n"),
+            "s.yaml:4:18: parameters[0].log_uniform: needs 0 < low <= high");
+  EXPECT_EQ(sweep_error(base + "samples: 3\nparameters:\n  - key: duration\n    values: [1]\n"),
+            "s.yaml:2:10: samples: more than 1 needs a random parameter");
+  EXPECT_EQ(sweep_error(base + "parmeters: []\n"),
+            "s.yaml:2:1: parmeters: unknown key (expected one of: base, seed, samples, "
+            "parameters)");
+  EXPECT_EQ(sweep_error("base: nothing.yaml\nparameters:\n  - key: duration\n    values: [1]\n")
+                .rfind("s.yaml:1:7: base: the base scenario: ", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace pera::app
