@@ -308,9 +308,12 @@ SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir_text,
       bar.update(d);
     }
   };
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  progress.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.threads = threads;
   if (!error.empty()) throw SweepError("a run's record could not be written: " + error);
   progress.done = done.load();
   progress.interrupted = progress.done < share;

@@ -185,10 +185,15 @@ int sweep_command(const std::vector<std::string>& args) {
   try {
     const auto lines = write_sweep_outputs(spec, collect_records(spec, {dir}), dir);
     if (!options.quiet) {
-      if (progress.resumed > 0) {
-        std::cout << progress.resumed << " runs found from before (resumed)\n";
-      }
-      for (const std::string& line : lines) std::cout << line << "\n";
+      const long ran = progress.done - progress.resumed;
+      char line[160];
+      std::snprintf(line, sizeof line, "%ld runs in %.2f s (%.1f runs/s on %d threads)", ran,
+                    progress.wall_s, progress.wall_s > 0 ? ran / progress.wall_s : 0.0,
+                    progress.threads);
+      std::cout << line;
+      if (progress.resumed > 0) std::cout << "; " << progress.resumed << " found from before";
+      std::cout << "\n";
+      for (const std::string& l : lines) std::cout << l << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "pera: sweep: the outputs could not be written: " << e.what() << "\n";

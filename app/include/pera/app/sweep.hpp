@@ -44,6 +44,8 @@ struct SweepProgress {
   long done = 0;     ///< runs with a record, before this call included
   long resumed = 0;  ///< of those, found from an earlier call
   bool interrupted = false;
+  int threads = 1;      ///< the runs' threads
+  double wall_s = 0.0;  ///< this call's runs, wall time
 };
 
 /// Runs the runs of this shard that have no record in `dir` yet, on `threads` threads, writing
