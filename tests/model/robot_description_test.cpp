@@ -228,6 +228,14 @@ TEST(RobotDescription, RejectsBadFiles) {
   expect_error(kData + "limits_reversed.urdf", "joint 'hinge': lower limit 1 is not below");
   expect_error(kData + "negative_damping.urdf", "damping and friction must be finite and not");
   expect_error(kData + "two_parents.urdf", "link 'arm' has two parent joints");
+  // urdfdom reads "nan" as 0 (mass, size) or drops it for a default (a scale of 1): the text is
+  // checked first. Primitives of no or negative size are not bodies.
+  expect_error(kData + "mass_nan.urdf", "line 13: value=\"nan\": 'nan' is not a finite number");
+  expect_error(kData + "mesh_scale_nan.urdf",
+               "line 14: scale=\"nan 1 1\": 'nan' is not a finite number");
+  expect_error(kData + "box_size_nan.urdf", "size=\"nan 0.1 0.1\": 'nan' is not a finite");
+  expect_error(kData + "cylinder_negative.urdf",
+               "link 'arm': a cylinder's radius and length must be positive (not -0.1, 0.2)");
   // A robot description reads its own files only.
   expect_error(kData + "mesh_outside_folder.urdf", "is outside the robot's folder");
   expect_error(kData + "mesh_file_url.urdf", "only paths relative to the URDF and package://");

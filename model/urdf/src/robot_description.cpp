@@ -4,6 +4,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -76,6 +78,46 @@ std::size_t xml_depth(const std::string& text) {
   return deepest;
 }
 
+// urdfdom reads "nan" or "inf" in a number as 0, or rejects it and keeps a default (a mesh
+// scale of "nan 1 1" became 1 1 1), so a file's non-finite numbers would pass as something
+// else. The numeric attributes are checked on the text first: each whitespace-separated token
+// must read as a finite number. Linear in the file's size.
+void check_numeric_attributes(const std::string& source, const std::string& text) {
+  static const char* const kNumeric[] = {"value",  "ixx",      "ixy",     "ixz",     "iyy",
+                                         "iyz",    "izz",      "xyz",     "rpy",     "size",
+                                         "radius", "length",   "scale",   "lower",   "upper",
+                                         "effort", "velocity", "damping", "friction"};
+  for (std::size_t eq = text.find("=\""); eq != std::string::npos; eq = text.find("=\"", eq + 2)) {
+    std::size_t start = eq;
+    while (start > 0 &&
+           (std::isalpha(static_cast<unsigned char>(text[start - 1])) || text[start - 1] == '_')) {
+      --start;
+    }
+    const std::string name = text.substr(start, eq - start);
+    if (std::find(std::begin(kNumeric), std::end(kNumeric), name) == std::end(kNumeric)) continue;
+    const std::size_t end = text.find('"', eq + 2);
+    if (end == std::string::npos) return;  // unterminated: the XML parser says so
+    const std::string value = text.substr(eq + 2, end - eq - 2);
+    std::size_t i = 0;
+    while (i < value.size()) {
+      while (i < value.size() && std::isspace(static_cast<unsigned char>(value[i]))) ++i;
+      if (i == value.size()) break;
+      std::size_t j = i;
+      while (j < value.size() && !std::isspace(static_cast<unsigned char>(value[j]))) ++j;
+      double x = 0.0;
+      const auto r = std::from_chars(value.data() + i, value.data() + j, x);
+      if (r.ec != std::errc() || r.ptr != value.data() + j || !std::isfinite(x)) {
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(eq), '\n');
+        fail(source, "line " + std::to_string(line) + ": " + name + "=\"" + value.substr(0, 64) +
+                         "\": '" + value.substr(i, std::min<std::size_t>(j - i, 32)) +
+                         "' is not a finite number");
+      }
+      i = j;
+    }
+    eq = end;
+  }
+}
+
 std::string read_bounded(const std::string& source, std::size_t max_bytes) {
   std::string text;
   const BoundedRead read = read_bounded_file(source, max_bytes, text);
@@ -95,6 +137,7 @@ std::string read_bounded(const std::string& source, std::size_t max_bytes) {
                      std::to_string(limits.max_xml_depth) +
                      " (RobotDescription::Limits::max_xml_depth)");
   }
+  check_numeric_attributes(source, text);
   static std::mutex mutex;
   const std::lock_guard lock(mutex);
   FirstErrorHandler handler;
@@ -245,6 +288,10 @@ Geometry make_geometry(const std::string& source, const std::string& link,
       const auto* b = static_cast<const ::urdf::Box*>(g);
       out.shape = Shape::kBox;
       out.box_size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
+      if (!(out.box_size.array() > 0.0).all()) {
+        fail(source, "link '" + link + "': a box's size must be positive (not " + number(b->dim.x) +
+                         " " + number(b->dim.y) + " " + number(b->dim.z) + ")");
+      }
       break;
     }
     case ::urdf::Geometry::CYLINDER: {
@@ -252,11 +299,19 @@ Geometry make_geometry(const std::string& source, const std::string& link,
       out.shape = Shape::kCylinder;
       out.radius = c->radius;
       out.length = c->length;
+      if (!(c->radius > 0.0 && c->length > 0.0)) {
+        fail(source, "link '" + link + "': a cylinder's radius and length must be positive (not " +
+                         number(c->radius) + ", " + number(c->length) + ")");
+      }
       break;
     }
     case ::urdf::Geometry::SPHERE:
       out.shape = Shape::kSphere;
       out.radius = static_cast<const ::urdf::Sphere*>(g)->radius;
+      if (!(out.radius > 0.0)) {
+        fail(source, "link '" + link + "': a sphere's radius must be positive (not " +
+                         number(out.radius) + ")");
+      }
       break;
   }
   return out;
