@@ -4,6 +4,7 @@ add_library(pera_controller
   src/approach_trajectory.cpp
   src/circle_trajectory.cpp
   src/lyapunov.cpp
+  src/baseline_controllers.cpp
   src/passivity_controller.cpp
   src/port_hamiltonian.cpp
 )

@@ -22,6 +22,7 @@ function(pera_test name)
 endfunction()
 
 pera_test(controller_tests
+  controller/baseline_controllers_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
   controller/trajectory_test.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "pera/app/scenario_setup.hpp"
+#include "pera/app/true_velocity_controller.hpp"
 
 namespace pera::app {
 
@@ -162,6 +163,10 @@ ScenarioParts make_scenario_parts(const Scenario& scenario) {
   parts.trajectory = make_trajectory(scenario);
   parts.plant = make_plant(scenario);
   parts.controller = make_controller(scenario, parts.trajectory);
+  // A state-feedback baseline reads the plant's true velocity (the simulation's privilege).
+  if (auto* adapter = dynamic_cast<TrueVelocityController*>(parts.controller.get())) {
+    adapter->read_velocities_of(parts.plant.get());
+  }
   return parts;
 }
 

@@ -665,10 +665,27 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
 void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
   ControllerSpec& spec = d.s.controller;
   MapReader c(node, "controller", ctx);
-  const std::string type =
-      read_word(c.at("type"), "controller.type", ctx, {"saturated", "unsaturated"});
+  const std::string type = read_word(
+      c.at("type"), "controller.type", ctx,
+      {"saturated", "unsaturated", "pd_gravity", "pd_gravity_filtered", "computed_torque"});
+  spec.type = type;
   read_model(c, ctx, spec.model, d.controller_urdf, {"paper", "urdf"}, /*required=*/true);
   control::PassivityGains& g = spec.gains;
+  if (spec.is_baseline()) {
+    // The baselines: PD gains (for computed torque, the outer loop's omega^2 and 2 zeta omega).
+    const std::string why = "belongs to the paper's laws (saturated, unsaturated)";
+    for (const char* k : {"alpha", "beta", "K_I", "K_c", "R_c", "x_c0"}) c.forbid(k, why);
+    spec.baseline.k_p = read_numbers(c.at("K_p"), "controller.K_p", ctx, Sign::kPositive);
+    spec.baseline.k_d = read_numbers(c.at("K_d"), "controller.K_d", ctx, Sign::kNonNegative);
+    if (type == "pd_gravity_filtered") {
+      spec.baseline.velocity_cutoff =
+          read_positive(c.at("velocity_cutoff"), "controller.velocity_cutoff", ctx);
+    } else {
+      c.forbid("velocity_cutoff", "belongs to controller type 'pd_gravity_filtered'");
+    }
+    c.finish();
+    return;
+  }
   if (type == "saturated") {
     g.shaping = control::PotentialShaping::kSaturated;
     g.alpha = read_numbers(c.at("alpha"), "controller.alpha", ctx, Sign::kPositive);
@@ -683,6 +700,9 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
   g.k_c = read_numbers(c.at("K_c"), "controller.K_c", ctx, Sign::kPositive);
   g.r_c = read_numbers(c.at("R_c"), "controller.R_c", ctx, Sign::kPositive);
   if (c.has("x_c0")) spec.x_c0 = read_numbers(c.node()["x_c0"], "controller.x_c0", ctx);
+  for (const char* k : {"K_p", "K_d", "velocity_cutoff"}) {
+    c.forbid(k, "belongs to the baselines (pd_gravity, pd_gravity_filtered, computed_torque)");
+  }
   c.finish();
 }
 
@@ -956,6 +976,8 @@ void validate_sizes(const Scenario& s, const Context& ctx, int n) {
       {"controller.K_c", &g.k_c},
       {"controller.R_c", &g.r_c},
       {"controller.x_c0", &s.controller.x_c0},
+      {"controller.K_p", &s.controller.baseline.k_p},
+      {"controller.K_d", &s.controller.baseline.k_d},
       {"trajectory.q", &s.trajectory.hold_q},
       {"initial_state.q_dot", &s.q_dot0},
       {"torque_limits", &s.torque_limits}};
@@ -1176,6 +1198,9 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"controller.K_c", ""},
         {"controller.R_c", ""},
         {"controller.x_c0", ""},
+        {"controller.K_p", ""},
+        {"controller.K_d", ""},
+        {"controller.velocity_cutoff", ""},
         {"torque_limits", ""},
         {"metrics", ""},
         {"metrics.settle_time", number(s.settle_time)},

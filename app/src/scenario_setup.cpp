@@ -1,5 +1,7 @@
 #include "pera/app/scenario_setup.hpp"
 
+#include "pera/app/true_velocity_controller.hpp"
+
 #include <optional>
 
 #include "pera/controller/approach_trajectory.hpp"
@@ -81,6 +83,22 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
 std::unique_ptr<control::Controller> make_controller(
     const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory) {
   // The loop's period is the nominal one: a tick that comes late is reported in its status.
+  const ControllerSpec& c = scenario.controller;
+  if (c.type == "pd_gravity" || c.type == "computed_torque") {
+    std::unique_ptr<control::StateFeedbackController> law;
+    if (c.type == "pd_gravity") {
+      law = std::make_unique<control::PdGravityController>(
+          make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+    } else {
+      law = std::make_unique<control::ComputedTorqueController>(
+          make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+    }
+    return std::make_unique<TrueVelocityController>(std::move(law));
+  }
+  if (c.type == "pd_gravity_filtered") {
+    return std::make_unique<control::FilteredPdGravityController>(
+        make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+  }
   control::PassivityOptions options;
   options.nominal_period = scenario.control_period;
   return std::make_unique<control::PassivityController>(

@@ -90,9 +90,10 @@ TEST(ScenarioLoader, BadOverridesNameTheKeyPath) {
   EXPECT_EQ(load_error(kPaper, {{"controller.alpha=[1,2]"}}),
             "--set controller.alpha=[1,2]: controller.alpha: expected a list of 3 numbers (one "
             "per joint), got 2");
-  EXPECT_EQ(load_error(kPaper, {{"controller.alphx=1"}}),
-            "--set controller.alphx=1: controller.alphx: unknown key (expected one of: type, "
-            "model, urdf, parameters, alpha, beta, K_I, K_c, R_c, x_c0)");
+  EXPECT_EQ(
+      load_error(kPaper, {{"controller.alphx=1"}}),
+      "--set controller.alphx=1: controller.alphx: unknown key (expected one of: type, "
+      "model, urdf, parameters, alpha, beta, K_I, K_c, R_c, x_c0, K_p, K_d, velocity_cutoff)");
   EXPECT_EQ(load_error(kPaper, {{"control_period=-1"}}),
             "--set control_period=-1: control_period: must be positive (not -1)");
   EXPECT_EQ(load_error(kPaper, {{"duration"}}), "--set duration: expected key.path=value");
@@ -212,6 +213,31 @@ TEST(ScenarioLoader, PictureBudgetCountsTheSnapshots) {
   EXPECT_EQ(load_scenario(kPaper, {{"output.snapshots.every=0.1"}}).output.snapshots.every, 0.1);
   EXPECT_NE(load_error(kPaper, {{"output.snapshots.every=0.1"}, {"budget.max_pictures=600"}})
                 .find("asks for up to 604 snapshots"),
+            std::string::npos);
+}
+
+// The baselines take their own gains and refuse the paper's (and the other way round).
+TEST(ScenarioLoader, BaselineControllers) {
+  const std::string pd =
+      "controller={type: pd_gravity, model: paper, K_p: [1, 2, 3], K_d: [0.1, 0.2, 0.3]}";
+  const Scenario s = load_scenario(kPaper, {{pd}});
+  EXPECT_EQ(s.controller.type, "pd_gravity");
+  EXPECT_EQ(s.controller.baseline.k_p(2), 3.0);
+  EXPECT_TRUE(s.controller.is_baseline());
+  EXPECT_NE(load_error(kPaper, {{"controller={type: pd_gravity, model: paper, K_p: [1, 2, 3], "
+                                 "K_d: [0, 0, 0], alpha: [1, 1, 1]}"}})
+                .find("controller.alpha: belongs to the paper's laws"),
+            std::string::npos);
+  EXPECT_NE(load_error(kPaper, {{"controller={type: pd_gravity_filtered, model: paper, "
+                                 "K_p: [1, 2, 3], K_d: [0, 0, 0]}"}})
+                .find("controller.velocity_cutoff: missing (required)"),
+            std::string::npos);
+  EXPECT_NE(load_error(kPaper, {{"controller.K_p=[1, 2, 3]"}})
+                .find("controller.K_p: belongs to the baselines"),
+            std::string::npos);
+  EXPECT_NE(load_error(kPaper, {{"controller={type: computed_torque, model: paper, K_p: [1, 2], "
+                                 "K_d: [1, 1, 1]}"}})
+                .find("controller.K_p: expected a list of 3 numbers"),
             std::string::npos);
 }
 

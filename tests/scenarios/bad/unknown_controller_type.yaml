@@ -1,4 +1,4 @@
-# expect: bad/unknown_controller_type.yaml:14:9: controller.type: unknown value 'pid' (expected one of: saturated, unsaturated)
+# expect: bad/unknown_controller_type.yaml:14:9: controller.type: unknown value 'pid' (expected one of: saturated, unsaturated, pd_gravity, pd_gravity_filtered, computed_torque)
 duration: 1.0
 control_period: 1.0e-3
 plant:

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/controller/baseline_controllers.hpp"
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/types.hpp"
@@ -57,9 +58,17 @@ struct TrajectorySpec {
 };
 
 struct ControllerSpec {
+  /// "saturated" | "unsaturated" (the paper's laws) | "pd_gravity" | "pd_gravity_filtered" |
+  /// "computed_torque" (the baselines, baseline_controllers.hpp)
+  std::string type = "saturated";
   ModelSpec model;
-  control::PassivityGains gains;
+  control::PassivityGains gains;  ///< the paper's laws
   Vector x_c0;
+  control::PdGains baseline;  ///< the baselines: K_p, K_d, velocity_cutoff
+
+  bool is_baseline() const {
+    return type == "pd_gravity" || type == "pd_gravity_filtered" || type == "computed_torque";
+  }
 };
 
 // The picture settings are the renderer's (plain data, header-only).
