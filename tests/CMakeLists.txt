@@ -49,6 +49,7 @@ pera_test(app_tests
   app/runner_test.cpp
   app/readme_keys_test.cpp
   app/scenario_loader_test.cpp
+  app/trajectory_csv_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )

@@ -2,11 +2,7 @@
 // bad views and sizes are errors that name the key), and the schedule of pictures they give.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
-#include "pera/app/run_output.hpp"
 #include "pera/app/scenario_loader.hpp"
-#include "pera/app/trajectory_csv.hpp"
 #include "pera/render/snapshot_requests.hpp"
 
 namespace pera::render {
@@ -103,26 +99,6 @@ TEST(SnapshotOptions, InvalidKeysNameThePath) {
             std::string::npos);
   EXPECT_NE(error_of({"output.snapshots.camera_side.distance=3"}).find("unknown key"),
             std::string::npos);
-}
-
-TEST(TrajectoryCsv, ReadsBackWhatTheRunWrote) {
-  app::RecordedTable table({"t_s", "q1_rad", "H_J"});
-  double* r = table.append_row();
-  r[0] = 0.0;
-  r[1] = -1.0 / 3.0;
-  r[2] = std::nan("");
-  r = table.append_row();
-  r[0] = 1e-3;
-  r[1] = 1.5707963267948966;
-  r[2] = 2.5e-300;
-  const app::RecordedTable back = app::parse_trajectory_csv(app::format_trajectory_csv(table), "x");
-  ASSERT_EQ(back.columns(), table.columns());
-  ASSERT_EQ(back.rows(), 2u);
-  EXPECT_EQ(back.at(0, 1), -1.0 / 3.0);  // shortest round-trip text: exact
-  EXPECT_TRUE(std::isnan(back.at(0, 2)));
-  EXPECT_EQ(back.at(1, 2), 2.5e-300);
-  EXPECT_THROW(app::parse_trajectory_csv("t_s,q1_rad\n0,1,2\n", "x"), std::runtime_error);
-  EXPECT_THROW(app::parse_trajectory_csv("t_s,q1_rad\n0,abc\n", "x"), std::runtime_error);
 }
 
 }  // namespace
