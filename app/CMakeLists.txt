@@ -16,6 +16,7 @@ add_library(pera_app
   src/scenario_loader.cpp
   src/scenario_setup.cpp
   src/trajectory_csv_writer.cpp
+  src/trajectory_fit.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording

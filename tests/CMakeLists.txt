@@ -43,6 +43,7 @@ pera_test(plant_tests
 pera_test(app_tests
   app/cli_test.cpp
   app/cli_outputs_test.cpp
+  app/cli_render_test.cpp
   app/determinism_test.cpp
   app/paper_regression_test.cpp
   app/run_folder_test.cpp
@@ -50,6 +51,7 @@ pera_test(app_tests
   app/readme_keys_test.cpp
   app/scenario_loader_test.cpp
   app/trajectory_csv_test.cpp
+  app/trajectory_fit_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )

@@ -10,11 +10,14 @@
 #include <optional>
 #include <stdexcept>
 
+#include "pera/app/number_text.hpp"
 #include "pera/app/picture_choices.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
+#include "pera/app/trajectory_fit.hpp"
+#include "pera/render/frame_sequence.hpp"
 
 namespace pera::app {
 
@@ -40,13 +43,21 @@ Options:
   --at T           one snapshot at time T [s] (the last recorded row at or before T)
   --frames FPS     a frame sequence RUN_DIR/frames/frame_00000.png ... at FPS frames per
                    simulated second, from one view (default 3d)
+  --max-frames N   with --frames: allow up to N frames (default 100000, at most 1000000); a
+                   sequence of more is refused before anything is drawn
   -h, --help       this text
+
+RUN_DIR/trajectory.csv is checked before drawing: at most 1 GiB, a t_s column in strictly
+increasing time within the scenario's duration, finite numbers (H_J may be nan), distinct
+column names, and q{i}_rad, q_d{i}_rad, e{i}_rad for each of the robot's joints and no other
+q{i}_rad; an error names the file and line.
 
 Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could not be written.
 )";
 
-std::optional<double> parse_number(const std::string& s) {
-  double v = 0.0;
+template <class Number>
+std::optional<Number> parse_number(const std::string& s) {
+  Number v{};
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
   return v;
@@ -57,6 +68,7 @@ std::optional<double> parse_number(const std::string& s) {
 int render_command(const std::vector<std::string>& args) {
   std::string run_dir, view;
   std::optional<double> at, fps;
+  std::optional<long> max_frames;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* name) -> std::optional<std::string> {
@@ -80,7 +92,7 @@ int render_command(const std::vector<std::string>& args) {
     } else if (a == "--at" || a == "--frames") {
       const auto v = value(a.c_str());
       if (!v) return kBadInput;
-      const std::optional<double> x = parse_number(*v);
+      const std::optional<double> x = parse_number<double>(*v);
       if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
         std::cerr << "pera: render: " << a << " expects "
                   << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
@@ -88,6 +100,16 @@ int render_command(const std::vector<std::string>& args) {
         return kBadInput;
       }
       (a == "--at" ? at : fps) = *x;
+    } else if (a == "--max-frames") {
+      const auto v = value("--max-frames");
+      if (!v) return kBadInput;
+      const std::optional<long> n = parse_number<long>(*v);
+      if (!n || *n < 1 || *n > render::kMaxFramesCeiling) {
+        std::cerr << "pera: render: --max-frames expects a whole number in 1.."
+                  << render::kMaxFramesCeiling << ", not '" << *v << "'\n";
+        return kBadInput;
+      }
+      max_frames = *n;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "pera: render: unknown option '" << a << "' (see pera render --help)\n";
       return kBadInput;
@@ -106,22 +128,46 @@ int render_command(const std::vector<std::string>& args) {
     std::cerr << "pera: render: --at and --frames exclude each other\n";
     return kBadInput;
   }
+  if (max_frames && !fps) {
+    std::cerr << "pera: render: --max-frames goes with --frames\n";
+    return kBadInput;
+  }
 
+  // Everything that can be wrong with the run folder or the request is found here, before the
+  // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
   const std::filesystem::path dir(run_dir);
+  const std::string csv = (dir / "trajectory.csv").string();
   std::optional<RunFolder> folder;
   Scenario scenario;
   RecordedTable table;
+  std::shared_ptr<const urdf::RobotDescription> robot;
   try {
     folder.emplace(RunFolder::open_existing(run_dir));
     scenario = load_scenario((dir / "scenario.yaml").string());
-    table = read_trajectory_csv((dir / "trajectory.csv").string());
+    table = read_trajectory_csv(csv);
+    robot = robot_to_draw(scenario);
+    check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kBadInput;
   }
-  if (table.rows() == 0) {
-    std::cerr << "pera: render: " << (dir / "trajectory.csv").string() << " has no rows\n";
-    return kBadInput;
+  const std::size_t time_col = table.column_index("t_s");
+  const double start = table.at(0, time_col), end = table.at(table.rows() - 1, time_col);
+  if (fps) {
+    const long limit = max_frames.value_or(render::kDefaultMaxFrames);
+    const double frames = render::frame_count(start, end, *fps);
+    if (!(frames <= static_cast<double>(limit))) {
+      std::cerr << "pera: render: --frames " << format_number(*fps) << " over "
+                << format_number(start) << ".." << format_number(end) << " s is "
+                << format_number(frames) << " frames, more than the " << limit << " allowed"
+                << (frames <= static_cast<double>(render::kMaxFramesCeiling)
+                        ? " (raise the limit on purpose with --max-frames " +
+                              format_number(frames) + ")"
+                        : " (at most " + std::to_string(render::kMaxFramesCeiling) +
+                              " with --max-frames: ask for fewer frames a second)")
+                << "\n";
+      return kBadInput;
+    }
   }
   // Under the folder's lock, so that a run into the same folder does not interleave with it.
   // Each mode replaces its own earlier pictures: the manifest lists the new ones and the files
@@ -130,7 +176,6 @@ int render_command(const std::vector<std::string>& args) {
     // The renderer is loaded only now, once the arguments and the run folder are known good.
     const render::RendererPlugin& plugin = renderer();
     const render::RunToDraw run = run_to_draw(scenario, run_dir);
-    const std::shared_ptr<const urdf::RobotDescription> robot = robot_to_draw(scenario);
     folder->lock();
     std::vector<std::string> written;
     std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
@@ -149,7 +194,6 @@ int render_command(const std::vector<std::string>& args) {
     } else {
       render::SnapshotSpec spec = scenario.output.snapshots;
       if (!view.empty()) spec.views = {view};
-      const double end = table.at(table.rows() - 1, table.column_index("t_s"));
       if (at) {
         spec.times = {std::min(*at, end)};
         spec.every = 0.0;

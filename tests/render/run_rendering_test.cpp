@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "pera/app/scenario_loader.hpp"
+#include "pera/render/frame_sequence.hpp"
+#include "pera/render/render_error.hpp"
 #include "render_test_support.hpp"
 
 namespace pera::render {
@@ -75,6 +77,31 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   for (const auto& n : names)
     EXPECT_EQ(testing::png_size(dir / "frames" / n), std::make_pair(320u, 180u));
   EXPECT_THROW(render_frames(run_of(s, dir), table, robot, 0.0, "3d"), std::invalid_argument);
+}
+
+// The renderer counts the frames itself and refuses more than kMaxFramesCeiling before writing
+// anything (the count is a double until then: no out-of-range conversion for any times).
+TEST(RunRendering, AFrameSequenceBeyondTheCeilingIsRefusedBeforeWriting) {
+  testing::forget_display();
+  const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_ceiling";
+  fs::remove_all(dir);
+  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  // Two rows, 1001 s apart: at 1000 frames a second, 1001001 frames.
+  const app::RecordedTable table =
+      testing::circle_recording(1001.0, Eigen::Vector3d::Zero(), 1001.0);
+  ASSERT_EQ(table.rows(), 2u);
+  const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
+  try {
+    render_frames(run_of(s, dir), table, robot, 1000.0, "3d");
+    ADD_FAILURE() << "a sequence of 1001001 frames was started";
+  } catch (const RenderError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "a sequence of 1001001 frames: at most 1000000 are drawn at once");
+  }
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+  EXPECT_EQ(frame_count(0.0, 1001.0, 1000.0), 1001001.0);
+  EXPECT_EQ(frame_count(0.0, 2.0, 5.0), 11.0);  // 0, 0.2, ..., 2.0 (rounding keeps the last)
+  EXPECT_EQ(frame_count(0.0, 1.9999, 5.0), 10.0);
 }
 
 }  // namespace

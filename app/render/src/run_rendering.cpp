@@ -13,7 +13,9 @@
 #include <optional>
 #include <thread>
 
+#include "pera/render/frame_sequence.hpp"
 #include "pera/render/png_writer.hpp"
+#include "pera/render/render_error.hpp"
 #include "pera/render/run_picture.hpp"
 
 namespace pera::render {
@@ -32,6 +34,12 @@ std::filesystem::path make_folder(const std::string& run_dir, const char* name) 
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
   return dir;
+}
+
+std::string format_count(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, std::abs(x) < 1e15 ? "%.0f" : "%.6g", x);
+  return buf;
 }
 
 std::string title_for(const RunToDraw& run, const std::string& view) {
@@ -121,6 +129,15 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
   // The description is parsed only; drawing needs its triangles.
   const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
   RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
+  const double first = picture.start_time();
+  // Checked as a double before the conversion, and before anything is written: a recording's
+  // times could make it anything (the pera command holds it to a smaller budget first).
+  const double count = frame_count(first, picture.end_time(), fps);
+  if (!(count >= 1.0 && count <= static_cast<double>(kMaxFramesCeiling))) {
+    throw RenderError("a sequence of " + format_count(count) + " frames: at most " +
+                      std::to_string(kMaxFramesCeiling) + " are drawn at once");
+  }
+  const auto frames = static_cast<long>(count);
   // One camera for the whole sequence (framed on the whole run), so the picture does not jump.
   const Camera camera = picture.camera(view, run.settings);
   const std::filesystem::path dir = make_folder(run.run_dir, "frames");
@@ -141,12 +158,10 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
     }
   });
   try {
-    const double t0 = picture.start_time();
-    const auto frames = static_cast<long>(std::floor((picture.end_time() - t0) * fps + 1e-9)) + 1;
     for (long k = 0; k < frames && !queue.error(); ++k) {
       const auto r0 = Clock::now();
       Image image;
-      picture.render(t0 + static_cast<double>(k) / fps, camera, PictureLayers{}, title, image);
+      picture.render(first + static_cast<double>(k) / fps, camera, PictureLayers{}, title, image);
       timing.render_s += seconds_since(r0);
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05ld.png", k);
