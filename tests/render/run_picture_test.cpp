@@ -294,5 +294,31 @@ TEST_F(RunPictureTest, SideViewPlaneIgnoresTheApproachPhase) {
   EXPECT_LT(std::abs(whole_path.camera("side", app::SnapshotSpec{}).forward().x()), 0.99);
 }
 
+// Times a recording may hold (rows 1e-320 s apart, a row at 1e300 s) make counts that no
+// integer holds: the trace's row stride (0.005 s / 1e-320 s is infinite) and the dash numbers
+// (1e300 s / 0.25 s) stay range-checked doubles. Under .ci/run's UndefinedBehaviorSanitizer
+// (float-cast-overflow) the previous conversions failed here; in every build the scene must
+// still hold what the two rows give.
+TEST_F(RunPictureTest, ExtremeTimesConvertNothingOutOfRange) {
+  const PictureLayers trace_only{false, true, false, false, false, false};
+  const PictureLayers desired_only{false, false, true, false, false, false};
+  for (const double last : {1e-320, 1e300}) {
+    app::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero(), 1.0);
+    ASSERT_EQ(table.rows(), 2u);
+    const_cast<double*>(table.row(1))[table.column_index("t_s")] = last;
+    RunPicture picture(*robot_, table, 64, 48);
+    const Scene trace = picture.scene(last, trace_only, "");
+    ASSERT_EQ(trace.lines.size(), 1u) << last;
+    EXPECT_EQ(trace.lines[0].points.size(), 2u) << last;  // both rows, whatever the stride
+    // 1e-320 s: both rows in the first dash (0 to 0.15 s), one dash of two points; 1e300 s: one
+    // row in each of two dashes, and a dash of one point is not drawn.
+    const Scene desired = picture.scene(last, desired_only, "");
+    ASSERT_EQ(desired.lines.size(), last < 1.0 ? 1u : 0u) << last;
+    if (last < 1.0) {
+      EXPECT_EQ(desired.lines[0].points.size(), 2u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pera::render

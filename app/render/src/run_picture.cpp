@@ -18,6 +18,19 @@ std::string format(const char* fmt, double x) {
   return buf;
 }
 
+// The style's numbers that become counts and loops (grid lines, dashes, trace points) must be
+// positive and give a bounded count: a style is code, not input, but a wrong one must not turn
+// into an endless loop or an out-of-range conversion.
+void check_style(const PictureStyle& style) {
+  const double grid_lines = 2.0 * style.grid_half_extent / style.grid_spacing;
+  if (!(style.grid_spacing > 0.0 && style.grid_half_extent >= 0.0 && grid_lines <= 1e4)) {
+    throw RenderError("picture style: the floor grid needs a spacing > 0 and at most 1e4 lines");
+  }
+  if (!(style.dash_period_s > 0.0 && style.trace_step_s > 0.0)) {
+    throw RenderError("picture style: dash_period_s and trace_step_s must be > 0");
+  }
+}
+
 }  // namespace
 
 RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedTable& table,
@@ -27,6 +40,7 @@ RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedT
       renderer_(width, height, find_font()),
       paths_(compute_end_effector_paths(robot, table, end_effector_link(robot))) {
   if (table.rows() == 0) throw RenderError("the trajectory has no rows to render");
+  check_style(style_);
   const int n = robot.dof();
   const bool has_error = [&] {
     try {
@@ -48,8 +62,11 @@ RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedT
   if (paths_.t.size() > 1) {
     const double row_dt =
         (paths_.t.back() - paths_.t.front()) / static_cast<double>(paths_.t.size() - 1);
-    stride_ =
-        static_cast<std::size_t>(std::max(1.0, std::floor(style_.trace_step_s / row_dt + 1e-9)));
+    // Range-checked before the conversion: rows a hair apart make the ratio huge or infinite
+    // (and a stride past the last row draws what the last row would).
+    const double steps = std::floor(style_.trace_step_s / row_dt + 1e-9);
+    const auto rows = static_cast<double>(paths_.t.size());
+    stride_ = steps >= rows ? paths_.t.size() : static_cast<std::size_t>(std::max(1.0, steps));
   }
 
   // Framing content: both paths and the arm's surface at the first and last recorded rows
@@ -110,6 +127,7 @@ Scene RunPicture::scene(double t, const PictureLayers& layers, const std::string
   }
   if (layers.floor) {
     const double h = style_.grid_half_extent;
+    // At most 1e4: check_style bounded it.
     const int lines = static_cast<int>(std::lround(2.0 * h / style_.grid_spacing));
     for (int i = 0; i <= lines; ++i) {
       const double c = -h + i * style_.grid_spacing;
@@ -137,21 +155,22 @@ Scene RunPicture::scene(double t, const PictureLayers& layers, const std::string
     const double period = style_.dash_period_s;
     const double on = style_.dash_on_fraction * period;
     Polyline dash{{}, style_.desired, style_.desired_width_px};
-    long current = -1;
+    // Dash numbers stay doubles: a long run's time over a short dash period may not fit a long.
+    double current = -1.0;
     auto flush = [&] {
       if (dash.points.size() >= 2) s.lines.push_back(dash);
       dash.points.clear();
     };
     for (std::size_t r = 0; r < paths_.t.size(); ++r) {
       const double tr = paths_.t[r];
-      const long k = static_cast<long>(std::floor(tr / period + 1e-9));
-      const bool in_dash = tr - static_cast<double>(k) * period < on - 1e-9;
+      const double k = std::floor(tr / period + 1e-9);
+      const bool in_dash = tr - k * period < on - 1e-9;
       if (!in_dash || k != current) flush();
       if (!in_dash) continue;
       current = k;
       // Keep every stride-th row, and the rows that start and end a dash exactly.
-      const bool last_of_dash = r + 1 == paths_.t.size() ||
-                                paths_.t[r + 1] - static_cast<double>(k) * period >= on - 1e-9;
+      const bool last_of_dash =
+          r + 1 == paths_.t.size() || paths_.t[r + 1] - k * period >= on - 1e-9;
       if (dash.points.empty() || r % stride_ == 0 || last_of_dash) {
         dash.points.push_back(paths_.desired[r]);
       }
