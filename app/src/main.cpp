@@ -36,7 +36,7 @@ const char* const kMainHelp =
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...]
-  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS]
+  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS [--max-frames N]]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
   pera help | --help | -h
