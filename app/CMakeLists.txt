@@ -19,14 +19,17 @@ add_library(pera_app
   src/sweep.cpp
   src/sweep_command.cpp
   src/sweep_spec.cpp
+  src/tune.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
   src/trajectory_csv_writer.cpp
   src/trajectory_fit.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.
+find_package(NLopt REQUIRED)
 target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording
-  pera_picture_settings yaml-cpp PRIVATE pera_warnings)
+  pera_picture_settings yaml-cpp PRIVATE NLopt::nlopt pera_warnings)
 # The data (assets/, tools/plot_run.py) is found next to the installed binary; a binary of the
 # build tree falls back to this source tree (resource_paths.cpp only).
 set_source_files_properties(src/resource_paths.cpp PROPERTIES

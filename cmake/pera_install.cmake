@@ -65,6 +65,7 @@ install(TARGETS pera RUNTIME DESTINATION bin)
 install(TARGETS pera_render_plugin LIBRARY DESTINATION lib/pera)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/pera DESTINATION share/pera/assets)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
+  ${PROJECT_SOURCE_DIR}/tools/plot_tune.py
   DESTINATION share/pera/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/pera/configs
   FILES_MATCHING PATTERN "*.yaml")

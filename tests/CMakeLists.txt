@@ -54,6 +54,7 @@ pera_test(app_tests
   app/scenario_cost_test.cpp
   app/scenario_loader_test.cpp
   app/sweep_test.cpp
+  app/tune_test.cpp
   app/trajectory_csv_test.cpp
   app/trajectory_fit_test.cpp
   app/bullet_regression_test.cpp

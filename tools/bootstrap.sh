@@ -15,6 +15,7 @@ packages=(
   build-essential cmake pkg-config git  # toolchain
   libeigen3-dev                         # controller: linear algebra, AutoDiff
   libyaml-cpp-dev                       # app: scenario files
+  libnlopt-cxx-dev                      # app: pera tune (COBYLA)
   libgtest-dev googletest               # tests
   libbenchmark-dev                      # benchmarks
   libbullet-dev                         # plant: Bullet multibody (double precision build)

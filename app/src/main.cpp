@@ -20,6 +20,7 @@
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_command.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/app/tune.hpp"
 
 namespace {
 
@@ -39,6 +40,7 @@ Usage:
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS [--max-frames N]]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
+  pera tune TUNE.yaml --out DIR [--threads N] [--quiet]
   pera help | --help | -h
   pera run --help | pera render --help | pera sweep --help
 
@@ -48,6 +50,7 @@ Commands:
   render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
+  tune    optimise gains under the limits (no clamping, the torque certificate holding)
 
 Exit codes:
   0    success
@@ -318,6 +321,9 @@ int run_command(const Args& args) {
 int dispatch(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "render") {
     return pera::app::render_command(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  if (argc > 1 && std::string(argv[1]) == "tune") {
+    return pera::app::tune_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   if (argc > 1 && std::string(argv[1]) == "sweep") {
     return pera::app::sweep_command(std::vector<std::string>(argv + 2, argv + argc));

@@ -57,10 +57,8 @@ std::optional<std::string> find_matplotlib_python() {
   return std::nullopt;
 }
 
-namespace {
-
-FiguresOutcome run_plot_script(const std::string& script, const std::string& dir,
-                               const std::string& produced) {
+FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
+                                   const std::string& produced) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
     return {false, "no figures: the plotting script " + script + " is missing"};
@@ -77,17 +75,16 @@ FiguresOutcome run_plot_script(const std::string& script, const std::string& dir
   return {true, produced};
 }
 
-}  // namespace
-
 FiguresOutcome make_run_figures(const std::string& run_dir) {
-  return run_plot_script(plot_script_path(), run_dir,
-                         "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
-                             "/ (joints.png, errors.png, torques.png)");
+  return run_plot_script_for(plot_script_path(), run_dir,
+                             "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
+                                 "/ (joints.png, errors.png, torques.png)");
 }
 
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {
-  return run_plot_script(tools_dir() + "/plot_sweep.py", sweep_dir,
-                         "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");
+  return run_plot_script_for(
+      tools_dir() + "/plot_sweep.py", sweep_dir,
+      "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");
 }
 
 }  // namespace pera::app

@@ -210,12 +210,20 @@ class Progress {
 };
 
 SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop) {
-  SweepRecord r;
-  r.run = i;
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(i)) set.push_back({o});
+  SweepRecord r = run_in_memory(spec.base, set, stop);
+  r.run = i;
+  return r;
+}
+
+}  // namespace
+
+SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
+                          const std::atomic<bool>* stop) {
+  SweepRecord r;
   try {
-    const Scenario s = load_scenario(spec.base, set);
+    const Scenario s = load_scenario(base, set);
     ScenarioParts parts = make_scenario_parts(s);
     RunSettings settings = run_settings(s);
     settings.keep_rows = false;
@@ -234,7 +242,18 @@ SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop
   return r;
 }
 
-}  // namespace
+std::string standalone_scenario(const std::string& base, std::vector<Override> set,
+                                const std::string& name, const std::string& comment) {
+  const Scenario first = load_scenario(base, set);
+  if (first.plant.model.type == "urdf") {
+    set.push_back({"plant.urdf=" + fs::absolute(first.plant.model.urdf).string()});
+  }
+  if (first.controller.model.type == "urdf") {
+    set.push_back({"controller.urdf=" + fs::absolute(first.controller.model.urdf).string()});
+  }
+  set.push_back({"name=" + name});
+  return "# " + comment + "\n" + load_scenario(base, set).resolved_yaml;
+}
 
 std::string sweep_file_of(const std::string& dir) {
   const fs::path marker = fs::path(dir) / kMarker;
@@ -444,18 +463,11 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   const long w = worst_index(records);
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(w)) set.push_back({o});
-  const Scenario first = load_scenario(spec.base, set);
-  if (first.plant.model.type == "urdf") {
-    set.push_back({"plant.urdf=" + fs::absolute(first.plant.model.urdf).string()});
-  }
-  if (first.controller.model.type == "urdf") {
-    set.push_back({"controller.urdf=" + fs::absolute(first.controller.model.urdf).string()});
-  }
-  set.push_back({"name=" + first.name + "_sweep_worst"});
-  const Scenario worst = load_scenario(spec.base, set);
-  write_file_atomically((dir / "worst.yaml").string(),
-                        "# The worst run of the sweep " + spec.source + " (run " +
-                            std::to_string(w) + "): pera run worst.yaml\n" + worst.resolved_yaml);
+  write_file_atomically(
+      (dir / "worst.yaml").string(),
+      standalone_scenario(spec.base, set, load_scenario(spec.base).name + "_sweep_worst",
+                          "The worst run of the sweep " + spec.source + " (run " +
+                              std::to_string(w) + "): pera run worst.yaml"));
   long passed_count = 0;
   for (const SweepRecord& r : records) passed_count += passed(r);
   lines.push_back(std::to_string(records.size()) + " runs, " + std::to_string(passed_count) +

@@ -24,6 +24,10 @@ struct FiguresOutcome {
 /// Runs the script on `run_dir` (its output goes to this process's stderr).
 FiguresOutcome make_run_figures(const std::string& run_dir);
 
+/// Runs a plotting script on a folder; `produced` is the message when it succeeds.
+FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
+                                   const std::string& produced = "plots written");
+
 /// The sweep's plots (tools/plot_sweep.py) into <sweep folder>/plots.
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir);
 

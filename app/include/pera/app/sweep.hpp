@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_spec.hpp"
 
 namespace pera::app {
@@ -73,6 +74,16 @@ std::string sweep_file_of(const std::string& dir);
 /// Copies the records of the shard folders (all the sweep's runs) into the sweep folder `out`.
 void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
                    const std::string& out);
+
+/// Loads `base` with the overrides and runs it in memory: its status and flattened summary
+/// (a loader or construction error is a failed record that says why).
+SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
+                          const std::atomic<bool>* stop = nullptr);
+
+/// A scenario file's text for `base` with the overrides applied, its URDF paths absolute (so it
+/// runs from any folder) and the given name, after a comment line.
+std::string standalone_scenario(const std::string& base, std::vector<Override> set,
+                                const std::string& name, const std::string& comment);
 
 /// The flattened metrics of a summary.yaml text (scenario and status left out).
 std::vector<std::pair<std::string, std::string>> flatten_summary(const std::string& yaml);

@@ -1,0 +1,619 @@
+#include "pera/app/tune.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <thread>
+
+#include "pera/app/atomic_file.hpp"
+#include "pera/app/number_text.hpp"
+#include "pera/app/resource_paths.hpp"
+#include "pera/app/run_figures.hpp"
+#include "pera/app/run_output.hpp"
+#include "pera/app/runner.hpp"
+#include "pera/app/sweep.hpp"
+#include "pera/model/bounded_file.hpp"
+
+namespace pera::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What an evaluation scores when a run fails: worse than any error a run that completes has.
+constexpr double kFailedObjective = 1e3;
+
+std::string where(const std::string& source, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return source;
+  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
+                       const std::string& message) {
+  throw ScenarioError(where(source, node), key, message);
+}
+
+std::vector<double> numbers(const std::string& source, const YAML::Node& node,
+                            const std::string& key) {
+  if (!node.IsSequence() || node.size() == 0) fail(source, node, key, "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& v : node) {
+    double x = 0.0;
+    try {
+      x = v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(source, v, key, "expected a number");
+    }
+    if (!(x > 0.0) || !std::isfinite(x)) fail(source, v, key, "must be positive and finite");
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::string list_text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  return s + "]";
+}
+
+std::vector<Override> gain_overrides(const TuneSpec& spec,
+                                     const std::vector<std::vector<double>>& gains) {
+  std::vector<Override> set;
+  for (std::size_t k = 0; k < spec.free.size(); ++k) {
+    set.push_back({spec.free[k].key + "=" + list_text(gains[k])});
+  }
+  return set;
+}
+
+double metric(const SweepRecord& r, const std::string& key, double missing) {
+  for (const auto& [k, v] : r.metrics) {
+    if (k == key) {
+      if (v.empty() || v == "null" || v == "~") return missing;
+      return std::strtod(v.c_str(), nullptr);
+    }
+  }
+  return missing;
+}
+
+bool has_metric(const SweepRecord& r, const std::string& key) {
+  for (const auto& kv : r.metrics) {
+    if (kv.first == key) return true;
+  }
+  return false;
+}
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+struct Problem {
+  const TuneSpec* spec;
+  int threads;
+  bool quiet;
+  int dof;
+  TuneOutcome* outcome;
+  int start = 0;
+  std::chrono::steady_clock::time_point t0;
+};
+
+std::vector<std::vector<double>> unpack(const Problem& p, const double* x) {
+  std::vector<std::vector<double>> gains;
+  std::size_t j = 0;
+  for (const TuneFree& f : p.spec->free) {
+    std::vector<double> g;
+    // Twelve significant digits: the base gains come back as written (exp(log(400)) is
+    // 399.9999999999999), and tuned.yaml reads cleanly; far below what a run can tell apart.
+    for (std::size_t i = 0; i < f.min.size(); ++i) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.12g", std::exp(x[j++]));
+      g.push_back(std::strtod(buf, nullptr));
+    }
+    gains.push_back(std::move(g));
+  }
+  return gains;
+}
+
+// Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
+TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+  const TuneSpec& spec = *p.spec;
+  std::vector<std::vector<Override>> runs;
+  runs.push_back(gain_overrides(spec, gains));
+  for (const auto& v : spec.variations) {
+    std::vector<Override> set = runs.front();
+    set.insert(set.end(), v.begin(), v.end());
+    runs.push_back(set);
+  }
+  std::vector<SweepRecord> records(runs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < runs.size();) {
+      records[k] = run_in_memory(spec.base, runs[k]);
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n = std::max(1, std::min<int>(p.threads, static_cast<int>(runs.size())));
+  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  TuneEvaluation e;
+  e.index = static_cast<long>(p.outcome->history.size());
+  e.start = p.start;
+  e.gains = gains;
+  e.objective = 0.0;
+  e.clamp_margin = -1.0;
+  e.certificate_margin = -std::numeric_limits<double>::infinity();
+  for (const SweepRecord& r : records) {
+    std::vector<double> err;
+    double clamps = 0.0, score = 0.0, sum_sq = 0.0;
+    for (int j = 0; j < p.dof; ++j) {
+      std::string jj = "[";  // built in place: "[" + to_string trips GCC 12's false -Wrestrict
+      jj += std::to_string(j);
+      jj += ']';
+      const double m = metric(r, "tracking_error.max_abs_after_settle_rad" + jj, kFailedObjective);
+      const double rms = metric(r, "tracking_error.rms_after_settle_rad" + jj, kFailedObjective);
+      err.push_back(m);
+      score = std::max(score, m);
+      sum_sq += rms * rms;
+      clamps += metric(r, "torque.clamp_count" + jj, 1.0);
+      e.clamp_margin =
+          std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
+    }
+    if (spec.objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
+    if (r.status != "completed" || !std::isfinite(score)) {
+      e.failed_run = true;
+      score = kFailedObjective;
+    }
+    // The certificate: the run's largest measured error against the certified tube. A law
+    // without one has no certificate keys (nothing to hold); a null radius is not certified.
+    if (has_metric(r, "certificate.tube_radius_rad")) {
+      const double tube = metric(r, "certificate.tube_radius_rad", NAN);
+      const double max_error = metric(r, "certificate.max_error_rad", NAN);
+      e.certificate_margin =
+          std::max(e.certificate_margin,
+                   std::isfinite(tube) && std::isfinite(max_error) ? max_error - tube : 1.0);
+    }
+    e.objective = std::max(e.objective, score);
+    e.errors.push_back(err);
+    e.clamps.push_back(clamps);
+  }
+  if (!std::isfinite(e.certificate_margin)) e.certificate_margin = -1.0;  // no certificate keys
+  e.feasible = !e.failed_run && e.clamp_margin <= 0.0 && e.certificate_margin <= 0.0;
+  TuneOutcome& o = *p.outcome;
+  o.history.push_back(e);
+  if (e.feasible &&
+      (o.best < 0 || e.objective < o.history[static_cast<std::size_t>(o.best)].objective)) {
+    o.best = e.index;
+  }
+  if (!p.quiet) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
+    std::fprintf(stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n",
+                 e.index + 1, spec.budget, p.start, spec.objective.c_str(), e.objective,
+                 e.feasible ? "" : " (infeasible)",
+                 o.best < 0
+                     ? "none yet"
+                     : format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
+                 s);
+  }
+  return e;
+}
+
+struct Callback {
+  Problem* problem;
+  std::vector<TuneEvaluation>* cache;  // the last evaluation, shared by objective and constraints
+};
+
+// NLopt calls the objective, then each constraint, at the same x: one evaluation serves all.
+const TuneEvaluation& at(Callback& cb, const std::vector<double>& x) {
+  Problem& p = *cb.problem;
+  if (cb.cache->empty() || unpack(p, x.data()) != cb.cache->back().gains) {
+    cb.cache->clear();
+    cb.cache->push_back(evaluate(p, unpack(p, x.data())));
+  }
+  return cb.cache->back();
+}
+
+double objective_fn(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto& cb = *static_cast<Callback*>(data);
+  if (static_cast<long>(cb.problem->outcome->history.size()) >= cb.problem->spec->budget &&
+      (cb.cache->empty() || unpack(*cb.problem, x.data()) != cb.cache->back().gains)) {
+    throw nlopt::forced_stop();
+  }
+  return std::log(at(cb, x).objective);
+}
+double clamp_fn(const std::vector<double>& x, std::vector<double>&, void* data) {
+  const TuneEvaluation& e = at(*static_cast<Callback*>(data), x);
+  return e.failed_run ? 1.0 : e.clamp_margin;
+}
+double certificate_fn(const std::vector<double>& x, std::vector<double>&, void* data) {
+  const TuneEvaluation& e = at(*static_cast<Callback*>(data), x);
+  return e.failed_run ? 1.0 : e.certificate_margin;
+}
+
+}  // namespace
+
+TuneSpec load_tune(const std::string& path) {
+  TuneSpec spec;
+  spec.source = path;
+  std::string text;
+  const BoundedRead read = read_bounded_file(path, kMaxScenarioBytes, text);
+  if (read != BoundedRead::kOk) {
+    throw ScenarioError(
+        path, "",
+        read == BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(
+        path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
+        "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw ScenarioError(path, "", "expected a mapping (base, free, ...)");
+  for (const auto& kv : root) {
+    const std::string k = kv.first.Scalar();
+    if (k != "base" && k != "free" && k != "objective" && k != "variations" && k != "budget" &&
+        k != "seed") {
+      fail(path, kv.first, k,
+           "unknown key (expected one of: base, free, objective, variations, budget, seed)");
+    }
+  }
+  if (!root["base"] || !root["base"].IsScalar()) fail(path, root, "base", "missing");
+  const fs::path base(root["base"].Scalar());
+  spec.base =
+      (base.is_absolute() ? base : fs::path(path).parent_path() / base).lexically_normal().string();
+  try {
+    (void)load_scenario(spec.base);
+  } catch (const ScenarioError& e) {
+    fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
+  }
+  const YAML::Node free = root["free"];
+  if (!free || !free.IsMap() || free.size() == 0) {
+    fail(path, free ? free : root, "free", "expected a mapping of gain key paths to {min, max}");
+  }
+  for (const auto& kv : free) {
+    TuneFree f;
+    f.key = kv.first.Scalar();
+    const std::string at = "free." + f.key;
+    if (!kv.second.IsMap() || !kv.second["min"] || !kv.second["max"] || kv.second.size() != 2) {
+      fail(path, kv.second, at, "expected {min: [...], max: [...]}");
+    }
+    f.min = numbers(path, kv.second["min"], at + ".min");
+    f.max = numbers(path, kv.second["max"], at + ".max");
+    if (f.min.size() != f.max.size()) fail(path, kv.second, at, "min and max of different lengths");
+    for (std::size_t i = 0; i < f.min.size(); ++i) {
+      if (!(f.min[i] <= f.max[i])) fail(path, kv.second, at, "needs min <= max");
+    }
+    for (const auto& bound : {f.min, f.max}) {
+      try {
+        (void)load_scenario(spec.base, {{f.key + "=" + list_text(bound)}});
+      } catch (const ScenarioError& e) {
+        fail(path, kv.first, at, e.what());
+      }
+    }
+    spec.free.push_back(std::move(f));
+  }
+  if (root["objective"]) {
+    spec.objective = root["objective"].Scalar();
+    if (spec.objective != "max_abs_error_after_settle" &&
+        spec.objective != "rms_error_after_settle") {
+      fail(path, root["objective"], "objective",
+           "expected max_abs_error_after_settle or rms_error_after_settle");
+    }
+  }
+  if (const YAML::Node v = root["variations"]) {
+    if (!v.IsSequence()) fail(path, v, "variations", "expected a list of override mappings");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string at = "variations[" + std::to_string(i) + "]";
+      if (!v[i].IsMap() || v[i].size() == 0) fail(path, v[i], at, "expected {key.path: value}");
+      std::vector<Override> set;
+      for (const auto& kv : v[i]) {
+        YAML::Emitter out;
+        out.SetMapFormat(YAML::Flow);
+        out.SetSeqFormat(YAML::Flow);
+        out << kv.second;
+        set.push_back({kv.first.Scalar() + "=" + out.c_str()});
+      }
+      try {
+        (void)load_scenario(spec.base, set);
+      } catch (const ScenarioError& e) {
+        fail(path, v[i], at, e.what());
+      }
+      spec.variations.push_back(std::move(set));
+    }
+  }
+  if (root["budget"]) {
+    const double b = root["budget"].as<double>(0.0);
+    if (!(b >= 1.0 && b <= 1e5 && b == std::floor(b))) {
+      fail(path, root["budget"], "budget", "must be a whole number of evaluations in 1..1e5");
+    }
+    spec.budget = static_cast<long>(b);
+  }
+  if (root["seed"]) {
+    const double s = root["seed"].as<double>(-1.0);
+    if (!(s >= 0.0 && s <= 9e15 && s == std::floor(s))) {
+      fail(path, root["seed"], "seed", "must be a whole number in [0, 9e15]");
+    }
+    spec.seed = static_cast<std::uint64_t>(s);
+  }
+  return spec;
+}
+
+TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
+  TuneOutcome outcome;
+  const Scenario base = load_scenario(spec.base);
+  Problem p{&spec,
+            threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()),
+            quiet,
+            base.dof(),
+            &outcome,
+            0,
+            std::chrono::steady_clock::now()};
+  // The search space: log of every free gain entry, within its bounds.
+  std::vector<double> lo, hi, x0;
+  for (const TuneFree& f : spec.free) {
+    // The base scenario's own value of this gain starts the first search.
+    const YAML::Node node = [&] {
+      YAML::Node n = YAML::Load(base.resolved_yaml);
+      std::size_t dot = 0;
+      std::string key = f.key;
+      while ((dot = key.find('.')) != std::string::npos) {
+        n.reset(n[key.substr(0, dot)]);
+        key = key.substr(dot + 1);
+      }
+      return n[key];
+    }();
+    for (std::size_t i = 0; i < f.min.size(); ++i) {
+      lo.push_back(std::log(f.min[i]));
+      hi.push_back(std::log(f.max[i]));
+      double start = std::sqrt(f.min[i] * f.max[i]);
+      if (node && node.IsSequence() && i < node.size()) start = node[i].as<double>(start);
+      x0.push_back(std::clamp(std::log(start), lo.back(), hi.back()));
+    }
+  }
+  const unsigned dim = static_cast<unsigned>(x0.size());
+  const int starts = static_cast<int>(std::clamp(spec.budget / 40, 1L, 4L));
+  std::vector<TuneEvaluation> cache;
+  Callback cb{&p, &cache};
+  for (int s = 0; s < starts && static_cast<long>(outcome.history.size()) < spec.budget; ++s) {
+    p.start = s;
+    std::vector<double> x = x0;
+    if (s > 0) {
+      for (unsigned i = 0; i < dim; ++i) {
+        const std::uint64_t h = splitmix64(splitmix64(spec.seed + static_cast<unsigned>(s)) ^ i);
+        const double u = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
+        x[i] = lo[i] + (hi[i] - lo[i]) * u;
+      }
+    }
+    nlopt::opt opt(nlopt::LN_COBYLA, dim);
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_min_objective(objective_fn, &cb);
+    opt.add_inequality_constraint(clamp_fn, &cb, 1e-6);
+    opt.add_inequality_constraint(certificate_fn, &cb, 1e-6);
+    const long left = spec.budget - static_cast<long>(outcome.history.size());
+    opt.set_maxeval(static_cast<int>(std::max(1L, left / (starts - s))));
+    opt.set_xtol_rel(1e-4);
+    // A first step of a quarter of each log-range: big enough to leave a poor start.
+    std::vector<double> step(dim);
+    for (unsigned i = 0; i < dim; ++i) step[i] = std::max(1e-3, 0.25 * (hi[i] - lo[i]));
+    opt.set_initial_step(step);
+    double value = 0.0;
+    try {
+      opt.optimize(x, value);
+    } catch (const nlopt::forced_stop&) {
+    } catch (const nlopt::roundoff_limited&) {
+    }
+  }
+  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
+  return outcome;
+}
+
+namespace {
+
+// Per joint, the largest of the runs' errors (the worst case over the variations).
+std::vector<double> worst_case(const TuneEvaluation& e) {
+  std::vector<double> w(e.errors.front().size(), 0.0);
+  for (const auto& run : e.errors) {
+    for (std::size_t j = 0; j < w.size(); ++j) w[j] = std::max(w[j], run[j]);
+  }
+  return w;
+}
+
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvaluation& e) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "evaluation" << YAML::Value << e.index;
+  out << YAML::Key << "gains" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < spec.free.size(); ++k) {
+    out << YAML::Key << spec.free[k].key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double g : e.gains[k]) out << format_number(g);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "nominal_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
+      << YAML::BeginSeq;
+  for (double x : e.errors.front()) out << format_number(x);
+  out << YAML::EndSeq;
+  out << YAML::Key << "worst_case_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
+      << YAML::BeginSeq;
+  for (double x : worst_case(e)) out << format_number(x);
+  out << YAML::EndSeq;
+  double clamps = 0.0;
+  for (double c : e.clamps) clamps += c;
+  out << YAML::Key << "clamped_ticks" << YAML::Value << format_number(clamps);
+  out << YAML::Key << "max_command_to_limit" << YAML::Value << format_number(e.clamp_margin + 1.0);
+  out << YAML::Key << "certificate_margin_rad" << YAML::Value
+      << format_number(-e.certificate_margin);
+  out << YAML::Key << "feasible" << YAML::Value << e.feasible;
+  out << YAML::EndMap;
+}
+
+// A before/after run folder: the nominal scenario with these gains, its files and figures.
+void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& dir) {
+  const Scenario s = load_scenario(spec.base, gain_overrides(spec, e.gains));
+  const Result r = run_scenario(s);
+  write_run_folder(dir.string(), s, r);
+  (void)make_run_figures(dir.string());
+}
+
+}  // namespace
+
+std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
+                                            const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  fs::create_directories(dir);
+  std::vector<std::string> lines;
+  std::string csv =
+      "evaluation,start,objective,feasible,max_command_to_limit,certificate_margin_rad";
+  for (const TuneFree& f : spec.free) {
+    for (std::size_t i = 0; i < f.min.size(); ++i)
+      csv += "," + f.key + "[" + std::to_string(i) + "]";
+  }
+  csv += "\n";
+  for (const TuneEvaluation& e : o.history) {
+    // Appended piece by piece ("," + text trips GCC 12's false -Wrestrict).
+    auto cell = [&csv](const std::string& text) {
+      csv += ',';
+      csv += text;
+    };
+    csv += std::to_string(e.index);
+    cell(std::to_string(e.start));
+    cell(format_number(e.objective));
+    cell(e.feasible ? "1" : "0");
+    cell(format_number(e.clamp_margin + 1.0));
+    cell(format_number(-e.certificate_margin));
+    for (const auto& g : e.gains) {
+      for (double x : g) cell(format_number(x));
+    }
+    csv += "\n";
+  }
+  write_file_atomically((dir / "history.csv").string(), csv);
+  const TuneEvaluation& before = o.history.front();
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "objective" << YAML::Value << spec.objective;
+  out << YAML::Key << "evaluations" << YAML::Value << static_cast<long>(o.history.size());
+  out << YAML::Key << "runs_per_evaluation" << YAML::Value
+      << static_cast<long>(1 + spec.variations.size());
+  out << YAML::Key << "wall_time_s" << YAML::Value << format_number(std::round(o.wall_s * 10) / 10);
+  out << YAML::Key << "before" << YAML::Value;
+  write_evaluation(out, spec, before);
+  out << YAML::Key << "after" << YAML::Value;
+  if (o.best >= 0) {
+    const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
+    write_evaluation(out, spec, after);
+    out << YAML::Key << "nominal_improvement" << YAML::Value
+        << format_number(max_of(before.errors.front()) / max_of(after.errors.front()));
+    out << YAML::Key << "worst_case_improvement" << YAML::Value
+        << format_number(max_of(worst_case(before)) / max_of(worst_case(after)));
+  } else {
+    out << YAML::Null;
+  }
+  out << YAML::EndMap;
+  write_file_atomically((dir / "summary.yaml").string(),
+                        "# pera tune summary: before = the base gains, after = the best feasible "
+                        "evaluation\n" +
+                            std::string(out.c_str()) + "\n");
+  if (o.best < 0) {
+    lines.push_back(
+        "no evaluation met the constraints (no clamping, certificate, no failed run): "
+        "no tuned.yaml; see " +
+        (dir / "history.csv").string());
+    return lines;
+  }
+  const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
+  write_file_atomically(
+      (dir / "tuned.yaml").string(),
+      standalone_scenario(spec.base, gain_overrides(spec, after.gains),
+                          load_scenario(spec.base).name + "_tuned",
+                          "Tuned by pera tune " + spec.source + " (evaluation " +
+                              std::to_string(after.index) + "): pera run tuned.yaml"));
+  write_run(spec, before, dir / "before");
+  write_run(spec, after, dir / "after");
+  (void)run_plot_script_for(tools_dir() + "/plot_tune.py", dir_text);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
+                "worst case",
+                o.history.size(), o.wall_s, format_number(max_of(before.errors.front())).c_str(),
+                format_number(max_of(after.errors.front())).c_str(),
+                format_number(max_of(worst_case(before))).c_str(),
+                format_number(max_of(worst_case(after))).c_str());
+  lines.emplace_back(line);
+  lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +
+                  "; before/ and after/ runs, " + "history.csv, summary.yaml");
+  return lines;
+}
+
+int tune_command(const std::vector<std::string>& args) {
+  std::string file;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::cout << "pera tune TUNE.yaml --out DIR [--threads N] [--quiet]\n\n"
+                   "Tunes the free gains of a base scenario (log scale, within bounds) to lower "
+                   "the worst case of\nthe objective over the nominal run and the variations, "
+                   "with no failed run, no clamped tick\nand the torque certificate holding "
+                   "(NLopt COBYLA, multistart). Writes DIR/tuned.yaml,\nhistory.csv, "
+                   "summary.yaml, history.png, and before/ and after/ run folders. See the "
+                   "README's\n\"Tuning\" section.\n";
+      return 0;
+    } else if (args[i] == "--out" && i + 1 < args.size()) {
+      out = args[++i];
+    } else if (args[i] == "--threads" && i + 1 < args.size()) {
+      threads = std::atoi(args[++i].c_str());
+      if (threads < 1 || threads > 1024) {
+        std::cerr << "pera: tune: --threads needs a number in 1..1024\n";
+        return 1;
+      }
+    } else if (args[i] == "--quiet") {
+      quiet = true;
+    } else if (args[i].rfind("--", 0) == 0 || !file.empty()) {
+      std::cerr << "pera: tune: unexpected argument '" << args[i] << "' (see pera tune --help)\n";
+      return 1;
+    } else {
+      file = args[i];
+    }
+  }
+  if (file.empty() || out.empty()) {
+    std::cerr << "pera: tune: needs TUNE.yaml and --out DIR (see pera tune --help)\n";
+    return 1;
+  }
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !fs::exists(fs::path(out) / "history.csv")) {
+    std::cerr << "pera: tune: " << out << " is not empty and not a tune folder\n";
+    return 1;
+  }
+  TuneSpec spec;
+  try {
+    spec = load_tune(file);
+  } catch (const ScenarioError& e) {
+    std::cerr << "pera: " << e.what() << "\n";
+    return 1;
+  }
+  const TuneOutcome o = run_tune(spec, threads, quiet);
+  try {
+    for (const std::string& l : write_tune_outputs(spec, o, out)) std::cout << l << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "pera: tune: the outputs could not be written: " << e.what() << "\n";
+    return 3;
+  }
+  return o.best >= 0 ? 0 : 2;
+}
+
+}  // namespace pera::app
