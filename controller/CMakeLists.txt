@@ -3,9 +3,13 @@
 add_library(pera_controller
   src/approach_trajectory.cpp
   src/circle_trajectory.cpp
+  src/gravity_torque_bound.cpp
+  src/joint_region.cpp
   src/lyapunov.cpp
   src/passivity_controller.cpp
   src/port_hamiltonian.cpp
+  src/torque_certificate.cpp
+  src/trajectory_tube.cpp
 )
 add_library(pera::controller ALIAS pera_controller)
 target_compile_features(pera_controller PUBLIC cxx_std_20)

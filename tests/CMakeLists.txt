@@ -24,9 +24,11 @@ endfunction()
 pera_test(controller_tests
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
+  controller/torque_certificate_test.cpp
   controller/trajectory_test.cpp
 )
 pera_test(model_tests
+  model/potential_derivative_bound_test.cpp
   model/robot_description_test.cpp
   model/urdf_robot_model_test.cpp
 )

@@ -1,5 +1,6 @@
 #include "pera/model/paper_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -34,17 +35,11 @@ double PaperModel::potential_energy(const Vector& q) const {
   return -(p_.m1 / 3.0 + p_.m2) * p_.g * p_.L1 * std::cos(q(0)) + p_.m2 * p_.g * p_.L2 * b / 3.0;
 }
 
-Vector PaperModel::potential_gradient(const Vector& q) const {
-  const double s1 = std::sin(q(0)), c1 = std::cos(q(0));
-  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
-  const double s3 = std::sin(q(2)), c3 = std::cos(q(2));
+double PaperModel::potential_derivative_bound(std::span<const int> joints) const {
+  // The header derives it: k2 for the arm's b(q) term, k1 more when only q1 is differentiated.
   const double k1 = (p_.m1 / 3.0 + p_.m2) * p_.g * p_.L1;
   const double k2 = p_.m2 * p_.g * p_.L2 / 3.0;
-  Vector g(3);
-  g(0) = k1 * s1 + k2 * (c2 * c1 * s3 + s1 * c3);
-  g(1) = -k2 * s2 * s1 * s3;
-  g(2) = k2 * (c2 * s1 * c3 + c1 * s3);
-  return g;
+  return std::all_of(joints.begin(), joints.end(), [](int j) { return j == 0; }) ? k1 + k2 : k2;
 }
 
 }  // namespace pera::model

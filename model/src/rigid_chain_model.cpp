@@ -1,7 +1,9 @@
 #include "pera/model/rigid_chain_model.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -64,6 +66,19 @@ RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move
     f.skew2 = f.skew * f.skew;
     frames_.push_back(f);
   }
+  // The header derives the bound: sum over the bodies b at or beyond m of m_b rho_bm.
+  const double g = p_.gravity.norm();
+  for (std::size_t m = 0; m < p_.bodies.size(); ++m) {
+    const Eigen::Vector3d& axis = p_.bodies[m].axis;
+    double sum = p_.bodies[m].mass * axis.cross(p_.bodies[m].com).norm();
+    for (std::size_t b = m + 1; b < p_.bodies.size(); ++b) {
+      double rho = axis.cross(p_.bodies[m + 1].joint_translation).norm();
+      for (std::size_t l = m + 2; l <= b; ++l) rho += p_.bodies[l].joint_translation.norm();
+      rho += p_.bodies[b].com.norm();
+      sum += p_.bodies[b].mass * rho;
+    }
+    derivative_bound_[m] = g * sum;
+  }
 }
 
 double RigidChainModel::potential_energy(const Vector& q) const {
@@ -74,20 +89,11 @@ double RigidChainModel::potential_energy(const Vector& q) const {
   return v;
 }
 
-Vector RigidChainModel::potential_gradient(const Vector& q) const {
-  // dV/dq_i = -g . (a_i x sum_{k >= i} m_k (c_k - o_i)): joint i turns every body beyond it.
-  const Kinematics<double> k = kinematics(q);
-  const int n = dof();
-  Vector g(n);
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // sum_{k >= i} m_k c_k
-  double mass = 0.0;
-  for (int i = n - 1; i >= 0; --i) {
-    const auto u = static_cast<std::size_t>(i);
-    first_moment += p_.bodies[u].mass * k.com[u];
-    mass += p_.bodies[u].mass;
-    g(i) = -p_.gravity.dot(k.axis[u].cross(first_moment - mass * k.origin[u]));
-  }
-  return g;
+double RigidChainModel::potential_derivative_bound(std::span<const int> joints) const {
+  if (joints.empty()) return std::numeric_limits<double>::infinity();  // V itself: not needed
+  const int m = *std::max_element(joints.begin(), joints.end());
+  if (m < 0 || m >= dof()) throw std::out_of_range("rigid chain model: joint out of range");
+  return derivative_bound_[static_cast<std::size_t>(m)];
 }
 
 }  // namespace pera::model

@@ -73,6 +73,12 @@ class OverflowingModel final : public RobotModel {
   Vector potential_gradient(const Vector& q) const override {
     return paper_.potential_gradient(q) * (q(0) > 1.0 ? 1e308 : 1.0);
   }
+  AutoDiffVector potential_gradient_autodiff(const AutoDiffVector& q) const override {
+    return paper_.potential_gradient_autodiff(q);
+  }
+  double potential_derivative_bound(std::span<const int> joints) const override {
+    return paper_.potential_derivative_bound(joints);
+  }
 
  private:
   PaperModel paper_;
@@ -96,6 +102,12 @@ class FailingModel final : public RobotModel {
   Vector potential_gradient(const Vector& q) const override {
     if (q(0) < -1.0) throw std::runtime_error("model failure");
     return paper_.potential_gradient(q);
+  }
+  AutoDiffVector potential_gradient_autodiff(const AutoDiffVector& q) const override {
+    return paper_.potential_gradient_autodiff(q);
+  }
+  double potential_derivative_bound(std::span<const int> joints) const override {
+    return paper_.potential_derivative_bound(joints);
   }
 
  private:

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "pera/model/robot_model.hpp"
 
@@ -37,13 +38,20 @@ class CoupledTestModel final : public RobotModelBase<CoupledTestModel> {
     for (int i = 0; i < n_; ++i) v += (i + 1.0) * (1.0 - std::cos(q(i)));
     return v + 0.3 * std::sin(q(0) * q(n_ - 1));
   }
-  Vector potential_gradient(const Vector& q) const override {
-    Vector g(n_);
-    for (int i = 0; i < n_; ++i) g(i) = (i + 1.0) * std::sin(q(i));
-    const double c = 0.3 * std::cos(q(0) * q(n_ - 1));
+  template <typename Scalar>
+  VectorX<Scalar> potential_gradient_impl(const VectorX<Scalar>& q) const {
+    using std::cos;
+    using std::sin;
+    VectorX<Scalar> g(n_);
+    for (int i = 0; i < n_; ++i) g(i) = (i + 1.0) * sin(q(i));
+    const Scalar c = 0.3 * cos(q(0) * q(n_ - 1));
     g(0) += c * q(n_ - 1);
     g(n_ - 1) += c * q(0);
     return g;
+  }
+  /// sin(q1 q_n) has derivatives that grow with |q|: no global bound.
+  double potential_derivative_bound(std::span<const int>) const override {
+    return std::numeric_limits<double>::infinity();
   }
 
  private:

@@ -4,8 +4,9 @@
 //   a = (m1+m2) L1^2,
 //   V = -(m1/3 + m2) g L1 cos q1 + (1/3) m2 g L2 b(q),  b = cos q2 sin q1 sin q3 - cos q1 cos q3.
 //
-// Note (docs/pera_models.md): this M is not the mass matrix of a rigid chain with these kinematics; it is
-// the model of the paper's simulation section, reproduced exactly. Its Psi depends on q1 only.
+// Note (docs/pera_models.md): this M is not the mass matrix of a rigid chain with these kinematics;
+// it is the model of the paper's simulation section, reproduced exactly. Its Psi depends on q1
+// only.
 #pragma once
 
 #include "pera/model/robot_model.hpp"
@@ -32,9 +33,32 @@ class PaperModel final : public RobotModelBase<PaperModel> {
   int dof() const override { return 3; }
   std::string name() const override { return "paper"; }
   double potential_energy(const Vector& q) const override;
-  Vector potential_gradient(const Vector& q) const override;
+  /// V = -k1 cos q1 + k2 b(q), k1 = (m1/3 + m2) g L1, k2 = m2 g L2 / 3. Every partial derivative
+  /// of cos q1 is a sine or cosine of q1 (up to sign). A partial derivative of b in which q2 is
+  /// differentiated is one product of sines or cosines of q1, q2, q3; one in which it is not is
+  /// cos q2 X - Y with X a derivative of sin q1 sin q3 and Y the same derivative of
+  /// cos q1 cos q3: linear in cos q2 in [-1, 1], so extreme at cos q2 = +-1 where it is a sine or
+  /// cosine of (q1 + A) +- (q3 + B). So every partial derivative of b, of any order, is at most 1
+  /// in magnitude, and of V at most k2, plus k1 when only q1 is differentiated.
+  double potential_derivative_bound(std::span<const int> joints) const override;
 
   const PaperModelParameters& parameters() const { return p_; }
+
+  template <typename Scalar>
+  VectorX<Scalar> potential_gradient_impl(const VectorX<Scalar>& q) const {
+    using std::cos;
+    using std::sin;
+    const Scalar s1 = sin(q(0)), c1 = cos(q(0));
+    const Scalar s2 = sin(q(1)), c2 = cos(q(1));
+    const Scalar s3 = sin(q(2)), c3 = cos(q(2));
+    const double k1 = (p_.m1 / 3.0 + p_.m2) * p_.g * p_.L1;
+    const double k2 = p_.m2 * p_.g * p_.L2 / 3.0;
+    VectorX<Scalar> g(3);
+    g(0) = k1 * s1 + k2 * (c2 * c1 * s3 + s1 * c3);
+    g(1) = -k2 * s2 * s1 * s3;
+    g(2) = k2 * (c2 * s1 * c3 + c1 * s3);
+    return g;
+  }
 
   template <typename Scalar>
   MatrixX<Scalar> mass_matrix_impl(const VectorX<Scalar>& q) const {

@@ -49,7 +49,16 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   int dof() const override { return static_cast<int>(p_.bodies.size()); }
   std::string name() const override { return p_.name; }
   double potential_energy(const Vector& q) const override;
-  Vector potential_gradient(const Vector& q) const override;
+  /// Any partial derivative (order >= 1) of a body's COM c_b with respect to joints j_1..j_r
+  /// (all <= b) is a nested cross product of unit joint axes applied to a_m x (c_b - o_m), m the
+  /// most distal of those joints (differentiating by a joint proximal to m turns part of the
+  /// expression rigidly, by m or beyond replaces the innermost term:
+  /// docs/torque_certificate.md). So it is at most rho_bm, the largest distance from joint m's
+  /// axis to c_b, and |d^r V| <= |g| sum_{b >= m} m_b rho_bm. rho_bm is bounded by the triangle
+  /// inequality over the fixed offsets: |axis_m x com_m| for b = m, else
+  /// |axis_m x t_m+1| + |t_m+2| + ... + |t_b| + |com_b| (t the joint translations; the first term
+  /// is exact since t_m+1 turns with joint m's axis).
+  double potential_derivative_bound(std::span<const int> joints) const override;
   const RigidChainParameters& parameters() const { return p_; }
 
   /// Where the bodies are at q: rotation (body axes in the base frame), joint origin and world
@@ -101,6 +110,25 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
       k.com[i] = o + r * b.com;
     }
     return k;
+  }
+
+  /// dV/dq_i = -g . (a_i x sum_{k >= i} m_k (c_k - o_i)): joint i turns every body beyond it.
+  template <typename Scalar>
+  VectorX<Scalar> potential_gradient_impl(const VectorX<Scalar>& q) const {
+    using Vec3 = typename Kinematics<Scalar>::Vec3;
+    const Kinematics<Scalar> k = kinematics(q);
+    const int n = dof();
+    VectorX<Scalar> g(n);
+    Vec3 first_moment = Vec3::Zero();  // sum_{k >= i} m_k c_k
+    double mass = 0.0;
+    for (int i = n - 1; i >= 0; --i) {
+      const auto u = static_cast<std::size_t>(i);
+      first_moment = first_moment + p_.bodies[u].mass * k.com[u];
+      mass += p_.bodies[u].mass;
+      const Vec3 arm = k.axis[u].cross(Vec3(first_moment - mass * k.origin[u]));
+      g(i) = -(p_.gravity.x() * arm.x() + p_.gravity.y() * arm.y() + p_.gravity.z() * arm.z());
+    }
+    return g;
   }
 
   /// Composite-rigid-body method: with every body beyond joint j rigidly attached, a unit rate of
@@ -186,6 +214,8 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
 
   RigidChainParameters p_;
   std::vector<Frame> frames_;
+  /// potential_derivative_bound by the most distal joint m differentiated.
+  std::array<double, kMaxDof> derivative_bound_{};
 };
 
 }  // namespace pera::model

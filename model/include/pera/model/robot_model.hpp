@@ -2,12 +2,16 @@
 //
 // A model gives the mass matrix M(q) and the gradient of the potential energy dV/dq(q) of a
 // fully actuated chain M(q) q_ddot + C(q, q_dot) q_dot + dV/dq(q) = u. M(q) is also evaluable
-// on AutoDiff scalars, so that the derivatives of Psi(q) (and of M itself) are exact.
+// on AutoDiff scalars, so that the derivatives of Psi(q) (and of M itself) are exact; so is
+// dV/dq, whose derivatives are the Hessian of V. With a global bound of V's third derivatives,
+// that is what a rigorous bound of the gravity torque over a region of joint space needs (the
+// torque certificate, docs/torque_certificate.md).
 //
 // Models are immutable after construction (MuJoCo's mjModel idea): they hold parameters, no
 // state, and are safe to share between threads.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "pera/model/types.hpp"
@@ -32,17 +36,35 @@ class RobotModel {
   virtual double potential_energy(const Vector& q) const = 0;
   /// Gradient of the potential energy dV/dq(q) [N m]: the gravity torque to compensate.
   virtual Vector potential_gradient(const Vector& q) const = 0;
+  /// dV/dq(q) with AutoDiff scalars: the derivatives of entry i along the seeds of q are row i of
+  /// the Hessian of V.
+  virtual AutoDiffVector potential_gradient_autodiff(const AutoDiffVector& q) const = 0;
+  /// A rigorous upper bound, over all of joint space, of the partial derivative of V of order
+  /// r = joints.size() >= 1 with respect to the given joints (0-based, repeats allowed, any
+  /// order), |d^r V / dq_j1 ... dq_jr (q)| [N m]: what makes a Taylor bound of dV/dq over a box
+  /// rigorous (orders 3 to 5 are used). +infinity when the model knows none (the derivatives of a
+  /// general V need not be bounded).
+  virtual double potential_derivative_bound(std::span<const int> joints) const = 0;
 };
 
-/// Implements mass_matrix and mass_matrix_autodiff of RobotModel from one template
-/// `template <class S> MatrixX<S> Derived::mass_matrix_impl(const VectorX<S>&) const`, so a model
-/// writes its mass matrix once, over a scalar type (as Pinocchio does).
+/// Implements mass_matrix, mass_matrix_autodiff, potential_gradient and
+/// potential_gradient_autodiff of RobotModel from two templates
+/// `template <class S> MatrixX<S> Derived::mass_matrix_impl(const VectorX<S>&) const` and
+/// `template <class S> VectorX<S> Derived::potential_gradient_impl(const VectorX<S>&) const`, so a
+/// model writes its mass matrix and its gravity torque once, over a scalar type (as Pinocchio
+/// does).
 template <typename Derived>
 class RobotModelBase : public RobotModel {
  public:
   Matrix mass_matrix(const Vector& q) const final { return derived().mass_matrix_impl(q); }
   AutoDiffMatrix mass_matrix_autodiff(const AutoDiffVector& q) const final {
     return derived().mass_matrix_impl(q);
+  }
+  Vector potential_gradient(const Vector& q) const final {
+    return derived().potential_gradient_impl(q);
+  }
+  AutoDiffVector potential_gradient_autodiff(const AutoDiffVector& q) const final {
+    return derived().potential_gradient_impl(q);
   }
 
  private:

@@ -1,0 +1,56 @@
+// A rigorous bound of the gravity torque |dV/dq_i(q)| of one joint over a region of joint space,
+// by branch and bound (docs/torque_certificate.md). On a box with centre c and half-widths r,
+// Taylor's theorem with the remainder in Lagrange form gives, for every q of the box,
+//
+//   |f_i(q)| <= |f_i(c)| + sum_j |H_ij(c)| r_j + 1/2 sum_jk K_ijk r_j r_k,
+//
+// f = dV/dq, H the Hessian of V at c (exact: AutoDiff of the model's dV/dq), K_ijk the model's
+// global bound of |d^3 V / dq_i dq_j dq_k|. The search splits the box whose bound is largest
+// along the joint that contributes most to its excess over |f_i(c)|, and keeps the largest
+// |f_i| it has evaluated at a point of the region; it stops when the largest bound of a box
+// left is within the tolerance of that value. The bound carries a rounding allowance of 1e-12
+// relative, far above the round-off of these few-dozen-flop evaluations (they are not done in
+// interval arithmetic).
+//
+// Not real-time code: it allocates (a heap of boxes) and may take seconds.
+#pragma once
+
+#include "pera/controller/joint_region.hpp"
+#include "pera/model/robot_model.hpp"
+
+namespace pera::control {
+
+struct GravityTorqueBoundOptions {
+  double tolerance = 1e-6;      ///< stop when upper - best <= this [N m]
+  long max_boxes = 20'000'000;  ///< evaluations allowed before giving up on the tolerance
+};
+
+struct GravityTorqueBound {
+  double upper = 0.0;      ///< >= sup over the region of |dV/dq_i| [N m] (rigorous)
+  double best = 0.0;       ///< |dV/dq_i(best_q)|, best_q a point of the region: <= the sup [N m]
+  Vector best_q;           ///< [rad]
+  long boxes = 0;          ///< boxes evaluated
+  bool converged = false;  ///< upper - best <= tolerance (else the box budget ran out)
+};
+
+/// sup over `region` of |dV/dq_joint| (joint 0-based), bounded from above and below.
+/// Throws std::invalid_argument for a joint out of range, a region of another size than the
+/// model, or a model without a finite third-derivative bound.
+GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int joint,
+                                        const JointRegion& region,
+                                        const GravityTorqueBoundOptions& options = {});
+
+enum class BoundDecision {
+  kBelow,      ///< proved: |dV/dq_joint| <= threshold everywhere in the region
+  kAbove,      ///< a point of the region has |dV/dq_joint| > threshold
+  kUndecided,  ///< the box budget ran out, or the sup equals the threshold to round-off
+};
+
+/// Whether sup over `region` of |dV/dq_joint| <= threshold: the same search, which stops as soon
+/// as every box is below the threshold or a point is above it (much faster than the sup when
+/// the two are apart). Throws as gravity_torque_bound.
+BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
+                                          const JointRegion& region, double threshold,
+                                          long max_boxes = 20'000'000);
+
+}  // namespace pera::control
