@@ -1,5 +1,6 @@
 #include "pera/controller/trajectory_tube.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -15,10 +16,12 @@ TrajectoryTube::TrajectoryTube(const Trajectory& trajectory, double control_peri
   if (periods < 0) throw std::invalid_argument("trajectory tube: periods must be >= 0");
   if (max_leaves < 1) throw std::invalid_argument("trajectory tube: max_leaves must be >= 1");
   n_ = trajectory.dof();
+  const auto n = static_cast<std::size_t>(n_);
   samples_ = static_cast<std::size_t>(periods) + 1;
   const std::size_t per_leaf = (samples_ + max_leaves - 1) / max_leaves;
-  std::vector<Node> leaves;
-  leaves.reserve((samples_ + per_leaf - 1) / per_leaf);
+  Level leaves;
+  leaves.size = (samples_ + per_leaf - 1) / per_leaf;
+  leaves.data.resize(leaves.size * 3 * n);
   for (long k = 0; k <= periods; ++k) {
     // k * h, as the runner's tick times (not a running sum).
     const Vector q = trajectory.sample(static_cast<double>(k) * control_period).q;
@@ -26,27 +29,34 @@ TrajectoryTube::TrajectoryTube(const Trajectory& trajectory, double control_peri
       throw std::invalid_argument("trajectory tube: q_d is not finite (or mis-sized) at t = " +
                                   std::to_string(static_cast<double>(k) * control_period) + " s");
     }
-    if (static_cast<std::size_t>(k) % per_leaf == 0) {
-      leaves.push_back({q, q, q});
-    } else {
-      Node& leaf = leaves.back();
-      leaf.lower = leaf.lower.cwiseMin(q);
-      leaf.upper = leaf.upper.cwiseMax(q);
+    const std::size_t leaf = static_cast<std::size_t>(k) / per_leaf;
+    double* node = leaves.data.data() + leaf * 3 * n;
+    const bool first = static_cast<std::size_t>(k) % per_leaf == 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double x = q(static_cast<Eigen::Index>(j));
+      node[j] = first ? x : std::min(node[j], x);
+      node[n + j] = first ? x : std::max(node[n + j], x);
+      if (first) node[2 * n + j] = x;
     }
   }
-  leaves_ = leaves.size();
+  leaves_ = leaves.size;
   levels_.push_back(std::move(leaves));
-  while (levels_.back().size() > 1) {
-    const std::vector<Node>& below = levels_.back();
-    std::vector<Node> level;
-    level.reserve((below.size() + 1) / 2);
-    for (std::size_t i = 0; i < below.size(); i += 2) {
-      Node node = below[i];
-      if (i + 1 < below.size()) {
-        node.lower = node.lower.cwiseMin(below[i + 1].lower);
-        node.upper = node.upper.cwiseMax(below[i + 1].upper);
+  while (levels_.back().size > 1) {
+    const Level& below = levels_.back();
+    Level level;
+    level.size = (below.size + 1) / 2;
+    level.data.resize(level.size * 3 * n);
+    for (std::size_t i = 0; i < level.size; ++i) {
+      double* node = level.data.data() + i * 3 * n;
+      const double* left = below.data.data() + 2 * i * 3 * n;
+      std::copy(left, left + 3 * n, node);
+      if (2 * i + 1 < below.size) {
+        const double* right = left + 3 * n;
+        for (std::size_t j = 0; j < n; ++j) {
+          node[j] = std::min(node[j], right[j]);
+          node[n + j] = std::max(node[n + j], right[n + j]);
+        }
       }
-      level.push_back(std::move(node));
     }
     levels_.push_back(std::move(level));
   }
@@ -60,40 +70,43 @@ TrajectoryTube::Region TrajectoryTube::region(double radius) const {
 }
 
 void TrajectoryTube::Region::bounding_box(Vector& lower, Vector& upper) const {
-  const Node& root = tube_->levels_.back().front();
-  lower = root.lower.array() - radius_;
-  upper = root.upper.array() + radius_;
+  const double* root = tube_->node(tube_->levels_.size() - 1, 0);
+  const int n = tube_->n_;
+  lower = Eigen::Map<const Vector>(root, n).array() - radius_;
+  upper = Eigen::Map<const Vector>(root + n, n).array() + radius_;
 }
 
 bool TrajectoryTube::Region::meets(const Vector& centre, const Vector& half_width,
                                    Vector& witness) const {
-  const auto& levels = tube_->levels_;
-  // Depth-first walk; the tree has at most 64 levels, so a level-sized stack suffices (each level
-  // pushes at most one pending sibling).
+  const auto n = static_cast<std::size_t>(tube_->n_);
+  // Depth-first walk; each level pushes at most one pending sibling, and a tree over at most
+  // 2^64 leaves has at most 64 levels.
   std::array<std::pair<std::size_t, std::size_t>, 128> stack;
   std::size_t top = 0;
-  stack[top++] = {levels.size() - 1, 0};
-  const Vector low = centre - half_width, high = centre + half_width;
+  stack[top++] = {tube_->levels_.size() - 1, 0};
   while (top > 0) {
     const auto [level, index] = stack[--top];
-    const Node& node = levels[level][index];
+    const double* node = tube_->node(level, index);
     // Does the box meet the node's box grown by the radius?
-    if (((node.lower.array() - radius_) > high.array()).any() ||
-        ((node.upper.array() + radius_) < low.array()).any()) {
-      continue;
+    bool meets = true;
+    for (std::size_t j = 0; j < n && meets; ++j) {
+      const auto e = static_cast<Eigen::Index>(j);
+      meets = node[j] - radius_ <= centre(e) + half_width(e) &&
+              node[n + j] + radius_ >= centre(e) - half_width(e);
     }
+    if (!meets) continue;
     if (level == 0) {
       // The point of this sample's tube box closest to the centre: in the box when the leaf is
       // one sample (the two boxes meet), in the tube in any case.
-      witness = centre.array()
-                    .max(node.sample.array() - radius_)
-                    .min(node.sample.array() + radius_)
-                    .matrix();
+      witness.resize(centre.size());
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto e = static_cast<Eigen::Index>(j);
+        witness(e) = std::clamp(centre(e), node[2 * n + j] - radius_, node[2 * n + j] + radius_);
+      }
       return true;
     }
-    const std::vector<Node>& below = levels[level - 1];
     const std::size_t first = 2 * index;
-    if (first + 1 < below.size()) stack[top++] = {level - 1, first + 1};
+    if (first + 1 < tube_->levels_[level - 1].size) stack[top++] = {level - 1, first + 1};
     stack[top++] = {level - 1, first};
   }
   return false;

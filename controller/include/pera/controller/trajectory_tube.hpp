@@ -51,16 +51,22 @@ class TrajectoryTube {
   Region region(double radius) const;
 
  private:
-  struct Node {
-    Vector lower, upper;  ///< bounding box of the samples below
-    Vector sample;        ///< one sample below (the first): a point on the trajectory
+  // A level of the tree: per node its bounding box and one sample below it (the first: a point
+  // on the trajectory), as 3 n doubles (lower, upper, sample) in one flat array (compact: the
+  // tree is built afresh for each certificate, and fresh memory costs page faults).
+  struct Level {
+    std::size_t size = 0;
+    std::vector<double> data;
   };
+  const double* node(std::size_t level, std::size_t index) const {
+    return levels_[level].data.data() + index * 3 * static_cast<std::size_t>(n_);
+  }
   int n_ = 0;
   std::size_t samples_ = 0;
   std::size_t leaves_ = 0;
   /// levels_[0] the leaves, levels_.back() the root; node i of level l covers nodes 2i, 2i+1 of
   /// level l - 1.
-  std::vector<std::vector<Node>> levels_;
+  std::vector<Level> levels_;
 };
 
 }  // namespace pera::control
