@@ -7,6 +7,7 @@ add_subdirectory(render)
 # pera_app: scenarios, the runner, recording. The pera command is a thin CLI over it, so that
 # tests and benchmarks call the same library.
 add_library(pera_app
+  src/certificate_report.cpp
   src/resource_paths.cpp
   src/run_metrics.cpp
   src/run_figures.cpp

@@ -43,6 +43,7 @@ pera_test(plant_tests
   plant/sensed_plant_test.cpp
 )
 pera_test(app_tests
+  app/certificate_report_test.cpp
   app/cli_test.cpp
   app/cli_outputs_test.cpp
   app/determinism_test.cpp

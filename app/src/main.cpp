@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/app/certificate_report.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/picture_rows.hpp"
 #include "pera/app/render_command.hpp"
@@ -35,7 +36,7 @@ const char* const kMainHelp =
 
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
-  pera check SCENARIO.yaml [--set key.path=value ...]
+  pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
@@ -46,7 +47,9 @@ Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
           timing.yaml, scenario.yaml, snapshots/, figures/)
   render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
-  check   validate the scenario (with its overrides) and print what it will cost
+  check   validate the scenario (with its overrides) and print what it will cost; with
+          --certificate FILE also the saturated law's torque certificate (a table, and YAML
+          into FILE; docs/torque_certificate.md)
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
 
 Exit codes:
@@ -89,6 +92,7 @@ struct Args {
   std::string scenario;
   std::optional<std::string> out_dir;
   std::vector<pera::app::Override> overrides;
+  std::optional<std::string> certificate;  ///< check: write the torque certificate here
   bool quiet = false;
   bool help = false;
 };
@@ -123,6 +127,10 @@ std::string parse_args(int argc, char** argv, Args& a) {
     } else if (s.rfind("--out=", 0) == 0) {
       a.out_dir = s.substr(6);
       if (a.out_dir->empty()) return "--out needs a folder, not an empty string";
+    } else if (s == "--certificate" || s.rfind("--certificate=", 0) == 0) {
+      if (a.command != "check") return "--certificate is an option of pera check";
+      a.certificate = s == "--certificate" ? value("--certificate") : s.substr(14);
+      if (a.certificate->empty()) return "--certificate needs a file, not an empty string";
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -275,7 +283,11 @@ int run_command(const Args& args) {
     return kBadInput;
   }
   if (args.out_dir) scenario.output.dir = *args.out_dir;
-  if (args.command == "check") return check_command(scenario);
+  if (args.command == "check") {
+    const int code = check_command(scenario);
+    if (code != kOk || !args.certificate) return code;
+    return pera::app::certificate_command(scenario, *args.certificate, std::cout, std::cerr);
+  }
 
   pera::app::ScenarioParts parts;
   std::optional<pera::app::RunFolder> folder;

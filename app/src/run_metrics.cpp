@@ -1,5 +1,6 @@
 #include "pera/app/run_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pera::app {
@@ -50,6 +51,12 @@ void MetricsAccumulator::add_tick(double t, const Vector& error, const Vector& c
     }
     last_lyapunov_ = lyapunov;
     m_.lyapunov_final = lyapunov;
+  }
+}
+
+void MetricsAccumulator::add_measured_error(const Vector& error) {
+  if (error.size() > 0) {
+    m_.max_measured_error = std::max(m_.max_measured_error, error.cwiseAbs().maxCoeff());
   }
 }
 

@@ -110,6 +110,7 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
     s += "  contact_ticks: " + yaml_list(ticks) + "\n";
     s += "  max_penetration_rad: " + yaml_list(c.max_penetration) + "\n";
   }
+  if (result.certificate) s += format_certificate_summary_yaml(*result.certificate);
   return s;
 }
 

@@ -93,6 +93,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       const Vector error = q - desired.q;
       const std::optional<double> lyapunov = controller.lyapunov(q, v);
       metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
+      metrics.add_measured_error(out.error);
 
       if (k % settings.decimation == 0) {
         const Vector x_c = controller.internal_state();
@@ -170,6 +171,7 @@ Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSet
                       scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
+  r.certificate = certificate_run_summary(scenario, r.metrics.max_measured_error);
   return r;
 }
 

@@ -16,7 +16,10 @@ struct RunMetrics {
   double simulated_time = 0.0;  ///< time of the last tick [s]
   double settle_time = 0.0;     ///< [s]
   long ticks_after_settle = 0;
-  Vector max_abs_error;                     ///< over the whole run [rad]
+  Vector max_abs_error;  ///< over the whole run [rad]
+  /// max over the ticks of max_j |q_meas,j - q_d,j|: the law's own error (sensor model applied),
+  /// what the torque certificate's tube is about [rad]
+  double max_measured_error = 0.0;
   Vector max_abs_error_after_settle;        ///< [rad]
   Vector rms_error_after_settle;            ///< [rad]
   Vector max_abs_command;                   ///< unclamped [N m]
@@ -35,6 +38,8 @@ class MetricsAccumulator {
   MetricsAccumulator(int dof, double settle_time, const Vector& torque_limit);
   void add_tick(double t, const Vector& error, const Vector& command, const Vector& torque,
                 std::uint32_t clamped_joints, std::optional<double> lyapunov);
+  /// The law's error q_meas - q_d at the tick.
+  void add_measured_error(const Vector& error);
   /// The figures so far (RMS computed from the running sums).
   RunMetrics result() const;
 

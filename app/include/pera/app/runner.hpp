@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "pera/app/certificate_report.hpp"
 #include "pera/app/recorded_table.hpp"
 #include "pera/app/row_sink.hpp"
 #include "pera/app/run_metrics.hpp"
@@ -56,6 +57,8 @@ struct Result {
   /// The plant's joint-limit contacts (empty when it enforces no limits).
   plant::LimitContacts limit_contacts;
   double wall_time_s = 0.0;  ///< the closed loop only, not setup or file output
+  /// The torque certificate's tube against the run's error (run_scenario fills it).
+  std::optional<CertificateRunSummary> certificate;
 };
 
 /// The column names of the trajectory table for n joints (SI units in the names).
