@@ -245,7 +245,6 @@ std::string format_certificate_yaml(const Scenario& scenario, const control::Tor
   s += "  lower_rad: " + yaml_list(c.global_lower) + "\n";
   s += "  upper_rad: " + yaml_list(c.global_upper) + "\n";
   s += "ticks: " + std::to_string(c.ticks) + "\n";
-  s += "tube_exact: " + yes_no(c.tube_exact) + "\n";
   s += "tube_radius_rad: " + format_number(c.tube_radius) + "\n";
   s += "tube_certified: " + yes_no(c.tube_certified) + "\n";
   s += "joints:\n";

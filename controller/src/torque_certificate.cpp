@@ -88,7 +88,6 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
   options.tolerance = s.tolerance;
   options.max_boxes = s.max_boxes;
   const TrajectoryTube tube(trajectory, s.control_period, s.periods);
-  c.tube_exact = tube.exact();
   c.tube_radius = std::numbers::pi;
   c.tube_certified = true;
   for (int i = 0; i < n; ++i) {

@@ -210,7 +210,6 @@ TEST(TorqueCertificate, TermsAgreeWithIndependentComputations) {
   const Vector gravity = closed_form_maximum(PaperConstants(run.model->parameters()));
   ASSERT_EQ(c.joints.size(), 3u);
   EXPECT_EQ(c.ticks, 10001);
-  EXPECT_TRUE(c.tube_exact);
   for (int i = 0; i < 3; ++i) {
     const JointTorqueCertificate& j = c.joints[static_cast<std::size_t>(i)];
     // The pH feedforward equals the Christoffel one to 1e-9 (port_hamiltonian_test).
@@ -298,14 +297,41 @@ TEST(TorqueCertificate, TubeRadiusIsMonotoneAndCertifiedAtTheRadiusFound) {
       BoundDecision::kAbove);
 }
 
+// The shoulder yaw's tube radius in closed form. dV/dq2 = -k2 sin q1 sin q2 sin q3 and on the
+// circle q1 = 0, so in the tube |sin q1| <= sin(delta) (delta <= pi/2). The tick at t = 2.5 s has
+// q_d = (0, A, pi/2), A = asin(0.2 / 0.48), and no tick has |q_d2| > A: over the tube
+// |sin q2 sin q3| reaches sin(min(A + delta, pi/2)) there. So the sup over the tube is
+// k2 sin(delta) sin(min(A + delta, pi/2)), increasing in delta, and the radius solves
+// sup = limit - alpha_2 - max |u_ff,2|: found here by bisection on that formula, to 1e-12. The
+// certificate's radius is below it (certified from below) by at most its resolution, 1e-4 rad.
+TEST(TorqueCertificate, TubeRadiusEqualsTheClosedForm) {
+  const PaperRun run;
+  const double k2 = PaperConstants(run.model->parameters()).k2;
+  const double a = std::asin(0.2 / 0.48);
+  for (double alpha2 : {1.7, 2.0}) {
+    Vector alpha = paper_gains().alpha;
+    alpha(1) = alpha2;
+    const TorqueCertificate c = certify_torque_limits(
+        *run.model, run.trajectory, JointBox::torus(3), run.settings(alpha, false));
+    const double threshold = pera_limits()(1) - alpha2 - run.feedforward_maximum()(1);
+    auto sup = [&](double d) {
+      return k2 * std::sin(d) * std::sin(std::min(a + d, std::numbers::pi / 2));
+    };
+    double lo = 0.0, hi = std::numbers::pi / 2;
+    ASSERT_GT(sup(hi), threshold);
+    while (hi - lo > 1e-12) ((sup(0.5 * (lo + hi)) <= threshold) ? lo : hi) = 0.5 * (lo + hi);
+    EXPECT_LE(c.joints[1].tube_radius, lo + 1e-12) << "alpha_2 = " << alpha2;
+    EXPECT_GE(c.joints[1].tube_radius, lo - 1e-4) << "alpha_2 = " << alpha2;
+  }
+}
+
 // At radius 0 the tube is the ticks' configurations: its sup is a plain maximum over them. At a
 // radius > 0 no configuration of the tube (random ticks, random offsets within the radius) may
 // exceed the bound.
 TEST(TrajectoryTube, BoundsAgreeWithTheTicks) {
   const PaperRun run;
   const TrajectoryTube tube(run.trajectory, run.h, run.periods);
-  EXPECT_EQ(tube.samples(), 10001u);
-  EXPECT_TRUE(tube.exact());
+  EXPECT_EQ(tube.ticks(), 10001u);
   std::mt19937 rng(9);
   std::uniform_int_distribution<long> tick(0, run.periods);
   std::uniform_real_distribution<double> offset(-0.3, 0.3);
@@ -328,14 +354,15 @@ TEST(TrajectoryTube, BoundsAgreeWithTheTicks) {
   }
 }
 
-// A box meets the tube exactly when it meets one tick's box; the witness is in both. With the
-// ticks merged into a few leaves the tube only grows.
+// A box meets the tube exactly when it meets one tick's box; the witness is in both. The same
+// whatever the leaves: one tick each, or a thousand ticks each.
 TEST(TrajectoryTube, MeetsBoxesNearTheTicksOnly) {
   const PaperRun run;
-  const TrajectoryTube exact(run.trajectory, run.h, run.periods);
-  const TrajectoryTube merged(run.trajectory, run.h, run.periods, 8);
-  EXPECT_FALSE(merged.exact());
-  EXPECT_EQ(merged.leaves(), 8u);
+  const TrajectoryTube exact(run.trajectory, run.h, run.periods, 1 << 20, 1);
+  EXPECT_EQ(exact.leaves(), 10001u);
+  const TrajectoryTube coarse_tube(run.trajectory, run.h, run.periods, 10);
+  EXPECT_EQ(coarse_tube.leaves(), 10u);
+  EXPECT_EQ(coarse_tube.ticks_per_leaf(), 1001u);
   std::vector<Vector> ticks;
   for (long k = 0; k <= run.periods; ++k) {
     ticks.push_back(run.trajectory.sample(static_cast<double>(k) * run.h).q);
@@ -343,7 +370,7 @@ TEST(TrajectoryTube, MeetsBoxesNearTheTicksOnly) {
   const double radius = 0.05;
   const Vector r = Vector::Constant(3, 0.02);
   const TrajectoryTube::Region region = exact.region(radius);
-  const TrajectoryTube::Region coarse = merged.region(radius);
+  const TrajectoryTube::Region coarse = coarse_tube.region(radius);
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u1(-0.1, 0.1), u2(-0.6, 0.6), u3(0.9, 2.3);
   int met = 0;
@@ -365,6 +392,11 @@ TEST(TrajectoryTube, MeetsBoxesNearTheTicksOnly) {
     EXPECT_LE(distance, radius + 1e-15);
     Vector coarse_witness;
     EXPECT_TRUE(coarse.meets(c, r, coarse_witness));
+  }
+  for (int s = 0; s < 2000; ++s) {  // and where the exact tree says no, the coarse one too
+    const Vector c = vec3(u1(rng), u2(rng), u3(rng));
+    Vector w1, w2;
+    EXPECT_EQ(region.meets(c, r, w1), coarse.meets(c, r, w2));
   }
   EXPECT_GT(met, 100);  // the samples do reach the tube (and miss it: expected is false often)
   EXPECT_LT(met, 1900);

@@ -74,7 +74,6 @@ struct TorqueCertificate {
   bool tube_certified = false;        ///< every joint's tube_certified
   Vector global_lower, global_upper;  ///< the global region [rad]
   long ticks = 0;                     ///< the ticks the trajectory was evaluated at
-  bool tube_exact = true;  ///< one tube leaf per tick (else merged ticks enlarge the tube)
 };
 
 /// The certificate of `model` (the controller's) and `trajectory` over the run's ticks.
