@@ -120,6 +120,24 @@ std::string radius_text(double r) {
   return r >= std::numbers::pi ? std::string("pi") : fixed(r, "%.4f");
 }
 
+// Angles for a person: +-pi by name, others to 4 digits.
+std::string angle_list(const Vector& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const double turns = v(i) / std::numbers::pi;
+    const double whole = std::round(turns);
+    char x[32];
+    if (std::abs(turns - whole) < 1e-12 && std::abs(whole) == 1.0) {
+      std::snprintf(x, sizeof x, "%spi", whole < 0 ? "-" : "");
+    } else {
+      std::snprintf(x, sizeof x, "%.4g", v(i));
+    }
+    if (i) s += ", ";
+    s += x;
+  }
+  return s + "]";
+}
+
 bool periodic_everywhere(const control::TorqueCertificate& c) {
   return ((c.global_upper - c.global_lower).array() >= 2.0 * std::numbers::pi - 1e-15).all();
 }
@@ -208,8 +226,8 @@ std::string format_certificate_table(const Scenario& scenario, const control::To
   s += "  controller model " + make_robot_model(scenario.controller.model)->name() +
        ", global region " +
        (periodic_everywhere(c) ? std::string("all of joint space")
-                               : "the joint-limit box " + yaml_list(c.global_lower) + " to " +
-                                     yaml_list(c.global_upper) + " rad") +
+                               : "the joint-limit box " + angle_list(c.global_lower) + " to " +
+                                     angle_list(c.global_upper) + " rad") +
        ", " + std::to_string(c.ticks) + " ticks\n";
   s += "  joint  limit  sup|dV/dq|  alpha  max|u_ff|  global bound  certified  tube radius\n";
   char line[200];

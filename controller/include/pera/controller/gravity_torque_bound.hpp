@@ -1,16 +1,22 @@
 // A rigorous bound of the gravity torque |dV/dq_i(q)| of one joint over a region of joint space,
 // by branch and bound (docs/torque_certificate.md). On a box with centre c and half-widths r,
-// Taylor's theorem with the remainder in Lagrange form gives, for every q of the box,
+// Taylor's theorem with the remainder in Lagrange form gives, for every q of the box, with
+// f = dV/dq_i, h its gradient (row i of the Hessian of V: exact, AutoDiff of the model's dV/dq)
+// and K the model's global bounds of V's partial derivatives (RobotModel::
+// potential_derivative_bound):
 //
-//   |f_i(q)| <= |f_i(c)| + sum_j |H_ij(c)| r_j + 1/2 sum_jk K_ijk r_j r_k,
+//   first order:  |f(q)| <= |f(c)| + sum_j |h_j| r_j + 1/2 sum_jk K_ijk r_j r_k;
+//   second order: f(c + d) = f(c) + h.d + 1/2 d^T T d + R, |R| <= 1/6 sum_jkl K_ijkl r_j r_k r_l,
+//                 T the third derivatives of V at c (forward differences of the exact Hessian,
+//                 with their error bounded from K_ijkk and round-off); the quadratic's largest
+//                 value over the box is bounded either term by term or, tight near a maximum,
+//                 by its concave part's unconstrained maximum.
 //
-// f = dV/dq, H the Hessian of V at c (exact: AutoDiff of the model's dV/dq), K_ijk the model's
-// global bound of |d^3 V / dq_i dq_j dq_k|. The search splits the box whose bound is largest
-// along the joint that contributes most to its excess over |f_i(c)|, and keeps the largest
-// |f_i| it has evaluated at a point of the region; it stops when the largest bound of a box
-// left is within the tolerance of that value. The bound carries a rounding allowance of 1e-12
-// relative, far above the round-off of these few-dozen-flop evaluations (they are not done in
-// interval arithmetic).
+// The smaller bound is kept. The search splits the box whose bound is largest along the joint
+// that contributes most to its excess over |f(c)|, and keeps the largest |f| it has evaluated at
+// a point of the region; it stops when the largest bound of a box left is within the tolerance
+// of that value. The bounds carry a rounding allowance of 1e-12 relative, far above the
+// round-off of these few-dozen-flop evaluations (they are not done in interval arithmetic).
 //
 // Not real-time code: it allocates (a heap of boxes) and may take seconds.
 #pragma once

@@ -42,7 +42,7 @@ class RobotModel {
   /// A rigorous upper bound, over all of joint space, of the partial derivative of V of order
   /// r = joints.size() >= 1 with respect to the given joints (0-based, repeats allowed, any
   /// order), |d^r V / dq_j1 ... dq_jr (q)| [N m]: what makes a Taylor bound of dV/dq over a box
-  /// rigorous (orders 3 to 5 are used). +infinity when the model knows none (the derivatives of a
+  /// rigorous (orders 3 and 4 are used). +infinity when the model knows none (the derivatives of a
   /// general V need not be bounded).
   virtual double potential_derivative_bound(std::span<const int> joints) const = 0;
 };
