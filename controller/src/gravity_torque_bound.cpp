@@ -53,7 +53,8 @@ double concave_quadratic_bound(const Vector& lambda, const Vector& weight, doubl
     return 0.5 * v + 0.5 * std::max(mu, 0.0) * radius2;
   };
   if (w_sum <= 0.0) return 0.5 * std::max(top, 0.0) * radius2;  // g = 0: the curvature alone
-  // phi'(mu) = -1/2 sum w_e / (mu - lambda_e)^2 + 1/2 r^2 (mu > 0), and phi''.
+  // phi'(mu) = -1/2 sum w_e / (mu - lambda_e)^2 + 1/2 r^2 (the right derivative at mu = 0),
+  // and phi''.
   auto slope = [&](double mu, double& curvature) {
     double v = 0.0, c = 0.0;
     for (Eigen::Index e = 0; e < n; ++e) {
@@ -62,10 +63,11 @@ double concave_quadratic_bound(const Vector& lambda, const Vector& weight, doubl
       c += weight(e) * inv * inv * inv;
     }
     curvature = c;
-    return -0.5 * v + 0.5 * (mu > 0.0 ? radius2 : 0.0);
+    return -0.5 * v + 0.5 * (mu >= 0.0 ? radius2 : 0.0);
   };
   double curvature = 0.0;
-  if (top < 0.0 && slope(0.0, curvature) >= 0.0) return value(0.0);  // phi decreases up to 0
+  // S negative definite and phi rising from mu = 0 on: phi decreases up to 0, so 0 is best.
+  if (top < 0.0 && slope(0.0, curvature) >= 0.0) return value(0.0);
   if (!(radius2 > 0.0)) return std::numeric_limits<double>::infinity();
   double lo = std::max(top, 0.0);
   // At mu - top >= sqrt(sum w) / r the slope is >= 0: the minimum is below.

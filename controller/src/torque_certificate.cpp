@@ -60,8 +60,9 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
     throw std::invalid_argument(
         "torque certificate: needs a positive control period and periods >= 0");
   }
-  if (!(s.tolerance > 0.0) || !(s.radius_resolution > 0.0)) {
-    throw std::invalid_argument("torque certificate: tolerance and resolution must be positive");
+  if (!(s.tolerance > 0.0) || !(s.radius_resolution > 0.0) || s.max_boxes < 1) {
+    throw std::invalid_argument(
+        "torque certificate: tolerance, resolution and box budget must be positive");
   }
 
   TorqueCertificate c;

@@ -27,8 +27,10 @@
 namespace pera::control {
 
 struct GravityTorqueBoundOptions {
-  double tolerance = 1e-6;      ///< stop when upper - best <= this [N m]
-  long max_boxes = 20'000'000;  ///< evaluations allowed before giving up on the tolerance
+  double tolerance = 1e-6;  ///< stop when upper - best <= this [N m]
+  /// Evaluations allowed before giving up on the tolerance (the heap of boxes can then hold a
+  /// few hundred MB; the configs need 250 000 at most).
+  long max_boxes = 5'000'000;
 };
 
 struct GravityTorqueBound {
@@ -57,6 +59,6 @@ enum class BoundDecision {
 /// the two are apart). Throws as gravity_torque_bound.
 BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
                                           const JointRegion& region, double threshold,
-                                          long max_boxes = 20'000'000);
+                                          long max_boxes = 5'000'000);
 
 }  // namespace pera::control

@@ -38,7 +38,7 @@ struct TorqueCertificateSettings {
   long periods = 0;                 ///< k = 0..periods
   double tolerance = 1e-6;          ///< of the gravity torque bounds [N m]
   double radius_resolution = 1e-4;  ///< of the tube radii [rad]
-  long max_boxes = 20'000'000;      ///< per branch and bound
+  long max_boxes = 5'000'000;       ///< per branch and bound (see GravityTorqueBoundOptions)
   /// Also bound each sup to the tolerance (global_gravity, tube_gravity); without them the
   /// certificate holds the radii and the decisions only.
   bool bounds = true;
