@@ -25,9 +25,11 @@ pera_test(controller_tests
   controller/baseline_controllers_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
+  controller/torque_certificate_test.cpp
   controller/trajectory_test.cpp
 )
 pera_test(model_tests
+  model/potential_derivative_bound_test.cpp
   model/robot_description_test.cpp
   model/urdf_robot_model_test.cpp
 )
@@ -42,6 +44,7 @@ pera_test(plant_tests
   plant/sensed_plant_test.cpp
 )
 pera_test(app_tests
+  app/certificate_report_test.cpp
   app/cli_test.cpp
   app/cli_outputs_test.cpp
   app/cli_render_test.cpp
