@@ -108,3 +108,16 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
   set_property(TEST install_consumer install_plant_consumer APPEND PROPERTY
     ENVIRONMENT "CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
+
+# The scale-out scripts (tests/scale_out/scale_out_test.sh): a sweep as a 4-task Slurm job array
+# on a one-node loopback cluster, and as 4 GNU parallel shards, each merged and compared with one
+# process's bytes. Slurm, munge and parallel are test-only extras (.ci/run installs them): without
+# them the tests are skipped (exit 77) naming the package. They run under the sanitizers too: they
+# only spawn the pera binary, which inherits the sanitizer options.
+set(PERA_SCALE_OUT_TEST ${CMAKE_CURRENT_SOURCE_DIR}/scale_out/scale_out_test.sh)
+add_test(NAME sweep_slurm_array
+         COMMAND ${PERA_SCALE_OUT_TEST} slurm $<TARGET_FILE:pera> ${PROJECT_SOURCE_DIR})
+add_test(NAME sweep_gnu_parallel
+         COMMAND ${PERA_SCALE_OUT_TEST} parallel $<TARGET_FILE:pera> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep_slurm_array sweep_gnu_parallel PROPERTIES
+  TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")

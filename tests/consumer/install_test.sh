@@ -41,6 +41,7 @@ install)
     include/pera/model/equations_of_motion.hpp include/pera/controller/passivity_controller.hpp \
     include/pera/urdf/robot_description.hpp include/pera/plant/model_plant.hpp \
     share/pera/assets/pera/pera.urdf share/pera/tools/plot_run.py \
+    share/pera/tools/slurm_sweep.sh share/pera/tools/parallel_sweep.sh \
     share/pera/configs/paper_simulation.yaml; do
     [ -f "$prefix/$f" ] || fail "not installed: $f"
   done
