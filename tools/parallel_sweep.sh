@@ -6,12 +6,14 @@
 # `pera sweep SWEEP` process writes. The layout is tools/slurm_sweep.sh's; docs/sweep_scale_out.md
 # says more.
 #
-#   tools/parallel_sweep.sh [--tasks N] [--threads T] [--pera PATH] SWEEP.yaml OUT [-- PARALLEL_ARG...]
+#   tools/parallel_sweep.sh [--tasks N] [--threads T] [--pera PATH] SWEEP.yaml OUT
+#                           [-- PARALLEL_ARG...]
 set -euo pipefail
 
 usage() {
   cat <<'EOF'
-Usage: tools/parallel_sweep.sh [--tasks N] [--threads T] [--pera PATH] SWEEP.yaml OUT [-- PARALLEL_ARG...]
+Usage: tools/parallel_sweep.sh [--tasks N] [--threads T] [--pera PATH] SWEEP.yaml OUT
+                               [-- PARALLEL_ARG...]
 
 Runs a sweep as N shards under GNU parallel (N at a time: parallel -j N), shard K being
 pera sweep SWEEP --shard K/N --out OUT/shard_K, then, if every shard succeeded,
@@ -80,7 +82,8 @@ sweep=${positional[0]} out=${positional[1]}
 [[ $threads =~ ^[1-9][0-9]*$ ]] || fail "--threads needs a positive whole number, not '$threads'"
 [[ -f $sweep ]] || fail "$sweep: no such sweep file"
 [[ -n $out ]] || fail "OUT must not be empty"
-command -v parallel >/dev/null || fail "parallel not found: this script needs GNU parallel (Debian: parallel)"
+command -v parallel >/dev/null ||
+  fail "parallel not found: this script needs GNU parallel (Debian package parallel)"
 
 if [[ -z $pera ]]; then
   for candidate in "$here/../build/app/pera" "$here/../../../bin/pera"; do
@@ -97,6 +100,10 @@ fi
 abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
 pera=$(abs "$pera")
 sweep=$(abs "$sweep")
+help=$("$pera" sweep --help 2>/dev/null) || help=
+if [[ $help != "pera sweep:"* ]]; then
+  fail "$pera: does not run 'pera sweep --help' (not a pera binary with sweeps?)"
+fi
 mkdir -p "$out/logs" || fail "$out: cannot create the folder"
 out=$(cd "$out" && pwd)
 
@@ -112,7 +119,8 @@ parallel -q --tag --joblog "$out/logs/parallel.log" -j "$tasks" "${parallel_args
   "$pera" sweep "$sweep" --shard "{}/$tasks" --out "$out/shard_{}" --threads "$threads" \
   ::: $(seq 0 "$last") || status=$?
 if [[ $status -ge 1 && $status -le 100 ]]; then
-  fail "$status of $tasks shards failed (see their output above and $out/logs/parallel.log); rerun to resume"
+  fail "$status of $tasks shards failed (their output is above, the job log in" \
+    "$out/logs/parallel.log); rerun to resume"
 elif [[ $status -ne 0 ]]; then
   fail "parallel failed (exit code $status, see $out/logs/parallel.log); rerun to resume"
 fi

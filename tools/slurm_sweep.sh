@@ -79,7 +79,8 @@ sweep=${positional[0]} out=${positional[1]}
 [[ $tasks =~ ^[1-9][0-9]*$ ]] || fail "--tasks needs a positive whole number, not '$tasks'"
 [[ -f $sweep ]] || fail "$sweep: no such sweep file"
 [[ -n $out ]] || fail "OUT must not be empty"
-command -v sbatch >/dev/null || fail "sbatch not found: this script needs a Slurm client (Debian: slurm-client)"
+command -v sbatch >/dev/null ||
+  fail "sbatch not found: this script needs a Slurm client (Debian package slurm-client)"
 
 # The pera binary: given, else the source tree's build, else the installed one next to
 # share/pera/tools, else PATH's.
@@ -98,30 +99,33 @@ fi
 abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
 pera=$(abs "$pera")
 sweep=$(abs "$sweep")
-mkdir -p "$out/jobs" "$out/logs" || fail "$out: cannot create the folder"
-out=$(cd "$out" && pwd)
-
 # A wrong binary should fail here, not after a queue wait.
-if ! "$pera" sweep --help >/dev/null 2>&1; then
+help=$("$pera" sweep --help 2>/dev/null) || help=
+if [[ $help != "pera sweep:"* ]]; then
   fail "$pera: does not run 'pera sweep --help' (not a pera binary with sweeps?)"
 fi
+mkdir -p "$out/jobs" "$out/logs" || fail "$out: cannot create the folder"
+out=$(cd "$out" && pwd)
 
 last=$((tasks - 1))
 shard_dirs=()
 for ((k = 0; k < tasks; ++k)); do shard_dirs+=("$out/shard_$k"); done
 
-# The batch scripts: bash, every path quoted with printf %q.
+# The batch scripts: bash, every path quoted with printf %q; the $ in single quotes are the
+# batch script's own expansions.
+# shellcheck disable=SC2016
 {
   echo '#!/usr/bin/env bash'
   echo '# One shard of the sweep: written by tools/slurm_sweep.sh, run as a Slurm array task.'
   echo 'set -euo pipefail'
   echo 'k=${SLURM_ARRAY_TASK_ID:?not a Slurm array task (submit this with sbatch --array)}'
   echo "if [[ \${SLURM_ARRAY_TASK_COUNT:-$tasks} != $tasks ]]; then"
-  echo "  echo \"shard \$k: the array has \$SLURM_ARRAY_TASK_COUNT tasks, the sweep was split into $tasks\" >&2"
+  echo "  echo \"shard \$k: the array has \$SLURM_ARRAY_TASK_COUNT tasks, not $tasks\" >&2"
   echo '  exit 1'
   echo 'fi'
-  printf 'exec %q sweep %q --shard "$k/%d" --out %q"/shard_$k" --threads "${SLURM_CPUS_PER_TASK:-1}"\n' \
+  printf 'exec %q sweep %q --shard "$k/%d" --out %q"/shard_$k" \\\n' \
     "$pera" "$sweep" "$tasks" "$out"
+  echo '  --threads "${SLURM_CPUS_PER_TASK:-1}"'
 } >"$out/jobs/shard.sbatch"
 {
   echo '#!/usr/bin/env bash'

@@ -100,7 +100,8 @@ log_tail() {
 }
 
 # Stops what this test started: Slurm jobs first (a slurmstepd outlives slurmd), then each daemon
-# by its pid file (TERM to all, then KILL to any still there after 10 s); prints the logs if the test failed.
+# by its pid file (TERM to all, then KILL to any still there after 10 s). Prints the logs if the
+# test failed.
 job_list=
 single_pid=
 cleanup() {
@@ -160,12 +161,12 @@ if [[ $mode == parallel ]]; then
 fi
 
 # ---- Slurm: a cluster of this machine alone, on 127.0.0.1.
-# Two free ports next to each other, picked at random above the usual ones: nothing answers on
-# them now.
+# Two free ports next to each other, picked at random in 20000..31999 (above the usual services,
+# below Linux's ephemeral ports, which outgoing connections take): nothing answers on them now.
 port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
 for ((try = 0; ; ++try)); do
   [[ $try -lt 50 ]] || fail "no two free ports found on 127.0.0.1"
-  port=$((20000 + RANDOM % 20000))
+  port=$((20000 + RANDOM % 12000))
   port_free "$port" && port_free $((port + 1)) && break
 done
 
@@ -262,7 +263,10 @@ done
 tasks_done=$(squeue -h -j "$array_id" 2>/dev/null | wc -l)
 [[ $tasks_done -eq 0 ]] || fail "array tasks are still queued after the merge"
 # When each job ran (seconds since the first started), for the log.
-scontrol show job -o 2>/dev/null | sed -n 's/^JobId=\([0-9]*\) .*ArrayTaskId=\([0-9]*\).*StartTime=\([^ ]*\) EndTime=\([^ ]*\).*/array task \2: \3 .. \4/p; s/^JobId=\([0-9]*\) .*JobName=[^ ]*_merge .*StartTime=\([^ ]*\) EndTime=\([^ ]*\).*/merge: \2 .. \3/p'
+times='StartTime=\([^ ]*\) EndTime=\([^ ]*\)'
+scontrol show job -o 2>/dev/null | sed -n \
+  -e "s/^JobId=[0-9]* .*ArrayTaskId=\([0-9]*\).*$times.*/array task \1: \2 .. \3/p" \
+  -e "s/^JobId=[0-9]* .*JobName=[^ ]*_merge .*$times.*/merge: \1 .. \2/p"
 check_shards "$work/out"
 [[ $(find "$work/out/logs" -name "shard_${array_id}_*.out" | wc -l) -eq $tasks ]] ||
   fail "the array did not leave $tasks task logs"
