@@ -7,20 +7,15 @@
 
 #include "pera/app/number_text.hpp"
 #include "pera/app/scenario_loader.hpp"
+#include "pera/app/yaml_location.hpp"
 #include "pera/model/bounded_file.hpp"
 
 namespace pera::app {
 namespace {
 
-std::string where(const std::string& source, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  if (m.is_null()) return source;
-  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
-
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
                        const std::string& message) {
-  throw ScenarioError(where(source, node), key, message);
+  fail_at_node(source, node, key, message);
 }
 
 // YAML flow text of a node, as --set reads it back: [1, 2], {type: saturated, alpha: [1, 2]}.

@@ -20,6 +20,7 @@
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/sweep.hpp"
+#include "pera/app/yaml_location.hpp"
 #include "pera/model/bounded_file.hpp"
 
 namespace pera::app {
@@ -30,15 +31,9 @@ namespace fs = std::filesystem;
 // What an evaluation scores when a run fails: worse than any error a run that completes has.
 constexpr double kFailedObjective = 1e3;
 
-std::string where(const std::string& source, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  if (m.is_null()) return source;
-  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
-
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
                        const std::string& message) {
-  throw ScenarioError(where(source, node), key, message);
+  fail_at_node(source, node, key, message);
 }
 
 std::vector<double> numbers(const std::string& source, const YAML::Node& node,
