@@ -821,18 +821,27 @@ using DescriptionCache =
     std::vector<std::pair<std::string, std::shared_ptr<const urdf::RobotDescription>>>;
 
 void resolve_model(ModelSpec& spec, const std::string& written, const std::string& key,
-                   const Context& ctx, DescriptionCache& cache) {
+                   const Context& ctx, const UrdfReader& read_urdf, DescriptionCache& cache) {
   if (spec.type != "urdf") return;
+  const std::string not_found = "URDF file '" + written +
+                                "' not found (looked next to the scenario, in its parent folders "
+                                "and in the working directory)";
+  if (read_urdf) {  // the caller's files (the fuzz target's): nothing is opened here
+    try {
+      spec.description = read_urdf(written, ctx.source);
+    } catch (const urdf::DescriptionError& e) {
+      ctx.fail_at(key, e.what());
+    }
+    if (!spec.description) ctx.fail_at(key, not_found);
+    spec.urdf = spec.description->source();
+    return;
+  }
   spec.urdf = resolve_urdf(written, ctx);
   for (const auto& [path, description] : cache) {
     if (path == spec.urdf) spec.description = description;
   }
   if (spec.description) return;
-  if (!std::filesystem::is_regular_file(spec.urdf)) {
-    ctx.fail_at(key, "URDF file '" + written +
-                         "' not found (looked next to the scenario, in its parent folders and in "
-                         "the working directory)");
-  }
+  if (!std::filesystem::is_regular_file(spec.urdf)) ctx.fail_at(key, not_found);
   try {
     spec.description =
         std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
@@ -842,10 +851,10 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
   cache.emplace_back(spec.urdf, spec.description);
 }
 
-void resolve_stage(Draft& d, const Context& ctx) {
+void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
   DescriptionCache cache;
-  resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, cache);
-  resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, cache);
+  resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, read_urdf, cache);
+  resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, read_urdf, cache);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1096,7 +1105,7 @@ void validate_stage(Draft& d, const Context& ctx) {
 }
 
 Scenario parse_with_context(const std::string& text, Context ctx,
-                            const std::vector<Override>& overrides) {
+                            const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -1111,7 +1120,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   if (!root.IsMap()) ctx.fail("", root, "expected a mapping of keys to values at the top");
   for (const auto& o : overrides) apply_override(root, o, ctx);
   Draft d = parse_stage(root, ctx);
-  resolve_stage(d, ctx);
+  resolve_stage(d, ctx, read_urdf);
   validate_stage(d, ctx);
   YAML::Emitter out;
   out << root;
@@ -1122,8 +1131,8 @@ Scenario parse_with_context(const std::string& text, Context ctx,
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
-                        const std::vector<Override>& overrides) {
-  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides);
+                        const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
+  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides, read_urdf);
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {

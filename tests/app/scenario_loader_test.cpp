@@ -8,8 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "test_files.hpp"
 
 namespace pera::app {
 namespace {
@@ -243,6 +247,53 @@ TEST(ScenarioLoader, BaselineControllers) {
 
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
+}
+
+// The resolve stage's hook (what the fuzz target uses so that no fuzzed path is opened): given a
+// UrdfReader, the loader asks it for every URDF, with the path as written and the scenario's name,
+// and opens nothing itself; nullptr is the usual "not found", a DescriptionError the key's error.
+TEST(ScenarioLoader, AUrdfReaderIsAskedForEveryUrdfAndNothingIsOpened) {
+  const std::string text =
+      testing::slurp(std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml");
+  const auto pera = std::make_shared<const urdf::RobotDescription>(
+      urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
+  std::vector<std::pair<std::string, std::string>> asked;
+  const UrdfReader give_pera = [&](const std::string& written, const std::string& source) {
+    asked.emplace_back(written, source);
+    return pera;
+  };
+  // A source name under which the default lookup would find no URDF next to the scenario: the
+  // reader is the only way the description gets in.
+  const Scenario s = parse_scenario(text, "/no/such/folder/x.yaml", {}, give_pera);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"},
+      {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"}};
+  EXPECT_EQ(asked, expected);
+  EXPECT_EQ(s.plant.model.description, pera);
+  EXPECT_EQ(s.controller.model.description, pera);
+  EXPECT_EQ(s.plant.model.urdf, pera->source());
+
+  const UrdfReader none = [](const std::string&, const std::string&) {
+    return std::shared_ptr<const urdf::RobotDescription>();
+  };
+  try {
+    parse_scenario(text, "x.yaml", {}, none);
+    ADD_FAILURE() << "a URDF the reader does not have was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "x.yaml:11:9: plant.urdf: URDF file 'assets/pera/pera.urdf' not found (looked next "
+              "to the scenario, in its parent folders and in the working directory)");
+  }
+  const UrdfReader broken =
+      [](const std::string&, const std::string&) -> std::shared_ptr<const urdf::RobotDescription> {
+    throw urdf::DescriptionError("robot.urdf: cannot parse the URDF");
+  };
+  try {
+    parse_scenario(text, "x.yaml", {}, broken);
+    ADD_FAILURE() << "a URDF the reader cannot read was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.yaml:11:9: plant.urdf: robot.urdf: cannot parse the URDF");
+  }
 }
 
 }  // namespace

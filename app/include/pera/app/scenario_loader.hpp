@@ -15,6 +15,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,8 +68,19 @@ const std::vector<ScenarioKey>& scenario_keys();
 /// would. Throws ScenarioError (naming the scenario file) for what a constructor rejects.
 void check_builds(const Scenario& scenario);
 
+/// How the resolve stage reads a URDF that a scenario names: `written_path` as plant.urdf or
+/// controller.urdf give it (or the default), `scenario_source` the scenario's name it is relative
+/// to. Returns nullptr when there is no such file (the loader's usual "not found" error); a
+/// urdf::DescriptionError becomes the key's error. Empty, the loader's own: the file is looked
+/// for next to the scenario, in its parent folders, the working directory and the data folder,
+/// then read. The fuzz target (tests/fuzz) gives one that opens no file: a fuzzed path may name
+/// /dev/zero or a FIFO.
+using UrdfReader = std::function<std::shared_ptr<const urdf::RobotDescription>(
+    const std::string& written_path, const std::string& scenario_source)>;
+
 /// The same from YAML text; `source_name` stands for the file name in messages.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
-                        const std::vector<Override>& overrides = {});
+                        const std::vector<Override>& overrides = {},
+                        const UrdfReader& read_urdf = {});
 
 }  // namespace pera::app
