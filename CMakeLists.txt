@@ -15,6 +15,7 @@ option(PERA_WERROR "Treat compiler warnings as errors" ON)
 option(PERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PERA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PERA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PERA_FUZZ "Build only the scenario loader's libFuzzer target (clang; docs/fuzzing.md)" OFF)
 
 # Warnings for the project's own targets only (third-party headers come in as SYSTEM).
 add_library(pera_warnings INTERFACE)
@@ -32,13 +33,39 @@ if(PERA_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+# The fuzz build (tools/fuzz_loader.sh): every target instrumented for libFuzzer's coverage and
+# built with ASan and UBSan, only the fuzz target and what it links built by default, no tests,
+# no install rules. System libraries (yaml-cpp, urdfdom, Bullet) stay uninstrumented.
+set(PERA_EXCLUDE_FROM_ALL)
+if(PERA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PERA_FUZZ needs clang (libFuzzer is clang's), not "
+      "${CMAKE_CXX_COMPILER_ID}: configure a fresh build folder with -DCMAKE_CXX_COMPILER=clang++ "
+      "(tools/fuzz_loader.sh does)")
+  endif()
+  if(PERA_SANITIZE)
+    message(FATAL_ERROR "PERA_FUZZ builds with ASan and UBSan already: leave PERA_SANITIZE off")
+  endif()
+  # float-cast-overflow is in clang's "undefined"; named for symmetry with PERA_SANITIZE. The
+  # libstdc++ assertions catch what ASan cannot (front() of an empty vector, an index within the
+  # capacity); -O1 as libFuzzer's documentation recommends, over the build type's level.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS -O1)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  set(PERA_EXCLUDE_FROM_ALL EXCLUDE_FROM_ALL)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
-add_subdirectory(model)
-add_subdirectory(controller)
-add_subdirectory(plant)
-add_subdirectory(app)
+add_subdirectory(model ${PERA_EXCLUDE_FROM_ALL})
+add_subdirectory(controller ${PERA_EXCLUDE_FROM_ALL})
+add_subdirectory(plant ${PERA_EXCLUDE_FROM_ALL})
+add_subdirectory(app ${PERA_EXCLUDE_FROM_ALL})
+if(PERA_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()  # a fuzz build has no install rules and no test suites
+endif()
 include(cmake/pera_install.cmake)
 
 if(PERA_BUILD_TESTS)

@@ -4,33 +4,45 @@ set(PERA_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(recording)
 add_subdirectory(render)
 
-# pera_app: scenarios, the runner, recording. The pera command is a thin CLI over it, so that
-# tests and benchmarks call the same library.
-add_library(pera_app
+# pera_scenario: a scenario from its file to a validated Scenario (the loader), what it costs (the
+# budget checks count the runner's columns and the rows kept for the pictures, so the runner,
+# its metrics and its certificate summary come along), and set up (plant, controller,
+# trajectory) and simulated in memory. Its own library so that the loader's fuzz target
+# (tests/fuzz) builds without the run folders, the outputs, the sweeps, tuning and the pictures.
+add_library(pera_scenario
   src/certificate_report.cpp
+  src/picture_rows.cpp
   src/resource_paths.cpp
   src/run_metrics.cpp
+  src/runner.cpp
+  src/scenario_cost.cpp
+  src/scenario_loader.cpp
+  src/scenario_setup.cpp
+)
+target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pera_scenario PUBLIC pera_controller pera_plant pera_urdf pera_recording
+  pera_picture_settings yaml-cpp PRIVATE pera_warnings)
+
+# pera_app: pera_scenario with the run folders, the outputs, pera check's report, the sweeps and
+# tuning. The pera command is a thin CLI over it, so that tests and benchmarks call the same
+# library.
+add_library(pera_app
+  src/check_report.cpp
   src/run_figures.cpp
   src/run_folder.cpp
   src/run_output.cpp
-  src/runner.cpp
-  src/check_report.cpp
-  src/picture_rows.cpp
-  src/scenario_cost.cpp
   src/sweep.cpp
   src/sweep_command.cpp
   src/sweep_spec.cpp
   src/tune.cpp
-  src/scenario_loader.cpp
-  src/scenario_setup.cpp
   src/trajectory_csv_writer.cpp
   src/trajectory_fit.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.
 find_package(NLopt REQUIRED)
-target_link_libraries(pera_app PUBLIC pera_controller pera_plant pera_urdf pera_recording
-  pera_picture_settings yaml-cpp PRIVATE NLopt::nlopt pera_warnings)
+target_link_libraries(pera_app PUBLIC pera_scenario pera_recording
+  PRIVATE NLopt::nlopt pera_warnings)
 # The data (assets/, tools/plot_run.py) is found next to the installed binary; a binary of the
 # build tree falls back to this source tree (resource_paths.cpp only).
 set_source_files_properties(src/resource_paths.cpp PROPERTIES

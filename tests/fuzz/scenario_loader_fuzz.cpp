@@ -1,0 +1,141 @@
+// libFuzzer target: the scenario loader's parse, resolve and validate stages (parse_scenario) on
+// arbitrary text, as a scenario file or a --set could bring it (docs/fuzzing.md).
+//
+// The input is the scenario's YAML text. Each line that starts with "#--set " (a YAML comment, so
+// the file parses the same without it) also gives an override, the rest of the line, applied in
+// order as `pera run --set` would: one input exercises the file and the overrides together.
+//
+// The loader's contract, checked here; anything else is a finding (libFuzzer saves the input):
+//   - it returns a Scenario or throws ScenarioError (the header's only error type): any other
+//     exception escapes this function and ends the process;
+//   - an error message is one line of printable text of bounded length (the loader echoes input
+//     escaped and cut), so that `pera` prints one line whatever the file holds;
+//   - a scenario it accepts is consistent: one value per joint in every vector the run uses;
+//   - a scenario it accepts builds (check_builds: the validate stage's promise that what passes
+//     starts in `pera run`), for the model plants: they are cheap and read no file; a Bullet
+//     plant builds a physics world and may read the meshes, too slow for every input;
+//   - the scenario as run (resolved_yaml, written to the run folder) loads again, to itself.
+//
+// Only the PERA's URDF exists for the fuzzed scenarios: read once at start-up from the source tree,
+// handed to the loader by its UrdfReader for the path the scenarios use (the default); any other
+// path is "not found" and no path from the input is ever opened (it could name /dev/zero).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pera/app/scenario_loader.hpp"
+#include "pera/urdf/robot_description.hpp"
+
+namespace {
+
+using pera::app::Override;
+using pera::app::Scenario;
+using pera::app::ScenarioError;
+
+// Messages: the longest the loader writes is the list of a section's keys with a cut key path and
+// value (64 characters each) and its location; far below this.
+constexpr std::size_t kMaxMessage = 1024;
+constexpr const char* kSource = "fuzz.yaml";
+constexpr const char* kSetPrefix = "#--set ";
+
+std::shared_ptr<const pera::urdf::RobotDescription> pera_description;
+
+std::shared_ptr<const pera::urdf::RobotDescription> read_urdf(const std::string& written,
+                                                              const std::string&) {
+  if (written == "assets/pera/pera.urdf") return pera_description;
+  return nullptr;
+}
+
+[[noreturn]] void finding(const char* what, const std::string& detail) {
+  std::fprintf(stderr, "scenario_loader_fuzz: %s\n%s\n", what, detail.c_str());
+  std::abort();
+}
+
+void check_message(const ScenarioError& e) {
+  const std::string message = e.what();
+  if (message.empty() || message.size() > kMaxMessage) {
+    finding("an error message is empty or longer than 1024 characters",
+            message.substr(0, 2 * kMaxMessage));
+  }
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f)
+      finding("an error message holds a control or non-ASCII byte", message);
+  }
+}
+
+void check_consistent(const Scenario& s) {
+  const int n = static_cast<int>(s.q0.size());
+  const auto sized = [&](const pera::Vector& v, const char* name) {
+    if (v.size() != n) finding("an accepted scenario has a vector of the wrong size", name);
+  };
+  if (n < 1) finding("an accepted scenario has no joints", s.resolved_yaml);
+  sized(s.q_dot0, "q_dot0");
+  sized(s.torque_limits, "torque_limits");
+  sized(s.controller.x_c0, "controller.x_c0");
+  sized(s.controller.gains.k_c, "controller.K_c");
+  sized(s.controller.gains.r_c, "controller.R_c");
+  if (s.controller.gains.shaping == pera::control::PotentialShaping::kSaturated) {
+    sized(s.controller.gains.alpha, "controller.alpha");
+    sized(s.controller.gains.beta, "controller.beta");
+  } else {
+    sized(s.controller.gains.k_i, "controller.K_I");
+  }
+  if (!(s.periods() >= 1 && s.periods() <= pera::app::kMaxTicks)) {
+    finding("an accepted scenario has a tick count out of range", s.resolved_yaml);
+  }
+  if (s.output.decimation < 1) finding("an accepted scenario records never", s.resolved_yaml);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  pera_description = std::make_shared<const pera::urdf::RobotDescription>(
+      pera::urdf::RobotDescription::load(PERA_SOURCE_DIR "/assets/pera/pera.urdf"));
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  std::vector<Override> overrides;
+  for (std::size_t line = 0; line < text.size();) {
+    std::size_t end = text.find('\n', line);
+    if (end == std::string::npos) end = text.size();
+    if (text.compare(line, std::char_traits<char>::length(kSetPrefix), kSetPrefix) == 0) {
+      const std::size_t from = line + std::char_traits<char>::length(kSetPrefix);
+      overrides.push_back({text.substr(from, end - from)});
+    }
+    line = end + 1;
+  }
+
+  Scenario s;
+  try {
+    s = pera::app::parse_scenario(text, kSource, overrides, read_urdf);
+  } catch (const ScenarioError& e) {
+    check_message(e);
+    return 0;
+  }
+  check_consistent(s);
+  if (s.plant.type == "model") {
+    try {
+      pera::app::check_builds(s);
+    } catch (const ScenarioError& e) {
+      finding("a scenario the loader accepted does not build", e.what());
+    }
+  }
+  try {
+    const Scenario again = pera::app::parse_scenario(s.resolved_yaml, kSource, {}, read_urdf);
+    if (again.resolved_yaml != s.resolved_yaml) {
+      finding("the scenario as run loads to another scenario",
+              s.resolved_yaml + "---- loads as ----\n" + again.resolved_yaml);
+    }
+  } catch (const ScenarioError& e) {
+    finding("the scenario as run does not load again",
+            s.resolved_yaml + "---- error ----\n" + e.what());
+  }
+  return 0;
+}
