@@ -823,7 +823,7 @@ using DescriptionCache =
 void resolve_model(ModelSpec& spec, const std::string& written, const std::string& key,
                    const Context& ctx, const UrdfReader& read_urdf, DescriptionCache& cache) {
   if (spec.type != "urdf") return;
-  const std::string not_found = "URDF file '" + written +
+  const std::string not_found = "URDF file '" + shown(written) +
                                 "' not found (looked next to the scenario, in its parent folders "
                                 "and in the working directory)";
   if (read_urdf) {  // the caller's files (the fuzz target's): nothing is opened here

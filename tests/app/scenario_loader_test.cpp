@@ -245,6 +245,18 @@ TEST(ScenarioLoader, BaselineControllers) {
             std::string::npos);
 }
 
+// Found by the fuzz target: the path of a URDF that is not found was echoed as written, so that
+// a newline in plant.urdf made the error two lines and a 1 MB path a 1 MB message.
+TEST(ScenarioLoader, AUrdfPathNotFoundIsEchoedEscapedAndCut) {
+  const std::string file = std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
+  const std::string e =
+      load_error(file, {{"plant.urdf=\"no/such\\n\\e[31m" + std::string(1000, 'x') + ".urdf\""}});
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_LT(e.size(), 400u) << e;
+  EXPECT_NE(e.find("plant.urdf: URDF file 'no/such\\x0a\\x1b[31mxxx"), std::string::npos) << e;
+  EXPECT_NE(e.find("xxx...' not found"), std::string::npos) << e;
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
