@@ -498,7 +498,7 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(location, path, "value is not valid YAML: " + e.msg);
+    throw ScenarioError(location, path, "value is not valid YAML: " + shown(e.msg));
   }
   if (!value.IsDefined() || value.IsNull()) {
     throw ScenarioError(location, path, "expected a value after '='");
@@ -1112,7 +1112,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(ctx.source + ":" + std::to_string(e.mark.line + 1) + ":" +
                             std::to_string(e.mark.column + 1),
-                        "", "YAML syntax error: " + e.msg);
+                        "", "YAML syntax error: " + shown(e.msg));
   }
   if (!root.IsDefined() || root.IsNull()) {
     throw ScenarioError(ctx.source, "", "empty scenario (expected a mapping of keys to values)");

@@ -257,6 +257,22 @@ TEST(ScenarioLoader, AUrdfPathNotFoundIsEchoedEscapedAndCut) {
   EXPECT_NE(e.find("xxx...' not found"), std::string::npos) << e;
 }
 
+// Found by the fuzz target: yaml-cpp's syntax errors name the offending character, which was
+// echoed as the input held it (a byte 0xf8 after a backslash: "unknown escape character: \xf8").
+TEST(ScenarioLoader, YamlSyntaxErrorsAreEchoedEscaped) {
+  std::string e;
+  try {
+    parse_scenario("duration: \"\\\xf8\"\n", "x.yaml");
+  } catch (const ScenarioError& error) {
+    e = error.what();
+  }
+  EXPECT_EQ(e.rfind("x.yaml:1:", 0), 0u) << e;  // the column is yaml-cpp's
+  EXPECT_NE(e.find(": YAML syntax error: unknown escape character: \\xf8"), std::string::npos) << e;
+  EXPECT_EQ(load_error(kPaper, {{"duration=\"\\\x01\""}}),
+            "--set duration=\"\\\\\\x01\": duration: value is not valid YAML: unknown escape "
+            "character: \\x01");
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
