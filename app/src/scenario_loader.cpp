@@ -490,18 +490,18 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   std::vector<std::string> keys;
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) {
-    if (k.empty()) throw ScenarioError(location, path, "empty key in the path");
+    if (k.empty()) throw ScenarioError(location, shown(path), "empty key in the path");
     keys.push_back(k);
   }
-  if (path.back() == '.') throw ScenarioError(location, path, "empty key in the path");
+  if (path.back() == '.') throw ScenarioError(location, shown(path), "empty key in the path");
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(location, path, "value is not valid YAML: " + shown(e.msg));
+    throw ScenarioError(location, shown(path), "value is not valid YAML: " + shown(e.msg));
   }
   if (!value.IsDefined() || value.IsNull()) {
-    throw ScenarioError(location, path, "expected a value after '='");
+    throw ScenarioError(location, shown(path), "expected a value after '='");
   }
   YAML::Node node = root;
   std::string so_far;
@@ -515,7 +515,7 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
       // section, a missing key in it) is the override's.
       ctx.overrides.emplace_back(so_far, location);
     } else if (!child.IsMap()) {
-      throw ScenarioError(location, so_far, "is not a mapping, cannot set a key inside it");
+      throw ScenarioError(location, shown(so_far), "is not a mapping, cannot set a key inside it");
     }
     node.reset(child);  // reset, not '=': assignment would overwrite the referenced node
   }

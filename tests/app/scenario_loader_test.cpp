@@ -273,6 +273,20 @@ TEST(ScenarioLoader, YamlSyntaxErrorsAreEchoedEscaped) {
             "character: \\x01");
 }
 
+// Found by the fuzz target: the errors of a --set that cannot be applied echoed its key path as
+// given, so that a newline or a byte 0xe9 in it went into the one-line message as it was.
+TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
+  EXPECT_EQ(load_error(kPaper, {{"plant.\xe9=[1"}}),
+            "--set plant.\\xe9=[1: plant.\\xe9: value is not valid YAML: end of sequence flow not "
+            "found");
+  EXPECT_EQ(load_error(kPaper, {{"output.\n.=1"}}),
+            "--set output.\\x0a.=1: output.\\x0a.: empty key in the path");
+  EXPECT_EQ(load_error(kPaper, {{"output.\x01="}}),
+            "--set output.\\x01=: output.\\x01: expected a value after '='");
+  EXPECT_EQ(load_error(kPaper, {{"name.\x7f=1"}}),
+            "--set name.\\x7f=1: name: is not a mapping, cannot set a key inside it");
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
