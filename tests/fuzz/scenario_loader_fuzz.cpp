@@ -50,8 +50,21 @@ std::shared_ptr<const pera::urdf::RobotDescription> read_urdf(const std::string&
   return nullptr;
 }
 
+// Prints what was found (bytes other than printable ASCII and newlines as \xNN) and ends the
+// process: libFuzzer reports the signal and saves the input.
 [[noreturn]] void finding(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "scenario_loader_fuzz: %s\n%s\n", what, detail.c_str());
+  std::string shown;
+  for (const char c : detail) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n') || u >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      shown += buf;
+    } else {
+      shown += c;
+    }
+  }
+  std::fprintf(stderr, "scenario_loader_fuzz: %s\n%s\n", what, shown.c_str());
   std::abort();
 }
 
