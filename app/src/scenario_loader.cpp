@@ -222,8 +222,9 @@ class MapReader {
       if (!known) {
         std::string expected;
         for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
-        ctx_.fail(join(path_, shown(key)), kv.first,
-                  "unknown key (expected one of: " + expected + ")");
+        // Located by the key as written (a --set's path is matched as given), shown escaped.
+        throw ScenarioError(ctx_.where(join(path_, key), kv.first), join(path_, shown(key)),
+                            "unknown key (expected one of: " + expected + ")");
       }
     }
   }

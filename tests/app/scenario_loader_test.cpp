@@ -285,6 +285,10 @@ TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
             "--set output.\\x01=: output.\\x01: expected a value after '='");
   EXPECT_EQ(load_error(kPaper, {{"name.\x7f=1"}}),
             "--set name.\\x7f=1: name: is not a mapping, cannot set a key inside it");
+  // An unknown key such a --set brings is blamed on the --set, not on the file.
+  EXPECT_EQ(load_error(kPaper, {{"output.\x01=1"}}),
+            "--set output.\\x01=1: output.\\x01: unknown key (expected one of: dir, decimation, "
+            "snapshots, figures)");
 }
 
 TEST(ScenarioLoader, MissingFileIsAnError) {
