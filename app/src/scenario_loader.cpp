@@ -373,7 +373,7 @@ double read_in_range(const YAML::Node& node, const std::string& path, const Cont
   if (!(v >= low && v <= high)) {
     ctx.fail(path, node,
              "must be in [" + format_number(low) + ", " + format_number(high) + "] (not " +
-                 node.Scalar() + ")");
+                 shown(node.Scalar()) + ")");
   }
   return v;
 }

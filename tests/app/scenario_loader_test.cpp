@@ -291,6 +291,17 @@ TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
             "snapshots, figures)");
 }
 
+// A number out of its range was echoed whole: 1000 digits made a 1000-character message.
+TEST(ScenarioLoader, AnOutOfRangeNumberIsEchoedCut) {
+  const std::string e = load_error(
+      kPaper, {{"output.snapshots.camera_3d.azimuth_deg=400." + std::string(1000, '0')}});
+  EXPECT_LT(e.size(), 300u) << e;
+  EXPECT_NE(e.find("output.snapshots.camera_3d.azimuth_deg: must be in [-360, 360] (not 400.000"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("000...)"), std::string::npos) << e;
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
