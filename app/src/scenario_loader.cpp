@@ -1107,14 +1107,20 @@ void validate_stage(Draft& d, const Context& ctx) {
 
 Scenario parse_with_context(const std::string& text, Context ctx,
                             const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
-  YAML::Node root;
+  // Every document of the stream: YAML::Load reads the first and ignores the rest, so that the
+  // keys of a second document (two files concatenated) went unchecked.
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(ctx.source + ":" + std::to_string(e.mark.line + 1) + ":" +
                             std::to_string(e.mark.column + 1),
                         "", "YAML syntax error: " + shown(e.msg));
   }
+  if (documents.size() > 1) {
+    ctx.fail("", documents[1], "a second YAML document (after '---'): a scenario is one document");
+  }
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsDefined() || root.IsNull()) {
     throw ScenarioError(ctx.source, "", "empty scenario (expected a mapping of keys to values)");
   }

@@ -302,6 +302,29 @@ TEST(ScenarioLoader, AnOutOfRangeNumberIsEchoedCut) {
   EXPECT_NE(e.find("000...)"), std::string::npos) << e;
 }
 
+// Found reviewing the fuzz target's seeds: the keys of a second YAML document were never read (two
+// scenario files concatenated loaded as the first), and a syntax error in it went unseen.
+TEST(ScenarioLoader, ASecondYamlDocumentIsAnError) {
+  const std::string paper = testing::slurp(kPaper);
+  const auto error = [](const std::string& text) {
+    try {
+      parse_scenario(text, "x.yaml");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const auto lines = std::count(paper.begin(), paper.end(), '\n');
+  EXPECT_EQ(error(paper + "---\nduration: 5.0\n"),
+            "x.yaml:" + std::to_string(lines + 2) +
+                ":1: a second YAML document (after '---'): a scenario is one document");
+  EXPECT_EQ(error(paper + "---\nduration: [\n").rfind("x.yaml:", 0), 0u);
+  EXPECT_NE(error(paper + "---\nduration: [\n").find("YAML syntax error"), std::string::npos);
+  // A document end marker alone is not a second document; the paper's scenario still loads.
+  EXPECT_EQ(error(paper + "...\n"), "(no error)");
+  EXPECT_EQ(error("---\n" + paper), "(no error)");
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
 }
