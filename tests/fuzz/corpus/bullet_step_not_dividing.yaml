@@ -1,0 +1,5 @@
+duration: 1.0
+plant: {type: bullet, physics_step: 3.0e-4}
+initial_state: {q: [0, 0, 0]}
+trajectory: {type: circle, radius: 0.2, period: 10}
+controller: {type: saturated, model: paper, alpha: [11, 1.7, 6], beta: [40, 30, 30], K_c: [1, 2, 0.1], R_c: [0.4, 0.11, 0.5]}
