@@ -936,7 +936,9 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
   }
   // The recording streams to disk: its size, at most, against the budget (the typical size is
   // about 0.7 of that bound; pera check prints both).
-  const ScenarioCost cost = scenario_cost(s, n, snapshots_asked(s));
+  // Without the rows kept for the snapshots (no check here needs them): counting those lists
+  // every snapshot, which must wait for the count check below.
+  const ScenarioCost cost = scenario_cost(s, n, /*keeps_rows=*/false);
   if (!(cost.csv_bytes_at_most <= budget.max_output_bytes)) {
     ctx.fail_at(
         ctx.blame({"duration", "control_period", "output.decimation", "budget.max_output_bytes"},

@@ -3,6 +3,9 @@
 #include "pera/app/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -323,6 +326,48 @@ TEST(ScenarioLoader, ASecondYamlDocumentIsAnError) {
   // A document end marker alone is not a second document; the paper's scenario still loads.
   EXPECT_EQ(error(paper + "...\n"), "(no error)");
   EXPECT_EQ(error("---\n" + paper), "(no error)");
+}
+
+// The peak resident memory [kB] of a child process that loads the paper's scenario with
+// `overrides`, which must refuse it (a ScenarioError). A child, so that the peak is this load's.
+long peak_kb_of_refused_load(const std::vector<Override>& overrides) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      load_scenario(kPaper, overrides);
+    } catch (const ScenarioError&) {
+      _exit(0);
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(1);
+  }
+  int status = 0;
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0) {
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  return usage.ru_maxrss;
+}
+
+// Found by the fuzz target (a seed timed out): the loader computed the scenario's cost, the rows
+// kept for the snapshots included, before it checked the snapshot count against
+// budget.max_pictures, and counting those rows lists every snapshot. Every 0.1 s over 1e5 s
+// listed 2e6 of them (~300 MB) only to refuse them; every 0.01 s, 3 GB and a minute. Both loads
+// below are refused by the count alone, so their peaks differ by the noise of the allocator, not
+// by a list: 32 MB is a tenth of what the list of the larger one takes.
+TEST(ScenarioLoader, SnapshotsAreCountedBeforeAnyListOfThemIsMade) {
+  const std::vector<Override> few = {
+      {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=100"}};
+  const std::vector<Override> many = {
+      {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=0.1"}};
+  EXPECT_NE(load_error(kPaper, few).find("asks for up to 2004 snapshots"), std::string::npos)
+      << load_error(kPaper, few);
+  EXPECT_NE(load_error(kPaper, many).find("asks for up to 2e+06 snapshots"), std::string::npos)
+      << load_error(kPaper, many);
+  const long few_kb = peak_kb_of_refused_load(few);
+  const long many_kb = peak_kb_of_refused_load(many);
+  EXPECT_LT(many_kb - few_kb, 32 * 1024) << few_kb << " kB vs " << many_kb << " kB";
 }
 
 TEST(ScenarioLoader, MissingFileIsAnError) {
