@@ -10,7 +10,8 @@
 //     exception escapes this function and ends the process;
 //   - an error message is one line of printable text of bounded length (the loader echoes input
 //     escaped and cut), so that `pera` prints one line whatever the file holds;
-//   - a scenario it accepts is consistent: one value per joint in every vector the run uses;
+//   - a scenario it accepts is consistent: one value per joint in every vector the run uses, a
+//     tick count within its budget;
 //   - a scenario it accepts builds (check_builds: the validate stage's promise that what passes
 //     starts in `pera run`), for the model plants: they are cheap and read no file; a Bullet
 //     plant builds a physics world and may read the meshes, too slow for every input;
@@ -98,7 +99,7 @@ void check_consistent(const Scenario& s) {
   } else {
     sized(s.controller.gains.k_i, "controller.K_I");
   }
-  if (!(s.periods() >= 1 && s.periods() <= pera::app::kMaxTicks)) {
+  if (!(s.periods() >= 1 && static_cast<double>(s.periods()) <= s.budget.max_ticks)) {
     finding("an accepted scenario has a tick count out of range", s.resolved_yaml);
   }
   if (s.output.decimation < 1) finding("an accepted scenario records never", s.resolved_yaml);
