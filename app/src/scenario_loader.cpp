@@ -6,6 +6,7 @@
 #include "pera/app/scenario_setup.hpp"
 #include "pera/model/bounded_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -1107,26 +1108,59 @@ void validate_stage(Draft& d, const Context& ctx) {
   if (!ctx.written("output.dir")) s.output.dir = "runs/" + s.name;
 }
 
+// The start of the second document of a YAML stream, if it has one (the other events ignored).
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++count_ == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  int count_ = 0;
+};
+
 Scenario parse_with_context(const std::string& text, Context ctx,
                             const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
-  // Every document of the stream: YAML::Load reads the first and ignores the rest, so that the
-  // keys of a second document (two files concatenated) went unchecked.
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    // YAML::Load reads the first document and ignores the rest, so that the keys of a second
+    // one (two files concatenated) went unchecked: the stream's events say whether there is
+    // one. Not YAML::LoadAll: yaml-cpp 0.7 loops for ever, allocating, on some inputs
+    // (",#\xe7\xff", found by the fuzz target); here the parser runs twice at most.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      second = starts.second;
+    }
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(ctx.source + ":" + std::to_string(e.mark.line + 1) + ":" +
                             std::to_string(e.mark.column + 1),
                         "", "YAML syntax error: " + shown(e.msg));
   }
-  if (documents.size() > 1) {
-    ctx.fail("", documents[1], "a second YAML document (after '---'): a scenario is one document");
-  }
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsDefined() || root.IsNull()) {
     throw ScenarioError(ctx.source, "", "empty scenario (expected a mapping of keys to values)");
   }
   if (!root.IsMap()) ctx.fail("", root, "expected a mapping of keys to values at the top");
+  if (second) {
+    throw ScenarioError(ctx.source + ":" + std::to_string(second->line + 1) + ":" +
+                            std::to_string(second->column + 1),
+                        "", "a second YAML document (after '---'): a scenario is one document");
+  }
   for (const auto& o : overrides) apply_override(root, o, ctx);
   Draft d = parse_stage(root, ctx);
   resolve_stage(d, ctx, read_urdf);

@@ -319,13 +319,44 @@ TEST(ScenarioLoader, ASecondYamlDocumentIsAnError) {
   };
   const auto lines = std::count(paper.begin(), paper.end(), '\n');
   EXPECT_EQ(error(paper + "---\nduration: 5.0\n"),
-            "x.yaml:" + std::to_string(lines + 2) +
+            "x.yaml:" + std::to_string(lines + 1) +  // the '---' line
                 ":1: a second YAML document (after '---'): a scenario is one document");
   EXPECT_EQ(error(paper + "---\nduration: [\n").rfind("x.yaml:", 0), 0u);
   EXPECT_NE(error(paper + "---\nduration: [\n").find("YAML syntax error"), std::string::npos);
   // A document end marker alone is not a second document; the paper's scenario still loads.
   EXPECT_EQ(error(paper + "...\n"), "(no error)");
   EXPECT_EQ(error("---\n" + paper), "(no error)");
+}
+
+// Found by the fuzz target: yaml-cpp 0.7's LoadAll, which the first version of the check above
+// used, never returns on these four bytes (it adds an empty document at each turn, without
+// bound). Run in a child, so that a loop ends the child and fails the test instead of hanging
+// it: SIGALRM after 10 s (a parse takes microseconds) and, outside AddressSanitizer (whose
+// shadow memory needs the address space), at most 2 GB of memory.
+TEST(ScenarioLoader, ATextOnWhichYamlCppLoopsIsRefused) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    alarm(10);
+#ifndef __SANITIZE_ADDRESS__
+    const rlimit two_gb{rlim_t{2} << 30, rlim_t{2} << 30};
+    setrlimit(RLIMIT_AS, &two_gb);
+#endif
+    try {
+      parse_scenario(",#\xe7\xff", "x.yaml");
+    } catch (const ScenarioError& e) {
+      _exit(std::string(e.what()) == "x.yaml: empty scenario (expected a mapping of keys to values)"
+                ? 0
+                : 1);
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(3);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  EXPECT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: another message, 2: another exception, 3: accepted";
 }
 
 // The peak resident memory [kB] of a child process that loads the paper's scenario with
