@@ -6,6 +6,7 @@
 #include "pera/app/scenario_setup.hpp"
 #include "pera/model/bounded_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -222,8 +223,9 @@ class MapReader {
       if (!known) {
         std::string expected;
         for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
-        ctx_.fail(join(path_, shown(key)), kv.first,
-                  "unknown key (expected one of: " + expected + ")");
+        // Located by the key as written (a --set's path is matched as given), shown escaped.
+        throw ScenarioError(ctx_.where(join(path_, key), kv.first), join(path_, shown(key)),
+                            "unknown key (expected one of: " + expected + ")");
       }
     }
   }
@@ -372,7 +374,7 @@ double read_in_range(const YAML::Node& node, const std::string& path, const Cont
   if (!(v >= low && v <= high)) {
     ctx.fail(path, node,
              "must be in [" + format_number(low) + ", " + format_number(high) + "] (not " +
-                 node.Scalar() + ")");
+                 shown(node.Scalar()) + ")");
   }
   return v;
 }
@@ -490,18 +492,18 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
   std::vector<std::string> keys;
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) {
-    if (k.empty()) throw ScenarioError(location, path, "empty key in the path");
+    if (k.empty()) throw ScenarioError(location, shown(path), "empty key in the path");
     keys.push_back(k);
   }
-  if (path.back() == '.') throw ScenarioError(location, path, "empty key in the path");
+  if (path.back() == '.') throw ScenarioError(location, shown(path), "empty key in the path");
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(location, path, "value is not valid YAML: " + e.msg);
+    throw ScenarioError(location, shown(path), "value is not valid YAML: " + shown(e.msg));
   }
   if (!value.IsDefined() || value.IsNull()) {
-    throw ScenarioError(location, path, "expected a value after '='");
+    throw ScenarioError(location, shown(path), "expected a value after '='");
   }
   YAML::Node node = root;
   std::string so_far;
@@ -515,7 +517,7 @@ void apply_override(YAML::Node& root, const Override& o, Context& ctx) {
       // section, a missing key in it) is the override's.
       ctx.overrides.emplace_back(so_far, location);
     } else if (!child.IsMap()) {
-      throw ScenarioError(location, so_far, "is not a mapping, cannot set a key inside it");
+      throw ScenarioError(location, shown(so_far), "is not a mapping, cannot set a key inside it");
     }
     node.reset(child);  // reset, not '=': assignment would overwrite the referenced node
   }
@@ -821,18 +823,27 @@ using DescriptionCache =
     std::vector<std::pair<std::string, std::shared_ptr<const urdf::RobotDescription>>>;
 
 void resolve_model(ModelSpec& spec, const std::string& written, const std::string& key,
-                   const Context& ctx, DescriptionCache& cache) {
+                   const Context& ctx, const UrdfReader& read_urdf, DescriptionCache& cache) {
   if (spec.type != "urdf") return;
+  const std::string not_found = "URDF file '" + shown(written) +
+                                "' not found (looked next to the scenario, in its parent folders "
+                                "and in the working directory)";
+  if (read_urdf) {  // the caller's files (the fuzz target's): nothing is opened here
+    try {
+      spec.description = read_urdf(written, ctx.source);
+    } catch (const urdf::DescriptionError& e) {
+      ctx.fail_at(key, e.what());
+    }
+    if (!spec.description) ctx.fail_at(key, not_found);
+    spec.urdf = spec.description->source();
+    return;
+  }
   spec.urdf = resolve_urdf(written, ctx);
   for (const auto& [path, description] : cache) {
     if (path == spec.urdf) spec.description = description;
   }
   if (spec.description) return;
-  if (!std::filesystem::is_regular_file(spec.urdf)) {
-    ctx.fail_at(key, "URDF file '" + written +
-                         "' not found (looked next to the scenario, in its parent folders and in "
-                         "the working directory)");
-  }
+  if (!std::filesystem::is_regular_file(spec.urdf)) ctx.fail_at(key, not_found);
   try {
     spec.description =
         std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
@@ -842,10 +853,10 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
   cache.emplace_back(spec.urdf, spec.description);
 }
 
-void resolve_stage(Draft& d, const Context& ctx) {
+void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
   DescriptionCache cache;
-  resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, cache);
-  resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, cache);
+  resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, read_urdf, cache);
+  resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, read_urdf, cache);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -926,7 +937,9 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
   }
   // The recording streams to disk: its size, at most, against the budget (the typical size is
   // about 0.7 of that bound; pera check prints both).
-  const ScenarioCost cost = scenario_cost(s, n, snapshots_asked(s));
+  // Without the rows kept for the snapshots (no check here needs them): counting those lists
+  // every snapshot, which must wait for the count check below.
+  const ScenarioCost cost = scenario_cost(s, n, /*keeps_rows=*/false);
   if (!(cost.csv_bytes_at_most <= budget.max_output_bytes)) {
     ctx.fail_at(
         ctx.blame({"duration", "control_period", "output.decimation", "budget.max_output_bytes"},
@@ -1095,23 +1108,62 @@ void validate_stage(Draft& d, const Context& ctx) {
   if (!ctx.written("output.dir")) s.output.dir = "runs/" + s.name;
 }
 
+// The start of the second document of a YAML stream, if it has one (the other events ignored).
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++count_ == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  int count_ = 0;
+};
+
 Scenario parse_with_context(const std::string& text, Context ctx,
-                            const std::vector<Override>& overrides) {
+                            const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
   YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
     root = YAML::Load(text);
+    // YAML::Load reads the first document and ignores the rest, so that the keys of a second
+    // one (two files concatenated) went unchecked: the stream's events say whether there is
+    // one. Not YAML::LoadAll: yaml-cpp 0.7 loops for ever, allocating, on some inputs
+    // (",#\xe7\xff", found by the fuzz target); here the parser runs twice at most.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      second = starts.second;
+    }
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(ctx.source + ":" + std::to_string(e.mark.line + 1) + ":" +
                             std::to_string(e.mark.column + 1),
-                        "", "YAML syntax error: " + e.msg);
+                        "", "YAML syntax error: " + shown(e.msg));
   }
   if (!root.IsDefined() || root.IsNull()) {
     throw ScenarioError(ctx.source, "", "empty scenario (expected a mapping of keys to values)");
   }
   if (!root.IsMap()) ctx.fail("", root, "expected a mapping of keys to values at the top");
+  if (second) {
+    throw ScenarioError(ctx.source + ":" + std::to_string(second->line + 1) + ":" +
+                            std::to_string(second->column + 1),
+                        "", "a second YAML document (after '---'): a scenario is one document");
+  }
   for (const auto& o : overrides) apply_override(root, o, ctx);
   Draft d = parse_stage(root, ctx);
-  resolve_stage(d, ctx);
+  resolve_stage(d, ctx, read_urdf);
   validate_stage(d, ctx);
   YAML::Emitter out;
   out << root;
@@ -1122,8 +1174,8 @@ Scenario parse_with_context(const std::string& text, Context ctx,
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
-                        const std::vector<Override>& overrides) {
-  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides);
+                        const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
+  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides, read_urdf);
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {

@@ -3,13 +3,20 @@
 #include "pera/app/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "test_files.hpp"
 
 namespace pera::app {
 namespace {
@@ -241,8 +248,208 @@ TEST(ScenarioLoader, BaselineControllers) {
             std::string::npos);
 }
 
+// Found by the fuzz target: the path of a URDF that is not found was echoed as written, so that
+// a newline in plant.urdf made the error two lines and a 1 MB path a 1 MB message.
+TEST(ScenarioLoader, AUrdfPathNotFoundIsEchoedEscapedAndCut) {
+  const std::string file = std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
+  const std::string e =
+      load_error(file, {{"plant.urdf=\"no/such\\n\\e[31m" + std::string(1000, 'x') + ".urdf\""}});
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_LT(e.size(), 400u) << e;
+  EXPECT_NE(e.find("plant.urdf: URDF file 'no/such\\x0a\\x1b[31mxxx"), std::string::npos) << e;
+  EXPECT_NE(e.find("xxx...' not found"), std::string::npos) << e;
+}
+
+// Found by the fuzz target: yaml-cpp's syntax errors name the offending character, which was
+// echoed as the input held it (a byte 0xf8 after a backslash: "unknown escape character: \xf8").
+TEST(ScenarioLoader, YamlSyntaxErrorsAreEchoedEscaped) {
+  std::string e;
+  try {
+    parse_scenario("duration: \"\\\xf8\"\n", "x.yaml");
+  } catch (const ScenarioError& error) {
+    e = error.what();
+  }
+  EXPECT_EQ(e.rfind("x.yaml:1:", 0), 0u) << e;  // the column is yaml-cpp's
+  EXPECT_NE(e.find(": YAML syntax error: unknown escape character: \\xf8"), std::string::npos) << e;
+  EXPECT_EQ(load_error(kPaper, {{"duration=\"\\\x01\""}}),
+            "--set duration=\"\\\\\\x01\": duration: value is not valid YAML: unknown escape "
+            "character: \\x01");
+}
+
+// Found by the fuzz target: the errors of a --set that cannot be applied echoed its key path as
+// given, so that a newline or a byte 0xe9 in it went into the one-line message as it was.
+TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
+  EXPECT_EQ(load_error(kPaper, {{"plant.\xe9=[1"}}),
+            "--set plant.\\xe9=[1: plant.\\xe9: value is not valid YAML: end of sequence flow not "
+            "found");
+  EXPECT_EQ(load_error(kPaper, {{"output.\n.=1"}}),
+            "--set output.\\x0a.=1: output.\\x0a.: empty key in the path");
+  EXPECT_EQ(load_error(kPaper, {{"output.\x01="}}),
+            "--set output.\\x01=: output.\\x01: expected a value after '='");
+  EXPECT_EQ(load_error(kPaper, {{"name.\x7f=1"}}),
+            "--set name.\\x7f=1: name: is not a mapping, cannot set a key inside it");
+  // An unknown key such a --set brings is blamed on the --set, not on the file.
+  EXPECT_EQ(load_error(kPaper, {{"output.\x01=1"}}),
+            "--set output.\\x01=1: output.\\x01: unknown key (expected one of: dir, decimation, "
+            "snapshots, figures)");
+}
+
+// A number out of its range was echoed whole: 1000 digits made a 1000-character message.
+TEST(ScenarioLoader, AnOutOfRangeNumberIsEchoedCut) {
+  const std::string e = load_error(
+      kPaper, {{"output.snapshots.camera_3d.azimuth_deg=400." + std::string(1000, '0')}});
+  EXPECT_LT(e.size(), 300u) << e;
+  EXPECT_NE(e.find("output.snapshots.camera_3d.azimuth_deg: must be in [-360, 360] (not 400.000"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("000...)"), std::string::npos) << e;
+}
+
+// Found reviewing the fuzz target's seeds: the keys of a second YAML document were never read (two
+// scenario files concatenated loaded as the first), and a syntax error in it went unseen.
+TEST(ScenarioLoader, ASecondYamlDocumentIsAnError) {
+  const std::string paper = testing::slurp(kPaper);
+  const auto error = [](const std::string& text) {
+    try {
+      parse_scenario(text, "x.yaml");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const auto lines = std::count(paper.begin(), paper.end(), '\n');
+  EXPECT_EQ(error(paper + "---\nduration: 5.0\n"),
+            "x.yaml:" + std::to_string(lines + 1) +  // the '---' line
+                ":1: a second YAML document (after '---'): a scenario is one document");
+  EXPECT_EQ(error(paper + "---\nduration: [\n").rfind("x.yaml:", 0), 0u);
+  EXPECT_NE(error(paper + "---\nduration: [\n").find("YAML syntax error"), std::string::npos);
+  // A document end marker alone is not a second document; the paper's scenario still loads.
+  EXPECT_EQ(error(paper + "...\n"), "(no error)");
+  EXPECT_EQ(error("---\n" + paper), "(no error)");
+}
+
+// Found by the fuzz target: yaml-cpp 0.7's LoadAll, which the first version of the check above
+// used, never returns on these four bytes (it adds an empty document at each turn, without
+// bound). Run in a child, so that a loop ends the child and fails the test instead of hanging
+// it: SIGALRM after 10 s (a parse takes microseconds) and, outside AddressSanitizer (whose
+// shadow memory needs the address space), at most 2 GB of memory.
+TEST(ScenarioLoader, ATextOnWhichYamlCppLoopsIsRefused) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    alarm(10);
+#ifndef __SANITIZE_ADDRESS__
+    const rlimit two_gb{rlim_t{2} << 30, rlim_t{2} << 30};
+    setrlimit(RLIMIT_AS, &two_gb);
+#endif
+    try {
+      parse_scenario(",#\xe7\xff", "x.yaml");
+    } catch (const ScenarioError& e) {
+      _exit(std::string(e.what()) == "x.yaml: empty scenario (expected a mapping of keys to values)"
+                ? 0
+                : 1);
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(3);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  EXPECT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: another message, 2: another exception, 3: accepted";
+}
+
+// The peak resident memory [kB] of a child process that loads the paper's scenario with
+// `overrides`, which must refuse it (a ScenarioError). A child, so that the peak is this load's.
+long peak_kb_of_refused_load(const std::vector<Override>& overrides) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      load_scenario(kPaper, overrides);
+    } catch (const ScenarioError&) {
+      _exit(0);
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(1);
+  }
+  int status = 0;
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0) {
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  return usage.ru_maxrss;
+}
+
+// Found by the fuzz target (a seed timed out): the loader computed the scenario's cost, the rows
+// kept for the snapshots included, before it checked the snapshot count against
+// budget.max_pictures, and counting those rows lists every snapshot. Every 0.1 s over 1e5 s
+// listed 2e6 of them (~300 MB) only to refuse them; every 0.01 s, 3 GB and a minute. Both loads
+// below are refused by the count alone, so their peaks differ by the noise of the allocator, not
+// by a list: 32 MB is a tenth of what the list of the larger one takes.
+TEST(ScenarioLoader, SnapshotsAreCountedBeforeAnyListOfThemIsMade) {
+  const std::vector<Override> few = {
+      {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=100"}};
+  const std::vector<Override> many = {
+      {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=0.1"}};
+  EXPECT_NE(load_error(kPaper, few).find("asks for up to 2004 snapshots"), std::string::npos)
+      << load_error(kPaper, few);
+  EXPECT_NE(load_error(kPaper, many).find("asks for up to 2e+06 snapshots"), std::string::npos)
+      << load_error(kPaper, many);
+  const long few_kb = peak_kb_of_refused_load(few);
+  const long many_kb = peak_kb_of_refused_load(many);
+  EXPECT_LT(many_kb - few_kb, 32 * 1024) << few_kb << " kB vs " << many_kb << " kB";
+}
+
 TEST(ScenarioLoader, MissingFileIsAnError) {
   EXPECT_EQ(load_error("no/such/file.yaml"), "no/such/file.yaml: cannot open the scenario file");
+}
+
+// The resolve stage's hook (what the fuzz target uses so that no fuzzed path is opened): given a
+// UrdfReader, the loader asks it for every URDF, with the path as written and the scenario's name,
+// and opens nothing itself; nullptr is the usual "not found", a DescriptionError the key's error.
+TEST(ScenarioLoader, AUrdfReaderIsAskedForEveryUrdfAndNothingIsOpened) {
+  const std::string text =
+      testing::slurp(std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml");
+  const auto pera = std::make_shared<const urdf::RobotDescription>(
+      urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
+  std::vector<std::pair<std::string, std::string>> asked;
+  const UrdfReader give_pera = [&](const std::string& written, const std::string& source) {
+    asked.emplace_back(written, source);
+    return pera;
+  };
+  // A source name under which the default lookup would find no URDF next to the scenario: the
+  // reader is the only way the description gets in.
+  const Scenario s = parse_scenario(text, "/no/such/folder/x.yaml", {}, give_pera);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"},
+      {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"}};
+  EXPECT_EQ(asked, expected);
+  EXPECT_EQ(s.plant.model.description, pera);
+  EXPECT_EQ(s.controller.model.description, pera);
+  EXPECT_EQ(s.plant.model.urdf, pera->source());
+
+  const UrdfReader none = [](const std::string&, const std::string&) {
+    return std::shared_ptr<const urdf::RobotDescription>();
+  };
+  try {
+    parse_scenario(text, "x.yaml", {}, none);
+    ADD_FAILURE() << "a URDF the reader does not have was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "x.yaml:11:9: plant.urdf: URDF file 'assets/pera/pera.urdf' not found (looked next "
+              "to the scenario, in its parent folders and in the working directory)");
+  }
+  const UrdfReader broken =
+      [](const std::string&, const std::string&) -> std::shared_ptr<const urdf::RobotDescription> {
+    throw urdf::DescriptionError("robot.urdf: cannot parse the URDF");
+  };
+  try {
+    parse_scenario(text, "x.yaml", {}, broken);
+    ADD_FAILURE() << "a URDF the reader cannot read was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.yaml:11:9: plant.urdf: robot.urdf: cannot parse the URDF");
+  }
 }
 
 }  // namespace
