@@ -91,13 +91,18 @@ void check_consistent(const Scenario& s) {
   sized(s.q_dot0, "q_dot0");
   sized(s.torque_limits, "torque_limits");
   sized(s.controller.x_c0, "controller.x_c0");
-  sized(s.controller.gains.k_c, "controller.K_c");
-  sized(s.controller.gains.r_c, "controller.R_c");
-  if (s.controller.gains.shaping == pera::control::PotentialShaping::kSaturated) {
-    sized(s.controller.gains.alpha, "controller.alpha");
-    sized(s.controller.gains.beta, "controller.beta");
+  if (s.controller.is_baseline()) {
+    sized(s.controller.baseline.k_p, "controller.K_p");
+    sized(s.controller.baseline.k_d, "controller.K_d");
   } else {
-    sized(s.controller.gains.k_i, "controller.K_I");
+    sized(s.controller.gains.k_c, "controller.K_c");
+    sized(s.controller.gains.r_c, "controller.R_c");
+    if (s.controller.gains.shaping == pera::control::PotentialShaping::kSaturated) {
+      sized(s.controller.gains.alpha, "controller.alpha");
+      sized(s.controller.gains.beta, "controller.beta");
+    } else {
+      sized(s.controller.gains.k_i, "controller.K_I");
+    }
   }
   if (!(s.periods() >= 1 && static_cast<double>(s.periods()) <= s.budget.max_ticks)) {
     finding("an accepted scenario has a tick count out of range", s.resolved_yaml);
