@@ -32,6 +32,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(assimp REQUIRED CONFIG)
 
 add_library(pera_urdf
+  urdf/src/mass_changes.cpp
   urdf/src/robot_description.cpp
   urdf/src/urdf_robot_model.cpp
 )

@@ -626,6 +626,21 @@ plant::SensorOptions read_sensors(const YAML::Node& node, const Context& ctx) {
   return o;
 }
 
+urdf::Payload read_payload(const YAML::Node& node, const Context& ctx) {
+  MapReader r(node, "plant.payload", ctx);
+  urdf::Payload p;
+  p.mass = read_positive(r.at("mass"), r.path("mass"), ctx);
+  if (r.has("link")) {
+    const YAML::Node l = node["link"];
+    ctx.record(r.path("link"), l);
+    if (!l.IsScalar() || l.Scalar().empty()) ctx.fail(r.path("link"), l, "expected a link name");
+    p.link = l.Scalar();
+  }
+  if (r.has("position")) p.position = read_point(node["position"], r.path("position"), ctx);
+  r.finish();
+  return p;
+}
+
 void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
   PlantSpec& spec = d.s.plant;
   MapReader p(node, "plant", ctx);
@@ -661,6 +676,11 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
     d.plant_joint_limits_written = true;
   }
   if (p.has("sensors")) spec.sensors = read_sensors(p.node()["sensors"], ctx);
+  if (p.has("mass_scale")) {
+    spec.masses.mass_scale =
+        read_numbers(p.node()["mass_scale"], "plant.mass_scale", ctx, Sign::kPositive);
+  }
+  if (p.has("payload")) spec.masses.payload = read_payload(p.node()["payload"], ctx);
   p.finish();
 }
 
@@ -983,6 +1003,7 @@ void validate_sizes(const Scenario& s, const Context& ctx, int n) {
       {"plant.friction.viscous", &s.plant.friction.viscous},
       {"plant.friction.coulomb", &s.plant.friction.coulomb},
       {"plant.sensors.noise_std", &s.plant.sensors.noise_std},
+      {"plant.mass_scale", &s.plant.masses.mass_scale},
       {"controller.alpha", &g.alpha},
       {"controller.beta", &g.beta},
       {"controller.K_I", &g.k_i},
@@ -1093,6 +1114,35 @@ void validate_torque_limits(Scenario& s, const Context& ctx, int n) {
   }
 }
 
+// The plant's masses changed (sizes were checked with the other vectors): the plant gets its own
+// copy of the description, the controller's model keeps the file's even when both name one URDF.
+void apply_mass_changes(Scenario& s, const Context& ctx) {
+  const urdf::MassChanges& changes = s.plant.masses;
+  if (changes.empty()) return;
+  ModelSpec& robot = s.plant.model;
+  const char* key = changes.payload ? "plant.payload" : "plant.mass_scale";
+  if (robot.type != "urdf") {
+    ctx.fail_at(key,
+                "needs a URDF plant (the paper's analytic model's masses are plant.parameters)");
+  }
+  if (changes.payload && !changes.payload->link.empty() &&
+      robot.description->link_index(changes.payload->link) < 0) {
+    std::string links;
+    for (const urdf::Link& l : robot.description->links()) {
+      if (!links.empty()) links += ", ";
+      links += l.name;
+    }
+    ctx.fail_at("plant.payload.link", "no link '" + shown(changes.payload->link) +
+                                          "' in the plant's URDF (its links: " + links + ")");
+  }
+  try {
+    robot.description = std::make_shared<const urdf::RobotDescription>(
+        urdf::with_mass_changes(*robot.description, changes));
+  } catch (const urdf::DescriptionError& e) {
+    ctx.fail_at(changes.payload ? "plant.payload.link" : "plant.mass_scale", e.what());
+  }
+}
+
 void validate_stage(Draft& d, const Context& ctx) {
   Scenario& s = d.s;
   const int n = model_dof(s.plant.model);
@@ -1101,6 +1151,7 @@ void validate_stage(Draft& d, const Context& ctx) {
   validate_trajectory(s, ctx, n);
   validate_initial_state(d, ctx, n);
   validate_torque_limits(s, ctx, n);
+  apply_mass_changes(s, ctx);
   if (s.plant.model.type != "urdf" && s.plant.joint_limits && d.plant_joint_limits_written) {
     ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
   }
@@ -1229,6 +1280,11 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"plant.sensors.noise_std", ""},
         {"plant.sensors.seed", std::to_string(p.sensors.seed)},
         {"plant.sensors.delay_ticks", std::to_string(p.sensors.delay_ticks)},
+        {"plant.mass_scale", ""},
+        {"plant.payload", ""},
+        {"plant.payload.mass", ""},
+        {"plant.payload.link", ""},
+        {"plant.payload.position", "[0, 0, 0]"},
         {"initial_state", ""},
         {"initial_state.q", ""},
         {"initial_state.q_offset_from_desired", ""},

@@ -248,6 +248,53 @@ TEST(ScenarioLoader, BaselineControllers) {
             std::string::npos);
 }
 
+// Plant variations change the plant's robot only: the controller keeps the file's masses (it is
+// the robustness question), even when both sections name one URDF.
+TEST(ScenarioLoader, MassChangesReachThePlantOnly) {
+  const std::string bullet = std::string(PERA_SOURCE_DIR) + "/configs/bullet_experiment.yaml";
+  const Scenario s = load_scenario(bullet, {{"plant.payload={mass: 0.5, position: [0, 0, 0.01]}"},
+                                            {"plant.mass_scale=[1, 1, 2]"}});
+  const auto plant_bodies = s.plant.model.description->chain_bodies();
+  const Scenario nominal = load_scenario(bullet);
+  const auto file_bodies = nominal.plant.model.description->chain_bodies();
+  EXPECT_DOUBLE_EQ(plant_bodies[2].inertial.mass, 2.0 * file_bodies[2].inertial.mass + 0.5);
+  EXPECT_DOUBLE_EQ(plant_bodies[1].inertial.mass, file_bodies[1].inertial.mass);
+  EXPECT_EQ(s.plant.masses.payload->link, "");  // the default: the tip link
+  const std::string urdf_controller =
+      std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
+  const Scenario u = load_scenario(urdf_controller, {{"plant.payload.mass=0.5"}});
+  EXPECT_DOUBLE_EQ(u.controller.model.description->chain_bodies()[2].inertial.mass,
+                   file_bodies[2].inertial.mass);
+  EXPECT_DOUBLE_EQ(u.plant.model.description->chain_bodies()[2].inertial.mass,
+                   file_bodies[2].inertial.mass + 0.5);
+}
+
+TEST(ScenarioLoader, BadMassChangesNameTheKey) {
+  const std::string bullet = std::string(PERA_SOURCE_DIR) + "/configs/bullet_experiment.yaml";
+  EXPECT_NE(load_error(bullet, {{"plant.payload={mass: 1, link: gripper}"}})
+                .find("plant.payload.link: no link 'gripper' in the plant's URDF (its links: "
+                      "base_link, shoulder_housing, upper_arm, forearm, tool0)"),
+            std::string::npos);
+  EXPECT_NE(load_error(bullet, {{"plant.payload={mass: 1, link: base_link}"}})
+                .find("plant.payload.link: "),
+            std::string::npos);
+  EXPECT_NE(load_error(bullet, {{"plant.payload={link: tool0}"}})
+                .find("plant.payload.mass: missing (required)"),
+            std::string::npos);
+  EXPECT_NE(load_error(bullet, {{"plant.payload={mass: 1, position: [0, 0]}"}})
+                .find("plant.payload.position: "),
+            std::string::npos);
+  EXPECT_NE(load_error(bullet, {{"plant.mass_scale=[1, 1]"}})
+                .find("plant.mass_scale: expected a list of 3 numbers (one per joint), got 2"),
+            std::string::npos);
+  EXPECT_NE(load_error(bullet, {{"plant.mass_scale=[1, 0, 1]"}})
+                .find("plant.mass_scale[1]: must be positive"),
+            std::string::npos);
+  EXPECT_NE(load_error(kPaper, {{"plant.payload.mass=1"}})
+                .find("plant.payload: needs a URDF plant (the paper's analytic model's masses are "
+                      "plant.parameters)"),
+            std::string::npos);
+}
 // Found by the fuzz target: the path of a URDF that is not found was echoed as written, so that
 // a newline in plant.urdf made the error two lines and a 1 MB path a 1 MB message.
 TEST(ScenarioLoader, AUrdfPathNotFoundIsEchoedEscapedAndCut) {

@@ -16,6 +16,7 @@
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/render/picture_settings.hpp"
+#include "pera/urdf/mass_changes.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::app {
@@ -46,6 +47,9 @@ struct PlantSpec {
   plant::SensorOptions sensors;   ///< encoder effects on the measured angles; off by default
   /// URDF plants: enforce the URDF's joint position limits (a stiff, damped stop)
   bool joint_limits = true;
+  /// URDF plants: link masses scaled and a payload; the controller's model keeps the file's.
+  /// Applied to model.description by the loader.
+  urdf::MassChanges masses;
 };
 
 struct TrajectorySpec {

@@ -94,6 +94,8 @@ struct ChainBody {
   std::vector<int> links;  ///< indices into links(), the joint's child link first
 };
 
+struct MassChanges;  // mass_changes.hpp
+
 class RobotDescription {
  public:
   /// Parses the URDF (mesh paths relative to the URDF file; the files must exist, their
@@ -134,6 +136,8 @@ class RobotDescription {
 
  private:
   friend RobotDescription load_meshes(RobotDescription description);
+  friend RobotDescription with_mass_changes(RobotDescription description,
+                                            const MassChanges& changes);
   /// One field of every moving joint, in q order.
   Vector moving_joint_values(double Joint::*field) const;
 
