@@ -4,11 +4,13 @@ add_library(pera_controller
   src/approach_trajectory.cpp
   src/circle_trajectory.cpp
   src/gravity_torque_bound.cpp
+  src/joint_loop_stability.cpp
   src/joint_region.cpp
   src/lyapunov.cpp
   src/baseline_controllers.cpp
   src/passivity_controller.cpp
   src/port_hamiltonian.cpp
+  src/starting_gains.cpp
   src/torque_certificate.cpp
   src/trajectory_tube.cpp
 )

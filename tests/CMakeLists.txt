@@ -23,6 +23,7 @@ endfunction()
 
 pera_test(controller_tests
   controller/baseline_controllers_test.cpp
+  controller/joint_loop_stability_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
   controller/torque_certificate_test.cpp
@@ -57,6 +58,7 @@ pera_test(app_tests
   app/readme_keys_test.cpp
   app/scenario_cost_test.cpp
   app/scenario_loader_test.cpp
+  app/starting_gains_scenario_test.cpp
   app/sweep_test.cpp
   app/tune_test.cpp
   app/trajectory_csv_test.cpp

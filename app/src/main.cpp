@@ -11,6 +11,7 @@
 
 #include "pera/app/certificate_report.hpp"
 #include "pera/app/check_report.hpp"
+#include "pera/app/gain_check.hpp"
 #include "pera/app/picture_rows.hpp"
 #include "pera/app/render_command.hpp"
 #include "pera/app/run_folder.hpp"
@@ -210,6 +211,9 @@ int check_command(const pera::app::Scenario& scenario) {
     return kBadInput;
   }
   std::cout << pera::app::check_report(scenario);
+  const pera::app::GainCheck gains = pera::app::gain_check(scenario, /*with_certificate=*/true);
+  for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
+  for (const std::string& w : gains.warnings) std::cerr << "pera: warning: " << w << "\n";
   return kOk;
 }
 

@@ -708,10 +708,28 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
     c.finish();
     return;
   }
+  // gains: auto fills in what the file does not give (controller/starting_gains.hpp).
+  if (type != "saturated") {
+    c.forbid("gains", "'auto' designs the saturated law's gains (controller type 'saturated')");
+    c.forbid("bandwidth", "belongs to controller.gains: auto");
+  } else if (c.has("gains")) {
+    read_word(c.node()["gains"], "controller.gains", ctx, {"auto"});
+    spec.auto_gains = true;
+    if (c.has("bandwidth")) {
+      spec.bandwidth = read_positive(c.node()["bandwidth"], "controller.bandwidth", ctx);
+    }
+  } else {
+    c.forbid("bandwidth", "belongs to controller.gains: auto");
+  }
+  auto gain = [&](const char* key) {
+    const std::string path = std::string("controller.") + key;
+    if (spec.auto_gains && !c.has(key)) return Vector();
+    return read_numbers(c.at(key), path, ctx, Sign::kPositive);
+  };
   if (type == "saturated") {
     g.shaping = control::PotentialShaping::kSaturated;
-    g.alpha = read_numbers(c.at("alpha"), "controller.alpha", ctx, Sign::kPositive);
-    g.beta = read_numbers(c.at("beta"), "controller.beta", ctx, Sign::kPositive);
+    g.alpha = gain("alpha");
+    g.beta = gain("beta");
     c.forbid("K_I", "belongs to controller type 'unsaturated' (Proposition 1)");
   } else {
     g.shaping = control::PotentialShaping::kLinear;
@@ -719,8 +737,8 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
     c.forbid("alpha", "belongs to controller type 'saturated' (Proposition 3)");
     c.forbid("beta", "belongs to controller type 'saturated' (Proposition 3)");
   }
-  g.k_c = read_numbers(c.at("K_c"), "controller.K_c", ctx, Sign::kPositive);
-  g.r_c = read_numbers(c.at("R_c"), "controller.R_c", ctx, Sign::kPositive);
+  g.k_c = gain("K_c");
+  g.r_c = gain("R_c");
   if (c.has("x_c0")) spec.x_c0 = read_numbers(c.node()["x_c0"], "controller.x_c0", ctx);
   for (const char* k : {"K_p", "K_d", "velocity_cutoff"}) {
     c.forbid(k, "belongs to the baselines (pd_gravity, pd_gravity_filtered, computed_torque)");
@@ -1143,6 +1161,32 @@ void apply_mass_changes(Scenario& s, const Context& ctx) {
   }
 }
 
+// gains: auto: the design from the controller's model along the trajectory (approach included),
+// the limits and the period; the gains the file gives stay. beta keeps the design's stiffness
+// alpha beta when alpha is given.
+void apply_starting_gains(Scenario& s, const Context& ctx) {
+  ControllerSpec& c = s.controller;
+  if (!c.auto_gains) return;
+  control::StartingGainsRequest r;
+  r.torque_limits = s.torque_limits;
+  r.period = s.control_period;
+  r.duration = s.duration;
+  r.bandwidth = c.bandwidth;
+  try {
+    c.starting_gains = control::starting_gains(*make_robot_model(c.model), *make_trajectory(s), r);
+  } catch (const std::exception& e) {
+    ctx.fail_at("controller.gains", e.what());
+  }
+  const control::PassivityGains& design = c.starting_gains->gains;
+  control::PassivityGains& g = c.gains;
+  if (g.alpha.size() == 0) g.alpha = design.alpha;
+  if (g.beta.size() == 0) {
+    g.beta = design.alpha.cwiseProduct(design.beta).cwiseQuotient(g.alpha);
+  }
+  if (g.k_c.size() == 0) g.k_c = design.k_c;
+  if (g.r_c.size() == 0) g.r_c = design.r_c;
+}
+
 void validate_stage(Draft& d, const Context& ctx) {
   Scenario& s = d.s;
   const int n = model_dof(s.plant.model);
@@ -1151,6 +1195,7 @@ void validate_stage(Draft& d, const Context& ctx) {
   validate_trajectory(s, ctx, n);
   validate_initial_state(d, ctx, n);
   validate_torque_limits(s, ctx, n);
+  apply_starting_gains(s, ctx);
   apply_mass_changes(s, ctx);
   if (s.plant.model.type != "urdf" && s.plant.joint_limits && d.plant_joint_limits_written) {
     ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
@@ -1305,6 +1350,8 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"controller.K_I", ""},
         {"controller.K_c", ""},
         {"controller.R_c", ""},
+        {"controller.gains", ""},
+        {"controller.bandwidth", ""},
         {"controller.x_c0", ""},
         {"controller.K_p", ""},
         {"controller.K_d", ""},

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <thread>
 
 #include "pera/app/atomic_file.hpp"
@@ -19,6 +20,7 @@
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
+#include "pera/app/scenario_setup.hpp"
 #include "pera/app/sweep.hpp"
 #include "pera/app/yaml_location.hpp"
 #include "pera/model/bounded_file.hpp"
@@ -345,6 +347,54 @@ TuneSpec load_tune(const std::string& path) {
   return spec;
 }
 
+namespace {
+
+// The second start: the saturated law's designed gains (controller/starting_gains.hpp) for the
+// free ones, the base's stiffness alpha beta kept by the design's where alpha is not free. None
+// for another law, a design that fails, or no free gain the design has.
+std::optional<std::vector<double>> design_start(const Scenario& base, const TuneSpec& spec,
+                                                const std::vector<double>& x0,
+                                                const std::vector<double>& lo,
+                                                const std::vector<double>& hi) {
+  if (base.controller.type != "saturated") return std::nullopt;
+  control::StartingGains design;
+  try {
+    control::StartingGainsRequest r;
+    r.torque_limits = base.torque_limits;
+    r.period = base.control_period;
+    r.duration = base.duration;
+    r.bandwidth = base.controller.bandwidth;
+    design = control::starting_gains(*make_robot_model(base.controller.model),
+                                     *make_trajectory(base), r);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const control::PassivityGains& d = design.gains;
+  bool alpha_free = false;
+  for (const TuneFree& f : spec.free) alpha_free |= f.key == "controller.alpha";
+  const Vector alpha = alpha_free ? d.alpha : base.controller.gains.alpha;
+  const Vector beta = d.alpha.cwiseProduct(d.beta).cwiseQuotient(alpha);
+  std::vector<double> x = x0;
+  bool any = false;
+  std::size_t at = 0;
+  for (const TuneFree& f : spec.free) {
+    const Vector* v = f.key == "controller.alpha"  ? &d.alpha
+                      : f.key == "controller.beta" ? &beta
+                      : f.key == "controller.K_c"  ? &d.k_c
+                      : f.key == "controller.R_c"  ? &d.r_c
+                                                   : nullptr;
+    for (std::size_t i = 0; i < f.min.size(); ++i, ++at) {
+      if (v == nullptr || static_cast<Eigen::Index>(i) >= v->size()) continue;
+      x[at] = std::clamp(std::log((*v)(static_cast<Eigen::Index>(i))), lo[at], hi[at]);
+      any = true;
+    }
+  }
+  if (!any) return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
 TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
   TuneOutcome outcome;
   const Scenario base = load_scenario(spec.base);
@@ -379,12 +429,15 @@ TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
   }
   const unsigned dim = static_cast<unsigned>(x0.size());
   const int starts = static_cast<int>(std::clamp(spec.budget / 40, 1L, 4L));
+  const std::optional<std::vector<double>> designed = design_start(base, spec, x0, lo, hi);
   std::vector<TuneEvaluation> cache;
   Callback cb{&p, &cache};
   for (int s = 0; s < starts && static_cast<long>(outcome.history.size()) < spec.budget; ++s) {
     p.start = s;
     std::vector<double> x = x0;
-    if (s > 0) {
+    if (s == 1 && designed) {
+      x = *designed;
+    } else if (s > 0) {
       for (unsigned i = 0; i < dim; ++i) {
         const std::uint64_t h = splitmix64(splitmix64(spec.seed + static_cast<unsigned>(s)) ^ i);
         const double u = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;

@@ -100,7 +100,8 @@ TEST(ScenarioLoader, BadOverridesNameTheKeyPath) {
   EXPECT_EQ(
       load_error(kPaper, {{"controller.alphx=1"}}),
       "--set controller.alphx=1: controller.alphx: unknown key (expected one of: type, "
-      "model, urdf, parameters, alpha, beta, K_I, K_c, R_c, x_c0, K_p, K_d, velocity_cutoff)");
+      "model, urdf, parameters, gains, bandwidth, alpha, beta, K_I, K_c, R_c, x_c0, K_p, K_d, "
+      "velocity_cutoff)");
   EXPECT_EQ(load_error(kPaper, {{"control_period=-1"}}),
             "--set control_period=-1: control_period: must be positive (not -1)");
   EXPECT_EQ(load_error(kPaper, {{"duration"}}), "--set duration: expected key.path=value");

@@ -10,6 +10,7 @@
 
 #include "pera/controller/baseline_controllers.hpp"
 #include "pera/controller/passivity_controller.hpp"
+#include "pera/controller/starting_gains.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/types.hpp"
 #include "pera/plant/bullet_plant.hpp"
@@ -69,6 +70,11 @@ struct ControllerSpec {
   control::PassivityGains gains;  ///< the paper's laws
   Vector x_c0;
   control::PdGains baseline;  ///< the baselines: K_p, K_d, velocity_cutoff
+  /// `gains: auto` (saturated law): the gains the file does not give come from
+  /// control::starting_gains at `bandwidth` (0: its default); the design is kept here.
+  bool auto_gains = false;
+  double bandwidth = 0.0;  ///< [rad/s]
+  std::optional<control::StartingGains> starting_gains;
 
   bool is_baseline() const {
     return type == "pd_gravity" || type == "pd_gravity_filtered" || type == "computed_torque";

@@ -1,0 +1,27 @@
+// What `pera check` says of a scenario's gains: each joint's sampled, linearised loop
+// (control/joint_loop_stability.hpp) where M_ii is smallest and largest along the trajectory,
+// the design when the gains are `auto`, and warnings: a loop unstable at the control period, a
+// torque certificate that holds only close to the trajectory.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pera/app/scenario.hpp"
+
+namespace pera::app {
+
+struct GainCheck {
+  std::vector<std::string> lines;     ///< what the report prints, without indentation
+  std::vector<std::string> warnings;  ///< one line each, without "warning: "
+};
+
+/// The torque certificate is looked at only when `with_certificate` (a fraction of a second to a
+/// second: its radii). Never throws: what cannot be computed is said in a line.
+GainCheck gain_check(const Scenario& scenario, bool with_certificate);
+
+/// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
+/// holds runs to, so that a run that meets it stays where the limits are proven.
+inline constexpr double kCertificateWarningRadius = 0.05;
+
+}  // namespace pera::app
