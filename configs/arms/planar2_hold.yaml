@@ -1,0 +1,24 @@
+# The bench's 2-joint arm in a vertical plane (assets/arms/planar2.urdf, made by tools/make_arm_urdf.py) on Bullet, blending
+# from rest onto a fixed pose and holding it, with the URDF's model in the controller and
+# designed gains (controller.gains: auto): nothing here was tuned for this arm.
+name: planar2_hold
+duration: 5.0             # s
+control_period: 1.0e-3    # s
+plant:
+  type: bullet
+  urdf: assets/arms/planar2.urdf
+initial_state:
+  q: [0.0, 0.0]
+trajectory:
+  type: hold
+  q: [0.8, -0.6]
+  approach_duration: 2.0  # s: quintic blend from rest
+controller:
+  type: saturated
+  model: urdf
+  urdf: assets/arms/planar2.urdf
+  gains: auto
+metrics:
+  settle_time: 3.0        # s
+output:
+  dir: runs/planar2_hold

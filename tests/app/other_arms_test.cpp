@@ -1,0 +1,41 @@
+// The bench's other arms (assets/arms, made by tools/make_arm_urdf.py): a 2-joint planar arm
+// and a 6-joint arm load as URDF robots, and designed gains (controller.gains: auto) bring each
+// from rest onto a pose on Bullet and hold it with no clamped tick. Nothing was tuned for them.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "pera/app/gain_check.hpp"
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/urdf/mass_changes.hpp"
+
+namespace pera::app {
+namespace {
+
+const std::string kArms = std::string(PERA_SOURCE_DIR) + "/configs/arms/";
+
+// Max |error| after 3 s (1 s after the blend ends) measured 7.3e-14 rad (planar2) and 7.5e-11
+// rad (arm6, whose waist is the slowest loop: 0.997 a tick where M_11 is smallest). The bound,
+// 1e-8 rad, is more than 100x both: a design that lost its damping or a model that disagrees
+// with the plant leaves errors orders of magnitude larger, while 0.05 rad would not notice.
+void expect_holds(const std::string& config, int dof) {
+  const Scenario s = load_scenario(kArms + config);
+  ASSERT_EQ(s.dof(), dof);
+  EXPECT_EQ(urdf::tip_link(*s.plant.model.description), "tool0");
+  EXPECT_TRUE(gain_check(s, false).warnings.empty());
+  const Result r = run_scenario(s);
+  ASSERT_TRUE(r.status.completed) << r.status.message;
+  for (int i = 0; i < dof; ++i) {
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-8) << config << " joint " << i + 1;
+    EXPECT_EQ(r.metrics.clamp_count[static_cast<std::size_t>(i)], 0)
+        << config << " joint " << i + 1;
+  }
+}
+
+TEST(OtherArms, PlanarTwoJointArmHoldsAPose) { expect_holds("planar2_hold.yaml", 2); }
+
+TEST(OtherArms, SixJointArmHoldsAPose) { expect_holds("arm6_hold.yaml", 6); }
+
+}  // namespace
+}  // namespace pera::app
