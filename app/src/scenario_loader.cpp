@@ -453,6 +453,12 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
     CameraSideSpec& cam = spec.camera_side;
     if (c.has("target")) cam.target = read_point(c.node()["target"], c.path("target"), ctx);
     if (c.has("height")) cam.height = read_positive(c.node()["height"], c.path("height"), ctx);
+    if (c.has("direction")) {
+      cam.direction = read_point(c.node()["direction"], c.path("direction"), ctx);
+      if (!(cam.direction->norm() > 0.0)) {
+        ctx.fail(c.path("direction"), c.node()["direction"], "must not be the zero vector");
+      }
+    }
     c.finish();
   }
   m.finish();

@@ -277,6 +277,18 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
   }
 }
 
+// camera_side.direction replaces the fitted normal: the eye sits along it from the target, so
+// the view looks along its opposite (here down the y axis, across the circle's plane).
+TEST_F(RunPictureTest, SideViewDirectionIsTheGivenOne) {
+  const app::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
+  RunPicture picture(*robot_, table, kW, kH);
+  app::SnapshotSpec spec;
+  spec.camera_side.direction = Eigen::Vector3d(0.0, 2.0, 0.0);
+  const Camera side = picture.camera("side", spec);
+  EXPECT_LT(side.forward().y(), -1.0 + 1e-12);
+  EXPECT_GT((side.eye - side.target).y(), 0.0);
+}
+
 TEST_F(RunPictureTest, SideViewPlaneIgnoresTheApproachPhase) {
   // Desired path hanging straight down (q_d = 0, the tip at (0, 0, -0.8), off the circle's
   // plane) for the first 3 s, as during an approach, then the circle.

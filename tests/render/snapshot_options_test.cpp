@@ -76,6 +76,9 @@ TEST(SnapshotOptions, CameraKeysAreRead) {
   EXPECT_FALSE(s.output.snapshots.camera_3d.fov_deg != 35.0);
   EXPECT_EQ(*s.output.snapshots.camera_side.height, 1.2);
   EXPECT_FALSE(s.output.snapshots.camera_side.target.has_value());
+  EXPECT_FALSE(s.output.snapshots.camera_side.direction.has_value());
+  const app::Scenario d = parse({"output.snapshots.camera_side.direction=[0, -1, 0]"});
+  EXPECT_EQ(*d.output.snapshots.camera_side.direction, Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(s.output.snapshots.width, 640);
   EXPECT_FALSE(s.output.figures);
 }
@@ -96,6 +99,9 @@ TEST(SnapshotOptions, InvalidKeysNameThePath) {
   EXPECT_NE(error_of({"output.snapshots.final=yes"}).find("expected true or false"),
             std::string::npos);
   EXPECT_NE(error_of({"output.snapshots.camera_3d.elevation_deg=90"}).find("must be in [-85, 85]"),
+            std::string::npos);
+  EXPECT_NE(error_of({"output.snapshots.camera_side.direction=[0, 0, 0]"})
+                .find("output.snapshots.camera_side.direction: must not be the zero vector"),
             std::string::npos);
   EXPECT_NE(error_of({"output.snapshots.camera_side.distance=3"}).find("unknown key"),
             std::string::npos);

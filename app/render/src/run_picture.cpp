@@ -96,6 +96,10 @@ RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedT
 Camera RunPicture::camera(const std::string& view, const SnapshotSpec& spec) const {
   if (view == "3d") return frame_3d_view(spec.camera_3d, content_, spec.width, spec.height);
   if (view == "side") {
+    if (spec.camera_side.direction) {
+      return frame_side_view(spec.camera_side, *spec.camera_side.direction, content_, spec.width,
+                             spec.height);
+    }
     // The circle of the paper lies close to a plane x = const; its fitted normal is the side
     // view's direction (x when the desired path is a single point, a hold trajectory).
     std::vector<Eigen::Vector3d> on_path;

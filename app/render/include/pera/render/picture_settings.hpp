@@ -23,6 +23,9 @@ struct Camera3dSpec {
 struct CameraSideSpec {
   std::optional<Eigen::Vector3d> target;  ///< centre of the picture [m]
   std::optional<double> height;           ///< visible height [m]
+  /// From the target towards the eye (any length but 0): the view looks along its opposite.
+  /// Unset: the normal of the plane fitted to the desired path, from the path's side.
+  std::optional<Eigen::Vector3d> direction;
 };
 
 /// Pictures of the run: at given times, every `every` seconds, and/or at the end with the whole
