@@ -1,8 +1,9 @@
 # Tuning the paper's experiment: beta, K_c and R_c of the saturated law on the Bullet PERA
 # (configs/bullet_experiment.yaml: friction, 16-bit encoders, the paper's model in the
 # controller), alpha kept (it sets the torque bound). The objective is the worst case of the
-# max abs error after 10 s over the nominal run and three variations of the real robot: half and
-# double the viscous friction, and a tick of sensor delay. Hard constraints: no clamped tick, the
+# max abs error after 10 s over the nominal run and four variations of the real robot: half and
+# double the viscous friction, a tick of sensor delay, and a 0.2 kg payload at the tool frame
+# that the controller's model does not know. Hard constraints: no clamped tick, the
 # torque certificate holding in every run, no failed run.
 #   pera tune configs/studies/tune_experiment.yaml --out runs/tune_experiment
 base: ../bullet_experiment.yaml
@@ -15,5 +16,6 @@ variations:
   - {plant.friction.viscous: [0.05, 0.05, 0.05]}
   - {plant.friction.viscous: [0.2, 0.2, 0.2]}
   - {plant.sensors.delay_ticks: 1}
+  - {plant.payload.mass: 0.2}
 budget: 160
 seed: 1
