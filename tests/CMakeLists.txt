@@ -31,6 +31,7 @@ pera_test(controller_tests
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/mass_changes_test.cpp
+  model/rigid_chain_inverse_dynamics_test.cpp
   model/robot_description_test.cpp
   model/urdf_robot_model_test.cpp
 )

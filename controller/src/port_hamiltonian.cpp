@@ -85,8 +85,10 @@ Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum) {
   return a.transpose() - a;
 }
 
-std::optional<Vector> try_feedforward_torque(const model::RobotModel& model, const Vector& q_d,
-                                             const Vector& q_d_dot, const Vector& q_d_ddot) {
+std::optional<Vector> try_port_hamiltonian_feedforward_torque(const model::RobotModel& model,
+                                                              const Vector& q_d,
+                                                              const Vector& q_d_dot,
+                                                              const Vector& q_d_ddot) {
   PsiDerivatives d;
   if (!try_psi_derivatives(model, q_d, d)) return std::nullopt;
   const Eigen::Index n = q_d.size();
@@ -101,11 +103,25 @@ std::optional<Vector> try_feedforward_torque(const model::RobotModel& model, con
   return Vector(d.psi_inverse.transpose() * (momentum_dot - j * momentum));
 }
 
-Vector feedforward_torque(const model::RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
-                          const Vector& q_d_ddot) {
-  std::optional<Vector> u = try_feedforward_torque(model, q_d, q_d_dot, q_d_ddot);
+Vector port_hamiltonian_feedforward_torque(const model::RobotModel& model, const Vector& q_d,
+                                           const Vector& q_d_dot, const Vector& q_d_ddot) {
+  std::optional<Vector> u = try_port_hamiltonian_feedforward_torque(model, q_d, q_d_dot, q_d_ddot);
   if (!u) throw std::domain_error("matrix is not positive definite");
   return *u;
+}
+
+std::optional<Vector> try_feedforward_torque(const model::RobotModel& model, const Vector& q_d,
+                                             const Vector& q_d_dot, const Vector& q_d_ddot) {
+  Vector u;
+  if (model.fast_inverse_dynamics(q_d, q_d_dot, q_d_ddot, model::WithGravity::kNo, u)) return u;
+  return try_port_hamiltonian_feedforward_torque(model, q_d, q_d_dot, q_d_ddot);
+}
+
+Vector feedforward_torque(const model::RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
+                          const Vector& q_d_ddot) {
+  Vector u;
+  if (model.fast_inverse_dynamics(q_d, q_d_dot, q_d_ddot, model::WithGravity::kNo, u)) return u;
+  return port_hamiltonian_feedforward_torque(model, q_d, q_d_dot, q_d_ddot);
 }
 
 }  // namespace pera::control

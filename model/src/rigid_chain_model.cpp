@@ -89,6 +89,49 @@ double RigidChainModel::potential_energy(const Vector& q) const {
   return v;
 }
 
+bool RigidChainModel::fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
+                                            WithGravity gravity, Vector& torque) const noexcept {
+  using Eigen::Vector3d;
+  const int n = dof();
+  const Kinematics<double> k = kinematics(q);
+  // Forward pass, base to tip, all in base coordinates. Joint i turns body i about k.axis[i]
+  // through k.origin[i], a point fixed in body i-1: so that origin moves with body i-1.
+  std::array<Vector3d, kMaxDof> omega, omega_dot, force;
+  Vector3d w = Vector3d::Zero(), w_dot = Vector3d::Zero();
+  Vector3d origin_acc = gravity == WithGravity::kYes ? Vector3d(-p_.gravity) : Vector3d::Zero();
+  Vector3d previous_origin = Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const Vector3d r = k.origin[u] - previous_origin;
+    origin_acc += w_dot.cross(r) + w.cross(w.cross(r));  // with body i-1's w, w_dot
+    const Vector3d spin = k.axis[u] * v(i);
+    w_dot += k.axis[u] * a(i) + w.cross(spin);
+    w += spin;
+    omega[u] = w;
+    omega_dot[u] = w_dot;
+    const Vector3d c = k.com[u] - k.origin[u];
+    force[u] = p_.bodies[u].mass * (origin_acc + w_dot.cross(c) + w.cross(w.cross(c)));
+    previous_origin = k.origin[u];
+  }
+  // Backward pass, tip to base: f the force and m the moment about joint i's origin that body
+  // i-1 exerts on the bodies i..n-1 (what it takes to give them their accelerations).
+  Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
+  torque.resize(n);
+  for (int i = n - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (i < n - 1) m += (k.origin[u + 1] - k.origin[u]).cross(f);  // move m to this origin
+    // I w_dot + w x I w about the COM, with I = R I_body R^T applied as R (I_body (R^T x)).
+    const Eigen::Matrix3d& rot = k.rotation[u];
+    const Eigen::Matrix3d& inertia = p_.bodies[u].inertia;
+    const Vector3d i_w = rot * (inertia * (rot.transpose() * omega[u]));
+    const Vector3d i_w_dot = rot * (inertia * (rot.transpose() * omega_dot[u]));
+    m += i_w_dot + omega[u].cross(i_w) + (k.com[u] - k.origin[u]).cross(force[u]);
+    f += force[u];
+    torque(i) = k.axis[u].dot(m);
+  }
+  return true;
+}
+
 double RigidChainModel::potential_derivative_bound(std::span<const int> joints) const {
   if (joints.empty()) return std::numeric_limits<double>::infinity();  // V itself: not needed
   const int m = *std::max_element(joints.begin(), joints.end());

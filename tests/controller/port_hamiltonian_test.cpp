@@ -49,7 +49,7 @@ TEST(PortHamiltonian, FeedforwardEqualsInverseDynamicsWithoutGravity) {
       const Vector q = random_vector(rng, n, 3.0);
       const Vector qd = random_vector(rng, n, 2.0);
       const Vector qdd = random_vector(rng, n, 5.0);
-      const Vector u_ff = feedforward_torque(*c.model, q, qd, qdd);
+      const Vector u_ff = port_hamiltonian_feedforward_torque(*c.model, q, qd, qdd);
       const Vector expected = c.model->mass_matrix(q) * qdd + coriolis_forces(*c.model, q, qd);
       EXPECT_LE((u_ff - expected).norm(), 1e-9 * expected.norm())
           << c.label << " trial " << trial << "\nu_ff = " << u_ff.transpose()

@@ -130,18 +130,22 @@ TEST_F(UrdfRobotModel, AutoDiffDerivativesMatchFiniteDifferences) {
   }
 }
 
-// u_ff on the URDF model equals its inverse dynamics without gravity (M qdd + C qd, C from
-// Christoffel symbols): relative 1e-9 as in the port-Hamiltonian tests (round-off of a few
-// hundred operations with M's condition number below 1e3).
+// u_ff on the URDF model, by the port-Hamiltonian formula and by recursive Newton-Euler (what
+// the law uses), equals its inverse dynamics without gravity (M qdd + C qd, C from Christoffel
+// symbols): relative 1e-9 as in the port-Hamiltonian tests (round-off of a few hundred
+// operations with M's condition number below 1e3).
 TEST_F(UrdfRobotModel, FeedforwardEqualsInverseDynamics) {
   std::mt19937 rng(17);
   for (int trial = 0; trial < 200; ++trial) {
     const Vector q = random_q(rng, 3, 3.0);
     const Vector qd = random_q(rng, 3, 2.0);
     const Vector qdd = random_q(rng, 3, 5.0);
-    const Vector u_ff = control::feedforward_torque(*model, q, qd, qdd);
     const Vector expected =
         model::inverse_dynamics(*model, q, qd, qdd) - model->potential_gradient(q);
+    const Vector port_hamiltonian =
+        control::port_hamiltonian_feedforward_torque(*model, q, qd, qdd);
+    EXPECT_LE((port_hamiltonian - expected).norm(), 1e-9 * expected.norm()) << "trial " << trial;
+    const Vector u_ff = control::feedforward_torque(*model, q, qd, qdd);
     EXPECT_LE((u_ff - expected).norm(), 1e-9 * expected.norm()) << "trial " << trial;
   }
 }

@@ -10,6 +10,9 @@
 //   u_ff = Psi^-T(q_d) [ d/dt(Psi^-1(q_d) q_d_dot) - J_d Psi^-1(q_d) q_d_dot ].
 // The feedforward equals M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (tests check it against
 // Christoffel symbols); with the opposite bracket sign it would be off by 50% on a rigid chain.
+// That identity is also why a rigid chain's feedforward may be computed by recursive
+// Newton-Euler instead (feedforward_torque), in O(n) and without AutoDiff: the tests keep the
+// port-Hamiltonian formula as its reference.
 #pragma once
 
 #include <array>
@@ -50,13 +53,29 @@ Vector psi_lie_bracket(const PsiDerivatives& d, int i, int j);
 /// The gyroscopic matrix J(q, P), skew-symmetric.
 Matrix gyroscopic_matrix(const PsiDerivatives& d, const Vector& momentum);
 
-/// The feedforward torque u_ff of eq. (ud) on the desired trajectory (q_d, q_d_dot, q_d_ddot).
-/// Throws std::domain_error when M(q_d) is not positive definite.
+/// The feedforward torque u_ff of eq. (ud) on the desired trajectory (q_d, q_d_dot, q_d_ddot),
+/// by the port-Hamiltonian formula above (AutoDiff derivatives of M, Cholesky, Lie brackets): any
+/// model. Throws std::domain_error when M(q_d) is not positive definite.
+Vector port_hamiltonian_feedforward_torque(const model::RobotModel& model, const Vector& q_d,
+                                           const Vector& q_d_dot, const Vector& q_d_ddot);
+
+/// port_hamiltonian_feedforward_torque without the exception: empty when M(q_d) is not positive
+/// definite.
+std::optional<Vector> try_port_hamiltonian_feedforward_torque(const model::RobotModel& model,
+                                                              const Vector& q_d,
+                                                              const Vector& q_d_dot,
+                                                              const Vector& q_d_ddot);
+
+/// u_ff as the law uses it: the model's fast inverse dynamics without gravity,
+/// M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (recursive Newton-Euler on a rigid chain), when the
+/// model provides one (RobotModel::fast_inverse_dynamics), since the identity above makes it the
+/// same torque; else port_hamiltonian_feedforward_torque. Throws std::domain_error when M(q_d) is
+/// not positive definite (port-Hamiltonian path only).
 Vector feedforward_torque(const model::RobotModel& model, const Vector& q_d, const Vector& q_d_dot,
                           const Vector& q_d_ddot);
 
-/// feedforward_torque without the exception, for the control path: empty when M(q_d) is not
-/// positive definite.
+/// feedforward_torque without the exception, for the control path (no allocation): empty when
+/// M(q_d) is not positive definite.
 std::optional<Vector> try_feedforward_torque(const model::RobotModel& model, const Vector& q_d,
                                              const Vector& q_d_dot, const Vector& q_d_ddot);
 

@@ -59,6 +59,13 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// |axis_m x t_m+1| + |t_m+2| + ... + |t_b| + |com_b| (t the joint translations; the first term
   /// is exact since t_m+1 turns with joint m's axis).
   double potential_derivative_bound(std::span<const int> joints) const override;
+  /// Recursive Newton-Euler in the base frame: a forward pass carries each body's angular
+  /// velocity and acceleration and its joint origin's linear acceleration out from the base
+  /// (which accelerates at -g when gravity is included: the weights as inertial forces), a
+  /// backward pass sums the bodies' inertial forces and moments in from the tip and projects the
+  /// moment about each joint origin on its axis. O(n), plain doubles, on the stack; always true.
+  bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a, WithGravity gravity,
+                             Vector& torque) const noexcept override;
   const RigidChainParameters& parameters() const { return p_; }
 
   /// Where the bodies are at q: rotation (body axes in the base frame), joint origin and world

@@ -18,6 +18,9 @@
 
 namespace pera::model {
 
+/// Whether an inverse-dynamics torque includes the gravity torque dV/dq.
+enum class WithGravity : bool { kNo = false, kYes = true };
+
 class RobotModel {
  public:
   virtual ~RobotModel() = default;
@@ -45,6 +48,19 @@ class RobotModel {
   /// rigorous (orders 3 and 4 are used). +infinity when the model knows none (the derivatives of a
   /// general V need not be bounded).
   virtual double potential_derivative_bound(std::span<const int> joints) const = 0;
+
+  /// Inverse dynamics in O(n), for models that are rigid chains: `torque` = M(q) a + C(q, v) v
+  /// (+ dV/dq(q) with WithGravity::kYes), e.g. by recursive Newton-Euler, without forming M or
+  /// its derivatives. Returns false, `torque` untouched, when the model provides none (the
+  /// default): callers then use derivatives of M (the port-Hamiltonian feedforward of
+  /// controller/port_hamiltonian.hpp, model/robot_dynamics.hpp). A model whose M is not a rigid
+  /// chain's (the paper's) must not override it. Called from the control path: an override must
+  /// not allocate or throw, and returns NaN rather than failing for non-finite input.
+  virtual bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
+                                     WithGravity gravity, Vector& torque) const noexcept {
+    (void)q, (void)v, (void)a, (void)gravity, (void)torque;
+    return false;
+  }
 };
 
 /// Implements mass_matrix, mass_matrix_autodiff, potential_gradient and

@@ -1,0 +1,213 @@
+// The rigid chain's recursive Newton-Euler inverse dynamics
+// (RigidChainModel::fast_inverse_dynamics) against computations it shares nothing with: the
+// port-Hamiltonian feedforward (AutoDiff derivatives of the composite-rigid-body M, Cholesky, Lie
+// brackets), the Christoffel inverse dynamics, the chain's own gravity formula, and the closed-form
+// equations of a planar double pendulum. Chains: the PERA URDF, a 2-DoF and a 6-DoF chain built
+// here from primitive solids.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/rigid_chain_model.hpp"
+#include "pera/model/robot_dynamics.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
+
+namespace pera::model {
+namespace {
+
+Vector random_vector(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Vector v(n);
+  for (int i = 0; i < n; ++i) v(i) = u(rng);
+  return v;
+}
+
+// Inertia about the COM of a solid box (edges along the body axes) and a solid cylinder (axis
+// along body z).
+Eigen::Matrix3d box_inertia(double m, double x, double y, double z) {
+  return Eigen::Vector3d(m * (y * y + z * z) / 12.0, m * (x * x + z * z) / 12.0,
+                         m * (x * x + y * y) / 12.0)
+      .asDiagonal();
+}
+Eigen::Matrix3d cylinder_inertia(double m, double r, double h) {
+  const double side = m * (3.0 * r * r + h * h) / 12.0;
+  return Eigen::Vector3d(side, side, 0.5 * m * r * r).asDiagonal();
+}
+
+// Planar double pendulum in the x-z plane, both axes +y: two boxes of length l along body x,
+// COMs at lc along x. Its closed form is in DoublePendulumClosedForm below.
+struct Pendulum {
+  double m1 = 1.3, l1 = 0.5, lc1 = 0.22, m2 = 0.7, l2 = 0.4, lc2 = 0.2, w = 0.04;
+  double i1() const { return box_inertia(m1, l1, w, w)(1, 1); }
+  double i2() const { return box_inertia(m2, l2, w, w)(1, 1); }
+  RigidChainModel model() const {
+    RigidChainParameters p;
+    p.name = "double_pendulum";
+    RigidBody b1;
+    b1.axis = Eigen::Vector3d::UnitY();
+    b1.mass = m1;
+    b1.com = Eigen::Vector3d(lc1, 0, 0);
+    b1.inertia = box_inertia(m1, l1, w, w);
+    RigidBody b2 = b1;
+    b2.joint_translation = Eigen::Vector3d(l1, 0, 0);
+    b2.mass = m2;
+    b2.com = Eigen::Vector3d(lc2, 0, 0);
+    b2.inertia = box_inertia(m2, l2, w, w);
+    p.bodies = {b1, b2};
+    return RigidChainModel(p);
+  }
+};
+
+// A 6-DoF arm of boxes and cylinders with every kind of frame the model handles: joint frames
+// turned and not, axes along +-e_k and along a general unit vector, COMs off the axes, and a
+// body whose inertia axes are turned against its frame (a non-diagonal inertia).
+RigidChainModel six_dof_chain() {
+  RigidChainParameters p;
+  p.name = "six_dof";
+  auto body = [](Eigen::Vector3d translation, Eigen::Matrix3d rotation, Eigen::Vector3d axis,
+                 double mass, Eigen::Vector3d com, Eigen::Matrix3d inertia) {
+    RigidBody b;
+    b.joint_translation = translation;
+    b.joint_rotation = rotation;
+    b.axis = axis.normalized();
+    b.mass = mass;
+    b.com = com;
+    b.inertia = inertia;
+    return b;
+  };
+  using Eigen::AngleAxisd;
+  using Eigen::Matrix3d;
+  using Eigen::Vector3d;
+  const Matrix3d turned = AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  p.bodies = {
+      body(Vector3d(0, 0, 0.1), Matrix3d::Identity(), Vector3d::UnitZ(), 4.0, Vector3d(0, 0, 0.08),
+           cylinder_inertia(4.0, 0.06, 0.16)),
+      body(Vector3d(0.05, 0, 0.12),
+           AngleAxisd(std::numbers::pi / 2, Vector3d::UnitX()).toRotationMatrix(),
+           -Vector3d::UnitZ(), 3.0, Vector3d(0.2, 0.01, 0), box_inertia(3.0, 0.4, 0.06, 0.05)),
+      body(Vector3d(0.4, 0, 0), Matrix3d::Identity(), -Vector3d::UnitZ(), 2.0,
+           Vector3d(0.15, 0, 0.02), box_inertia(2.0, 0.3, 0.05, 0.05)),
+      body(Vector3d(0.3, 0, 0),
+           AngleAxisd(-std::numbers::pi / 2, Vector3d::UnitY()).toRotationMatrix(),
+           Vector3d::UnitX(), 1.0, Vector3d(0.02, 0.03, 0.05), cylinder_inertia(1.0, 0.04, 0.1)),
+      body(Vector3d(0, 0.02, 0.1), turned, Vector3d(0.3, -0.5, 0.8), 0.8, Vector3d(0, 0, 0.04),
+           turned * box_inertia(0.8, 0.05, 0.07, 0.09) * turned.transpose()),
+      body(Vector3d(0, 0, 0.08), Matrix3d::Identity(), Vector3d::UnitZ(), 0.3,
+           Vector3d(0.01, 0, 0.03), cylinder_inertia(0.3, 0.03, 0.04)),
+  };
+  return RigidChainModel(p);
+}
+
+struct Chain {
+  std::string label;
+  std::shared_ptr<const RigidChainModel> model;
+};
+
+std::vector<Chain> chains() {
+  return {{"pera", urdf::make_urdf_robot_model(urdf::RobotDescription::load(
+                       std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"))},
+          {"double_pendulum", std::make_shared<RigidChainModel>(Pendulum{}.model())},
+          {"six_dof", std::make_shared<RigidChainModel>(six_dof_chain())}};
+}
+
+// The identity: u_ff by recursive Newton-Euler (what the law now uses on a rigid chain)
+// equals the port-Hamiltonian u_ff from AutoDiff derivatives of M. 1e-10 relative: both are
+// exact up to round-off (~1e-16 per operation, a few hundred operations; the condition of M is
+// below 1e4 on these chains, which the Cholesky factors carry into the port-Hamiltonian side),
+// while any formula error (a lost Coriolis or parallel-axis term) is of order one.
+TEST(RigidChainInverseDynamics, FeedforwardEqualsThePortHamiltonianFeedforward) {
+  std::mt19937 rng(2026);
+  for (const Chain& c : chains()) {
+    const int n = c.model->dof();
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vector q = random_vector(rng, n, 3.0);
+      const Vector qd = random_vector(rng, n, 2.0);
+      const Vector qdd = random_vector(rng, n, 5.0);
+      Vector rnea;
+      ASSERT_TRUE(c.model->fast_inverse_dynamics(q, qd, qdd, WithGravity::kNo, rnea));
+      const Vector reference = control::port_hamiltonian_feedforward_torque(*c.model, q, qd, qdd);
+      EXPECT_LE((rnea - reference).norm(), 1e-10 * reference.norm())
+          << c.label << " trial " << trial << "\nRNEA = " << rnea.transpose()
+          << "\nport-Hamiltonian = " << reference.transpose();
+      // The law's entry point takes the fast path on a rigid chain: the very same numbers.
+      EXPECT_EQ(control::feedforward_torque(*c.model, q, qd, qdd), rnea) << c.label;
+    }
+  }
+}
+
+// With gravity, the whole inverse dynamics against the Christoffel one
+// (M a + C v + dV/dq, model/robot_dynamics), and at rest against the chain's own gravity formula
+// (a sum of first moments, no accelerations): same tolerance argument as above; at rest both are
+// sums of a few products, so 1e-12 relative.
+TEST(RigidChainInverseDynamics, WithGravityEqualsChristoffelAndTheGravityTorque) {
+  std::mt19937 rng(9);
+  for (const Chain& c : chains()) {
+    const int n = c.model->dof();
+    for (int trial = 0; trial < 100; ++trial) {
+      const Vector q = random_vector(rng, n, 3.0);
+      const Vector qd = random_vector(rng, n, 2.0);
+      const Vector qdd = random_vector(rng, n, 5.0);
+      Vector tau;
+      ASSERT_TRUE(c.model->fast_inverse_dynamics(q, qd, qdd, WithGravity::kYes, tau));
+      const Vector expected = inverse_dynamics(*c.model, q, qd, qdd);
+      EXPECT_LE((tau - expected).norm(), 1e-10 * expected.norm()) << c.label << " " << trial;
+      Vector at_rest;
+      ASSERT_TRUE(c.model->fast_inverse_dynamics(q, Vector::Zero(n), Vector::Zero(n),
+                                                 WithGravity::kYes, at_rest));
+      const Vector gravity = c.model->potential_gradient(q);
+      EXPECT_LE((at_rest - gravity).norm(), 1e-12 * gravity.norm()) << c.label << " " << trial;
+    }
+  }
+}
+
+// The double pendulum's textbook equations (relative angle q2, h = m2 l1 lc2 sin q2):
+//   M11 = I1 + I2 + m1 lc1^2 + m2 (l1^2 + lc2^2 + 2 l1 lc2 cos q2)
+//   M12 = I2 + m2 (lc2^2 + l1 lc2 cos q2),  M22 = I2 + m2 lc2^2
+//   (C v)1 = -h (2 v1 v2 + v2^2),  (C v)2 = h v1^2,
+// I the inertias about the axis through the COM. Written by hand here, they share nothing with
+// the code. 1e-12 relative: a few dozen operations of round-off.
+TEST(RigidChainInverseDynamics, DoublePendulumClosedForm) {
+  const Pendulum p;
+  const RigidChainModel model = p.model();
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vector q = random_vector(rng, 2, 3.0);
+    const Vector v = random_vector(rng, 2, 2.0);
+    const Vector a = random_vector(rng, 2, 5.0);
+    const double c2 = std::cos(q(1)), h = p.m2 * p.l1 * p.lc2 * std::sin(q(1));
+    const double m11 = p.i1() + p.i2() + p.m1 * p.lc1 * p.lc1 +
+                       p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2.0 * p.l1 * p.lc2 * c2);
+    const double m12 = p.i2() + p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2);
+    const double m22 = p.i2() + p.m2 * p.lc2 * p.lc2;
+    Vector expected(2);
+    expected << m11 * a(0) + m12 * a(1) - h * (2.0 * v(0) * v(1) + v(1) * v(1)),
+        m12 * a(0) + m22 * a(1) + h * v(0) * v(0);
+    Vector tau;
+    ASSERT_TRUE(model.fast_inverse_dynamics(q, v, a, WithGravity::kNo, tau));
+    EXPECT_LE((tau - expected).norm(), 1e-12 * expected.norm()) << "trial " << trial;
+  }
+}
+
+// A model that is not a rigid chain provides none: the paper's analytic M is not a chain's
+// (docs/pera_models.md), so its u_ff stays the port-Hamiltonian one, bit for bit.
+TEST(RigidChainInverseDynamics, ThePapersModelKeepsThePortHamiltonianFeedforward) {
+  const PaperModel paper;
+  Vector untouched = Vector::Constant(3, 7.0);
+  const Vector q = Vector::Constant(3, 0.3), v = Vector::Constant(3, 0.5);
+  const Vector a = Vector::Constant(3, -1.0);
+  EXPECT_FALSE(paper.fast_inverse_dynamics(q, v, a, WithGravity::kNo, untouched));
+  EXPECT_EQ(untouched, Vector::Constant(3, 7.0));
+  EXPECT_EQ(control::feedforward_torque(paper, q, v, a),
+            control::port_hamiltonian_feedforward_torque(paper, q, v, a));
+}
+
+}  // namespace
+}  // namespace pera::model
