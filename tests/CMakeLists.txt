@@ -51,6 +51,7 @@ pera_test(app_tests
   app/cli_outputs_test.cpp
   app/cli_render_test.cpp
   app/determinism_test.cpp
+  app/lyapunov_switch_test.cpp
   app/paper_regression_test.cpp
   app/picture_rows_test.cpp
   app/run_folder_test.cpp

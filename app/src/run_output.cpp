@@ -90,14 +90,19 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
   s += "  max_command_to_limit: " + yaml_list(ratio) + "\n";
   s += "  clamp_count: " + yaml_list(clamps) + "\n";
   s += "  first_clamp_time_s: " + optional_number(m.first_clamp_time) + "\n";
-  s += "lyapunov:\n";
-  s += "  initial_J: " + optional_number(m.lyapunov_initial) + "\n";
-  s += "  final_J: " + optional_number(m.lyapunov_final) + "\n";
-  s += "  max_rise_per_tick_J: " + format_number(m.lyapunov_max_rise) + "\n";
-  s += "  max_rise_time_s: " + format_number(m.lyapunov_max_rise_time) + "\n";
-  if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
-    s += "  max_rise_per_tick_relative: " +
-         format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
+  if (!m.lyapunov_recorded) {
+    // Not evaluated (output.lyapunov: false): no figures rather than zeros.
+    s += "lyapunov: null  # not recorded (output.lyapunov: false)\n";
+  } else {
+    s += "lyapunov:\n";
+    s += "  initial_J: " + optional_number(m.lyapunov_initial) + "\n";
+    s += "  final_J: " + optional_number(m.lyapunov_final) + "\n";
+    s += "  max_rise_per_tick_J: " + format_number(m.lyapunov_max_rise) + "\n";
+    s += "  max_rise_time_s: " + format_number(m.lyapunov_max_rise_time) + "\n";
+    if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
+      s += "  max_rise_per_tick_relative: " +
+           format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
+    }
   }
   // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
   const plant::LimitContacts& c = result.limit_contacts;

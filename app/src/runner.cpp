@@ -92,7 +92,8 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       const Vector& v = plant.velocities();
       const control::TrajectorySample desired = trajectory.sample(t);
       const Vector error = q - desired.q;
-      const std::optional<double> lyapunov = controller.lyapunov(q, v);
+      const std::optional<double> lyapunov =
+          settings.lyapunov ? controller.lyapunov(q, v) : std::nullopt;
       metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
       metrics.add_measured_error(out.error);
 
@@ -146,6 +147,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.metrics = metrics.result();
+  result.metrics.lyapunov_recorded = settings.lyapunov;
   return result;
 }
 
@@ -156,6 +158,7 @@ RunSettings run_settings(const Scenario& scenario) {
   settings.settle_time = scenario.settle_time;
   settings.decimation = scenario.output.decimation;
   settings.torque_limits = scenario.torque_limits;
+  settings.lyapunov = scenario.output.lyapunov;
   return settings;
 }
 

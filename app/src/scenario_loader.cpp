@@ -787,6 +787,9 @@ void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
     d.s.output.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
   }
   if (o.has("figures")) d.s.output.figures = read_bool(o.node()["figures"], "output.figures", ctx);
+  if (o.has("lyapunov")) {
+    d.s.output.lyapunov = read_bool(o.node()["lyapunov"], "output.lyapunov", ctx);
+  }
   o.finish();
 }
 
@@ -1317,6 +1320,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"output.decimation", ""},
         {"output.snapshots", ""},
         {"output.figures", boolean(s.output.figures)},
+        {"output.lyapunov", boolean(s.output.lyapunov)},
         {"budget", ""},
         {"budget.max_ticks", number(s.budget.max_ticks)},
         {"budget.max_plant_steps_per_tick", number(s.budget.max_plant_steps_per_tick)},

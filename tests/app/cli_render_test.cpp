@@ -139,6 +139,29 @@ void expect_edit_refused(const std::string& name, const std::function<void(Lines
   expect_refused(folder, args, (folder / "trajectory.csv").string() + expected);
 }
 
+// A run with output.lyapunov: false has H_J = nan in every row: the renderer draws it like any
+// other run (only the time, q, q_d and e columns are drawn).
+TEST(CliRender, ARunWithoutTheLyapunovFunctionRenders) {
+  const fs::path out = scratch("no_lyapunov");
+  const Outcome run = run_pera("run configs/paper_simulation.yaml --out " + out.string() +
+                               " --set duration=2 --set metrics.settle_time=1 --quiet"
+                               " --set output.lyapunov=false --set output.snapshots.final=false"
+                               " --set output.figures=false --set output.snapshots.width=64"
+                               " --set output.snapshots.height=48");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Lines lines = read_lines(out / "trajectory.csv");
+  ASSERT_EQ(lines.size(), 2002u);
+  EXPECT_EQ(split(lines[1]).back(), "nan");
+  EXPECT_NE(slurp(out / "summary.yaml").find("\nlyapunov: null"), std::string::npos);
+  const Outcome render = run_pera("render " + out.string() + " --at 1");
+  EXPECT_EQ(render.exit_code, 0) << render.err;
+  bool drawn = false;
+  for (const auto& e : fs::directory_iterator(out / "snapshots")) {
+    drawn = drawn || e.path().extension() == ".png";
+  }
+  EXPECT_TRUE(drawn);
+}
+
 // Was exit 3 ("pictures not written") with the table's own message; the renderer needs each
 // joint's q, q_d and e, and the time.
 TEST(CliRender, AMissingColumnIsNamed) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "../model/test_chains.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
@@ -20,6 +21,7 @@
 #include "pera/model/paper_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 namespace {
 
@@ -44,9 +46,47 @@ void BM_Feedforward(benchmark::State& state) {
 }
 BENCHMARK(BM_Feedforward);
 
-// One controller update at 1 kHz: x_c integration, trajectory, u_ff, gravity, clamping.
+// u_ff on rigid chains: recursive Newton-Euler (what the law uses on them; arg 0) against the
+// port-Hamiltonian formula from AutoDiff derivatives of M (arg 1), on the PERA URDF's 3-joint
+// chain and a 6-joint chain of primitive solids (tests/model/test_chains.hpp).
+void measure_chain_feedforward(benchmark::State& state, const pera::model::RigidChainModel& model) {
+  const int n = model.dof();
+  const bool rnea = state.range(0) == 0;
+  Vector q(n), qd(n), qdd(n);
+  for (int i = 0; i < n; ++i) {
+    q(i) = 0.3 + 0.1 * i;
+    qd(i) = 0.5 - 0.2 * i;
+    qdd(i) = -1.0 + 0.4 * i;
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    if (rnea) {
+      benchmark::DoNotOptimize(pera::control::feedforward_torque(model, q, qd, qdd));
+    } else {
+      benchmark::DoNotOptimize(
+          pera::control::port_hamiltonian_feedforward_torque(model, q, qd, qdd));
+    }
+  }
+  state.SetLabel(std::to_string(n) + " joints, " + (rnea ? "RNEA" : "AutoDiff"));
+}
+void BM_FeedforwardPeraChain(benchmark::State& state) {
+  const auto model = pera::urdf::make_urdf_robot_model(
+      pera::urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
+  measure_chain_feedforward(state, *model);
+}
+BENCHMARK(BM_FeedforwardPeraChain)->Arg(0)->Arg(1);
+void BM_FeedforwardSixJointChain(benchmark::State& state) {
+  measure_chain_feedforward(state, pera::model::testing::six_dof_chain());
+}
+BENCHMARK(BM_FeedforwardSixJointChain)->Arg(0)->Arg(1);
+
+// One controller update at 1 kHz: x_c integration, trajectory, u_ff, gravity, clamping; with the
+// paper's model (arg 0, paper_simulation) or the URDF's rigid chain (arg 1, bullet_urdf_model).
 void BM_ControllerUpdate(benchmark::State& state) {
-  const pera::app::Scenario s = paper_scenario();
+  const pera::app::Scenario s = state.range(0) == 0
+                                    ? paper_scenario()
+                                    : pera::app::load_scenario(std::string(PERA_SOURCE_DIR) +
+                                                               "/configs/bullet_urdf_model.yaml");
   auto controller = pera::app::make_controller(s, pera::app::make_trajectory(s));
   Vector q(3);
   q << 0.01, 0.02, 1.1;
@@ -54,8 +94,9 @@ void BM_ControllerUpdate(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(controller->update(static_cast<double>(k++) * 1e-3, q));
   }
+  state.SetLabel(state.range(0) == 0 ? "paper model" : "urdf model");
 }
-BENCHMARK(BM_ControllerUpdate);
+BENCHMARK(BM_ControllerUpdate)->Arg(0)->Arg(1);
 
 // One 1 ms RK4 step of the paper-model plant (four evaluations of M, C v and gravity).
 void BM_ModelPlantStep(benchmark::State& state) {
@@ -73,9 +114,12 @@ BENCHMARK(BM_ModelPlantStep);
 
 // Runs 1 s of a scenario per iteration, recording every tick, and reports the time per tick
 // (controller + plant + metrics + Lyapunov + row) as seconds with an SI prefix: 1.7u is 1.7 us.
-void measure_closed_loop_ticks(benchmark::State& state, const std::string& file) {
-  pera::app::Scenario s =
-      pera::app::load_scenario(file, {{"duration=1"}, {"metrics.settle_time=0"}});
+void measure_closed_loop_ticks(benchmark::State& state, const std::string& file,
+                               bool lyapunov = true) {
+  pera::app::Scenario s = pera::app::load_scenario(
+      file, {{"duration=1"},
+             {"metrics.settle_time=0"},
+             {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
   s.output.decimation = 1;
   const auto trajectory = pera::app::make_trajectory(s);
   auto plant = pera::app::make_plant(s);
@@ -196,15 +240,24 @@ BENCHMARK(BM_JointStopTorque);
 const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
 
 // Closed-loop ticks on the Bullet plant (controller + plant + metrics + Lyapunov + a recorded
-// row every tick), from 1 s of bullet_paper_model (arg 0) or bullet_urdf_model (arg 1).
+// row every tick), from 1 s of bullet_paper_model (first arg 0) or bullet_urdf_model (1), with
+// the Lyapunov function H_J evaluated every tick (second arg 1, the default output.lyapunov) or
+// not (0). Compare with BM_BulletStep/1, the bare RK4 step of the same chain.
 void BM_BulletClosedLoopTick(benchmark::State& state) {
   const std::string file = state.range(0) == 0
                                ? kBulletPaper
                                : std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
-  measure_closed_loop_ticks(state, file);
-  state.SetLabel(state.range(0) == 0 ? "paper model" : "urdf model");
+  const bool lyapunov = state.range(1) != 0;
+  measure_closed_loop_ticks(state, file, lyapunov);
+  state.SetLabel(std::string(state.range(0) == 0 ? "paper model" : "urdf model") +
+                 (lyapunov ? "" : ", no H_J"));
 }
-BENCHMARK(BM_BulletClosedLoopTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BulletClosedLoopTick)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // The whole bullet_paper_model run (30 s simulated, 30001 ticks).
 void BM_BulletPaperModelRun(benchmark::State& state) {

@@ -31,6 +31,9 @@ struct RunMetrics {
   std::optional<double> lyapunov_final;     ///< H at the last tick [J]
   double lyapunov_max_rise = 0.0;       ///< largest H(t_k+1) - H(t_k) [J] (<= 0 when H never rose)
   double lyapunov_max_rise_time = 0.0;  ///< t_k+1 of that rise [s]
+  /// False when the run did not evaluate H (output.lyapunov: false): the lyapunov figures above
+  /// are then not measurements, and the summary says null.
+  bool lyapunov_recorded = true;
 };
 
 class MetricsAccumulator {

@@ -40,6 +40,10 @@ struct RunSettings {
   /// Also keep the rows in Result::trajectory (tests, sweeps, pictures). Off with a sink, the
   /// run's memory does not grow with its duration.
   bool keep_rows = true;
+  /// Evaluate the controller's Lyapunov function at every tick (Scenario's output.lyapunov).
+  /// Off: it is never called, the H_J column holds NaN and RunMetrics::lyapunov_recorded is
+  /// false.
+  bool lyapunov = true;
 };
 
 struct RunStatus {

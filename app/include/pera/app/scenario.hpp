@@ -87,6 +87,10 @@ struct OutputSpec {
   int decimation = 1;      ///< record every N-th control tick; default: the ticks in 1 ms
   SnapshotSpec snapshots;  ///< pictures of the run (output.snapshots)
   bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
+  /// Evaluate the law's Lyapunov function H_J at every tick (output.lyapunov): the H_J column
+  /// and the summary's lyapunov section. Off, neither costs anything: H_J is NaN, the section
+  /// null.
+  bool lyapunov = true;
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key

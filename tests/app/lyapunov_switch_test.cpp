@@ -1,0 +1,87 @@
+// output.lyapunov: false skips the per-tick Lyapunov function H_J and changes nothing else. The
+// run with it off must be the run with it on, bit for bit, except the H_J column (NaN) and the
+// summary's lyapunov section (null); a bad value is a one-line error naming the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pera/app/run_output.hpp"
+#include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
+
+namespace pera::app {
+namespace {
+
+const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
+
+Scenario scenario(const std::string& config, bool lyapunov) {
+  return load_scenario(kConfigs + config,
+                       {{"duration=1"},
+                        {"metrics.settle_time=0.5"},
+                        {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
+}
+
+// The summary without its lyapunov section (from "lyapunov:" to the next top-level key).
+std::string without_lyapunov_section(const std::string& summary) {
+  const std::size_t start = summary.find("\nlyapunov:");
+  if (start == std::string::npos) return summary;
+  std::size_t end = summary.find('\n', start + 1);
+  while (end != std::string::npos && end + 1 < summary.size() && summary[end + 1] == ' ') {
+    end = summary.find('\n', end + 1);
+  }
+  return summary.substr(0, start) + (end == std::string::npos ? "" : summary.substr(end));
+}
+
+// The paper's model on the model plant and the URDF chain on Bullet (the two controller model
+// paths: port-Hamiltonian u_ff and recursive Newton-Euler u_ff).
+TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
+  for (const char* config : {"paper_simulation.yaml", "bullet_urdf_model.yaml"}) {
+    const Scenario on_s = scenario(config, true), off_s = scenario(config, false);
+    EXPECT_TRUE(on_s.output.lyapunov);
+    EXPECT_FALSE(off_s.output.lyapunov);
+    const Result on = run_scenario(on_s), off = run_scenario(off_s);
+    ASSERT_TRUE(on.status.completed && off.status.completed) << config;
+    ASSERT_EQ(on.trajectory.rows(), off.trajectory.rows());
+    ASSERT_EQ(on.trajectory.columns(), off.trajectory.columns());
+    const std::size_t h = on.trajectory.column_index("H_J");
+    for (std::size_t r = 0; r < on.trajectory.rows(); ++r) {
+      for (std::size_t c = 0; c < on.trajectory.cols(); ++c) {
+        if (c == h) continue;
+        // Bit for bit: H_J is a diagnostic outside the loop, so nothing else may depend on it.
+        ASSERT_EQ(on.trajectory.at(r, c), off.trajectory.at(r, c))
+            << config << " row " << r << " " << on.trajectory.columns()[c];
+      }
+      ASSERT_TRUE(std::isfinite(on.trajectory.at(r, h))) << config << " row " << r;
+      ASSERT_TRUE(std::isnan(off.trajectory.at(r, h))) << config << " row " << r;
+    }
+    EXPECT_TRUE(on.metrics.lyapunov_recorded);
+    EXPECT_FALSE(off.metrics.lyapunov_recorded);
+    EXPECT_FALSE(off.metrics.lyapunov_initial.has_value());
+
+    const std::string on_yaml = format_summary_yaml(on_s, on);
+    const std::string off_yaml = format_summary_yaml(off_s, off);
+    EXPECT_NE(on_yaml.find("\nlyapunov:\n  initial_J: "), std::string::npos) << on_yaml;
+    EXPECT_NE(off_yaml.find("\nlyapunov: null"), std::string::npos) << off_yaml;
+    EXPECT_EQ(off_yaml.find("initial_J"), std::string::npos) << off_yaml;
+    EXPECT_EQ(without_lyapunov_section(on_yaml), without_lyapunov_section(off_yaml));
+  }
+}
+
+TEST(LyapunovSwitch, IsOnByDefaultAndTakesOnlyBooleans) {
+  EXPECT_TRUE(load_scenario(kConfigs + "paper_simulation.yaml").output.lyapunov);
+  try {
+    load_scenario(kConfigs + "paper_simulation.yaml", {{"output.lyapunov=1"}});
+    ADD_FAILURE() << "output.lyapunov=1 was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--set output.lyapunov=1: output.lyapunov: expected true or false"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace pera::app
