@@ -12,12 +12,14 @@
 #include <memory>
 #include <new>
 #include <stdexcept>
+#include <string>
 
 #include "paper_setup.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -461,6 +463,26 @@ TEST(ControllerRealTime, UpdateNeverAllocates) {
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_EQ(late, 2);
   EXPECT_EQ(faults, 10000);
+}
+
+// The same on a rigid chain, whose u_ff comes from recursive Newton-Euler
+// (RigidChainModel::fast_inverse_dynamics) instead of the AutoDiff path: 2e4 ticks of the URDF
+// PERA chain at 1 kHz, none allocating.
+TEST(ControllerRealTime, UpdateOnARigidChainNeverAllocates) {
+  const auto chain = urdf::make_urdf_robot_model(
+      urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
+  auto traj = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  PassivityController c(chain, traj, paper_gains(), pera_limits(), Vector::Zero(3));
+  const Vector offset = vec3(0.01, -0.005, 0.02);
+  long ok = 0;
+  const long before = g_allocations.load();
+  for (long k = 0; k < 20000; ++k) {
+    const double t = static_cast<double>(k) * 1e-3;
+    const Vector q = traj->sample(t).q + offset;
+    ok += c.update(t, q).status == ControlStatus::kOk ? 1 : 0;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(ok, 20000);
 }
 
 }  // namespace
