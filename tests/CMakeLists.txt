@@ -32,6 +32,7 @@ pera_test(controller_tests
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/mass_changes_test.cpp
+  model/rigid_chain_inverse_dynamics_test.cpp
   model/robot_description_test.cpp
   model/urdf_robot_model_test.cpp
 )
@@ -51,6 +52,7 @@ pera_test(app_tests
   app/cli_outputs_test.cpp
   app/cli_render_test.cpp
   app/determinism_test.cpp
+  app/lyapunov_switch_test.cpp
   app/other_arms_test.cpp
   app/paper_regression_test.cpp
   app/picture_rows_test.cpp
