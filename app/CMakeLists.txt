@@ -28,6 +28,7 @@ target_link_libraries(pera_scenario PUBLIC pera_controller pera_plant pera_urdf 
 # library.
 add_library(pera_app
   src/check_report.cpp
+  src/progress_bar.cpp
   src/run_figures.cpp
   src/run_folder.cpp
   src/run_output.cpp

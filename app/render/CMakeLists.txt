@@ -1,6 +1,7 @@
 # The renderer: off-screen pictures of runs (OSMesa/llvmpipe, no display, no GPU), text with
-# FreeType. Only osmesa is linked for OpenGL: libGL or libOpenGL in the link line would take the
-# GL symbols and make every call a silent no-op (docs/osmesa.md).
+# FreeType, videos with FFmpeg's libraries. Only osmesa is linked for OpenGL: libGL or libOpenGL
+# in the link line would take the GL symbols and make every call a silent no-op
+# (docs/osmesa.md).
 #   pera_picture_settings  header-only plain data: the picture settings, the style, the list
 #                          of snapshots, the plugin's table; what the scenario and the pera
 #                          command use without linking the renderer.
@@ -12,6 +13,9 @@
 #                          executable (PERA_EXE_DIR), where the command looks first.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Videos: H.264 in MP4 through FFmpeg's libraries (Debian libavcodec-dev, libavformat-dev,
+# libswscale-dev); the encoder is libx264 inside libavcodec.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
@@ -32,13 +36,14 @@ add_library(pera_render STATIC
   src/run_rendering.cpp
   src/scene_renderer.cpp
   src/shader_program.cpp
+  src/video_encoder.cpp
   src/view_framing.cpp
 )
 target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # osmesa is PUBLIC: its header is part of offscreen_context.hpp.
 target_link_libraries(pera_render
   PUBLIC pera_picture_settings pera_recording pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
-  PRIVATE PNG::PNG Freetype::Freetype pera_warnings)
+  PRIVATE PNG::PNG Freetype::Freetype PkgConfig::FFMPEG pera_warnings)
 
 # Everything linked into the module must be position-independent. For the model libraries the
 # pera command also links, -fno-semantic-interposition keeps GCC inlining and calling them

@@ -35,7 +35,7 @@ std::string x_c_cost(const Scenario& scenario) {
 }  // namespace
 
 std::string check_report(const Scenario& s) {
-  const ScenarioCost c = scenario_cost(s, s.dof(), snapshots_asked(s));
+  const ScenarioCost c = scenario_cost(s, s.dof(), pictures_asked(s));
   const BudgetSpec& b = s.budget;
   std::ostringstream out;
   out << s.source << ": valid\n";

@@ -215,7 +215,7 @@ int check_command(const pera::app::Scenario& scenario) {
 
 void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
   for (const std::string& line : pictures.lines) {
-    if (pictures.failed) {
+    if (pictures.failed || pictures.interrupted) {
       std::cerr << "pera: " << line << "\n";
     } else if (!quiet) {
       std::cout << "  " << line << "\n";
@@ -239,7 +239,8 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
     if (!result.status.interrupted && !g_stop.load()) {
       pictures = pera::app::make_run_pictures(
           dir, scenario,
-          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable());
+          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable(), &g_stop,
+          args.quiet);
       print_pictures(pictures, args.quiet);
     }
     files.insert(files.end(), pictures.files.begin(), pictures.files.end());
@@ -316,9 +317,9 @@ int run_command(const Args& args) {
   std::optional<pera::app::PictureRows> picture_rows;
   std::optional<pera::app::RowFanOut> both;
   settings.rows = &*writer;
-  if (pera::app::snapshots_asked(scenario)) {
+  if (pera::app::pictures_asked(scenario)) {
     picture_rows.emplace(pera::app::trajectory_columns(scenario.dof()), scenario.dof(),
-                         pera::app::kPictureRowSpacing, pera::app::snapshot_times(scenario));
+                         pera::app::kPictureRowSpacing, pera::app::picture_times(scenario));
     both.emplace(std::vector<pera::app::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "pera/render/frame_sequence.hpp"
 #include "pera/render/snapshot_requests.hpp"
+#include "pera/render/video_request.hpp"
 
 namespace pera::app {
 
@@ -105,8 +107,22 @@ std::vector<double> snapshot_times(const Scenario& scenario) {
   return times;
 }
 
+std::vector<double> picture_times(const Scenario& scenario) {
+  std::vector<double> times = snapshot_times(scenario);
+  if (scenario.output.video) {
+    // The frames render_video draws for a run from 0 to its duration: k / fps (the loader
+    // bounds their number).
+    const double fps = render::kDefaultVideoFps;
+    const auto frames = static_cast<long>(render::frame_count(0.0, scenario.duration, fps));
+    for (long k = 0; k < frames; ++k) times.push_back(static_cast<double>(k) / fps);
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
 double picture_rows_at_most(const Scenario& s) {
-  const double pins = static_cast<double>(snapshot_times(s).size()) + 2.0;
+  const double pins = static_cast<double>(picture_times(s).size()) + 2.0;
   // Rows are kept at least kPictureRowSpacing apart (and never more often than recorded).
   const double recorded =
       std::floor(std::round(s.duration / s.control_period) / s.output.decimation) + 1.0;

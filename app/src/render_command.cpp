@@ -1,7 +1,9 @@
 #include "pera/app/render_command.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -12,12 +14,14 @@
 
 #include "pera/app/number_text.hpp"
 #include "pera/app/picture_choices.hpp"
+#include "pera/app/progress_bar.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
 #include "pera/app/trajectory_fit.hpp"
 #include "pera/render/frame_sequence.hpp"
+#include "pera/render/video_request.hpp"
 
 namespace pera::app {
 
@@ -34,8 +38,9 @@ without simulating again. Off-screen (OSMesa): no display or GPU needed.
 
 Without options it writes the snapshots the scenario's output.snapshots asks for (default: a
 final 3d and side view with the whole trace) to RUN_DIR/snapshots/, replacing the snapshots
-there; --frames replaces the frame sequence; --at adds one snapshot. RUN_DIR must be a pera
-run folder (it has a .pera-run manifest, which lists the new pictures).
+there; --frames replaces the frame sequence; --video replaces the view's video; --at adds one
+snapshot. RUN_DIR must be a pera run folder (it has a .pera-run manifest, which lists the new
+pictures).
 
 Options:
   --view 3d|side   only this view (3d: perspective, oblique; side: orthographic along the
@@ -43,8 +48,13 @@ Options:
   --at T           one snapshot at time T [s] (the last recorded row at or before T)
   --frames FPS     a frame sequence RUN_DIR/frames/frame_00000.png ... at FPS frames per
                    simulated second, from one view (default 3d)
-  --max-frames N   with --frames: allow up to N frames (default 100000, at most 1000000); a
-                   sequence of more is refused before anything is drawn
+  --video [FPS]    an MP4 video (H.264, yuv420p) RUN_DIR/video_<view>.mp4 at FPS frames per
+                   simulated second (default 30), from one view (default 3d), the size of the
+                   snapshots (even width and height); encoded while the frames render, no PNG
+                   written; a progress bar on a terminal, plain lines otherwise. Ctrl-C stops
+                   it and leaves no video (exit 130)
+  --max-frames N   with --frames or --video: allow up to N frames (default 100000, at most
+                   1000000); a sequence of more is refused before anything is drawn
   -h, --help       this text
 
 RUN_DIR/trajectory.csv is checked before drawing: at most 1 GiB, a t_s column in strictly
@@ -52,8 +62,31 @@ increasing time within the scenario's duration, finite numbers (H_J may be nan),
 column names, and q{i}_rad, q_d{i}_rad, e{i}_rad for each of the robot's joints and no other
 q{i}_rad; an error names the file and line.
 
-Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could not be written.
+Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could not be written
+(the temporary files removed); 130/143 a video stopped by SIGINT/SIGTERM (nothing written).
 )";
+
+constexpr int kSignalBase = 128;  // 130 for SIGINT, 143 for SIGTERM, as shells report them
+
+// A video takes tens of seconds: SIGINT or SIGTERM stop it at the next frame, and the encoder
+// removes its temporary file. SA_RESETHAND: a second signal ends pera at once.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_render_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true, std::memory_order_relaxed);
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_render_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 template <class Number>
 std::optional<Number> parse_number(const std::string& s) {
@@ -67,7 +100,7 @@ std::optional<Number> parse_number(const std::string& s) {
 
 int render_command(const std::vector<std::string>& args) {
   std::string run_dir, view;
-  std::optional<double> at, fps;
+  std::optional<double> at, fps, video_fps;
   std::optional<long> max_frames;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -100,6 +133,21 @@ int render_command(const std::vector<std::string>& args) {
         return kBadInput;
       }
       (a == "--at" ? at : fps) = *x;
+    } else if (a == "--video") {
+      // The rate is optional: a number after --video is it (a run folder is not a number).
+      video_fps = render::kDefaultVideoFps;
+      if (i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') {
+        const std::optional<double> x = parse_number<double>(args[i + 1]);
+        if (x) {
+          ++i;
+          if (!(*x > 0.0 && *x <= 1000.0)) {
+            std::cerr << "pera: render: --video expects frames per second in (0, 1000], not '"
+                      << args[i] << "'\n";
+            return kBadInput;
+          }
+          video_fps = *x;
+        }
+      }
     } else if (a == "--max-frames") {
       const auto v = value("--max-frames");
       if (!v) return kBadInput;
@@ -124,14 +172,15 @@ int render_command(const std::vector<std::string>& args) {
     std::cerr << "pera: render: no run folder given (see pera render --help)\n";
     return kBadInput;
   }
-  if (at && fps) {
-    std::cerr << "pera: render: --at and --frames exclude each other\n";
+  if ((at ? 1 : 0) + (fps ? 1 : 0) + (video_fps ? 1 : 0) > 1) {
+    std::cerr << "pera: render: --at, --frames and --video exclude each other\n";
     return kBadInput;
   }
-  if (max_frames && !fps) {
-    std::cerr << "pera: render: --max-frames goes with --frames\n";
+  if (max_frames && !fps && !video_fps) {
+    std::cerr << "pera: render: --max-frames goes with --frames or --video\n";
     return kBadInput;
   }
+  const std::string chosen_view = view.empty() ? "3d" : view;
 
   // Everything that can be wrong with the run folder or the request is found here, before the
   // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
@@ -153,11 +202,22 @@ int render_command(const std::vector<std::string>& args) {
   }
   const std::size_t time_col = table.column_index("t_s");
   const double start = table.at(0, time_col), end = table.at(table.rows() - 1, time_col);
-  if (fps) {
+  if (video_fps) {
+    const SnapshotSpec& size = scenario.output.snapshots;
+    const std::string odd = render::video_size_problem(size.width, size.height);
+    if (!odd.empty()) {
+      std::cerr << "pera: render: --video: " << odd << " (output.snapshots.width and height of "
+                << (dir / "scenario.yaml").string() << ")\n";
+      return kBadInput;
+    }
+  }
+  if (fps || video_fps) {
+    const double rate = fps ? *fps : *video_fps;
+    const char* const option = fps ? "--frames " : "--video ";
     const long limit = max_frames.value_or(render::kDefaultMaxFrames);
-    const double frames = render::frame_count(start, end, *fps);
+    const double frames = render::frame_count(start, end, rate);
     if (!(frames <= static_cast<double>(limit))) {
-      std::cerr << "pera: render: --frames " << format_number(*fps) << " over "
+      std::cerr << "pera: render: " << option << format_number(rate) << " over "
                 << format_number(start) << ".." << format_number(end) << " s is "
                 << format_number(frames) << " frames, more than the " << limit << " allowed"
                 << (frames <= static_cast<double>(render::kMaxFramesCeiling)
@@ -180,9 +240,30 @@ int render_command(const std::vector<std::string>& args) {
     std::vector<std::string> written;
     std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
     render::RenderTiming t;
-    if (fps) {
-      const render::RenderOutcome out =
-          plugin.render_frames(run, table, *robot, *fps, view.empty() ? "3d" : view);
+    if (video_fps) {
+      render::VideoRequest request;
+      request.fps = *video_fps;
+      request.view = chosen_view;
+      install_stop_handlers();
+      request.stop = &g_stop;
+      std::optional<ProgressBar> bar;
+      request.progress = [&](long done, long total) {
+        if (!bar) bar.emplace("video", "frames", total, 0, false);
+        bar->update(done);
+      };
+      const render::RenderOutcome out = plugin.render_video(run, table, *robot, request);
+      if (out.interrupted) {
+        folder->unlock();
+        const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+        std::cerr << "pera: render: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+                  << ": the video was stopped; nothing was written\n";
+        return kSignalBase + sig;
+      }
+      if (!out.error.empty()) throw std::runtime_error(out.error);
+      t = out.timing;
+      written.push_back(render::video_file_name(chosen_view));
+    } else if (fps) {
+      const render::RenderOutcome out = plugin.render_frames(run, table, *robot, *fps, chosen_view);
       if (!out.error.empty()) throw std::runtime_error(out.error);
       t = out.timing;
       for (int k = 0; k < t.pictures; ++k) {
@@ -211,7 +292,14 @@ int render_command(const std::vector<std::string>& args) {
       return !replaced_prefix.empty() && f.rfind(replaced_prefix, 0) == 0;
     });
     folder->unlock();
-    if (fps) {
+    if (video_fps) {
+      const std::string file = (dir / render::video_file_name(chosen_view)).string();
+      std::printf(
+          "%d frames in %s in %.1f s (render %.1f ms, encode %.1f ms a frame, encoding on a "
+          "second thread)\n",
+          t.pictures, file.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+          1e3 * t.encode_s / t.pictures);
+    } else if (fps) {
       std::printf(
           "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
           "encoding on a second thread)\n",

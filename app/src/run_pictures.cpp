@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 
 #include "pera/app/picture_choices.hpp"
+#include "pera/app/progress_bar.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_figures.hpp"
 
@@ -34,7 +36,8 @@ timespec now() {
 }  // namespace
 
 RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
-                                    const RecordedTable& table) {
+                                    const RecordedTable& table, const std::atomic<bool>* stop,
+                                    bool quiet) {
   RunPicturesReport report;
   const timespec start = now();
   if (table.rows() > 0) {
@@ -67,7 +70,37 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
       }
     }
   }
-  if (scenario.output.figures) {
+  if (scenario.output.video && table.rows() > 0 && !(stop && stop->load())) {
+    const std::string file = render::video_file_name("3d");
+    try {
+      render::VideoRequest request;
+      request.stop = stop;
+      std::optional<ProgressBar> progress;
+      request.progress = [&](long done, long total) {
+        if (!progress) progress.emplace("video", "frames", total, 0, quiet);
+        progress->update(done);
+      };
+      const render::RenderOutcome out = renderer().render_video(
+          run_to_draw(scenario, run_dir), table, *robot_to_draw(scenario), request);
+      if (out.interrupted) {
+        report.lines.push_back("no video: interrupted");
+        report.interrupted = true;
+      } else if (!out.error.empty()) {
+        report.lines.push_back("no video: " + out.error);
+        report.failed = true;
+      } else {
+        char line[200];
+        std::snprintf(line, sizeof line, "video %s/%s: %d frames in %.1f s", run_dir.c_str(),
+                      file.c_str(), out.timing.pictures, out.timing.wall_s);
+        report.lines.emplace_back(line);
+        report.files.push_back(file);
+      }
+    } catch (const std::exception& e) {
+      report.lines.push_back(std::string("no video: ") + e.what());
+      report.failed = true;
+    }
+  }
+  if (scenario.output.figures && !(stop && stop->load())) {
     report.lines.push_back(make_run_figures(run_dir).message);
     // tools/plot_run.py's files, those it wrote now even if it failed later: an older one is
     // left out, so that committing the manifest removes it.

@@ -37,4 +37,8 @@ bool snapshots_asked(const Scenario& scenario) {
   return !s.views.empty() && (s.final || s.every > 0.0 || !s.times.empty());
 }
 
+bool pictures_asked(const Scenario& scenario) {
+  return snapshots_asked(scenario) || scenario.output.video;
+}
+
 }  // namespace pera::app

@@ -5,6 +5,8 @@
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/model/bounded_file.hpp"
+#include "pera/render/frame_sequence.hpp"
+#include "pera/render/video_request.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -787,6 +789,7 @@ void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
     d.s.output.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
   }
   if (o.has("figures")) d.s.output.figures = read_bool(o.node()["figures"], "output.figures", ctx);
+  if (o.has("video")) d.s.output.video = read_bool(o.node()["video"], "output.video", ctx);
   o.finish();
 }
 
@@ -981,6 +984,26 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
                 "asks for up to " + format_short(pictures) + " snapshots (about 1 s each), more " +
                     "than budget.max_pictures (" + format_short(budget.max_pictures) +
                     "; raise it on purpose to draw them)");
+  }
+  if (s.output.video) {
+    // yuv420p halves both sizes for the colour planes; the frames are the snapshots' size.
+    for (const auto& [key, px] : {std::pair{"output.snapshots.width", snap.width},
+                                  std::pair{"output.snapshots.height", snap.height}}) {
+      if (px % 2 != 0) {
+        ctx.fail_at(ctx.written(key) ? key : "output.video",
+                    key + std::string(" is ") + std::to_string(px) +
+                        ": output.video needs an even width and height (H.264 in yuv420p)");
+      }
+    }
+    // The same budget as `pera render --frames` and `--video` without --max-frames.
+    const double frames = render::frame_count(0.0, s.duration, render::kDefaultVideoFps);
+    if (!(frames <= static_cast<double>(render::kDefaultMaxFrames))) {
+      ctx.fail_at(ctx.blame({"output.video", "duration"}, "output.video"),
+                  "a video of " + format_number(s.duration) + " s at " +
+                      format_number(render::kDefaultVideoFps) + " fps is " + format_short(frames) +
+                      " frames, more than " + std::to_string(render::kDefaultMaxFrames) +
+                      " (make it afterwards with pera render --video FPS --max-frames N)");
+    }
   }
   for (std::size_t i = 0; i < s.output.snapshots.times.size(); ++i) {
     const double t = s.output.snapshots.times[i];
@@ -1317,6 +1340,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"output.decimation", ""},
         {"output.snapshots", ""},
         {"output.figures", boolean(s.output.figures)},
+        {"output.video", boolean(s.output.video)},
         {"budget", ""},
         {"budget.max_ticks", number(s.budget.max_ticks)},
         {"budget.max_plant_steps_per_tick", number(s.budget.max_plant_steps_per_tick)},

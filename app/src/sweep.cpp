@@ -17,6 +17,7 @@
 
 #include "pera/app/atomic_file.hpp"
 #include "pera/app/number_text.hpp"
+#include "pera/app/progress_bar.hpp"
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
@@ -173,42 +174,6 @@ long worst_index(const std::vector<SweepRecord>& records) {
   return worst;
 }
 
-// Progress: a bar redrawn in place on a terminal, a plain line every 10% otherwise.
-class Progress {
- public:
-  Progress(long total, long already, bool quiet)
-      : total_(total),
-        already_(already),
-        quiet_(quiet),
-        tty_(::isatty(STDERR_FILENO) == 1),
-        start_(std::chrono::steady_clock::now()) {}
-  void update(long done) {
-    if (quiet_ || total_ == 0) return;
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = s > 0.0 ? static_cast<double>(done - already_) / s : 0.0;
-    const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
-    if (tty_) {
-      const int width = 30;
-      const int filled = static_cast<int>(width * done / total_);
-      std::fprintf(stderr, "\r[%s%s] %ld/%ld runs, %.1f runs/s, %.0f s left ",
-                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                   std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total_,
-                   rate, eta);
-      if (done == total_) std::fprintf(stderr, "\n");
-    } else if (done == total_ || done * 10 / total_ > last_tenth_) {
-      last_tenth_ = done * 10 / total_;
-      std::fprintf(stderr, "sweep: %ld/%ld runs, %.1f runs/s\n", done, total_, rate);
-    }
-  }
-
- private:
-  long total_, already_;
-  bool quiet_, tty_;
-  std::chrono::steady_clock::time_point start_;
-  long last_tenth_ = 0;
-};
-
 SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop) {
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(i)) set.push_back({o});
@@ -307,7 +272,7 @@ SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir_text,
   std::atomic<long> done{progress.done};
   std::mutex io;
   std::string error;
-  Progress bar(share, progress.resumed, options.quiet);
+  ProgressBar bar("sweep", "runs", share, progress.resumed, options.quiet);
   auto worker = [&] {
     for (;;) {
       if (options.stop && options.stop->load()) return;

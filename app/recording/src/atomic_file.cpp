@@ -83,6 +83,13 @@ void TempFile::write(const char* data, std::size_t size) {
   }
 }
 
+std::int64_t TempFile::seek(std::int64_t offset, int whence) {
+  if (fd_ < 0) throw OutputError("seek in a closed file " + target_.string());
+  const off_t at = ::lseek(fd_, static_cast<off_t>(offset), whence);
+  if (at < 0) throw OutputError("cannot seek in " + target_.string() + ": " + errno_text(errno));
+  return static_cast<std::int64_t>(at);
+}
+
 void TempFile::commit() {
   if (fd_ < 0) throw OutputError("commit of a closed file " + target_.string());
   if (::fsync(fd_) != 0) {

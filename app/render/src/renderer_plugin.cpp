@@ -4,6 +4,7 @@
 #include <exception>
 #include <type_traits>
 
+#include "pera/render/render_error.hpp"
 #include "pera/render/run_rendering.hpp"
 
 namespace pera::render {
@@ -15,6 +16,9 @@ RenderOutcome outcome_of(Draw&& draw) {
   RenderOutcome out;
   try {
     out.timing = draw();
+  } catch (const RenderInterrupted&) {
+    out.interrupted = true;
+    out.error = "interrupted";
   } catch (const std::exception& e) {
     out.error = e.what();
     if (out.error.empty()) out.error = "unknown error";
@@ -36,8 +40,14 @@ RenderOutcome plugin_render_frames(const RunToDraw& run, const app::RecordedTabl
   return outcome_of([&] { return render_frames(run, table, robot, fps, view); });
 }
 
+RenderOutcome plugin_render_video(const RunToDraw& run, const app::RecordedTable& table,
+                                  const urdf::RobotDescription& robot,
+                                  const VideoRequest& request) {
+  return outcome_of([&] { return render_video(run, table, robot, request); });
+}
+
 constexpr RendererPlugin kPlugin{kRendererPluginVersion, &plugin_render_snapshots,
-                                 &plugin_render_frames};
+                                 &plugin_render_frames, &plugin_render_video};
 
 }  // namespace
 

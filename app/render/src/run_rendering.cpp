@@ -5,18 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <mutex>
-#include <optional>
 #include <thread>
 
+#include "pera/render/frame_queue.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/render_error.hpp"
 #include "pera/render/run_picture.hpp"
+#include "pera/render/video_encoder.hpp"
 
 namespace pera::render {
 
@@ -46,51 +45,17 @@ std::string title_for(const RunToDraw& run, const std::string& view) {
   return run.title + " - " + (view == "3d" ? std::string("3D view") : std::string("side view"));
 }
 
-// Hands finished frames from the render thread to the encoder thread: at most one frame
-// waiting, so memory stays at three frames whatever the sequence length.
-class FrameQueue {
- public:
-  void push(Image image, std::string path) {
-    std::unique_lock lock(mutex_);
-    space_.wait(lock, [&] { return !slot_ || failed_; });
-    if (failed_) return;
-    slot_.emplace(std::move(image), std::move(path));
-    ready_.notify_one();
+// The frames of a sequence at `fps` over the recording: checked as a double before the
+// conversion, and before anything is written, since a recording's times could make it anything
+// (the pera command holds it to a smaller budget first).
+long checked_frame_count(const RunPicture& picture, double fps) {
+  const double count = frame_count(picture.start_time(), picture.end_time(), fps);
+  if (!(count >= 1.0 && count <= static_cast<double>(kMaxFramesCeiling))) {
+    throw RenderError("a sequence of " + format_count(count) + " frames: at most " +
+                      std::to_string(kMaxFramesCeiling) + " are drawn at once");
   }
-  void close() {
-    std::lock_guard lock(mutex_);
-    closed_ = true;
-    ready_.notify_one();
-  }
-  // Blocks until a frame is there or the queue is closed and empty.
-  std::optional<std::pair<Image, std::string>> pop() {
-    std::unique_lock lock(mutex_);
-    ready_.wait(lock, [&] { return slot_.has_value() || closed_; });
-    if (!slot_) return std::nullopt;
-    auto item = std::move(slot_);
-    slot_.reset();
-    space_.notify_one();
-    return item;
-  }
-  void fail(std::exception_ptr e) {
-    std::lock_guard lock(mutex_);
-    failed_ = true;
-    error_ = e;
-    slot_.reset();
-    space_.notify_all();
-  }
-  std::exception_ptr error() {
-    std::lock_guard lock(mutex_);
-    return error_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable ready_, space_;
-  std::optional<std::pair<Image, std::string>> slot_;
-  bool closed_ = false, failed_ = false;
-  std::exception_ptr error_;
-};
+  return static_cast<long>(count);
+}
 
 }  // namespace
 
@@ -130,21 +95,14 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
   const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
   RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
   const double first = picture.start_time();
-  // Checked as a double before the conversion, and before anything is written: a recording's
-  // times could make it anything (the pera command holds it to a smaller budget first).
-  const double count = frame_count(first, picture.end_time(), fps);
-  if (!(count >= 1.0 && count <= static_cast<double>(kMaxFramesCeiling))) {
-    throw RenderError("a sequence of " + format_count(count) + " frames: at most " +
-                      std::to_string(kMaxFramesCeiling) + " are drawn at once");
-  }
-  const auto frames = static_cast<long>(count);
+  const long frames = checked_frame_count(picture, fps);
   // One camera for the whole sequence (framed on the whole run), so the picture does not jump.
   const Camera camera = picture.camera(view, run.settings);
   const std::filesystem::path dir = make_folder(run.run_dir, "frames");
   const std::string title = title_for(run, view);
 
   RenderTiming timing;
-  FrameQueue queue;
+  FrameQueue<std::pair<Image, std::string>> queue;
   double encode_s = 0.0;
   std::thread encoder([&] {
     try {
@@ -165,7 +123,7 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
       timing.render_s += seconds_since(r0);
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05ld.png", k);
-      queue.push(std::move(image), (dir / name).string());
+      queue.push({std::move(image), (dir / name).string()});
       ++timing.pictures;
     }
   } catch (...) {
@@ -177,6 +135,75 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
   encoder.join();
   if (std::exception_ptr e = queue.error()) std::rethrow_exception(e);
   timing.encode_s = encode_s;
+  timing.wall_s = seconds_since(start);
+  return timing;
+}
+
+RenderTiming render_video(const RunToDraw& run, const app::RecordedTable& table,
+                          const urdf::RobotDescription& robot, const VideoRequest& request) {
+  const double fps = request.fps;
+  if (!(fps > 0.0 && fps <= 1000.0)) {
+    throw std::invalid_argument("frames per second must be in (0, 1000]");
+  }
+  if (request.view != "3d" && request.view != "side") {
+    throw std::invalid_argument("the view must be 3d or side, not '" + request.view + "'");
+  }
+  const std::string odd = video_size_problem(run.settings.width, run.settings.height);
+  if (!odd.empty()) throw RenderError(odd);
+  const auto start = Clock::now();
+  const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
+  RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
+  const double first = picture.start_time();
+  const long frames = checked_frame_count(picture, fps);
+  const Camera camera = picture.camera(request.view, run.settings);
+  const std::string title = title_for(run, request.view);
+  VideoEncoder encoder(std::filesystem::path(run.run_dir) / video_file_name(request.view),
+                       run.settings.width, run.settings.height, fps);
+
+  // Frame k renders here while the encoder thread converts and encodes frame k - 1 (and x264
+  // runs its own threads): the encoding is mostly hidden behind the rendering.
+  RenderTiming timing;
+  FrameQueue<Image> queue;
+  double encode_s = 0.0;
+  std::thread encoder_thread([&] {
+    try {
+      while (auto image = queue.pop()) {
+        const auto t0 = Clock::now();
+        encoder.add(*image);
+        encode_s += seconds_since(t0);
+      }
+    } catch (...) {
+      queue.fail(std::current_exception());
+    }
+  });
+  bool interrupted = false;
+  try {
+    for (long k = 0; k < frames && !queue.error(); ++k) {
+      if (request.stop && request.stop->load(std::memory_order_relaxed)) {
+        interrupted = true;
+        break;
+      }
+      const auto r0 = Clock::now();
+      Image image;
+      picture.render(first + static_cast<double>(k) / fps, camera, PictureLayers{}, title, image);
+      timing.render_s += seconds_since(r0);
+      queue.push(std::move(image));
+      ++timing.pictures;
+      if (request.progress) request.progress(k + 1, frames);
+    }
+  } catch (...) {
+    queue.close();
+    encoder_thread.join();
+    throw;
+  }
+  queue.close();
+  encoder_thread.join();
+  if (std::exception_ptr e = queue.error()) std::rethrow_exception(e);
+  // The encoder, never finished, removes its temporary file as it goes.
+  if (interrupted) throw RenderInterrupted();
+  const auto f0 = Clock::now();
+  encoder.finish();
+  timing.encode_s = encode_s + seconds_since(f0);
   timing.wall_s = seconds_since(start);
   return timing;
 }

@@ -5,8 +5,8 @@
 // anyway. PictureRows keeps a row every `spacing` seconds; when it holds kMaxRows of them it
 // drops every other one and doubles the spacing, so a run of any length keeps at most kMaxRows
 // rows plus the pinned ones, which are never dropped: the first kHeadRows (the transient), the
-// last, and for each snapshot time the row the renderer picks for it (the last one at or before
-// that time).
+// last, and for each snapshot time (and video frame) the row the renderer picks for it (the last
+// one at or before that time).
 #pragma once
 
 #include <cstddef>
@@ -72,6 +72,11 @@ inline const double kPictureRowSpacing = render::PictureStyle().trace_step_s;
 
 /// The times the scenario's snapshots are drawn at, for a run that completes.
 std::vector<double> snapshot_times(const Scenario& scenario);
+
+/// The times every picture of the scenario is drawn at: the snapshots' and, with output.video,
+/// each frame's (k / fps), sorted, once each. The rows for these are pinned, so that the run's
+/// pictures pose the arm at the row they would take from the whole trajectory.csv.
+std::vector<double> picture_times(const Scenario& scenario);
 
 /// The most rows a run of `scenario` keeps for its snapshots.
 double picture_rows_at_most(const Scenario& scenario);

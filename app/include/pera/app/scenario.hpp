@@ -87,6 +87,7 @@ struct OutputSpec {
   int decimation = 1;      ///< record every N-th control tick; default: the ticks in 1 ms
   SnapshotSpec snapshots;  ///< pictures of the run (output.snapshots)
   bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
+  bool video = false;      ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key

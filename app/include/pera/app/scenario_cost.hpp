@@ -36,5 +36,7 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows);
 
 /// Whether the scenario asks for snapshots (which keep the rows in memory during the run).
 bool snapshots_asked(const Scenario& s);
+/// Whether a run of the scenario draws anything: snapshots or a video (output.video).
+bool pictures_asked(const Scenario& s);
 
 }  // namespace pera::app

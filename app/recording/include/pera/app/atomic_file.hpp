@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,9 @@ class TempFile {
 
   /// Writes all of it (retrying short writes). Throws OutputError.
   void write(const char* data, std::size_t size);
+  /// Moves the write position (lseek: SEEK_SET, SEEK_CUR or SEEK_END) and returns it; for
+  /// writers that go back to fill in a size, as the MP4 muxer does. Throws OutputError.
+  std::int64_t seek(std::int64_t offset, int whence);
   /// fsync, close and rename onto the target. Throws OutputError (the temporary is removed).
   void commit();
   /// Removes the temporary file now.

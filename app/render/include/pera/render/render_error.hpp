@@ -11,4 +11,10 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Drawing stopped because the caller asked it to (a signal): what it was writing is removed.
+class RenderInterrupted : public std::runtime_error {
+ public:
+  RenderInterrupted() : std::runtime_error("interrupted") {}
+};
+
 }  // namespace pera::render

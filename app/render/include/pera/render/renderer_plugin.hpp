@@ -13,12 +13,13 @@
 #include "pera/render/render_timing.hpp"
 #include "pera/render/run_to_draw.hpp"
 #include "pera/render/snapshot_requests.hpp"
+#include "pera/render/video_request.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
 
 /// Raised whenever RendererPlugin changes, its functions or what they take.
-inline constexpr int kRendererPluginVersion = 1;
+inline constexpr int kRendererPluginVersion = 2;
 /// The name of the module's entry point, of type RendererPluginEntry.
 inline constexpr const char* kRendererPluginEntry = "pera_renderer_plugin";
 /// The module's file name (next to the pera executable, or in <prefix>/lib/pera/).
@@ -26,7 +27,8 @@ inline constexpr const char* kRendererPluginFile = "pera_render.so";
 
 struct RenderOutcome {
   RenderTiming timing;
-  std::string error;  ///< empty on success, else one line saying what failed
+  std::string error;         ///< empty on success, else one line saying what failed
+  bool interrupted = false;  ///< stopped by the caller (VideoRequest::stop): nothing written
 };
 
 struct RendererPlugin {
@@ -39,6 +41,10 @@ struct RendererPlugin {
   RenderOutcome (*render_frames)(const RunToDraw& run, const app::RecordedTable& table,
                                  const urdf::RobotDescription& robot, double fps,
                                  const std::string& view) = nullptr;
+  /// render_video of run_rendering.hpp (since version 2).
+  RenderOutcome (*render_video)(const RunToDraw& run, const app::RecordedTable& table,
+                                const urdf::RobotDescription& robot,
+                                const VideoRequest& request) = nullptr;
 };
 
 extern "C" {

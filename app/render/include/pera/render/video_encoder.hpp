@@ -1,0 +1,53 @@
+// An MP4 file of H.264 video through FFmpeg's libraries (libavcodec, libavformat, libswscale),
+// encoded frame by frame as the frames are rendered: RGBA8 pictures in, converted to yuv420p
+// (BT.709, limited range) and encoded with libx264 (preset veryfast), muxed into MP4. The file
+// is written under a temporary name next to its target (app::TempFile: exclusive, never through a
+// symlink) and renamed onto it by finish(); an encoder destroyed before finish() removes it.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "pera/render/image.hpp"
+
+namespace pera::render {
+
+/// The video could not be encoded or written (no H.264 encoder, a full disk); what() is one
+/// line.
+class VideoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// x264's constant rate factor: 20 keeps the thin anti-aliased lines and the text of a frame
+/// sharp (docs/rendering.md, "Videos": the measured difference to the PNG frames) at about
+/// 10 kB a frame for the paper run's 1280x720 frames.
+inline constexpr int kVideoCrf = 20;
+
+class VideoEncoder {
+ public:
+  /// Opens the encoder and the file for frames of width x height (both even) at `fps` frames a
+  /// second (in (0, 1000]). Throws VideoError, or app::OutputError when the temporary file
+  /// cannot be created.
+  VideoEncoder(const std::filesystem::path& target, int width, int height, double fps);
+  ~VideoEncoder();
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  /// Encodes the next frame (width x height, like the encoder). Throws VideoError.
+  void add(const Image& frame);
+  /// Flushes the encoder, completes the MP4 and renames it onto the target. Throws VideoError.
+  void finish();
+
+  /// The libavcodec encoder in use ("libx264", or another H.264 encoder without it).
+  const std::string& encoder_name() const;
+  long frames() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace pera::render
