@@ -2,6 +2,9 @@
 # LLVM keep a few allocations for the life of the process; LeakSanitizer is told about those
 # (and only those) by tests/lsan.supp.
 find_package(PNG REQUIRED)
+# The video tests read the MP4 back with FFmpeg's demuxer and decoder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 add_executable(render_tests
   camera_test.cpp
@@ -12,8 +15,10 @@ add_executable(render_tests
   run_picture_test.cpp
   run_rendering_test.cpp
   snapshot_options_test.cpp
+  video_cli_test.cpp
+  video_test.cpp
 )
-target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG GTest::gtest
+target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG PkgConfig::FFMPEG GTest::gtest
                       GTest::gtest_main pera_warnings)
 target_compile_definitions(render_tests PRIVATE
   PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -29,7 +34,7 @@ gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 if(PERA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE pera_render pera_pictures benchmark::benchmark
-                        pera_warnings)
+  target_link_libraries(render_bench PRIVATE pera_render pera_pictures PkgConfig::FFMPEG
+                        benchmark::benchmark pera_warnings)
   target_compile_definitions(render_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
