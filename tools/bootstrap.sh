@@ -21,6 +21,7 @@ packages=(
   libbullet-dev                         # plant: Bullet multibody (double precision build)
   libassimp-dev liburdfdom-dev          # plant: robot description, meshes
   libosmesa6-dev libpng-dev             # app: off-screen rendering, PNG output
+  libavcodec-dev libavformat-dev libswscale-dev  # app: MP4 videos (H.264 through libx264)
   libfreetype-dev fonts-dejavu-core     # app: text in snapshots
   python3-matplotlib                    # tools: figures
   clang-format                          # formatting check

@@ -38,7 +38,7 @@ const char* const kMainHelp =
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
-  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS [--max-frames N]]
+  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS | --video [FPS]] [--max-frames N]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
   pera tune TUNE.yaml --out DIR [--threads N] [--quiet]
@@ -48,7 +48,8 @@ Usage:
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
           timing.yaml, scenario.yaml, snapshots/, figures/)
-  render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
+  render  re-render a run folder's snapshots, a frame sequence or an MP4 video from its
+          trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
           into FILE; docs/torque_certificate.md)

@@ -53,8 +53,9 @@ Options:
                    snapshots (even width and height); encoded while the frames render, no PNG
                    written; a progress bar on a terminal, plain lines otherwise. Ctrl-C stops
                    it and leaves no video (exit 130)
-  --max-frames N   with --frames or --video: allow up to N frames (default 100000, at most
-                   1000000); a sequence of more is refused before anything is drawn
+  --max-frames N   with --frames or --video: allow up to N frames
+                   (default 100000, at most 1000000); a sequence of more is refused before
+                   anything is drawn
   -h, --help       this text
 
 RUN_DIR/trajectory.csv is checked before drawing: at most 1 GiB, a t_s column in strictly

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pera/app/runner.hpp"
+#include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -96,6 +97,41 @@ TEST(PictureRows, LongRunStaysWithinTheBound) {
   EXPECT_DOUBLE_EQ(kept_time_at(kept, 999.9995), 999.999);
   EXPECT_DOUBLE_EQ(kept.at(kept.rows() - 1, 0), 1000.0);
   for (std::size_t r = 0; r < kept.rows(); r += 97) expect_row_is_the_runs(kept, r, h);
+}
+
+// output.video: true pins the row of every frame (k / 30 s), so that the run's video poses the
+// arm at the row `pera render --video` takes from the whole recording: the last one at or
+// before the frame's time, floor(1000 k / 30) ms for 1 ms rows, which the 5 ms grid mostly
+// misses (33 ms, 66 ms, ...).
+TEST(PictureRows, AVideoPinsTheRowOfEveryFrame) {
+  const Scenario s = parse_scenario(R"(
+duration: 2.0
+plant: {type: model, model: paper}
+initial_state: {q: [0, 0, 0]}
+trajectory: {type: circle, radius: 0.2, period: 10.0}
+controller: {type: saturated, model: paper, alpha: [11, 1.7, 6], beta: [40, 30, 30],
+             K_c: [1, 2, 0.1], R_c: [0.4, 0.11, 0.5]}
+output: {video: true, snapshots: {final: true, times: [0.0123]}}
+)",
+                                    "video.yaml");
+  const std::vector<double> times = picture_times(s);
+  // 61 frames (0 to 2 s at 30 fps) and the snapshot at 12.3 ms; the final one is at 2 s, a
+  // frame's time too, and counted once.
+  ASSERT_EQ(times.size(), 62u);
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+  const double h = 1e-3;
+  PictureRows rows(kColumns, kDof, 0.005, times);
+  for (long k = 0; k <= 2000; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
+  const RecordedTable kept = rows.table();
+  for (int k = 0; k <= 60; ++k) {
+    const double t = k / 30.0;
+    EXPECT_DOUBLE_EQ(kept_time_at(kept, t), std::floor(1000.0 * k / 30.0 + 1e-9) * h)
+        << "frame " << k;
+  }
+  for (std::size_t r = 0; r < kept.rows(); ++r) expect_row_is_the_runs(kept, r, h);
+  Scenario without = s;
+  without.output.video = false;
+  EXPECT_EQ(picture_times(without).size(), 2u);
 }
 
 }  // namespace

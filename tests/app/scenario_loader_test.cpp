@@ -210,6 +210,25 @@ TEST(ScenarioLoader, ReadsAtMostOneMegabyte) {
   EXPECT_EQ(load_error(path), path + ": larger than 1 MB: not a scenario file");
 }
 
+// output.video: a yes or no; its frames (the snapshots' size) need an even width and height,
+// and at 30 fps a run of more than 3333.3 s is more than the 100000 frames of pera render's
+// default budget.
+TEST(ScenarioLoader, VideoNeedsEvenSizesAndFitsTheFrameBudget) {
+  EXPECT_TRUE(load_scenario(kPaper, {{"output.video=true"}}).output.video);
+  EXPECT_FALSE(load_scenario(kPaper).output.video);
+  EXPECT_NE(load_error(kPaper, {{"output.video=3"}}).find("output.video"), std::string::npos);
+  EXPECT_EQ(load_error(kPaper, {{"output.video=true"}, {"output.snapshots.height=161"}}),
+            "--set output.snapshots.height=161: output.snapshots.height: output.snapshots.height "
+            "is 161: output.video needs an even width and height (H.264 in yuv420p)");
+  // An odd size without a video is a picture like any other.
+  EXPECT_EQ(load_scenario(kPaper, {{"output.snapshots.height=161"}}).output.snapshots.height, 161);
+  // 3333 s at 30 fps: 99991 frames fit; 3334 s: 100021 do not.
+  EXPECT_TRUE(load_scenario(kPaper, {{"output.video=true"}, {"duration=3333"}}).output.video);
+  EXPECT_EQ(load_error(kPaper, {{"output.video=true"}, {"duration=3334"}}),
+            "--set duration=3334: duration: a video of 3334 s at 30 fps is 100021 frames, more "
+            "than 100000 (make it afterwards with pera render --video FPS --max-frames N)");
+}
+
 // Snapshots are counted before they are listed: every 0.01 s of 1e4 s from two views is 2e6.
 TEST(ScenarioLoader, PictureBudgetCountsTheSnapshots) {
   EXPECT_EQ(load_error(kPaper, {{"duration=1e4"}, {"output.snapshots.every=0.01"}}),
@@ -338,7 +357,7 @@ TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
   // An unknown key such a --set brings is blamed on the --set, not on the file.
   EXPECT_EQ(load_error(kPaper, {{"output.\x01=1"}}),
             "--set output.\\x01=1: output.\\x01: unknown key (expected one of: dir, decimation, "
-            "snapshots, figures)");
+            "snapshots, figures, video)");
 }
 
 // A number out of its range was echoed whole: 1000 digits made a 1000-character message.

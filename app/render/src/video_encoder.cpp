@@ -173,8 +173,9 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& target, int width, int h
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* options = nullptr;
   if (s.encoder == "libx264") {
-    // veryfast: 900 720p frames of the paper run encode in about 5 s on two cores, with files
-    // a few percent larger than `medium`'s (docs/rendering.md, "Videos").
+    // veryfast: x264's fast presets trade file size for speed, and the frames here are mostly
+    // flat colour; the paper run's 901 frames of 1280x720 encode in 8.4 s on the shared
+    // 2-core machine (render_bench, docs/rendering.md "Cost"), hidden behind the rendering.
     av_dict_set(&options, "preset", "veryfast", 0);
     av_dict_set(&options, "crf", std::to_string(kVideoCrf).c_str(), 0);
   }

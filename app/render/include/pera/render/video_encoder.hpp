@@ -21,9 +21,10 @@ class VideoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// x264's constant rate factor: 20 keeps the thin anti-aliased lines and the text of a frame
-/// sharp (docs/rendering.md, "Videos": the measured difference to the PNG frames) at about
-/// 10 kB a frame for the paper run's 1280x720 frames.
+/// x264's constant rate factor (lower is better and larger; 23 is x264's default): at 20 the
+/// decoded frames of a 320x180 run are 35.7-37.7 dB PSNR from the pictures drawn (thin
+/// anti-aliased lines and text; tests/render/video_test.cpp), and the paper run's 901 frames of
+/// 1280x720 take 1.17 MB (docs/rendering.md, "Videos").
 inline constexpr int kVideoCrf = 20;
 
 class VideoEncoder {
