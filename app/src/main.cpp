@@ -39,7 +39,7 @@ const char* const kMainHelp =
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
-  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS [--max-frames N]]
+  pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS | --video [FPS]] [--max-frames N]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
   pera tune TUNE.yaml --out DIR [--threads N] [--quiet]
@@ -49,7 +49,8 @@ Usage:
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
           timing.yaml, scenario.yaml, snapshots/, figures/)
-  render  re-render a run folder's snapshots or a frame sequence from its trajectory.csv
+  render  re-render a run folder's snapshots, a frame sequence or an MP4 video from its
+          trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
           into FILE; docs/torque_certificate.md)
@@ -219,7 +220,7 @@ int check_command(const pera::app::Scenario& scenario) {
 
 void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
   for (const std::string& line : pictures.lines) {
-    if (pictures.failed) {
+    if (pictures.failed || pictures.interrupted) {
       std::cerr << "pera: " << line << "\n";
     } else if (!quiet) {
       std::cout << "  " << line << "\n";
@@ -243,7 +244,8 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
     if (!result.status.interrupted && !g_stop.load()) {
       pictures = pera::app::make_run_pictures(
           dir, scenario,
-          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable());
+          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable(), &g_stop,
+          args.quiet);
       print_pictures(pictures, args.quiet);
     }
     files.insert(files.end(), pictures.files.begin(), pictures.files.end());
@@ -320,9 +322,9 @@ int run_command(const Args& args) {
   std::optional<pera::app::PictureRows> picture_rows;
   std::optional<pera::app::RowFanOut> both;
   settings.rows = &*writer;
-  if (pera::app::snapshots_asked(scenario)) {
+  if (pera::app::pictures_asked(scenario)) {
     picture_rows.emplace(pera::app::trajectory_columns(scenario.dof()), scenario.dof(),
-                         pera::app::kPictureRowSpacing, pera::app::snapshot_times(scenario));
+                         pera::app::kPictureRowSpacing, pera::app::picture_times(scenario));
     both.emplace(std::vector<pera::app::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }

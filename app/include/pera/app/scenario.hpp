@@ -97,6 +97,7 @@ struct OutputSpec {
   /// and the summary's lyapunov section. Off, neither costs anything: H_J is NaN, the section
   /// null.
   bool lyapunov = true;
+  bool video = false;      ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key
