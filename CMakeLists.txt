@@ -16,6 +16,24 @@ option(PERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(PERA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PERA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PERA_FUZZ "Build only the scenario loader's libFuzzer target (clang; docs/fuzzing.md)" OFF)
+# The Python module (python/, docs/python.md) needs pybind11 and the system Python 3; it is left
+# out of a sanitizer build, which a plain python3 cannot load (the ASan runtime must come first).
+# The interpreter is the system's: the python3 first on PATH may be another one (a pyenv build)
+# with another ABI and without the Debian packages (numpy, pytest) the module and its tests use.
+# Python3 is found before pybind11 so that pybind11 uses FindPython3's result.
+set(_pera_python_default OFF)
+if(NOT PERA_SANITIZE AND NOT PERA_FUZZ)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+    if(pybind11_FOUND)
+      set(_pera_python_default ON)
+    endif()
+  endif()
+endif()
+option(PERA_BUILD_PYTHON "Build the Python module pera (pybind11; docs/python.md)"
+       ${_pera_python_default})
 
 # Warnings for the project's own targets only (third-party headers come in as SYSTEM).
 add_library(pera_warnings INTERFACE)
@@ -66,10 +84,19 @@ if(PERA_FUZZ)
   add_subdirectory(tests/fuzz)
   return()  # a fuzz build has no install rules and no test suites
 endif()
+if(PERA_BUILD_TESTS)
+  enable_testing()
+endif()
+if(PERA_BUILD_PYTHON)
+  if(PERA_SANITIZE)
+    message(FATAL_ERROR "PERA_BUILD_PYTHON with PERA_SANITIZE: a plain python3 cannot load an "
+      "ASan-instrumented module; leave one of them off")
+  endif()
+  add_subdirectory(python)
+endif()
 include(cmake/pera_install.cmake)
 
 if(PERA_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

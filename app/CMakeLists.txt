@@ -21,7 +21,7 @@ add_library(pera_scenario
 )
 target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pera_scenario PUBLIC pera_controller pera_plant pera_urdf pera_recording
-  pera_picture_settings yaml-cpp PRIVATE pera_warnings)
+  pera_picture_settings yaml-cpp PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
 
 # pera_app: pera_scenario with the run folders, the outputs, pera check's report, the sweeps and
 # tuning. The pera command is a thin CLI over it, so that tests and benchmarks call the same

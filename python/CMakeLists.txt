@@ -1,0 +1,38 @@
+# The Python module `pera` (docs/python.md): a pybind11 extension over pera_app, for the system
+# Python 3 (the top-level CMakeLists.txt points FindPython3 at /usr/bin/python3). The target is
+# pera_python (`pera` is the command's); the file is pera.cpython-3XX-<arch>.so.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+# NO_EXTRAS: no link-time optimisation (the simulation is in the static libraries, compiled
+# without it; LTO here only made a slower link with lto-wrapper warnings) and no strip.
+pybind11_add_module(pera_python NO_EXTRAS
+  src/module.cpp
+  src/column_sink.cpp
+  src/python_overrides.cpp
+  src/yaml_to_python.cpp
+)
+set_target_properties(pera_python PROPERTIES OUTPUT_NAME pera
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(pera_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pera_python PRIVATE pera_app pera_warnings)
+
+# The static libraries the module links go into a shared object: position-independent code.
+# The model, controller, urdf and plant components and pera_recording have it already
+# (cmake/pera_install.cmake, app/recording/).
+set_target_properties(pera_scenario pera_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installed next to the command's data: PYTHONPATH=<prefix>/lib/python3/dist-packages (the
+# folder Debian's python3 reads for /usr). The module finds <prefix>/share/pera from its own
+# location (app/src/resource_paths.cpp).
+set(PERA_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where the Python module is installed, relative to the prefix")
+install(TARGETS pera_python LIBRARY DESTINATION ${PERA_PYTHON_INSTALL_DIR})
+
+if(PERA_BUILD_TESTS)
+  add_test(NAME python_tests
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:pera_python>;PERA_EXE=$<TARGET_FILE:pera>;PERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 900)
+endif()

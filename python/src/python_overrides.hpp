@@ -1,0 +1,24 @@
+// Scenario overrides from Python: {"key.path": value} turned into the `--set key.path=value`
+// overrides the loader validates, the value written as YAML flow text.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "pera/app/scenario_loader.hpp"
+
+namespace pera::python {
+
+/// A Python value as YAML flow text: None -> null, bool -> true/false, int, float (shortest
+/// round-trip; .inf, -.inf, .nan), str -> a double-quoted scalar (always a string, never read as
+/// a number or a list), list / tuple / numpy array -> [a, b], dict -> {key: value}; numpy scalars
+/// as their Python values. Throws pybind11::type_error for anything else.
+std::string yaml_flow(const pybind11::handle& value);
+
+/// The overrides of a dict, in its order. Throws pybind11::type_error for a key that is not a
+/// str or a value yaml_flow does not take.
+std::vector<app::Override> overrides_from(const pybind11::dict& overrides);
+
+}  // namespace pera::python
