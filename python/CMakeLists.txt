@@ -8,7 +8,7 @@ find_package(pybind11 CONFIG REQUIRED)
 # without it; LTO here only made a slower link with lto-wrapper warnings) and no strip.
 pybind11_add_module(pera_python NO_EXTRAS
   src/module.cpp
-  src/column_sink.cpp
+  src/signal_poll.cpp
   src/python_overrides.cpp
   src/yaml_to_python.cpp
 )
@@ -16,6 +16,9 @@ set_target_properties(pera_python PROPERTIES OUTPUT_NAME pera
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(pera_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pera_python PRIVATE pera_app pera_warnings)
+# The static libraries' symbols stay inside the module (hidden): calls between them bind
+# directly instead of through the PLT, and they cannot clash with another module's.
+target_link_options(pera_python PRIVATE -Wl,--exclude-libs,ALL)
 
 # The static libraries the module links go into a shared object: position-independent code.
 # The model, controller, urdf and plant components and pera_recording have it already

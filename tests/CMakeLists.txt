@@ -112,6 +112,14 @@ add_test(NAME install_command COMMAND ${PERA_INSTALL_TEST} command ${PERA_TEST_P
 set_tests_properties(install_consumer install_plant_consumer install_command PROPERTIES
   FIXTURES_REQUIRED pera_installed TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
+if(PERA_BUILD_PYTHON)
+  # The installed Python module, imported by the system python3 from a folder outside the trees.
+  add_test(NAME install_python
+           COMMAND ${PERA_INSTALL_TEST} python ${PERA_TEST_PREFIX} ${Python3_EXECUTABLE}
+                   ${PERA_PYTHON_INSTALL_DIR})
+  set_tests_properties(install_python PROPERTIES FIXTURES_REQUIRED pera_installed TIMEOUT 600
+    ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
+endif()
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   # ccache for the consumer too (CMake reads the variable from the environment).
   set_property(TEST install_consumer install_plant_consumer APPEND PROPERTY

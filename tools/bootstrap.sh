@@ -23,6 +23,9 @@ packages=(
   libosmesa6-dev libpng-dev             # app: off-screen rendering, PNG output
   libfreetype-dev fonts-dejavu-core     # app: text in snapshots
   python3-matplotlib                    # tools: figures
+  pybind11-dev python3-dev              # python/: the module pera
+  python3-numpy                         # python/: its arrays
+  python3-pytest python3-yaml           # python/: its tests
   clang-format                          # formatting check
 )
 

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -13,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "column_sink.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
@@ -22,6 +22,7 @@
 #include "pera/controller/passivity_controller.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "python_overrides.hpp"
+#include "signal_poll.hpp"
 #include "yaml_to_python.hpp"
 
 namespace py = pybind11;
@@ -55,11 +56,23 @@ Vector to_vector(const py::handle& value, const char* what) {
   return v;
 }
 
-/// A column's values handed to numpy without a copy: the array owns the vector.
-py::array column_array(std::vector<double>&& column) {
-  auto* owned = new std::vector<double>(std::move(column));
-  py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
-  return py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), owner);
+/// The recorded table handed to numpy without a copy: a (rows, cols) array that owns the table,
+/// and one view a column (strided: the table is row-major, as the runner records it).
+py::dict columns_of(app::RecordedTable&& recorded) {
+  auto* table = new app::RecordedTable(std::move(recorded));
+  py::capsule owner(table, [](void* p) { delete static_cast<app::RecordedTable*>(p); });
+  const auto rows = static_cast<py::ssize_t>(table->rows());
+  const auto cols = static_cast<py::ssize_t>(table->cols());
+  constexpr auto size = static_cast<py::ssize_t>(sizeof(double));
+  static const double no_rows = 0.0;  // a valid pointer for a table without rows
+  const double* data = rows > 0 ? table->row(0) : &no_rows;
+  const py::array_t<double> all({rows, cols}, {cols * size, size}, data, owner);
+  py::dict out;
+  for (py::ssize_t c = 0; c < cols; ++c) {
+    out[py::str(table->columns()[static_cast<std::size_t>(c)])] =
+        py::array_t<double>({rows}, {cols * size}, data + c, all);
+  }
+  return out;
 }
 
 bool in_main_thread() {
@@ -90,29 +103,27 @@ PyScenario load(const std::string& path, const std::optional<py::dict>& override
 
 PyRun run(const PyScenario& ps) {
   const app::Scenario& s = *ps.scenario;
-  const std::vector<std::string> columns = app::trajectory_columns(s.dof());
   std::atomic<bool> stop{false};
-  ColumnSink sink(columns.size(), static_cast<std::size_t>(s.periods() / s.output.decimation + 1),
-                  in_main_thread(), &stop);
+  // The clock read about every 32 ticks, whatever the recording's decimation.
+  SignalPoll poll(in_main_thread(), &stop,
+                  static_cast<unsigned>(std::max(1, 32 / s.output.decimation)));
   app::Result result;
   {
-    // Nothing below touches Python objects (the sink takes the GIL back for its signal check).
+    // Nothing below touches Python objects (the poll takes the GIL back for its signal check).
     py::gil_scoped_release release;
     app::ScenarioParts parts = app::make_scenario_parts(s);
     app::RunSettings settings = app::run_settings(s);
-    settings.keep_rows = false;
-    settings.rows = &sink;
+    settings.keep_rows = true;  // the rows go to numpy as the runner recorded them
+    settings.rows = &poll;
     settings.stop = &stop;
     result = app::run_scenario(s, parts, settings);
   }
-  if (sink.signal_raised()) {
-    sink.restore_signal_error();
+  if (poll.raised()) {
+    poll.restore_error();
     throw py::error_already_set();
   }
   PyRun out;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    out.trajectory[py::str(columns[c])] = column_array(std::move(sink.columns()[c]));
-  }
+  out.trajectory = columns_of(std::move(result.trajectory));
   out.summary_yaml = app::format_summary_yaml(s, result);
   out.summary = yaml_to_python(out.summary_yaml).cast<py::dict>();
   out.status = result.status.completed     ? "completed"

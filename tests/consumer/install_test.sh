@@ -12,6 +12,9 @@
 #       dependencies found by the package), run on the installed PERA's URDF
 #   install_test.sh command  PREFIX
 #       the installed pera, run from a folder outside any source tree, finds its data
+#   install_test.sh python   PREFIX PYTHON SITE_DIR
+#       the installed Python module (PREFIX/SITE_DIR/pera.*.so), imported by PYTHON from a
+#       folder outside any source tree, runs a scenario and finds the installed data
 set -euo pipefail
 
 fail() {
@@ -113,6 +116,37 @@ command)
     fail "pera found a URDF that is not the installed one"
   fi
   echo "the installed pera ran from $work with its own data"
+  ;;
+
+python)
+  prefix=${1:?prefix} python=${2:?python} site=${3:?site dir}
+  ls "$prefix/$site"/pera.cpython-*.so >/dev/null 2>&1 || fail "not installed: $site/pera.*.so"
+  work=$(scratch)
+  trap 'rm -rf "$work"' EXIT
+  cd "$work"
+  sed '/^  urdf: /d' "$prefix/share/pera/configs/bullet_paper_model.yaml" >bullet.yaml
+  cat >check.py <<'PY'
+import os, sys
+import pera
+prefix = os.path.realpath(sys.argv[1])
+assert os.path.realpath(pera.__file__).startswith(prefix + os.sep), pera.__file__
+run = pera.run(pera.load_scenario(os.path.join(prefix, "share/pera/configs/paper_simulation.yaml"),
+                                  {"duration": 1, "metrics.settle_time": 0.5}))
+assert run.status == "completed" and run.summary["ticks"] == 1001, run.summary
+# bullet.yaml names no URDF: the module takes the PERA's from share/pera beside it.
+bullet = pera.run(pera.load_scenario("bullet.yaml", {"duration": 0.2, "metrics.settle_time": 0.1}))
+assert bullet.status == "completed", bullet.summary
+print("the installed module ran from", os.getcwd())
+PY
+  PYTHONPATH="$prefix/$site" "$python" check.py "$prefix" || fail "the installed module"
+  # A moved copy finds its own data, and nothing once its URDF is gone (so the URDF read was the
+  # installed one, not the source tree's).
+  cp -a "$prefix" moved
+  rm moved/share/pera/assets/pera/pera.urdf
+  if PYTHONPATH="moved/$site" "$python" -c 'import pera; pera.load_scenario("bullet.yaml")' \
+    2>/dev/null; then
+    fail "the module found a URDF that is not the installed one"
+  fi
   ;;
 
 *) fail "unknown mode $mode" ;;

@@ -1,4 +1,4 @@
-#include "column_sink.hpp"
+#include "signal_poll.hpp"
 
 #include <pybind11/pybind11.h>
 
@@ -8,32 +8,34 @@ namespace {
 
 // How often a run in the main thread takes the GIL to run Python's pending signal handlers:
 // often enough that Ctrl-C feels immediate, rarely enough to cost nothing (a GIL round trip is
-// a few microseconds, 20 times a second).
+// microseconds, 20 times a second).
 constexpr auto kPollInterval = std::chrono::milliseconds(50);
 
 }  // namespace
 
-ColumnSink::ColumnSink(std::size_t columns, std::size_t rows, bool poll_signals,
-                       std::atomic<bool>* stop)
-    : columns_(columns),
-      poll_signals_(poll_signals),
+SignalPoll::SignalPoll(bool enabled, std::atomic<bool>* stop, unsigned rows_per_clock_read)
+    : enabled_(enabled),
       stop_(stop),
-      last_poll_(std::chrono::steady_clock::now()) {
-  for (auto& c : columns_) c.reserve(rows);
+      rows_per_clock_read_(rows_per_clock_read > 0 ? rows_per_clock_read : 1),
+      last_poll_(std::chrono::steady_clock::now()) {}
+
+SignalPoll::~SignalPoll() {
+  if (!raised()) return;
+  // Not restored (an exception left the run first): drop the references under the GIL.
+  pybind11::gil_scoped_acquire gil;
+  Py_XDECREF(static_cast<PyObject*>(error_type_));
+  Py_XDECREF(static_cast<PyObject*>(error_value_));
+  Py_XDECREF(static_cast<PyObject*>(error_traceback_));
 }
 
-bool ColumnSink::add_row(const double* row, std::size_t cols) {
-  // The runner's rows always have the table's width; one that does not is refused (the run
-  // then fails and says the recording could not be written).
-  if (cols != columns_.size()) return false;
-  for (std::size_t c = 0; c < cols; ++c) columns_[c].push_back(row[c]);
-  if (poll_signals_) poll();
+bool SignalPoll::add_row(const double*, std::size_t) {
+  if (enabled_ && ++rows_ % rows_per_clock_read_ == 0) poll();
   return true;
 }
 
-void ColumnSink::poll() {
+void SignalPoll::poll() {
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_poll_ < kPollInterval || signal_raised()) return;
+  if (now - last_poll_ < kPollInterval || raised()) return;
   last_poll_ = now;
   pybind11::gil_scoped_acquire gil;
   if (PyErr_CheckSignals() != 0) {
@@ -46,8 +48,8 @@ void ColumnSink::poll() {
   }
 }
 
-void ColumnSink::restore_signal_error() {
-  if (!signal_raised()) return;
+void SignalPoll::restore_error() {
+  if (!raised()) return;
   PyErr_Restore(static_cast<PyObject*>(error_type_), static_cast<PyObject*>(error_value_),
                 static_cast<PyObject*>(error_traceback_));
   error_type_ = error_value_ = error_traceback_ = nullptr;
