@@ -33,9 +33,11 @@ set(PERA_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
 install(TARGETS pera_python LIBRARY DESTINATION ${PERA_PYTHON_INSTALL_DIR})
 
 if(PERA_BUILD_TESTS)
+  # pytest on the module of this build; nothing written into the source tree (no .pytest_cache,
+  # no __pycache__). PERA_EXE: the command the tests compare with.
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:pera_python>;PERA_EXE=$<TARGET_FILE:pera>;PERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=$<TARGET_FILE_DIR:pera_python>;PERA_EXE=$<TARGET_FILE:pera>;PERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 900)
 endif()
