@@ -144,9 +144,11 @@ PY
   cp -a "$prefix" moved
   rm moved/share/pera/assets/pera/pera.urdf
   if PYTHONPATH="moved/$site" "$python" -c 'import pera; pera.load_scenario("bullet.yaml")' \
-    2>/dev/null; then
+    2>moved.err; then
     fail "the module found a URDF that is not the installed one"
   fi
+  grep -q "ValueError: bullet.yaml:.*plant.urdf: URDF file .* not found" moved.err ||
+    fail "the moved module failed for another reason: $(cat moved.err)"
   ;;
 
 *) fail "unknown mode $mode" ;;
