@@ -12,8 +12,9 @@
 namespace pera::python {
 
 /// A Python value as YAML flow text: None -> null, bool -> true/false, int, float (shortest
-/// round-trip; .inf, -.inf, .nan), str -> a double-quoted scalar (always a string, never read as
-/// a number or a list), list / tuple / numpy array -> [a, b], dict -> {key: value}; numpy scalars
+/// round-trip; .inf, -.inf, .nan), str -> a double-quoted scalar (never read as a list or a
+/// mapping; the loader, through yaml-cpp, still reads "25" where it wants a number), list /
+/// tuple / numpy array -> [a, b], dict -> {key: value}; numpy scalars
 /// as their Python values. Throws pybind11::type_error for anything else.
 std::string yaml_flow(const pybind11::handle& value);
 
