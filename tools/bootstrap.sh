@@ -24,6 +24,9 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev  # app: MP4 videos (H.264 through libx264)
   libfreetype-dev fonts-dejavu-core     # app: text in snapshots
   python3-matplotlib                    # tools: figures
+  pybind11-dev python3-dev              # python/: the module pera
+  python3-numpy                         # python/: its arrays
+  python3-pytest python3-yaml           # python/: its tests
   clang-format                          # formatting check
 )
 
