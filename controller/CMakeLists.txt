@@ -2,13 +2,17 @@
 # that it can be built for and run on the real robot's control computer.
 add_library(pera_controller
   src/approach_trajectory.cpp
+  src/cartesian_circle_trajectory.cpp
   src/circle_trajectory.cpp
   src/gravity_torque_bound.cpp
   src/joint_loop_stability.cpp
+  src/inverse_kinematics.cpp
   src/joint_region.cpp
   src/lyapunov.cpp
   src/baseline_controllers.cpp
   src/passivity_controller.cpp
+  src/quintic_spline_trajectory.cpp
+  src/waypoint_trajectory.cpp
   src/port_hamiltonian.cpp
   src/starting_gains.cpp
   src/torque_certificate.cpp

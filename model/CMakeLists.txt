@@ -15,6 +15,7 @@ add_library(pera_model
   src/paper_model.cpp
   src/rigid_chain_model.cpp
   src/robot_dynamics.cpp
+  src/tool_kinematics.cpp
   src/types.cpp
 )
 add_library(pera::model ALIAS pera_model)
@@ -35,6 +36,7 @@ add_library(pera_urdf
   urdf/src/mass_changes.cpp
   urdf/src/robot_description.cpp
   urdf/src/urdf_robot_model.cpp
+  urdf/src/urdf_tool_kinematics.cpp
 )
 add_library(pera::urdf ALIAS pera_urdf)
 target_include_directories(pera_urdf PUBLIC

@@ -24,15 +24,18 @@ endfunction()
 pera_test(controller_tests
   controller/baseline_controllers_test.cpp
   controller/joint_loop_stability_test.cpp
+  controller/cartesian_circle_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
   controller/torque_certificate_test.cpp
   controller/trajectory_test.cpp
+  controller/waypoint_trajectory_test.cpp
 )
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/mass_changes_test.cpp
   model/robot_description_test.cpp
+  model/tool_kinematics_test.cpp
   model/urdf_robot_model_test.cpp
 )
 # Its own executable: it replaces the global operator new/delete to count allocations.

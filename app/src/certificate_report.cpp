@@ -87,6 +87,16 @@ std::string key_of(const Scenario& s, const model::RobotModel& m) {
   key += " trajectory " + t.type;
   if (t.type == "hold") {
     key += exact(t.hold_q);
+  } else if (t.type == "waypoints" || t.type == "csv") {
+    // The waypoints themselves (a csv file's rows as read: the file may change between runs).
+    for (std::size_t i = 0; i < t.times.size(); ++i)
+      key += exact(t.times[i]) + exact(t.waypoints[i]);
+    if (t.velocities) {
+      for (const Vector& v : *t.velocities) key += exact(v);
+    }
+  } else if (t.type == "cartesian_circle") {
+    key += exact(t.radius) + exact(t.period) + exact_matrix(t.center) + exact_matrix(t.normal) +
+           exact(t.start_angle) + " " + t.tool_frame + exact(t.posture);
   } else {
     key += exact(t.radius) + exact(t.period) + exact(forearm_length(s.controller.model));
   }

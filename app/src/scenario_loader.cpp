@@ -4,6 +4,7 @@
 #include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
+#include "pera/app/waypoint_csv.hpp"
 #include "pera/model/bounded_file.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -325,13 +326,13 @@ Vector pera_motor_limits() {
   return v;
 }
 
-// A URDF path as written in a scenario: absolute, or relative to the scenario file's folder or
-// one of its parents (so "assets/pera/pera.urdf" works from configs/ and from tests/ alike),
-// to the working directory, or to the data folder (so that the installed pera finds the
-// installed PERA's from anywhere). The default is the PERA's.
+// A URDF path (or a trajectory file) as written in a scenario: absolute, or relative to the
+// scenario file's folder or one of its parents (so "assets/pera/pera.urdf" works from configs/ and
+// from tests/ alike), to the working directory, or to the data folder (so that the installed pera
+// finds the installed PERA's from anywhere). The default is the PERA's.
 constexpr const char* kDefaultUrdf = "assets/pera/pera.urdf";
 
-std::string resolve_urdf(const std::string& written, const Context& ctx) {
+std::string resolve_input_path(const std::string& written, const Context& ctx) {
   namespace fs = std::filesystem;
   const fs::path p(written);
   if (p.is_absolute()) return p.string();
@@ -536,6 +537,7 @@ struct Draft {
   std::string plant_urdf = kDefaultUrdf, controller_urdf = kDefaultUrdf;  // as written
   bool plant_joint_limits_written = false;
   std::optional<Vector> q, q_offset;  // initial_state: exactly one of them
+  std::string trajectory_file;        // trajectory.file as written
 };
 
 void read_paper_parameters(MapReader& section, const Context& ctx, model::PaperModelParameters& m) {
@@ -746,18 +748,104 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
   c.finish();
 }
 
+// A list of joint vectors, one per time (waypoints' q and velocities); their lengths are checked
+// against the robot's joints in the validate stage.
+std::vector<Vector> read_vector_list(const YAML::Node& node, const std::string& path,
+                                     const Context& ctx) {
+  ctx.record(path, node);
+  if (!node.IsSequence() || node.size() == 0) {
+    ctx.fail(
+        path, node,
+        "expected a list of joint vectors (one list of numbers per time), got " + describe(node));
+  }
+  std::vector<Vector> rows;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    rows.push_back(read_numbers(node[i], path + "[" + std::to_string(i) + "]", ctx));
+  }
+  return rows;
+}
+
 void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   TrajectorySpec& spec = d.s.trajectory;
   MapReader t(node, "trajectory", ctx);
-  spec.type = read_word(t.at("type"), "trajectory.type", ctx, {"circle", "hold"});
-  if (spec.type == "circle") {
+  spec.type = read_word(t.at("type"), "trajectory.type", ctx,
+                        {"circle", "hold", "waypoints", "csv", "cartesian_circle"});
+  const std::string& type = spec.type;
+  const bool circle = type == "circle" || type == "cartesian_circle";
+  if (circle) {
     spec.radius = read_positive(t.at("radius"), "trajectory.radius", ctx);
     spec.period = read_positive(t.at("period"), "trajectory.period", ctx);
-    t.forbid("q", "belongs to trajectory type 'hold'");
   } else {
+    for (const char* k : {"radius", "period"}) {
+      t.forbid(k, "belongs to trajectory types 'circle' and 'cartesian_circle'");
+    }
+  }
+  if (type == "hold") {
     spec.hold_q = read_numbers(t.at("q"), "trajectory.q", ctx);
-    t.forbid("radius", "belongs to trajectory type 'circle'");
-    t.forbid("period", "belongs to trajectory type 'circle'");
+  } else if (type == "waypoints") {
+    const YAML::Node times = t.at("times");
+    ctx.record("trajectory.times", times);
+    if (!times.IsSequence() || times.size() < 2) {
+      ctx.fail("trajectory.times", times,
+               "expected a list of at least 2 times in seconds (for one, use type hold), got " +
+                   describe(times));
+    }
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const std::string p = "trajectory.times[" + std::to_string(i) + "]";
+      const double x = read_number(times[i], p, ctx);
+      if (i == 0 && x != 0.0)
+        ctx.fail(p, times[i], "the first time must be 0 (not " + shown(times[i].Scalar()) + ")");
+      if (i > 0 && !(x > spec.times.back())) {
+        ctx.fail(p, times[i],
+                 "must be after the previous time (" + format_number(spec.times.back()) + " s)");
+      }
+      spec.times.push_back(x);
+    }
+    spec.waypoints = read_vector_list(t.at("q"), "trajectory.q", ctx);
+    if (t.has("velocities")) {
+      spec.velocities = read_vector_list(t.node()["velocities"], "trajectory.velocities", ctx);
+    }
+  } else {
+    t.forbid("q", "belongs to trajectory types 'hold' and 'waypoints'");
+  }
+  if (type != "waypoints") {
+    for (const char* k : {"times", "velocities"}) {
+      t.forbid(k, "belongs to trajectory type 'waypoints'");
+    }
+  }
+  if (type == "csv") {
+    const YAML::Node f = t.at("file");
+    ctx.record("trajectory.file", f);
+    if (!f.IsScalar() || f.Scalar().empty()) ctx.fail("trajectory.file", f, "expected a file path");
+    d.trajectory_file = f.Scalar();
+  } else {
+    t.forbid("file", "belongs to trajectory type 'csv'");
+  }
+  if (type == "cartesian_circle") {
+    spec.center = read_point(t.at("center"), "trajectory.center", ctx);
+    spec.normal = read_point(t.at("normal"), "trajectory.normal", ctx);
+    if (!(spec.normal.norm() > 1e-9)) {
+      ctx.fail("trajectory.normal", t.node()["normal"],
+               "must not be zero (it is the plane's normal)");
+    }
+    if (t.has("start_angle")) {
+      spec.start_angle = read_number(t.node()["start_angle"], "trajectory.start_angle", ctx);
+    }
+    if (t.has("tool_frame")) {
+      const YAML::Node f = t.node()["tool_frame"];
+      ctx.record("trajectory.tool_frame", f);
+      if (!f.IsScalar() || f.Scalar().empty()) {
+        ctx.fail("trajectory.tool_frame", f, "expected a link name");
+      }
+      spec.tool_frame = f.Scalar();
+    }
+    if (t.has("posture")) {
+      spec.posture = read_numbers(t.node()["posture"], "trajectory.posture", ctx);
+    }
+  } else {
+    for (const char* k : {"center", "normal", "start_angle", "tool_frame", "posture"}) {
+      t.forbid(k, "belongs to trajectory type 'cartesian_circle'");
+    }
   }
   if (t.has("approach_duration")) {
     const YAML::Node a = t.node()["approach_duration"];
@@ -876,7 +964,7 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
     spec.urdf = spec.description->source();
     return;
   }
-  spec.urdf = resolve_urdf(written, ctx);
+  spec.urdf = resolve_input_path(written, ctx);
   for (const auto& [path, description] : cache) {
     if (path == spec.urdf) spec.description = description;
   }
@@ -1030,19 +1118,147 @@ void validate_sizes(const Scenario& s, const Context& ctx, int n) {
       {"controller.x_c0", &s.controller.x_c0},
       {"controller.K_p", &s.controller.baseline.k_p},
       {"controller.K_d", &s.controller.baseline.k_d},
-      {"trajectory.q", &s.trajectory.hold_q},
       {"initial_state.q_dot", &s.q_dot0},
       {"torque_limits", &s.torque_limits}};
   for (const auto& [path, v] : vectors) {
     if (ctx.written(path)) require_size(ctx, path, *v, n);
   }
+  // trajectory.q is one configuration for hold, one per time for waypoints (validate_waypoints).
+  if (s.trajectory.type == "hold") require_size(ctx, "trajectory.q", s.trajectory.hold_q, n);
 }
 
-void validate_trajectory(const Scenario& s, const Context& ctx, int n) {
-  if (s.trajectory.type != "circle") return;
-  if (n != 3) {
-    ctx.fail_at("trajectory.type", "'circle' is the PERA's 3-joint trajectory; this robot has " +
-                                       std::to_string(n) + " joints");
+// The joint names of the robot: the plant's URDF (the arm that moves), else the controller's,
+// else the PERA's (the paper's model is the PERA: its joints are named as in pera.urdf).
+std::vector<std::string> robot_joint_names(const Scenario& s, int n) {
+  for (const ModelSpec* m : {&s.plant.model, &s.controller.model}) {
+    if (m->type != "urdf") continue;
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i) names.push_back(joint_name(*m->description, i));
+    return names;
+  }
+  return {kPeraJointNames.begin(), kPeraJointNames.end()};
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + shown(w);
+  return out;
+}
+
+// The joints' URDF position limits against the values a trajectory passes through (the plant's
+// robot: it is the arm that moves).
+void check_within_limits(const Scenario& s, const Context& ctx, const std::string& path,
+                         const Vector& q, const std::string& what) {
+  const ModelSpec& robot = s.plant.model;
+  if (robot.type != "urdf") return;
+  const Vector lower = robot.description->lower_limits();
+  const Vector upper = robot.description->upper_limits();
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (!(q(i) >= lower(i) && q(i) <= upper(i))) {
+      ctx.fail_at(path + "[" + std::to_string(i) + "]",
+                  what + " joint '" + joint_name(*robot.description, static_cast<int>(i)) +
+                      "' at " + format_number(q(i)) + " rad, outside its URDF limits [" +
+                      format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+    }
+  }
+}
+
+void validate_waypoints(const Scenario& s, const Context& ctx, int n) {
+  const TrajectorySpec& t = s.trajectory;
+  if (t.type == "csv") return;  // checked row by row as the file was read (waypoint_csv.hpp)
+  if (t.waypoints.size() != t.times.size()) {
+    ctx.fail_at("trajectory.q", "expected one joint vector per time (" +
+                                    std::to_string(t.times.size()) + "), got " +
+                                    std::to_string(t.waypoints.size()));
+  }
+  for (std::size_t i = 0; i < t.waypoints.size(); ++i) {
+    const std::string p = "trajectory.q[" + std::to_string(i) + "]";
+    require_size(ctx, p, t.waypoints[i], n);
+    check_within_limits(s, ctx, p, t.waypoints[i], "puts");
+  }
+  if (!t.velocities) return;
+  if (t.velocities->size() != t.times.size()) {
+    ctx.fail_at("trajectory.velocities", "expected one joint vector per time (" +
+                                             std::to_string(t.times.size()) + "), got " +
+                                             std::to_string(t.velocities->size()));
+  }
+  for (std::size_t i = 0; i < t.velocities->size(); ++i) {
+    require_size(ctx, "trajectory.velocities[" + std::to_string(i) + "]", (*t.velocities)[i], n);
+  }
+  if (!t.velocities->back().isZero(0.0)) {
+    ctx.fail_at("trajectory.velocities[" + std::to_string(t.velocities->size() - 1) + "]",
+                "must be zero: the trajectory holds still after the last waypoint");
+  }
+}
+
+// trajectory.file: its rows become the waypoints, each checked (waypoint_csv.hpp) and within
+// the URDF joint limits, errors at FILE:LINE.
+void read_trajectory_file(Draft& d, const Context& ctx, int n) {
+  TrajectorySpec& t = d.s.trajectory;
+  t.file = resolve_input_path(d.trajectory_file, ctx);
+  WaypointTable table;
+  try {
+    table = read_waypoint_csv(t.file, t.file, robot_joint_names(d.s, n));
+  } catch (const WaypointCsvError& e) {
+    throw ScenarioError(e.where(), "", e.message());
+  }
+  const ModelSpec& robot = d.s.plant.model;
+  if (robot.type == "urdf") {
+    const Vector lower = robot.description->lower_limits();
+    const Vector upper = robot.description->upper_limits();
+    for (std::size_t r = 0; r < table.q.size(); ++r) {
+      for (int i = 0; i < n; ++i) {
+        const double q = table.q[r](i);
+        if (!(q >= lower(i) && q <= upper(i))) {
+          throw ScenarioError(t.file + ":" + std::to_string(table.lines[r]), "",
+                              "puts joint '" + joint_name(*robot.description, i) + "' at " +
+                                  format_number(q) + " rad, outside its URDF limits [" +
+                                  format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+        }
+      }
+    }
+  }
+  t.times = std::move(table.times);
+  t.waypoints = std::move(table.q);
+}
+
+void validate_trajectory(Draft& d, const Context& ctx, int n) {
+  Scenario& s = d.s;
+  TrajectorySpec& t = s.trajectory;
+  if (t.type == "csv") read_trajectory_file(d, ctx, n);
+  if (t.type == "waypoints" || t.type == "csv") validate_waypoints(s, ctx, n);
+  if (t.type == "cartesian_circle") {
+    if (ctx.written("trajectory.posture")) {
+      require_size(ctx, "trajectory.posture", t.posture, n);
+    } else if (d.q) {
+      t.posture = *d.q;
+    } else {
+      ctx.fail_at("trajectory",
+                  "cartesian_circle with initial_state.q_offset_from_desired needs "
+                  "trajectory.posture (the joint angles inverse kinematics starts from)");
+    }
+    const ModelSpec& m = s.controller.model;
+    if (!t.tool_frame.empty() &&
+        (m.type != "urdf" || m.description->link_index(t.tool_frame) < 0)) {
+      ctx.fail_at("trajectory.tool_frame",
+                  "'" + shown(t.tool_frame) + "' is not a link of the controller's robot" +
+                      (m.type == "urdf" ? "" : " (the paper's model has only its tip: omit it)"));
+    }
+    try {
+      make_target_trajectory(t, m);
+    } catch (const std::exception& e) {
+      ctx.fail_at("trajectory", e.what());
+    }
+    return;
+  }
+  if (t.type != "circle") return;
+  const std::vector<std::string> names = robot_joint_names(s, n);
+  if (names != std::vector<std::string>(kPeraJointNames.begin(), kPeraJointNames.end())) {
+    ctx.fail_at("trajectory.type",
+                "'circle' is the PERA's joint-space circle (joints " +
+                    joined({kPeraJointNames.begin(), kPeraJointNames.end()}) +
+                    "); this robot's joints are " + joined(names) +
+                    ": use type cartesian_circle (a circle of the tool frame for any arm)");
   }
   // The circle is defined through the controller model's forearm length.
   const double l2 = forearm_length(s.controller.model);
@@ -1051,7 +1267,7 @@ void validate_trajectory(const Scenario& s, const Context& ctx, int n) {
                 "the controller's URDF has no frame beyond its last joint (like the PERA's "
                 "tool0) to give the circle's forearm length");
   }
-  if (!(s.trajectory.radius < l2)) {
+  if (!(t.radius < l2)) {
     ctx.fail_at("trajectory.radius",
                 "must be smaller than the controller model's forearm length L2 = " +
                     format_number(l2) + " m");
@@ -1092,17 +1308,8 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
                       format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
     }
   }
-  if (s.trajectory.type == "hold") {
-    for (int i = 0; i < n; ++i) {
-      const double q = s.trajectory.hold_q(i);
-      if (!(q >= lower(i) && q <= upper(i))) {
-        ctx.fail_at("trajectory.q[" + std::to_string(i) + "]",
-                    "holds joint '" + joint_name(*robot.description, i) + "' at " +
-                        format_number(q) + " rad, outside its URDF limits [" +
-                        format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
-      }
-    }
-  }
+  if (s.trajectory.type == "hold")
+    check_within_limits(s, ctx, "trajectory.q", s.trajectory.hold_q, "holds");
 }
 
 // A URDF robot's limits come from its <limit effort> (the plant's robot first, it is the
@@ -1192,7 +1399,7 @@ void validate_stage(Draft& d, const Context& ctx) {
   const int n = model_dof(s.plant.model);
   validate_timing(s, ctx, n);
   validate_sizes(s, ctx, n);
-  validate_trajectory(s, ctx, n);
+  validate_trajectory(d, ctx, n);
   validate_initial_state(d, ctx, n);
   validate_torque_limits(s, ctx, n);
   apply_starting_gains(s, ctx);
@@ -1339,6 +1546,14 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"trajectory.radius", ""},
         {"trajectory.period", ""},
         {"trajectory.q", ""},
+        {"trajectory.times", ""},
+        {"trajectory.velocities", ""},
+        {"trajectory.file", ""},
+        {"trajectory.center", ""},
+        {"trajectory.normal", ""},
+        {"trajectory.start_angle", number(s.trajectory.start_angle)},
+        {"trajectory.tool_frame", ""},
+        {"trajectory.posture", ""},
         {"trajectory.approach_duration", number(s.trajectory.approach_duration)},
         {"controller", ""},
         {"controller.type", ""},

@@ -5,9 +5,11 @@
 #include <optional>
 
 #include "pera/controller/approach_trajectory.hpp"
+#include "pera/controller/cartesian_circle_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/passivity_controller.hpp"
+#include "pera/controller/waypoint_trajectory.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/plant/bullet_plant.hpp"
@@ -15,12 +17,19 @@
 #include "pera/plant/model_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
+#include "pera/urdf/urdf_tool_kinematics.hpp"
 
 namespace pera::app {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
   if (spec.type == "urdf") return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
   return std::make_shared<model::PaperModel>(spec.paper);
+}
+
+std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpec& spec,
+                                                                  const std::string& tool_frame) {
+  if (spec.type == "urdf") return urdf::make_urdf_tool_kinematics(*spec.description, tool_frame);
+  return std::make_shared<model::PaperToolKinematics>(spec.paper.L1, spec.paper.L2);
 }
 
 double forearm_length(const ModelSpec& spec) {
@@ -40,6 +49,19 @@ double forearm_length(const ModelSpec& spec) {
 std::shared_ptr<const control::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model) {
   if (spec.type == "hold") return std::make_shared<control::ConstantTrajectory>(spec.hold_q);
+  if (spec.type == "waypoints" || spec.type == "csv") {
+    return control::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
+  }
+  if (spec.type == "cartesian_circle") {
+    control::CartesianCircle c;
+    c.center = spec.center;
+    c.normal = spec.normal;
+    c.radius = spec.radius;
+    c.period = spec.period;
+    c.start_angle = spec.start_angle;
+    return control::make_cartesian_circle_trajectory(
+        c, *make_tool_kinematics(controller_model, spec.tool_frame), spec.posture);
+  }
   return std::make_shared<control::CircleTrajectory>(spec.radius, spec.period,
                                                      forearm_length(controller_model));
 }

@@ -54,10 +54,25 @@ struct PlantSpec {
 };
 
 struct TrajectorySpec {
-  std::string type = "circle";  ///< "circle" | "hold"
-  double radius = 0.2;          ///< circle radius [m]
-  double period = 10.0;         ///< circle period [s]
-  Vector hold_q;                ///< "hold": the configuration to hold [rad]
+  /// "circle" (the PERA's) | "hold" | "waypoints" | "csv" | "cartesian_circle"
+  /// (docs/trajectories.md)
+  std::string type = "circle";
+  double radius = 0.2;   ///< circle, cartesian_circle: radius [m]
+  double period = 10.0;  ///< circle, cartesian_circle: period [s]
+  Vector hold_q;         ///< "hold": the configuration to hold [rad]
+  /// "waypoints" and "csv" (the file's rows): times from 0, strictly increasing [s], one joint
+  /// position per time [rad], and for "waypoints" optionally one velocity per time [rad/s].
+  std::vector<double> times;
+  std::vector<Vector> waypoints;
+  std::optional<std::vector<Vector>> velocities;
+  std::string file;  ///< "csv": the file, resolved
+  /// "cartesian_circle": the tool frame's position on a circle (docs/trajectories.md).
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< [m], the robot's base frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< of the circle's plane (any length)
+  double start_angle = 0.0;  ///< where it starts, from the reference direction [rad]
+  std::string tool_frame;    ///< a URDF link; empty: the chain's last link (the paper: its tip)
+  /// IK's start and posture; the loader sets it to initial_state.q when it is not given.
+  Vector posture;
   double approach_duration =
       0.0;  ///< > 0: blend from the initial q at rest onto the trajectory [s]
 };

@@ -2,17 +2,29 @@
 // trajectory, the plant and the controller. The only place that wires plant and controller.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <string>
 
 #include "pera/app/scenario.hpp"
 #include "pera/controller/controller.hpp"
 #include "pera/controller/trajectory.hpp"
 #include "pera/model/robot_model.hpp"
+#include "pera/model/tool_kinematics.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec);
+
+/// The joints of the paper's model are the PERA's, named as in assets/pera/pera.urdf.
+inline constexpr std::array<const char*, 3> kPeraJointNames = {"shoulder_pitch", "shoulder_yaw",
+                                                               "elbow_pitch"};
+
+/// The position of the tool frame of a model's robot: a URDF link (empty: the deepest link on
+/// the last moving body), or the paper's tip (tool_frame must then be empty).
+std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpec& spec,
+                                                                  const std::string& tool_frame);
 
 /// The forearm length L2 that defines the circle (docs/pera_models.md) [m]: the paper's L2, or for
 /// a URDF the distance from the last joint to the farthest frame riding on the last body (the

@@ -1,0 +1,17 @@
+# expect: waypoints_time_backwards.csv:4: time 0.5 s is not after the previous row's (1 s)
+duration: 1.0
+plant:
+  type: model
+  model: paper
+initial_state:
+  q: [0.0, 0.0, 0.0]
+trajectory:
+  type: csv
+  file: waypoints_time_backwards.csv
+controller:
+  type: saturated
+  model: paper
+  alpha: [11.0, 1.7, 6.0]
+  beta: [40.0, 30.0, 30.0]
+  K_c: [1.0, 2.0, 0.1]
+  R_c: [0.4, 0.11, 0.5]
