@@ -67,6 +67,7 @@ pera_test(app_tests
   app/tune_test.cpp
   app/trajectory_csv_test.cpp
   app/trajectory_fit_test.cpp
+  app/trajectory_types_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )

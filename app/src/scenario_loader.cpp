@@ -538,6 +538,7 @@ struct Draft {
   bool plant_joint_limits_written = false;
   std::optional<Vector> q, q_offset;  // initial_state: exactly one of them
   std::string trajectory_file;        // trajectory.file as written
+  bool opens_files = true;            // false with the caller's UrdfReader: no file is opened
 };
 
 void read_paper_parameters(MapReader& section, const Context& ctx, model::PaperModelParameters& m) {
@@ -1195,6 +1196,10 @@ void validate_waypoints(const Scenario& s, const Context& ctx, int n) {
 // the URDF joint limits, errors at FILE:LINE.
 void read_trajectory_file(Draft& d, const Context& ctx, int n) {
   TrajectorySpec& t = d.s.trajectory;
+  if (!d.opens_files) {
+    ctx.fail_at("trajectory.file", "file '" + shown(d.trajectory_file) +
+                                       "' not read (this caller's loader opens no files)");
+  }
   t.file = resolve_input_path(d.trajectory_file, ctx);
   WaypointTable table;
   try {
@@ -1466,6 +1471,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   }
   for (const auto& o : overrides) apply_override(root, o, ctx);
   Draft d = parse_stage(root, ctx);
+  d.opens_files = !read_urdf;
   resolve_stage(d, ctx, read_urdf);
   validate_stage(d, ctx);
   YAML::Emitter out;

@@ -104,6 +104,21 @@ void check_consistent(const Scenario& s) {
       sized(s.controller.gains.k_i, "controller.K_I");
     }
   }
+  const pera::app::TrajectorySpec& t = s.trajectory;
+  if (t.type == "hold") sized(t.hold_q, "trajectory.q");
+  if (t.type == "cartesian_circle") sized(t.posture, "trajectory.posture");
+  if (t.type == "waypoints") {
+    if (t.waypoints.size() != t.times.size() || t.times.size() < 2) {
+      finding("an accepted scenario has waypoints that are not one per time", s.resolved_yaml);
+    }
+    for (const pera::Vector& q : t.waypoints) sized(q, "trajectory.q[i]");
+    if (t.velocities) {
+      if (t.velocities->size() != t.times.size()) {
+        finding("an accepted scenario has velocities that are not one per time", s.resolved_yaml);
+      }
+      for (const pera::Vector& v : *t.velocities) sized(v, "trajectory.velocities[i]");
+    }
+  }
   if (!(s.periods() >= 1 && static_cast<double>(s.periods()) <= s.budget.max_ticks)) {
     finding("an accepted scenario has a tick count out of range", s.resolved_yaml);
   }

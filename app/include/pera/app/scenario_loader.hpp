@@ -74,7 +74,8 @@ void check_builds(const Scenario& scenario);
 /// urdf::DescriptionError becomes the key's error. Empty, the loader's own: the file is looked
 /// for next to the scenario, in its parent folders, the working directory and the data folder,
 /// then read. The fuzz target (tests/fuzz) gives one that opens no file: a fuzzed path may name
-/// /dev/zero or a FIFO.
+/// /dev/zero or a FIFO. With a reader given the loader opens no file of its own either: a `csv`
+/// trajectory is then an error (its trajectory.file is not read).
 using UrdfReader = std::function<std::shared_ptr<const urdf::RobotDescription>(
     const std::string& written_path, const std::string& scenario_source)>;
 
