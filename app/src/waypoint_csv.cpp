@@ -104,6 +104,10 @@ WaypointTable read_waypoint_csv(const std::string& path, const std::string& file
       throw WaypointCsvError(where, std::to_string(fields.size()) + " fields, the header has " +
                                         std::to_string(joint_of.size()));
     }
+    if (table.times.size() >= kMaxWaypointRows) {
+      throw WaypointCsvError(where, "more than " + std::to_string(kMaxWaypointRows) +
+                                        " waypoint rows (thin the table out)");
+    }
     Vector q(static_cast<Eigen::Index>(n));
     double t = 0.0;
     for (std::size_t c = 0; c < fields.size(); ++c) {

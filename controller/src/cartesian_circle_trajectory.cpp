@@ -53,12 +53,21 @@ std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
   for (int k = 0; k <= samples; ++k) {
     const Eigen::Vector3d x = circle_point(circle, k * h);
     const IkResult r = solve_position_ik(kin, x, guess, posture);
+    if (!r.converged && r.sigma_min < kSingularSigma) {
+      // At the edge of the workspace (stretched or folded) the solver creeps: singular, not
+      // out of reach.
+      throw std::invalid_argument(
+          "cartesian_circle: singular " + where(k) + ": inverse kinematics creeps (" +
+          fmt("%.3g", r.residual) + " m left after " + std::to_string(r.iterations) +
+          " iterations) where the position Jacobian's smallest singular value is " +
+          fmt("%.3g", r.sigma_min) + " m/rad (the arm stretched or folded)");
+    }
     if (!r.converged) {
-      throw std::invalid_argument("cartesian_circle: out of reach " + where(k) +
-                                  ": inverse kinematics stays " + fmt("%.3g", r.residual) +
-                                  " m from the point [" + fmt("%.4g", x.x()) + ", " +
-                                  fmt("%.4g", x.y()) + ", " + fmt("%.4g", x.z()) + "] after " +
-                                  std::to_string(r.iterations) + " iterations" +
+      throw std::invalid_argument(
+          "cartesian_circle: out of reach " + where(k) + ": inverse kinematics stays " +
+          fmt("%.3g", r.residual) + " m from the point [" + fmt("%.4g", x.x()) + ", " +
+          fmt("%.4g", x.y()) + ", " + fmt("%.4g", x.z()) + "] after " +
+          std::to_string(r.iterations) + " iterations" +
           (k == 0 ? " from the posture (another posture may reach it)" : ""));
     }
     if (r.sigma_min < kSingularSigma) {

@@ -158,12 +158,10 @@ TEST(CartesianCircle, SingularPointSaysWhere) {
     const auto at = m.find(" at ");
     ASSERT_NE(at, std::string::npos) << m;
     const double deg = std::stod(m.substr(at + 4));
-    // Near the touching point: the samples before it are already nearly stretched.
-    EXPECT_GE(deg, 80.0) << m;
+    // At the touching point, or just before it where the arm is already nearly stretched.
+    EXPECT_GE(deg, 85.0) << m;
     EXPECT_LE(deg, 90.0) << m;
-    EXPECT_TRUE(m.find("singular") != std::string::npos ||
-                m.find("out of reach") != std::string::npos)
-        << m;
+    EXPECT_NE(m.find("singular"), std::string::npos) << m;
   }
 }
 

@@ -34,6 +34,10 @@ struct WaypointTable {
 /// The largest waypoint file read (checked before it is parsed).
 inline constexpr std::size_t kMaxWaypointCsvBytes = std::size_t{64} << 20;
 
+/// The most waypoint rows read: the spline keeps 6 coefficients a joint a row (48 n bytes), so
+/// that 1e6 rows of a 3-joint arm take 144 MB; a 1 kHz table of 1000 s.
+inline constexpr std::size_t kMaxWaypointRows = 1000000;
+
 /// Reads `path` (shown as `shown_path` in errors). Throws WaypointCsvError.
 WaypointTable read_waypoint_csv(const std::string& path, const std::string& shown_path,
                                 const std::vector<std::string>& joint_names);

@@ -17,7 +17,7 @@ namespace pera::control {
 
 struct IkOptions {
   double damping = 1e-3;             ///< lambda [m]
-  double posture_gain = 0.5;         ///< k_p, per iteration (0..1]
+  double posture_gain = 1.0;         ///< k_p, per iteration (0..1]
   double max_step = 0.2;             ///< largest |dq| per iteration [rad]
   double tolerance = 1e-13;          ///< on |e| [m]
   double posture_tolerance = 1e-11;  ///< on |(I - J^+ J)(q_posture - q)| [rad]
