@@ -7,7 +7,7 @@ initial_state:
   q: [0.0, 0.0, 0.0]
 trajectory:
   type: csv
-  file: waypoints_bad_number.csv
+  file: tests/scenarios/waypoint_csv/waypoints_bad_number.csv
 controller:
   type: saturated
   model: paper

@@ -7,7 +7,7 @@ initial_state:
   q: [0.0, 0.0, 0.0]
 trajectory:
   type: csv
-  file: waypoints_time_backwards.csv
+  file: tests/scenarios/waypoint_csv/waypoints_time_backwards.csv
 controller:
   type: saturated
   model: paper

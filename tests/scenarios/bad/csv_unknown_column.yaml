@@ -7,7 +7,7 @@ initial_state:
   q: [0.0, 0.0, 0.0]
 trajectory:
   type: csv
-  file: waypoints_unknown_column.csv
+  file: tests/scenarios/waypoint_csv/waypoints_unknown_column.csv
 controller:
   type: saturated
   model: paper
