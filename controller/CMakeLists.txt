@@ -3,6 +3,8 @@
 add_library(pera_controller
   src/approach_trajectory.cpp
   src/cartesian_circle_trajectory.cpp
+  src/cartesian_path_ik.cpp
+  src/cartesian_waypoint_trajectory.cpp
   src/circle_trajectory.cpp
   src/gravity_torque_bound.cpp
   src/joint_loop_stability.cpp

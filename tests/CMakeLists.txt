@@ -25,6 +25,7 @@ pera_test(controller_tests
   controller/baseline_controllers_test.cpp
   controller/joint_loop_stability_test.cpp
   controller/cartesian_circle_test.cpp
+  controller/cartesian_waypoint_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
   controller/torque_certificate_test.cpp

@@ -94,6 +94,11 @@ std::string key_of(const Scenario& s, const model::RobotModel& m) {
     if (t.velocities) {
       for (const Vector& v : *t.velocities) key += exact(v);
     }
+  } else if (t.type == "cartesian_waypoints") {
+    for (std::size_t i = 0; i < t.times.size(); ++i) {
+      key += exact(t.times[i]) + exact_matrix(t.points[i]);
+    }
+    key += " " + t.tool_frame + exact(t.posture);
   } else if (t.type == "cartesian_circle") {
     key += exact(t.radius) + exact(t.period) + exact_matrix(t.center) + exact_matrix(t.normal) +
            exact(t.start_angle) + " " + t.tool_frame + exact(t.posture);

@@ -769,8 +769,9 @@ std::vector<Vector> read_vector_list(const YAML::Node& node, const std::string& 
 void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   TrajectorySpec& spec = d.s.trajectory;
   MapReader t(node, "trajectory", ctx);
-  spec.type = read_word(t.at("type"), "trajectory.type", ctx,
-                        {"circle", "hold", "waypoints", "csv", "cartesian_circle"});
+  spec.type =
+      read_word(t.at("type"), "trajectory.type", ctx,
+                {"circle", "hold", "waypoints", "csv", "cartesian_circle", "cartesian_waypoints"});
   const std::string& type = spec.type;
   const bool circle = type == "circle" || type == "cartesian_circle";
   if (circle) {
@@ -784,6 +785,14 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   if (type == "hold") {
     spec.hold_q = read_numbers(t.at("q"), "trajectory.q", ctx);
   } else if (type == "waypoints") {
+    spec.waypoints = read_vector_list(t.at("q"), "trajectory.q", ctx);
+    if (t.has("velocities")) {
+      spec.velocities = read_vector_list(t.node()["velocities"], "trajectory.velocities", ctx);
+    }
+  } else {
+    t.forbid("q", "belongs to trajectory types 'hold' and 'waypoints'");
+  }
+  if (type == "waypoints" || type == "cartesian_waypoints") {
     const YAML::Node times = t.at("times");
     ctx.record("trajectory.times", times);
     if (!times.IsSequence() || times.size() < 2) {
@@ -802,17 +811,23 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
       }
       spec.times.push_back(x);
     }
-    spec.waypoints = read_vector_list(t.at("q"), "trajectory.q", ctx);
-    if (t.has("velocities")) {
-      spec.velocities = read_vector_list(t.node()["velocities"], "trajectory.velocities", ctx);
+  } else {
+    t.forbid("times", "belongs to trajectory types 'waypoints' and 'cartesian_waypoints'");
+  }
+  if (type != "waypoints") t.forbid("velocities", "belongs to trajectory type 'waypoints'");
+  if (type == "cartesian_waypoints") {
+    const YAML::Node points = t.at("points");
+    ctx.record("trajectory.points", points);
+    if (!points.IsSequence() || points.size() == 0) {
+      ctx.fail("trajectory.points", points,
+               "expected a list of points [x, y, z] (one per time), got " + describe(points));
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      spec.points.push_back(
+          read_point(points[i], "trajectory.points[" + std::to_string(i) + "]", ctx));
     }
   } else {
-    t.forbid("q", "belongs to trajectory types 'hold' and 'waypoints'");
-  }
-  if (type != "waypoints") {
-    for (const char* k : {"times", "velocities"}) {
-      t.forbid(k, "belongs to trajectory type 'waypoints'");
-    }
+    t.forbid("points", "belongs to trajectory type 'cartesian_waypoints'");
   }
   if (type == "csv") {
     const YAML::Node f = t.at("file");
@@ -832,6 +847,12 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
     if (t.has("start_angle")) {
       spec.start_angle = read_number(t.node()["start_angle"], "trajectory.start_angle", ctx);
     }
+  } else {
+    for (const char* k : {"center", "normal", "start_angle"}) {
+      t.forbid(k, "belongs to trajectory type 'cartesian_circle'");
+    }
+  }
+  if (type == "cartesian_circle" || type == "cartesian_waypoints") {
     if (t.has("tool_frame")) {
       const YAML::Node f = t.node()["tool_frame"];
       ctx.record("trajectory.tool_frame", f);
@@ -844,8 +865,8 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
       spec.posture = read_numbers(t.node()["posture"], "trajectory.posture", ctx);
     }
   } else {
-    for (const char* k : {"center", "normal", "start_angle", "tool_frame", "posture"}) {
-      t.forbid(k, "belongs to trajectory type 'cartesian_circle'");
+    for (const char* k : {"tool_frame", "posture"}) {
+      t.forbid(k, "belongs to trajectory types 'cartesian_circle' and 'cartesian_waypoints'");
     }
   }
   if (t.has("approach_duration")) {
@@ -1232,15 +1253,21 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
   TrajectorySpec& t = s.trajectory;
   if (t.type == "csv") read_trajectory_file(d, ctx, n);
   if (t.type == "waypoints" || t.type == "csv") validate_waypoints(s, ctx, n);
-  if (t.type == "cartesian_circle") {
+  if (t.type == "cartesian_waypoints" && t.points.size() != t.times.size()) {
+    ctx.fail_at("trajectory.points", "expected one point per time (" +
+                                         std::to_string(t.times.size()) + "), got " +
+                                         std::to_string(t.points.size()));
+  }
+  if (t.type == "cartesian_circle" || t.type == "cartesian_waypoints") {
     if (ctx.written("trajectory.posture")) {
       require_size(ctx, "trajectory.posture", t.posture, n);
     } else if (d.q) {
       t.posture = *d.q;
     } else {
       ctx.fail_at("trajectory",
-                  "cartesian_circle with initial_state.q_offset_from_desired needs "
-                  "trajectory.posture (the joint angles inverse kinematics starts from)");
+                  t.type +
+                      " with initial_state.q_offset_from_desired needs "
+                      "trajectory.posture (the joint angles inverse kinematics starts from)");
     }
     const ModelSpec& m = s.controller.model;
     if (!t.tool_frame.empty() &&
@@ -1559,6 +1586,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"trajectory.normal", ""},
         {"trajectory.start_angle", number(s.trajectory.start_angle)},
         {"trajectory.tool_frame", ""},
+        {"trajectory.points", ""},
         {"trajectory.posture", ""},
         {"trajectory.approach_duration", number(s.trajectory.approach_duration)},
         {"controller", ""},

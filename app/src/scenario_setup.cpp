@@ -6,6 +6,7 @@
 
 #include "pera/controller/approach_trajectory.hpp"
 #include "pera/controller/cartesian_circle_trajectory.hpp"
+#include "pera/controller/cartesian_waypoint_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/passivity_controller.hpp"
@@ -51,6 +52,11 @@ std::shared_ptr<const control::Trajectory> make_target_trajectory(
   if (spec.type == "hold") return std::make_shared<control::ConstantTrajectory>(spec.hold_q);
   if (spec.type == "waypoints" || spec.type == "csv") {
     return control::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
+  }
+  if (spec.type == "cartesian_waypoints") {
+    return control::make_cartesian_waypoint_trajectory(
+        spec.times, spec.points, *make_tool_kinematics(controller_model, spec.tool_frame),
+        spec.posture);
   }
   if (spec.type == "cartesian_circle") {
     control::CartesianCircle c;

@@ -251,6 +251,9 @@ std::string standalone_scenario(const std::string& base, std::vector<Override> s
   if (first.controller.model.type == "urdf") {
     set.push_back({"controller.urdf=" + fs::absolute(first.controller.model.urdf).string()});
   }
+  if (first.trajectory.type == "csv") {
+    set.push_back({"trajectory.file=" + fs::absolute(first.trajectory.file).string()});
+  }
   set.push_back({"name=" + name});
   return "# " + comment + "\n" + load_scenario(base, set).resolved_yaml;
 }
@@ -458,8 +461,8 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   std::vector<std::string> lines;
   write_file_atomically((dir / "runs.csv").string(), format_runs_csv(spec, records));
   write_file_atomically((dir / "summary.yaml").string(), format_sweep_summary(spec, records));
-  // worst.yaml: the base scenario with the worst run's values, its URDFs as absolute paths so
-  // that it runs from wherever the folder is.
+  // worst.yaml: the base scenario with the worst run's values, its URDFs and a csv trajectory's
+  // file as absolute paths so that it runs from wherever the folder is.
   const long w = worst_index(records);
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(w)) set.push_back({o});

@@ -48,45 +48,9 @@ std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
     return "at " + fmt("%.1f", deg < 0 ? deg + 360.0 : deg) +
            " deg on the circle (t = " + fmt("%.4g", k * h) + " s)";
   };
-  std::vector<Vector> q(static_cast<std::size_t>(samples) + 1);
-  Vector guess = posture;
-  for (int k = 0; k <= samples; ++k) {
-    const Eigen::Vector3d x = circle_point(circle, k * h);
-    const IkResult r = solve_position_ik(kin, x, guess, posture);
-    if (!r.converged && r.sigma_min < kSingularSigma) {
-      // At the edge of the workspace (stretched or folded) the solver creeps: singular, not
-      // out of reach.
-      throw std::invalid_argument(
-          "cartesian_circle: singular " + where(k) + ": inverse kinematics creeps (" +
-          fmt("%.3g", r.residual) + " m left after " + std::to_string(r.iterations) +
-          " iterations) where the position Jacobian's smallest singular value is " +
-          fmt("%.3g", r.sigma_min) + " m/rad (the arm stretched or folded)");
-    }
-    if (!r.converged) {
-      throw std::invalid_argument(
-          "cartesian_circle: out of reach " + where(k) + ": inverse kinematics stays " +
-          fmt("%.3g", r.residual) + " m from the point [" + fmt("%.4g", x.x()) + ", " +
-          fmt("%.4g", x.y()) + ", " + fmt("%.4g", x.z()) + "] after " +
-          std::to_string(r.iterations) + " iterations" +
-          (k == 0 ? " from the posture (another posture may reach it)" : ""));
-    }
-    if (r.sigma_min < kSingularSigma) {
-      throw std::invalid_argument("cartesian_circle: singular " + where(k) +
-                                  ": the position Jacobian's smallest singular value is " +
-                                  fmt("%.3g", r.sigma_min) + " m/rad (below " +
-                                  fmt("%g", kSingularSigma) + ")");
-    }
-    // Continuity: consecutive samples 0.5 degree apart move the joints by about
-    // r dth / sigma_min; a jump of more than 0.2 rad is the solver changing branch.
-    if (k > 0 && (r.q - q[static_cast<std::size_t>(k) - 1]).cwiseAbs().maxCoeff() > 0.2) {
-      throw std::invalid_argument("cartesian_circle: the joints jump " + where(k) +
-                                  " (inverse kinematics changed branch; choose another "
-                                  "trajectory.posture or move the circle away from the "
-                                  "workspace's edge)");
-    }
-    q[static_cast<std::size_t>(k)] = r.q;
-    guess = r.q;
-  }
+  std::vector<Vector> q = solve_ik_along_path(
+      kin, posture, samples + 1, [&](int k) { return circle_point(circle, k * h); }, where,
+      "cartesian_circle");
   // After a full turn the solution must be the first one again (the posture task makes it a
   // function of the point; without it an arm could drift along its self-motion).
   const double gap = (q.back() - q.front()).cwiseAbs().maxCoeff();

@@ -64,7 +64,8 @@ TEST(TrajectoryTypes, WaypointsLoadAndOverridesAreBlamed) {
   // As a hold, the times belong to another type (q is read first: a list of lists is not one
   // configuration).
   EXPECT_EQ(error_of(yaml, "w.yaml", {{"trajectory.type=hold"}, {"trajectory.q=[0, 0, 0.5]"}}),
-            "w.yaml:13:10: trajectory.times: belongs to trajectory type 'waypoints'");
+            "w.yaml:13:10: trajectory.times: belongs to trajectory types 'waypoints' and "
+            "'cartesian_waypoints'");
 }
 
 // A csv next to a scenario in a scratch folder; returns the scenario's error or "(no error)".
@@ -200,6 +201,32 @@ TEST(TrajectoryTypes, CartesianCircleOnAnotherArm) {
             std::string::npos);
 }
 
+TEST(TrajectoryTypes, CartesianWaypointsOnAnotherArm) {
+  const std::string path = R"(  type: cartesian_waypoints
+  times: [0.0, 2.0, 3.0]
+  points: [[0.45, 0.0, 0.5], [0.4, 0.2, 0.6], [0.5, -0.1, 0.45]]
+  approach_duration: 1.0
+)";
+  const Scenario s = parse_scenario(four_joint_arm(path), kRepo + "/tests/arm.yaml");
+  const Result r = run_scenario(s);
+  ASSERT_TRUE(r.status.completed) << r.status.message;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-3) << "joint " << i + 1;
+  }
+  EXPECT_EQ(error_of(four_joint_arm(path), kRepo + "/tests/arm.yaml",
+                     {{"trajectory.points=[[0.45, 0.0, 0.5], [0.4, 0.2, 0.6]]"}}),
+            "--set trajectory.points=[[0.45, 0.0, 0.5], [0.4, 0.2, 0.6]]: trajectory.points: "
+            "expected one point per time (3), got 2");
+  EXPECT_NE(error_of(four_joint_arm(path), kRepo + "/tests/arm.yaml",
+                     {{"trajectory.points=[[0.45, 0.0, 0.5], [0.4, 0.2, 0.6], [3, 0, 0]]"}})
+                .find(": trajectory: cartesian_waypoints: out of reach at t = "),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(four_joint_arm(path), kRepo + "/tests/arm.yaml", {{"trajectory.normal=[1, 0, 0]"}})
+          .find("trajectory.normal: belongs to trajectory type 'cartesian_circle'"),
+      std::string::npos);
+}
+
 TEST(TrajectoryTypes, CartesianCircleWithAnOffsetStartNeedsAPosture) {
   const std::string yaml = R"(duration: 2.0
 plant: {type: model, model: paper}
@@ -227,7 +254,8 @@ controller: {type: pd_gravity, model: paper, K_p: [1, 1, 1], K_d: [1, 1, 1]}
 // after 5 s, pera_csv [3.5e-4, 8.9e-6, 1.7e-4], pera_cartesian_circle [7.9e-7, 4.0e-6, 1.5e-4]
 // after 20 s (docs/trajectories.md). The bound is the paper's band, not a regression bound.
 TEST(TrajectoryTypes, ExampleConfigsTrackWithinThePapersBand) {
-  for (const char* name : {"pera_waypoints", "pera_csv", "pera_cartesian_circle"}) {
+  for (const char* name :
+       {"pera_waypoints", "pera_csv", "pera_cartesian_circle", "pera_cartesian_waypoints"}) {
     const Scenario s = load_scenario(kRepo + "/configs/examples/" + name + ".yaml");
     const Result r = run_scenario(s);
     ASSERT_TRUE(r.status.completed) << name << ": " << r.status.message;

@@ -106,7 +106,12 @@ void check_consistent(const Scenario& s) {
   }
   const pera::app::TrajectorySpec& t = s.trajectory;
   if (t.type == "hold") sized(t.hold_q, "trajectory.q");
-  if (t.type == "cartesian_circle") sized(t.posture, "trajectory.posture");
+  if (t.type == "cartesian_circle" || t.type == "cartesian_waypoints") {
+    sized(t.posture, "trajectory.posture");
+  }
+  if (t.type == "cartesian_waypoints" && t.points.size() != t.times.size()) {
+    finding("an accepted scenario has points that are not one per time", s.resolved_yaml);
+  }
   if (t.type == "waypoints") {
     if (t.waypoints.size() != t.times.size() || t.times.size() < 2) {
       finding("an accepted scenario has waypoints that are not one per time", s.resolved_yaml);

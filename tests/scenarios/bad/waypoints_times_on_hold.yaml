@@ -1,4 +1,4 @@
-# expect: bad/waypoints_times_on_hold.yaml:11:10: trajectory.times: belongs to trajectory type 'waypoints'
+# expect: bad/waypoints_times_on_hold.yaml:11:10: trajectory.times: belongs to trajectory types 'waypoints' and 'cartesian_waypoints'
 duration: 1.0
 plant:
   type: model

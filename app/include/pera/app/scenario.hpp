@@ -54,8 +54,8 @@ struct PlantSpec {
 };
 
 struct TrajectorySpec {
-  /// "circle" (the PERA's) | "hold" | "waypoints" | "csv" | "cartesian_circle"
-  /// (docs/trajectories.md)
+  /// "circle" (the PERA's) | "hold" | "waypoints" | "csv" | "cartesian_circle" |
+  /// "cartesian_waypoints" (docs/trajectories.md)
   std::string type = "circle";
   double radius = 0.2;   ///< circle, cartesian_circle: radius [m]
   double period = 10.0;  ///< circle, cartesian_circle: period [s]
@@ -66,12 +66,16 @@ struct TrajectorySpec {
   std::vector<Vector> waypoints;
   std::optional<std::vector<Vector>> velocities;
   std::string file;  ///< "csv": the file, resolved
+  /// "cartesian_waypoints": the tool frame's positions at `times` [m], the robot's base frame.
+  std::vector<Eigen::Vector3d> points;
   /// "cartesian_circle": the tool frame's position on a circle (docs/trajectories.md).
   Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< [m], the robot's base frame
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< of the circle's plane (any length)
   double start_angle = 0.0;  ///< where it starts, from the reference direction [rad]
-  std::string tool_frame;    ///< a URDF link; empty: the chain's last link (the paper: its tip)
-  /// IK's start and posture; the loader sets it to initial_state.q when it is not given.
+  /// cartesian_circle and cartesian_waypoints: a URDF link; empty: the chain's last link (the
+  /// paper: its tip). The IK's start and posture; the loader sets it to initial_state.q when
+  /// it is not given.
+  std::string tool_frame;
   Vector posture;
   double approach_duration =
       0.0;  ///< > 0: blend from the initial q at rest onto the trajectory [s]

@@ -10,7 +10,7 @@
 
 #include <memory>
 
-#include "pera/controller/inverse_kinematics.hpp"
+#include "pera/controller/cartesian_path_ik.hpp"
 #include "pera/controller/quintic_spline_trajectory.hpp"
 #include "pera/model/tool_kinematics.hpp"
 
@@ -40,9 +40,5 @@ inline constexpr int kCircleSamplesPerPeriod = 720;
 std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
     const CartesianCircle& circle, const model::ToolKinematics& kinematics, const Vector& posture,
     int samples_per_period = kCircleSamplesPerPeriod);
-
-/// Below this smallest singular value of the position Jacobian [m/rad] a path point counts as
-/// singular: the joint speed it needs is |x_dot| / sigma_min, 1000 times the tool's speed here.
-inline constexpr double kSingularSigma = 1e-3;
 
 }  // namespace pera::control
