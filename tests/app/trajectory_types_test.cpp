@@ -252,7 +252,8 @@ controller: {type: pd_gravity, model: paper, K_p: [1, 1, 1], K_d: [1, 1, 1]}
 // The example configs, run as committed: within the paper's 0.05 rad after their settle time,
 // no clamping. Measured (Release, this machine): pera_waypoints [3.2e-4, 8.7e-6, 1.7e-4] rad
 // after 5 s, pera_csv [3.5e-4, 8.9e-6, 1.7e-4], pera_cartesian_circle [7.9e-7, 4.0e-6, 1.5e-4]
-// after 20 s (docs/trajectories.md). The bound is the paper's band, not a regression bound.
+// after 20 s, pera_cartesian_waypoints [3.2e-4, 5.4e-6, 3.3e-4] after 4 s (docs/trajectories.md).
+// The bound is the paper's band, not a regression bound.
 TEST(TrajectoryTypes, ExampleConfigsTrackWithinThePapersBand) {
   for (const char* name :
        {"pera_waypoints", "pera_csv", "pera_cartesian_circle", "pera_cartesian_waypoints"}) {
