@@ -180,9 +180,10 @@ TEST(TrajectoryTypes, CartesianCircleOnAnotherArm) {
   EXPECT_EQ(s.trajectory.posture, s.q0);  // the default posture
   const Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
-  // Computed torque with the plant's own model: the error is the RK4 and sampling residual.
+  // Computed torque with the plant's own model: the error is the torque hold over the 1 ms
+  // period. Measured after 4 s [1.0e-6, 1.0e-5, 1.6e-5, 3.6e-5] rad; bound 1e-4 (2.8x).
   for (int i = 0; i < 4; ++i) {
-    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-3) << "joint " << i + 1;
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-4) << "joint " << i + 1;
   }
   // The paper's circle is the PERA's: here it is an error that names the replacement.
   const std::string paper_circle = "  type: circle\n  radius: 0.1\n  period: 5.0\n";
@@ -207,11 +208,14 @@ TEST(TrajectoryTypes, CartesianWaypointsOnAnotherArm) {
   points: [[0.45, 0.0, 0.5], [0.4, 0.2, 0.6], [0.5, -0.1, 0.45]]
   approach_duration: 1.0
 )";
-  const Scenario s = parse_scenario(four_joint_arm(path), kRepo + "/tests/arm.yaml");
+  // Settled from 1.5 s, while the path still moves (until 3 s).
+  const Scenario s = parse_scenario(four_joint_arm(path), kRepo + "/tests/arm.yaml",
+                                    {{"metrics.settle_time=1.5"}});
   const Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
+  // Measured after 1.5 s [1.3e-5, 3.2e-5, 3.8e-5, 4.8e-5] rad; bound 1.5e-4 (3.1x).
   for (int i = 0; i < 4; ++i) {
-    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-3) << "joint " << i + 1;
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1.5e-4) << "joint " << i + 1;
   }
   EXPECT_EQ(error_of(four_joint_arm(path), kRepo + "/tests/arm.yaml",
                      {{"trajectory.points=[[0.45, 0.0, 0.5], [0.4, 0.2, 0.6]]"}}),
