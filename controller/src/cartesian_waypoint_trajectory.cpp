@@ -26,9 +26,11 @@ std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_waypoint_trajector
   const double end = times.back();
   const double count = std::ceil(end / step);
   if (!(count <= kMaxCartesianPathSamples)) {
-    throw std::invalid_argument("cartesian_waypoints: a path of " + std::to_string(end) +
-                                " s takes more than " + std::to_string(kMaxCartesianPathSamples) +
-                                " samples");
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "cartesian_waypoints: a path of %g s takes %.6g samples of %g s, more than %d",
+                  end, count, step, kMaxCartesianPathSamples);
+    throw std::invalid_argument(buf);
   }
   const int samples = std::max(2, static_cast<int>(count));
   const double h = end / samples;

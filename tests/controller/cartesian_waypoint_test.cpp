@@ -85,5 +85,18 @@ TEST(CartesianWaypoints, AnUnreachablePointIsNamedByItsTime) {
   }
 }
 
+TEST(CartesianWaypoints, APathTooLongToSampleIsRefused) {
+  const model::PaperToolKinematics kin(0.32, 0.48);
+  try {
+    make_cartesian_waypoint_trajectory({0.0, 2000.0}, {{-0.44, 0.0, -0.5}, {-0.4, 0.1, -0.4}}, kin,
+                                       vec({0.0, 0.0, 1.2}));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "cartesian_waypoints: a path of 2000 s takes 800000 samples of 0.0025 s, more "
+                 "than 400000");
+  }
+}
+
 }  // namespace
 }  // namespace pera::control

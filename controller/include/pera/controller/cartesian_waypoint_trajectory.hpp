@@ -19,8 +19,9 @@ namespace pera::control {
 /// where the differences are of second order, and falls as step^3: 2.5e-7 m at 10 ms, 4e-9 m
 /// at 2.5 ms on the test paths (docs/trajectories.md).
 inline constexpr double kCartesianPathStep = 0.0025;
-/// The most samples of a path (1e6: 2500 s at the default step).
-inline constexpr int kMaxCartesianPathSamples = 1000000;
+/// The most samples of a path (4e5: 1000 s at the default step), so that building it stays
+/// bounded: 4e5 samples took 4.4 s and 165 MB for the PERA (docs/trajectories.md).
+inline constexpr int kMaxCartesianPathSamples = 400000;
 
 /// The tool path through `points` [m] at `times` [s] (from 0, strictly increasing, at least 2).
 std::shared_ptr<const Trajectory> make_cartesian_path(const std::vector<double>& times,
