@@ -14,9 +14,11 @@
 #include <stdexcept>
 
 #include "paper_setup.hpp"
+#include "pera/controller/cartesian_circle_trajectory.hpp"
 #include "pera/controller/circle_trajectory.hpp"
 #include "pera/controller/constant_trajectory.hpp"
 #include "pera/controller/passivity_controller.hpp"
+#include "pera/controller/waypoint_trajectory.hpp"
 #include "pera/model/paper_model.hpp"
 
 namespace {
@@ -461,6 +463,39 @@ TEST(ControllerRealTime, UpdateNeverAllocates) {
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_EQ(late, 2);
   EXPECT_EQ(faults, 10000);
+}
+
+// The splines (waypoints, csv, cartesian_circle, cartesian_waypoints) are built before the run
+// and sampled in the loop: sample() and the controller's update on them never allocate.
+TEST(ControllerRealTime, SplineTrajectoriesNeverAllocate) {
+  const auto waypoints = make_waypoint_trajectory(
+      {0.0, 1.0, 2.5, 4.0},
+      {vec3(0, 0, 0.5), vec3(0.3, 0.2, 1.0), vec3(0, 0.4, 1.3), vec3(0, 0, 0.8)});
+  CartesianCircle circle;
+  circle.center = Eigen::Vector3d(-0.43634, 0.0, -0.32);
+  circle.normal = Eigen::Vector3d(-1, 0, 0);
+  circle.radius = 0.2;
+  circle.period = 10.0;
+  const model::PaperToolKinematics kin(0.32, 0.48);
+  const auto cartesian = make_cartesian_circle_trajectory(circle, kin, vec3(0, 0, 1.2));
+  for (const std::shared_ptr<const Trajectory>& traj :
+       {std::shared_ptr<const Trajectory>(waypoints),
+        std::shared_ptr<const Trajectory>(cartesian)}) {
+    PassivityOptions options;
+    options.nominal_period = 1e-3;
+    PassivityController c(paper_model(), traj, paper_gains(), pera_limits(), Vector::Zero(3),
+                          options);
+    const long before = g_allocations.load();
+    double sum = 0.0;
+    for (long k = 0; k < 30000; ++k) {
+      const double t = static_cast<double>(k) * 1e-3;
+      const TrajectorySample d = traj->sample(t);
+      sum += d.q_ddot(0);
+      c.update(t, d.q + vec3(0.01, -0.005, 0.02));
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_TRUE(std::isfinite(sum));
+  }
 }
 
 }  // namespace
