@@ -24,16 +24,20 @@ endfunction()
 pera_test(controller_tests
   controller/baseline_controllers_test.cpp
   controller/joint_loop_stability_test.cpp
+  controller/cartesian_circle_test.cpp
+  controller/cartesian_waypoint_test.cpp
   controller/passivity_controller_test.cpp
   controller/port_hamiltonian_test.cpp
   controller/torque_certificate_test.cpp
   controller/trajectory_test.cpp
+  controller/waypoint_trajectory_test.cpp
 )
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/mass_changes_test.cpp
   model/rigid_chain_inverse_dynamics_test.cpp
   model/robot_description_test.cpp
+  model/tool_kinematics_test.cpp
   model/urdf_robot_model_test.cpp
 )
 # Its own executable: it replaces the global operator new/delete to count allocations.
@@ -66,6 +70,7 @@ pera_test(app_tests
   app/tune_test.cpp
   app/trajectory_csv_test.cpp
   app/trajectory_fit_test.cpp
+  app/trajectory_types_test.cpp
   app/bullet_regression_test.cpp
   app/bullet_scenario_test.cpp
 )
