@@ -5,6 +5,7 @@
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/waypoint_csv.hpp"
+#include "pera/controller/cartesian_waypoint_trajectory.hpp"
 #include "pera/model/bounded_file.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/video_request.hpp"
@@ -471,19 +472,22 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
 // budget.*: each limit positive, and at most its ceiling (scenario_loader.hpp).
 void read_budget(const YAML::Node& node, const Context& ctx, BudgetSpec& budget) {
   MapReader b(node, "budget", ctx);
-  const std::tuple<const char*, double*, double> limits[] = {
-      {"max_ticks", &budget.max_ticks, kCeilingTicks},
-      {"max_plant_steps_per_tick", &budget.max_plant_steps_per_tick, kCeilingPlantStepsPerTick},
-      {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes},
-      {"max_pictures", &budget.max_pictures, kCeilingPictures}};
-  for (const auto& [key, value, ceiling] : limits) {
+  const char* too_many = "beyond it the count does not fit the integers that hold it";
+  const std::tuple<const char*, double*, double, const char*> limits[] = {
+      {"max_ticks", &budget.max_ticks, kCeilingTicks, too_many},
+      {"max_plant_steps_per_tick", &budget.max_plant_steps_per_tick, kCeilingPlantStepsPerTick,
+       too_many},
+      {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes, too_many},
+      {"max_pictures", &budget.max_pictures, kCeilingPictures, too_many},
+      {"max_path_samples", &budget.max_path_samples, kCeilingPathSamples,
+       "the most a Cartesian path may have (1000 s of path at 2.5 ms)"}};
+  for (const auto& [key, value, ceiling, why] : limits) {
     if (!b.has(key)) continue;
     const YAML::Node n = b.node()[key];
     *value = read_positive(n, b.path(key), ctx);
     if (*value > ceiling) {
       ctx.fail(b.path(key), n,
-               "at most " + format_short(ceiling) + " (not " + shown(n.Scalar()) +
-                   "): beyond it the count does not fit the integers that hold it");
+               "at most " + format_short(ceiling) + " (not " + shown(n.Scalar()) + "): " + why);
     }
   }
   b.finish();
@@ -1308,6 +1312,21 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
                   "'" + shown(t.tool_frame) + "' is not a link of the controller's robot" +
                       (m.type == "urdf" ? "" : " (the paper's model has only its tip: omit it)"));
     }
+    // The path's samples, counted before inverse kinematics solves them.
+    if (t.type == "cartesian_waypoints" && !t.times.empty()) {
+      const double samples = std::ceil(t.times.back() / control::kCartesianPathStep);
+      if (!(samples <= s.budget.max_path_samples)) {
+        ctx.fail_at(ctx.blame({"trajectory.times", "budget.max_path_samples"}, "trajectory.times"),
+                    "a path of " + format_number(t.times.back()) + " s is " +
+                        format_short(samples) + " inverse-kinematics samples of " +
+                        format_number(control::kCartesianPathStep) +
+                        " s, more than budget.max_path_samples (" +
+                        format_short(s.budget.max_path_samples) +
+                        (s.budget.max_path_samples < kCeilingPathSamples
+                             ? "; raise it on purpose to build this)"
+                             : ", the most a path may have)"));
+      }
+    }
     try {
       make_target_trajectory(t, m);
     } catch (const std::exception& e) {
@@ -1652,6 +1671,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
         {"budget.max_plant_steps_per_tick", number(s.budget.max_plant_steps_per_tick)},
         {"budget.max_output_bytes", number(s.budget.max_output_bytes)},
         {"budget.max_pictures", number(s.budget.max_pictures)},
+        {"budget.max_path_samples", number(s.budget.max_path_samples)},
     };
   }();
   return keys;

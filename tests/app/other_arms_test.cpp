@@ -1,6 +1,7 @@
 // The bench's other arms (assets/arms, made by tools/make_arm_urdf.py): a 2-joint planar arm
 // and a 6-joint arm load as URDF robots, and designed gains (controller.gains: auto) bring each
-// from rest onto a pose on Bullet and hold it with no clamped tick. Nothing was tuned for them.
+// from rest onto a pose, a Cartesian circle and joint waypoints on Bullet with no clamped tick.
+// Nothing was tuned for them.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -36,6 +37,40 @@ void expect_holds(const std::string& config, int dof) {
 TEST(OtherArms, PlanarTwoJointArmHoldsAPose) { expect_holds("planar2_hold.yaml", 2); }
 
 TEST(OtherArms, SixJointArmHoldsAPose) { expect_holds("arm6_hold.yaml", 6); }
+
+// A Cartesian circle of the tool frame (inverse kinematics before the run, the null-space
+// posture on the redundant arm) and joint waypoints, each on Bullet with designed gains. The
+// bound is the paper's 0.05 rad on every joint, and a regression bound about 3x the largest
+// joint error measured here (max over joints after settle: planar2 circle 3.8e-6, waypoints
+// 8.9e-6; arm6 circle 1.3e-5, waypoints 1.3e-4 rad, on the wrist pitch), so that a loop that
+// loses its damping fails long before the paper's bound.
+void expect_tracks(const std::string& config, int dof, double regression_bound) {
+  const Scenario s = load_scenario(kArms + config);
+  ASSERT_EQ(s.dof(), dof);
+  EXPECT_TRUE(gain_check(s, false).warnings.empty()) << config;
+  const Result r = run_scenario(s);
+  ASSERT_TRUE(r.status.completed) << r.status.message;
+  for (int i = 0; i < dof; ++i) {
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 0.05) << config << " joint " << i + 1;
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), regression_bound)
+        << config << " joint " << i + 1;
+    EXPECT_EQ(r.metrics.clamp_count[static_cast<std::size_t>(i)], 0)
+        << config << " joint " << i + 1;
+    EXPECT_LE(r.metrics.max_abs_command(i), r.metrics.torque_limit(i)) << config;
+  }
+}
+
+TEST(OtherArms, PlanarArmDrawsACircleInItsPlane) {
+  expect_tracks("planar2_circle.yaml", 2, 1.2e-5);
+}
+
+TEST(OtherArms, PlanarArmFollowsJointWaypoints) {
+  expect_tracks("planar2_waypoints.yaml", 2, 3e-5);
+}
+
+TEST(OtherArms, SixJointArmDrawsACircle) { expect_tracks("arm6_circle.yaml", 6, 4e-5); }
+
+TEST(OtherArms, SixJointArmFollowsJointWaypoints) { expect_tracks("arm6_waypoints.yaml", 6, 4e-4); }
 
 }  // namespace
 }  // namespace pera::app

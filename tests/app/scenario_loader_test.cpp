@@ -173,6 +173,25 @@ TEST(ScenarioLoader, WorkBudgetNamesTheKeyAndCanBeRaised) {
             std::string::npos);
 }
 
+// A Cartesian path is counted in inverse-kinematics samples (one per 2.5 ms) before they are
+// solved: the example's 8 s path is 3200.
+TEST(ScenarioLoader, PathSampleBudgetIsCheckedBeforeInverseKinematics) {
+  const std::string path =
+      std::string(PERA_SOURCE_DIR) + "/configs/examples/pera_cartesian_waypoints.yaml";
+  EXPECT_EQ(load_scenario(path).budget.max_path_samples, 4e5);
+  EXPECT_NE(load_error(path, {{"budget.max_path_samples=1000"}})
+                .find("budget.max_path_samples: a path of 8 s is 3200 inverse-kinematics samples "
+                      "of 0.0025 s, more than budget.max_path_samples (1000; raise it on purpose"),
+            std::string::npos);
+  EXPECT_NO_THROW(load_scenario(path, {{"budget.max_path_samples=3200"}}));
+  EXPECT_NE(load_error(path, {{"trajectory.times=[0, 3, 6, 2000]"}})
+                .find("trajectory.times: a path of 2000 s is 800000 inverse-kinematics samples"),
+            std::string::npos);
+  EXPECT_NE(load_error(path, {{"budget.max_path_samples=1e6"}})
+                .find("at most 400000 (not 1e6): the most a Cartesian path may have"),
+            std::string::npos);
+}
+
 TEST(ScenarioLoader, PlantStepBudgetNamesTheStepKey) {
   EXPECT_EQ(load_error(kPaper, {{"plant.substep=1e-9"}}),
             "--set plant.substep=1e-9: plant.substep: a step of 1e-09 s gives 1e+06 RK4 steps per "

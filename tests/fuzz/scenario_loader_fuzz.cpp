@@ -150,6 +150,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     line = end + 1;
   }
+  // A Cartesian path's inverse kinematics costs 11 us a sample in Release, several times that
+  // here: at the default budget (4e5 samples) one input could take 20 s, past the 2 s timeout
+  // that tells a hang. The last override (it wins) caps it at 2e4 samples, about 1 s here; the
+  // budget's own check is still exercised below that.
+  if (text.find("cartesian_waypoints") != std::string::npos) {
+    overrides.push_back({"budget.max_path_samples=2e4"});
+  }
 
   Scenario s;
   try {

@@ -116,7 +116,7 @@ struct OutputSpec {
   /// and the summary's lyapunov section. Off, neither costs anything: H_J is NaN, the section
   /// null.
   bool lyapunov = true;
-  bool video = false;      ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
+  bool video = false;  ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key
@@ -128,6 +128,9 @@ struct BudgetSpec {
   double max_plant_steps_per_tick = 1e4;  ///< physics (Bullet) or RK4 (model) steps per period
   double max_output_bytes = 1e10;         ///< trajectory.csv, at most this large (10 GB)
   double max_pictures = 1000;             ///< snapshots a run draws (about 1 s each)
+  /// cartesian_waypoints: inverse-kinematics samples of the path (one per 2.5 ms; 1.1e-5 s of
+  /// CPU and 0.4 kB each: 4e5, the most, is 1000 s of path, 4.4 s and 165 MB to build)
+  double max_path_samples = 4e5;
 };
 
 /// A scenario: the simulation (duration through metrics) and its outputs.
