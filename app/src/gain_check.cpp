@@ -26,11 +26,15 @@ std::string list(const Vector& v, const char* format = "%.4g") {
 // The loop of joint i at inertia m, with the plant's sensor delay (the analysis stops at
 // kMaxAnalysedDelayTicks: beyond it, the loop is taken at that delay, which is optimistic, and
 // the line says so).
+// Joint i's stiffness at zero error: alpha beta for the saturated law, K_I for the linear one.
+double stiffness(const control::PassivityGains& g, int i) {
+  return g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
+}
+
 control::JointLoopStability loop_at(const Scenario& s, int i, double m) {
   const control::PassivityGains& g = s.controller.gains;
   control::JointLoop l;
-  l.stiffness =
-      g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
+  l.stiffness = stiffness(g, i);
   l.inertia = m;
   l.k_c = g.k_c(i);
   l.r_c = g.r_c(i);
@@ -56,8 +60,7 @@ void check_loops(const Scenario& s, GainCheck& out) {
     omega_h(i) = fast.omega_h;
     if (!worst.stable()) {
       const control::PassivityGains& g = s.controller.gains;
-      const double k =
-          g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
+      const double k = stiffness(g, i);
       out.warnings.push_back(
           "joint " + std::to_string(i + 1) +
           ": its loop, linearised at zero error, is unstable at this control period (it grows " +

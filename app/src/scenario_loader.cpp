@@ -1457,22 +1457,15 @@ void apply_mass_changes(Scenario& s, const Context& ctx) {
 void apply_starting_gains(Scenario& s, const Context& ctx) {
   ControllerSpec& c = s.controller;
   if (!c.auto_gains) return;
-  control::StartingGainsRequest r;
-  r.torque_limits = s.torque_limits;
-  r.period = s.control_period;
-  r.duration = s.duration;
-  r.bandwidth = c.bandwidth;
   try {
-    c.starting_gains = control::starting_gains(*make_robot_model(c.model), *make_trajectory(s), r);
+    c.starting_gains = design_starting_gains(s);
   } catch (const std::exception& e) {
     ctx.fail_at("controller.gains", e.what());
   }
   const control::PassivityGains& design = c.starting_gains->gains;
   control::PassivityGains& g = c.gains;
   if (g.alpha.size() == 0) g.alpha = design.alpha;
-  if (g.beta.size() == 0) {
-    g.beta = design.alpha.cwiseProduct(design.beta).cwiseQuotient(g.alpha);
-  }
+  if (g.beta.size() == 0) g.beta = control::beta_keeping_stiffness(*c.starting_gains, g.alpha);
   if (g.k_c.size() == 0) g.k_c = design.k_c;
   if (g.r_c.size() == 0) g.r_c = design.r_c;
 }

@@ -81,6 +81,15 @@ std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scena
   return target;
 }
 
+control::StartingGains design_starting_gains(const Scenario& s) {
+  control::StartingGainsRequest r;
+  r.torque_limits = s.torque_limits;
+  r.period = s.control_period;
+  r.duration = s.duration;
+  r.bandwidth = s.controller.bandwidth;
+  return control::starting_gains(*make_robot_model(s.controller.model), *make_trajectory(s), r);
+}
+
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
   const PlantSpec& spec = scenario.plant;
   std::unique_ptr<plant::Plant> p;

@@ -359,13 +359,7 @@ std::optional<std::vector<double>> design_start(const Scenario& base, const Tune
   if (base.controller.type != "saturated") return std::nullopt;
   control::StartingGains design;
   try {
-    control::StartingGainsRequest r;
-    r.torque_limits = base.torque_limits;
-    r.period = base.control_period;
-    r.duration = base.duration;
-    r.bandwidth = base.controller.bandwidth;
-    design = control::starting_gains(*make_robot_model(base.controller.model),
-                                     *make_trajectory(base), r);
+    design = design_starting_gains(base);
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -373,7 +367,7 @@ std::optional<std::vector<double>> design_start(const Scenario& base, const Tune
   bool alpha_free = false;
   for (const TuneFree& f : spec.free) alpha_free |= f.key == "controller.alpha";
   const Vector alpha = alpha_free ? d.alpha : base.controller.gains.alpha;
-  const Vector beta = d.alpha.cwiseProduct(d.beta).cwiseQuotient(alpha);
+  const Vector beta = control::beta_keeping_stiffness(design, alpha);
   std::vector<double> x = x0;
   bool any = false;
   std::size_t at = 0;

@@ -41,6 +41,10 @@ double radius_at(const Design& g, double m, double h) {
 
 double default_bandwidth(double period) { return 0.05 / period; }
 
+Vector beta_keeping_stiffness(const StartingGains& design, const Vector& alpha) {
+  return design.gains.alpha.cwiseProduct(design.gains.beta).cwiseQuotient(alpha);
+}
+
 TrajectoryLoads trajectory_loads(const model::RobotModel& model, const Trajectory& trajectory,
                                  double duration, int samples) {
   const int n = model.dof();

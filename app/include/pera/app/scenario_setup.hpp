@@ -38,6 +38,11 @@ std::shared_ptr<const control::Trajectory> make_target_trajectory(
 /// The desired trajectory of the run: the target, preceded by the approach from q0 if asked.
 std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario);
 
+/// The saturated law's designed gains (control::starting_gains) for the scenario's controller
+/// model, trajectory (approach included), limits, period, duration and controller.bandwidth.
+/// Throws what control::starting_gains throws.
+control::StartingGains design_starting_gains(const Scenario& scenario);
+
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario);
 
 std::unique_ptr<control::Controller> make_controller(

@@ -48,6 +48,10 @@ struct StartingGains {
   Vector spectral_radius;  ///< of the sampled loop, the larger of its two ends of M_ii
 };
 
+/// beta for a given alpha that keeps the design's stiffness alpha beta (what `gains: auto`
+/// does when the file gives alpha and not beta).
+Vector beta_keeping_stiffness(const StartingGains& design, const Vector& alpha);
+
 /// Default omega_b for a control period: 0.05 / h (50 rad/s at 1 kHz). The sampled loop of the
 /// design then contracts by 0.975 a tick where M_ii is largest.
 double default_bandwidth(double period);
