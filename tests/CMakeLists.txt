@@ -13,7 +13,8 @@ function(pera_test name)
   target_compile_definitions(${name} PRIVATE
     PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
-    PERA_BINARY="$<TARGET_FILE:pera>")
+    PERA_BINARY="$<TARGET_FILE:pera>"
+    PERA_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${PERA_SANITIZE}>:+sanitize>")
   # Long regression runs get a generous timeout: under the sanitizers they take several times
   # longer than in Release.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -56,6 +57,7 @@ pera_test(app_tests
   app/cli_outputs_test.cpp
   app/cli_render_test.cpp
   app/determinism_test.cpp
+  app/golden_outputs_test.cpp
   app/lyapunov_switch_test.cpp
   app/other_arms_test.cpp
   app/paper_regression_test.cpp
