@@ -18,6 +18,7 @@ add_library(pera_scenario
   src/scenario_cost.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
+  src/setup.cpp
   src/waypoint_csv.cpp
 )
 target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -57,6 +57,7 @@ pera_test(app_tests
   app/cli_outputs_test.cpp
   app/cli_render_test.cpp
   app/determinism_test.cpp
+  app/compile_once_test.cpp
   app/golden_outputs_test.cpp
   app/lyapunov_switch_test.cpp
   app/other_arms_test.cpp

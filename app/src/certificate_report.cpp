@@ -11,9 +11,6 @@
 
 #include "pera/app/atomic_file.hpp"
 #include "pera/app/number_text.hpp"
-#include "pera/app/scenario_setup.hpp"
-#include "pera/model/paper_model.hpp"
-#include "pera/model/rigid_chain_model.hpp"
 
 namespace pera::app {
 
@@ -23,99 +20,6 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kBadInput = 1;
 constexpr int kOutputError = 3;
-
-// Exact text of a double (hexadecimal: two keys are equal only for the same bits).
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
-
-std::string exact(const Vector& v) {
-  std::string s = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += exact(v(i)) + ",";
-  return s + "]";
-}
-
-template <typename Matrix3Like>
-std::string exact_matrix(const Matrix3Like& m) {
-  std::string s = "[";
-  for (Eigen::Index i = 0; i < m.size(); ++i) s += exact(m.data()[i]) + ",";
-  return s + "]";
-}
-
-// The model's identity: every parameter its V, M and limits depend on.
-std::string model_key(const model::RobotModel& m) {
-  if (const auto* p = dynamic_cast<const model::PaperModel*>(&m)) {
-    const model::PaperModelParameters& q = p->parameters();
-    return "paper " + exact(q.g) + exact(q.L1) + exact(q.L2) + exact(q.m1) + exact(q.m2) +
-           exact(q.I1) + exact(q.I2) + exact(q.I3);
-  }
-  if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
-    const model::RigidChainParameters& q = c->parameters();
-    std::string s = "chain " + q.name + exact_matrix(q.gravity);
-    for (const model::RigidBody& b : q.bodies) {
-      s += exact_matrix(b.joint_rotation);
-      s += exact_matrix(b.joint_translation);
-      s += exact_matrix(b.axis);
-      s += exact(b.mass);
-      s += exact_matrix(b.com);
-      s += exact_matrix(b.inertia);
-    }
-    return s + exact(q.limits.lower) + exact(q.limits.upper) + exact(q.limits.effort);
-  }
-  throw std::invalid_argument("torque certificate: unknown controller model " + m.name());
-}
-
-// All of joint space for the paper's model; a URDF robot's joint-limit box.
-control::JointBox global_region(const model::RobotModel& m) {
-  if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
-    const model::JointLimits& l = c->parameters().limits;
-    if (l.lower.size() == m.dof() && l.upper.size() == m.dof()) {
-      return control::JointBox::revolute_limits(l.lower, l.upper);
-    }
-  }
-  return control::JointBox::torus(m.dof());
-}
-
-std::string key_of(const Scenario& s, const model::RobotModel& m) {
-  const TrajectorySpec& t = s.trajectory;
-  std::string key = model_key(m);
-  key += " alpha " + exact(s.controller.gains.alpha);
-  key += " limits " + exact(s.torque_limits);
-  key += " ticks " + exact(s.control_period) + " " + std::to_string(s.periods());
-  key += " trajectory " + t.type;
-  if (t.type == "hold") {
-    key += exact(t.hold_q);
-  } else if (t.type == "waypoints" || t.type == "csv") {
-    // The waypoints themselves (a csv file's rows as read: the file may change between runs).
-    for (std::size_t i = 0; i < t.times.size(); ++i)
-      key += exact(t.times[i]) + exact(t.waypoints[i]);
-    if (t.velocities) {
-      for (const Vector& v : *t.velocities) key += exact(v);
-    }
-  } else if (t.type == "cartesian_waypoints") {
-    for (std::size_t i = 0; i < t.times.size(); ++i) {
-      key += exact(t.times[i]) + exact_matrix(t.points[i]);
-    }
-    key += " " + t.tool_frame + exact(t.posture);
-  } else if (t.type == "cartesian_circle") {
-    key += exact(t.radius) + exact(t.period) + exact_matrix(t.center) + exact_matrix(t.normal) +
-           exact(t.start_angle) + " " + t.tool_frame + exact(t.posture);
-  } else {
-    key += exact(t.radius) + exact(t.period) + exact(forearm_length(s.controller.model));
-  }
-  if (t.approach_duration > 0.0) key += " approach " + exact(t.approach_duration) + exact(s.q0);
-  return key;
-}
-
-struct CacheEntry {
-  std::shared_ptr<const control::TorqueCertificate> radii;  ///< without bounds
-  std::shared_ptr<const control::TorqueCertificate> full;   ///< with bounds
-};
-
-std::mutex g_cache_mutex;
-std::map<std::string, CacheEntry> g_cache;
 
 std::string yaml_list(const Vector& v) {
   std::string s = "[";
@@ -159,54 +63,15 @@ bool periodic_everywhere(const control::TorqueCertificate& c) {
 
 }  // namespace
 
-bool has_torque_certificate(const Scenario& scenario) {
-  return scenario.controller.gains.shaping == control::PotentialShaping::kSaturated;
-}
-
-std::shared_ptr<const control::TorqueCertificate> torque_certificate(const Scenario& scenario,
-                                                                     bool bounds) {
-  if (!has_torque_certificate(scenario)) {
-    throw std::invalid_argument(
-        "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
-        "the error");
-  }
-  const std::shared_ptr<const model::RobotModel> model =
-      make_robot_model(scenario.controller.model);
-  const std::string key = key_of(scenario, *model);
-  {
-    const std::lock_guard<std::mutex> lock(g_cache_mutex);
-    const auto it = g_cache.find(key);
-    // A certificate with bounds has the radii too (the same decisions).
-    if (it != g_cache.end() && it->second.full) return it->second.full;
-    if (it != g_cache.end() && !bounds && it->second.radii) return it->second.radii;
-  }
-  // Computed outside the lock (seconds): two threads asking at once may both compute it; the
-  // first stored is kept, and they are equal anyway.
-  control::TorqueCertificateSettings settings;
-  settings.alpha = scenario.controller.gains.alpha;
-  settings.torque_limit = scenario.torque_limits;
-  settings.control_period = scenario.control_period;
-  settings.periods = scenario.periods();
-  settings.bounds = bounds;
-  const std::shared_ptr<const control::Trajectory> trajectory = make_trajectory(scenario);
-  auto certificate = std::make_shared<const control::TorqueCertificate>(
-      control::certify_torque_limits(*model, *trajectory, global_region(*model), settings));
-  const std::lock_guard<std::mutex> lock(g_cache_mutex);
-  CacheEntry& entry = g_cache[key];
-  auto& slot = bounds ? entry.full : entry.radii;
-  if (!slot) slot = certificate;
-  return slot;
-}
-
-CertificateRunSummary certificate_run_summary(const Scenario& scenario, double max_error) {
+CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
   CertificateRunSummary s;
   s.max_error = max_error;
-  if (!has_torque_certificate(scenario)) {
+  if (!setup.has_certificate()) {
     s.note = "the unsaturated law has no torque bound";
     return s;
   }
   try {
-    const auto c = torque_certificate(scenario, false);
+    const auto c = setup.certificate(false);
     s.tube_radius = c->tube_radius;
     // A radius of pi: every global bound holds, whatever the error.
     s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;
@@ -233,13 +98,12 @@ std::string format_certificate_summary_yaml(const CertificateRunSummary& s) {
   return out;
 }
 
-std::string format_certificate_table(const Scenario& scenario, const control::TorqueCertificate& c,
+std::string format_certificate_table(const Setup& setup, const control::TorqueCertificate& c,
                                      double seconds) {
   std::string s;
   s += "torque certificate of the saturated law: |u_i| <= sup |dV/dq_i| + alpha_i + max_k "
        "|u_ff,i(t_k)|\n";
-  s += "  controller model " + make_robot_model(scenario.controller.model)->name() +
-       ", global region " +
+  s += "  controller model " + setup.controller_model()->name() + ", global region " +
        (periodic_everywhere(c) ? std::string("all of joint space")
                                : "the joint-limit box " + angle_list(c.global_lower) + " to " +
                                      angle_list(c.global_upper) + " rad") +
@@ -267,13 +131,14 @@ std::string format_certificate_table(const Scenario& scenario, const control::To
   return s;
 }
 
-std::string format_certificate_yaml(const Scenario& scenario, const control::TorqueCertificate& c) {
+std::string format_certificate_yaml(const Setup& setup, const control::TorqueCertificate& c) {
+  const Scenario& scenario = setup.scenario();
   std::string s;
   s += "# pera torque certificate of the saturated law (docs/torque_certificate.md):\n";
   s += "# |u_i| <= sup over the region of |dV/dq_i| + alpha_i + max over the ticks of "
        "|u_ff,i(t_k)|.\n";
   s += "scenario: \"" + scenario.name + "\"\n";
-  s += "controller_model: \"" + make_robot_model(scenario.controller.model)->name() + "\"\n";
+  s += "controller_model: \"" + setup.controller_model()->name() + "\"\n";
   s += "global_region:\n";
   s += "  lower_rad: " + yaml_list(c.global_lower) + "\n";
   s += "  upper_rad: " + yaml_list(c.global_upper) + "\n";
@@ -305,21 +170,19 @@ std::string format_certificate_yaml(const Scenario& scenario, const control::Tor
   return s;
 }
 
-int certificate_command(const Scenario& scenario, const std::string& file, std::ostream& out,
+int certificate_command(const Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err) {
+  const Scenario& scenario = setup.scenario();
   std::shared_ptr<const control::TorqueCertificate> c;
-  const auto start = std::chrono::steady_clock::now();
   try {
-    c = torque_certificate(scenario, true);
+    c = setup.certificate(true);
   } catch (const std::exception& e) {
     err << "pera: " << scenario.source << ": --certificate: " << e.what() << "\n";
     return kBadInput;
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out << format_certificate_table(scenario, *c, seconds);
+  out << format_certificate_table(setup, *c, setup.certificate_seconds());
   try {
-    write_file_atomically(file, format_certificate_yaml(scenario, *c));
+    write_file_atomically(file, format_certificate_yaml(setup, *c));
   } catch (const std::exception& e) {
     err << "pera: " << scenario.source << ": the certificate could not be written to " << file
         << " (" << e.what() << ")\n";

@@ -5,7 +5,6 @@
 
 #include "pera/app/number_text.hpp"
 #include "pera/app/scenario_cost.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/controller/passivity_controller.hpp"
 
 namespace pera::app {
@@ -18,8 +17,9 @@ std::string count(double x) {
 }
 
 // "[1, 1, 1] RK4 substeps a tick", with "implicit" for a joint past the RK4 path.
-std::string x_c_cost(const Scenario& scenario) {
-  const auto controller = make_controller(scenario, make_trajectory(scenario));
+std::string x_c_cost(const Setup& setup) {
+  const Scenario& scenario = setup.scenario();
+  const auto controller = setup.make_controller();
   const auto* law = dynamic_cast<const control::PassivityController*>(controller.get());
   if (law == nullptr) return "";
   std::string s = "[";
@@ -34,7 +34,8 @@ std::string x_c_cost(const Scenario& scenario) {
 
 }  // namespace
 
-std::string check_report(const Scenario& s) {
+std::string check_report(const Setup& setup) {
+  const Scenario& s = setup.scenario();
   const ScenarioCost c = scenario_cost(s, s.dof(), pictures_asked(s));
   const BudgetSpec& b = s.budget;
   std::ostringstream out;
@@ -46,7 +47,7 @@ std::string check_report(const Scenario& s) {
       << (s.plant.type == "bullet" ? "Bullet" : "RK4") << " steps, "
       << count(c.plant_steps_per_tick) << " a tick (budget.max_plant_steps_per_tick "
       << count(b.max_plant_steps_per_tick) << ")\n";
-  const std::string xc = x_c_cost(s);
+  const std::string xc = x_c_cost(setup);
   if (!xc.empty()) out << "  controller:     " << xc << "\n";
   out << "  recorded:       " << count(c.rows) << " rows of " << c.columns << " values, every "
       << s.output.decimation << (s.output.decimation == 1 ? " tick" : " ticks") << "\n";

@@ -5,7 +5,6 @@
 #include <exception>
 
 #include "pera/app/certificate_report.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/controller/joint_loop_stability.hpp"
 
 namespace pera::app {
@@ -43,12 +42,13 @@ control::JointLoopStability loop_at(const Scenario& s, int i, double m) {
   return control::sampled_loop_stability(l);
 }
 
-void check_loops(const Scenario& s, GainCheck& out) {
+void check_loops(const Setup& setup, GainCheck& out) {
+  const Scenario& s = setup.scenario();
   const int n = s.dof();
   const control::TrajectoryLoads loads =
-      s.controller.starting_gains ? s.controller.starting_gains->loads
-                                  : control::trajectory_loads(*make_robot_model(s.controller.model),
-                                                              *make_trajectory(s), s.duration);
+      s.controller.starting_gains
+          ? s.controller.starting_gains->loads
+          : control::trajectory_loads(*setup.controller_model(), *setup.trajectory(), s.duration);
   Vector rho(n), omega_h(n);
   for (int i = 0; i < n; ++i) {
     // The smallest M_ii gives the fastest loop; the largest can be the less damped one.
@@ -82,8 +82,8 @@ void check_loops(const Scenario& s, GainCheck& out) {
   }
 }
 
-void check_certificate(const Scenario& s, GainCheck& out) {
-  const auto c = torque_certificate(s, /*bounds=*/false);
+void check_certificate(const Setup& setup, GainCheck& out) {
+  const auto c = setup.certificate(/*bounds=*/false);
   out.lines.push_back("certificate:    torque limits proven within " + num(c->tube_radius) +
                       " rad of the trajectory" +
                       (c->tube_radius >= 3.14159 ? " (everywhere)" : ""));
@@ -111,7 +111,8 @@ void check_certificate(const Scenario& s, GainCheck& out) {
 
 }  // namespace
 
-GainCheck gain_check(const Scenario& s, bool with_certificate) {
+GainCheck gain_check(const Setup& setup, bool with_certificate) {
+  const Scenario& s = setup.scenario();
   GainCheck out;
   const ControllerSpec& c = s.controller;
   if (c.is_baseline()) return out;
@@ -123,13 +124,13 @@ GainCheck gain_check(const Scenario& s, bool with_certificate) {
                         list(c.gains.r_c));
   }
   try {
-    check_loops(s, out);
+    check_loops(setup, out);
   } catch (const std::exception& e) {
     out.lines.push_back(std::string("joint loops:    not analysed (") + e.what() + ")");
   }
-  if (with_certificate && has_torque_certificate(s)) {
+  if (with_certificate && setup.has_certificate()) {
     try {
-      check_certificate(s, out);
+      check_certificate(setup, out);
     } catch (const std::exception& e) {
       out.lines.push_back(std::string("certificate:    not computed (") + e.what() + ")");
     }

@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -204,18 +205,28 @@ void install_stop_handlers() {
 
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
 
-int check_command(const pera::app::Scenario& scenario) {
+int check_command(const pera::app::Setup& setup, const std::optional<std::string>& certificate) {
   try {
-    pera::app::check_builds(scenario);
+    pera::app::check_builds(setup);
   } catch (const pera::app::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  std::cout << pera::app::check_report(scenario);
-  const pera::app::GainCheck gains = pera::app::gain_check(scenario, /*with_certificate=*/true);
+  // With --certificate, the certificate with bounds first: the gain check's radii are part of
+  // it, so it is computed once.
+  if (certificate && setup.has_certificate()) {
+    try {
+      (void)setup.certificate(/*bounds=*/true);
+    } catch (const std::exception&) {
+      // certificate_command reports it below.
+    }
+  }
+  std::cout << pera::app::check_report(setup);
+  const pera::app::GainCheck gains = pera::app::gain_check(setup, /*with_certificate=*/true);
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
   for (const std::string& w : gains.warnings) std::cerr << "pera: warning: " << w << "\n";
-  return kOk;
+  if (!certificate) return kOk;
+  return pera::app::certificate_command(setup, *certificate, std::cout, std::cerr);
 }
 
 void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
@@ -284,25 +295,23 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
 
 int run_command(const Args& args) {
   // Before simulating: every problem is exit 1 and leaves nothing behind.
-  pera::app::Scenario scenario;
+  std::shared_ptr<const pera::app::Setup> setup;
   try {
-    scenario = pera::app::load_scenario(args.scenario, args.overrides);
+    pera::app::Scenario spec = pera::app::load_spec(args.scenario, args.overrides);
+    if (args.out_dir) spec.output.dir = *args.out_dir;
+    setup = pera::app::compile(spec);
   } catch (const pera::app::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  if (args.out_dir) scenario.output.dir = *args.out_dir;
-  if (args.command == "check") {
-    const int code = check_command(scenario);
-    if (code != kOk || !args.certificate) return code;
-    return pera::app::certificate_command(scenario, *args.certificate, std::cout, std::cerr);
-  }
+  if (args.command == "check") return check_command(*setup, args.certificate);
+  const pera::app::Scenario& scenario = setup->scenario();
 
-  pera::app::ScenarioParts parts;
+  pera::app::RunParts parts;
   std::optional<pera::app::RunFolder> folder;
   std::optional<pera::app::TrajectoryCsvWriter> writer;
   try {
-    parts = pera::app::make_scenario_parts(scenario);
+    parts = setup->make_parts();
     folder.emplace(pera::app::RunFolder::open_for_run(scenario.output.dir));
     writer.emplace(pera::app::TempFile(folder->path() / "trajectory.csv"),
                    pera::app::trajectory_columns(scenario.dof()));
@@ -328,7 +337,7 @@ int run_command(const Args& args) {
     both.emplace(std::vector<pera::app::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }
-  pera::app::Result result = pera::app::run_scenario(scenario, parts, settings);
+  pera::app::Result result = pera::app::run_scenario(*setup, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);
   }
@@ -364,11 +373,24 @@ int dispatch(int argc, char** argv) {
   return run_command(args);
 }
 
+// PERA_BUILD_COUNTS set: the expensive builds of this process on stderr at exit (the tests
+// that hold compile-once to its word read them; setup.hpp).
+void report_build_counts() {
+  if (std::getenv("PERA_BUILD_COUNTS") == nullptr) return;
+  const pera::app::BuildCounts& c = pera::app::build_counts();
+  std::fprintf(stderr,
+               "pera build counts: robot_models %ld target_trajectories %ld inverse_kinematics %ld "
+               "gain_designs %ld certificates %ld\n",
+               c.robot_models.load(), c.target_trajectories.load(), c.inverse_kinematics.load(),
+               c.gain_designs.load(), c.certificates.load());
+}
+
 }  // namespace
 
 // Nothing escapes: run_command maps the failures of each phase to its exit code, and what
 // still gets here happened before any run started.
 int main(int argc, char** argv) {
+  std::atexit(report_build_counts);
   try {
     return dispatch(argc, argv);
   } catch (const std::bad_alloc&) {

@@ -193,7 +193,7 @@ int render_command(const std::vector<std::string>& args) {
   std::shared_ptr<const urdf::RobotDescription> robot;
   try {
     folder.emplace(RunFolder::open_existing(run_dir));
-    scenario = load_scenario((dir / "scenario.yaml").string());
+    scenario = load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
     table = read_trajectory_csv(csv);
     robot = robot_to_draw(scenario);
     check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});

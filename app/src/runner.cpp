@@ -4,9 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "pera/app/scenario_setup.hpp"
-#include "pera/app/true_velocity_controller.hpp"
-
 namespace pera::app {
 
 std::vector<std::string> trajectory_columns(int n) {
@@ -162,30 +159,21 @@ RunSettings run_settings(const Scenario& scenario) {
   return settings;
 }
 
-ScenarioParts make_scenario_parts(const Scenario& scenario) {
-  ScenarioParts parts;
-  parts.trajectory = make_trajectory(scenario);
-  parts.plant = make_plant(scenario);
-  parts.controller = make_controller(scenario, parts.trajectory);
-  // A state-feedback baseline reads the plant's true velocity (the simulation's privilege).
-  if (auto* adapter = dynamic_cast<TrueVelocityController*>(parts.controller.get())) {
-    adapter->read_velocities_of(parts.plant.get());
-  }
-  return parts;
-}
-
-Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSettings& settings) {
-  Result r = simulate(*parts.plant, *parts.controller, *parts.trajectory, scenario.q0,
+Result run_scenario(const Setup& setup, RunParts& parts, const RunSettings& settings) {
+  const Scenario& scenario = setup.scenario();
+  Result r = simulate(*parts.plant, *parts.controller, *setup.trajectory(), scenario.q0,
                       scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
-  r.certificate = certificate_run_summary(scenario, r.metrics.max_measured_error);
+  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error);
   return r;
 }
 
-Result run_scenario(const Scenario& scenario) {
-  ScenarioParts parts = make_scenario_parts(scenario);
-  return run_scenario(scenario, parts, run_settings(scenario));
+Result run_scenario(const Setup& setup) {
+  RunParts parts = setup.make_parts();
+  return run_scenario(setup, parts, run_settings(setup.scenario()));
 }
+
+Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
 
 }  // namespace pera::app

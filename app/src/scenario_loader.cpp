@@ -1,5 +1,7 @@
 #include "pera/app/scenario_loader.hpp"
 
+#include "pera/app/setup.hpp"
+
 #include "pera/app/number_text.hpp"
 #include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_cost.hpp"
@@ -37,6 +39,15 @@ ScenarioError::ScenarioError(std::string location, std::string key_path, std::st
 
 long Scenario::periods() const { return std::lround(duration / control_period); }
 
+void SpecLocations::fail_at(const std::string& path, const std::string& message) const {
+  for (std::string p = path;; p = p.substr(0, p.find_last_of(".["))) {
+    const auto it = written.find(p);
+    if (it != written.end()) throw ScenarioError(it->second, path, message);
+    if (p.find_last_of(".[") == std::string::npos) break;
+  }
+  throw ScenarioError(source, path, message);
+}
+
 namespace {
 
 // Where values came from: the file, or a --set override (whose nodes have no useful mark).
@@ -66,12 +77,7 @@ struct Context {
   // A check of the validate stage failed for `path`: blame where it was written, or, for a
   // default, the nearest section that was.
   [[noreturn]] void fail_at(const std::string& path, const std::string& message) const {
-    for (std::string p = path;; p = p.substr(0, p.find_last_of(".["))) {
-      const auto it = locations.find(p);
-      if (it != locations.end()) throw ScenarioError(it->second, path, message);
-      if (p.find_last_of(".[") == std::string::npos) break;
-    }
-    throw ScenarioError(source, path, message);
+    SpecLocations{source, locations}.fail_at(path, message);
   }
 
   std::string where(const std::string& path, const YAML::Node& node) const {
@@ -1327,12 +1333,7 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
                              : ", the most a path may have)"));
       }
     }
-    try {
-      make_target_trajectory(t, m);
-    } catch (const std::exception& e) {
-      ctx.fail_at("trajectory", e.what());
-    }
-    return;
+    return;  // the path's inverse kinematics is solved by compile()
   }
   if (t.type != "circle") return;
   const std::vector<std::string> names = robot_joint_names(s, n);
@@ -1369,7 +1370,8 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
                   "cannot be combined with trajectory.approach_duration (the approach starts at "
                   "initial_state.q)");
     }
-    s.q0 = *d.q_offset + make_target_trajectory(s.trajectory, s.controller.model)->sample(0.0).q;
+    // q0 is the offset from the target's first sample: compile() builds the target.
+    s.q_offset = d.q_offset;
   }
   if (!ctx.written("initial_state.q_dot")) s.q_dot0 = Vector::Zero(n);
   if (s.trajectory.approach_duration > 0.0 && !s.q_dot0.isZero(0.0)) {
@@ -1382,8 +1384,8 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
   if (robot.type != "urdf") return;
   const Vector lower = robot.description->lower_limits();
   const Vector upper = robot.description->upper_limits();
-  const std::string key = d.q ? "initial_state.q" : "initial_state.q_offset_from_desired";
-  for (int i = 0; i < n; ++i) {
+  const std::string key = "initial_state.q";
+  for (int i = 0; d.q && i < n; ++i) {
     if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
       ctx.fail_at(key + "[" + std::to_string(i) + "]",
                   "starts joint '" + joint_name(*robot.description, i) + "' at " +
@@ -1451,25 +1453,6 @@ void apply_mass_changes(Scenario& s, const Context& ctx) {
   }
 }
 
-// gains: auto: the design from the controller's model along the trajectory (approach included),
-// the limits and the period; the gains the file gives stay. beta keeps the design's stiffness
-// alpha beta when alpha is given.
-void apply_starting_gains(Scenario& s, const Context& ctx) {
-  ControllerSpec& c = s.controller;
-  if (!c.auto_gains) return;
-  try {
-    c.starting_gains = design_starting_gains(s);
-  } catch (const std::exception& e) {
-    ctx.fail_at("controller.gains", e.what());
-  }
-  const control::PassivityGains& design = c.starting_gains->gains;
-  control::PassivityGains& g = c.gains;
-  if (g.alpha.size() == 0) g.alpha = design.alpha;
-  if (g.beta.size() == 0) g.beta = control::beta_keeping_stiffness(*c.starting_gains, g.alpha);
-  if (g.k_c.size() == 0) g.k_c = design.k_c;
-  if (g.r_c.size() == 0) g.r_c = design.r_c;
-}
-
 void validate_stage(Draft& d, const Context& ctx) {
   Scenario& s = d.s;
   const int n = model_dof(s.plant.model);
@@ -1478,7 +1461,6 @@ void validate_stage(Draft& d, const Context& ctx) {
   validate_trajectory(d, ctx, n);
   validate_initial_state(d, ctx, n);
   validate_torque_limits(s, ctx, n);
-  apply_starting_gains(s, ctx);
   apply_mass_changes(s, ctx);
   if (s.plant.model.type != "urdf" && s.plant.joint_limits && d.plant_joint_limits_written) {
     ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
@@ -1548,17 +1530,33 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   YAML::Emitter out;
   out << root;
   d.s.resolved_yaml = std::string(out.c_str()) + "\n";
+  d.s.locations = std::make_shared<const SpecLocations>(SpecLocations{ctx.source, ctx.locations});
   return std::move(d.s);
 }
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
-                        const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
+Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
+                    const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
   return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides, read_urdf);
 }
 
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
+                        const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
+  return compile(parse_spec(yaml_text, source_name, overrides, read_urdf))->scenario();
+}
+
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  return compile(load_spec(path, overrides))->scenario();
+}
+
+std::shared_ptr<const Setup> load_setup(const std::string& path,
+                                        const std::vector<Override>& overrides,
+                                        const Setup* previous) {
+  return compile(load_spec(path, overrides), previous);
+}
+
+Scenario load_spec(const std::string& path, const std::vector<Override>& overrides) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw ScenarioError(path, "", "is a folder, not a scenario file");
@@ -1576,7 +1574,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
         path, "",
         "larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MB: not a scenario file");
   }
-  return parse_scenario(text, path, overrides);
+  return parse_spec(text, path, overrides);
 }
 
 const std::vector<ScenarioKey>& scenario_keys() {
@@ -1670,14 +1668,13 @@ const std::vector<ScenarioKey>& scenario_keys() {
   return keys;
 }
 
-void check_builds(const Scenario& scenario) {
-  // The same construction as run_scenario: whatever a constructor rejects is found here.
+void check_builds(const Setup& setup) {
+  // The same construction as a run: whatever a constructor rejects is found here.
   try {
-    const auto trajectory = make_trajectory(scenario);
-    const auto plant = make_plant(scenario);
-    const auto controller = make_controller(scenario, trajectory);
+    const RunParts parts = setup.make_parts();
   } catch (const std::exception& e) {
-    throw ScenarioError(scenario.source, "", std::string("cannot build the run: ") + e.what());
+    throw ScenarioError(setup.scenario().source, "",
+                        std::string("cannot build the run: ") + e.what());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "pera/app/scenario_setup.hpp"
 
+#include "pera/app/setup.hpp"
 #include "pera/app/true_velocity_controller.hpp"
 
 #include <optional>
@@ -23,6 +24,7 @@
 namespace pera::app {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
+  ++build_counts().robot_models;
   if (spec.type == "urdf") return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
   return std::make_shared<model::PaperModel>(spec.paper);
 }
@@ -49,6 +51,10 @@ double forearm_length(const ModelSpec& spec) {
 
 std::shared_ptr<const control::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model) {
+  ++build_counts().target_trajectories;
+  if (spec.type == "cartesian_waypoints" || spec.type == "cartesian_circle") {
+    ++build_counts().inverse_kinematics;
+  }
   if (spec.type == "hold") return std::make_shared<control::ConstantTrajectory>(spec.hold_q);
   if (spec.type == "waypoints" || spec.type == "csv") {
     return control::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
@@ -72,25 +78,20 @@ std::shared_ptr<const control::Trajectory> make_target_trajectory(
                                                      forearm_length(controller_model));
 }
 
-std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario) {
-  auto target = make_target_trajectory(scenario.trajectory, scenario.controller.model);
-  if (scenario.trajectory.approach_duration > 0.0) {
-    return std::make_shared<control::ApproachTrajectory>(scenario.q0, std::move(target),
-                                                         scenario.trajectory.approach_duration);
-  }
-  return target;
-}
-
-control::StartingGains design_starting_gains(const Scenario& s) {
+control::StartingGains design_starting_gains(const Scenario& s,
+                                             const model::RobotModel& controller_model,
+                                             const control::Trajectory& trajectory) {
+  ++build_counts().gain_designs;
   control::StartingGainsRequest r;
   r.torque_limits = s.torque_limits;
   r.period = s.control_period;
   r.duration = s.duration;
   r.bandwidth = s.controller.bandwidth;
-  return control::starting_gains(*make_robot_model(s.controller.model), *make_trajectory(s), r);
+  return control::starting_gains(controller_model, trajectory, r);
 }
 
-std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
+std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
+                                         std::shared_ptr<const model::RobotModel> plant_model) {
   const PlantSpec& spec = scenario.plant;
   std::unique_ptr<plant::Plant> p;
   if (spec.type == "bullet") {
@@ -105,7 +106,7 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
     o.joint_limits = spec.joint_limits;
     p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
   } else {
-    auto dynamics = std::make_shared<model::EquationsOfMotion>(make_robot_model(spec.model));
+    auto dynamics = std::make_shared<model::EquationsOfMotion>(std::move(plant_model));
     // A URDF robot's stops, designed for the largest RK4 step (stable at any smaller one).
     std::optional<plant::JointStops> stops;
     if (spec.model.type == "urdf" && spec.joint_limits) {
@@ -118,28 +119,29 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
 }
 
 std::unique_ptr<control::Controller> make_controller(
-    const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory) {
+    const Scenario& scenario, std::shared_ptr<const model::RobotModel> controller_model,
+    std::shared_ptr<const control::Trajectory> trajectory) {
   // The loop's period is the nominal one: a tick that comes late is reported in its status.
   const ControllerSpec& c = scenario.controller;
   if (c.type == "pd_gravity" || c.type == "computed_torque") {
     std::unique_ptr<control::StateFeedbackController> law;
     if (c.type == "pd_gravity") {
       law = std::make_unique<control::PdGravityController>(
-          make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+          std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
     } else {
       law = std::make_unique<control::ComputedTorqueController>(
-          make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+          std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
     }
     return std::make_unique<TrueVelocityController>(std::move(law));
   }
   if (c.type == "pd_gravity_filtered") {
     return std::make_unique<control::FilteredPdGravityController>(
-        make_robot_model(c.model), std::move(trajectory), c.baseline, scenario.torque_limits);
+        std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
   }
   control::PassivityOptions options;
   options.nominal_period = scenario.control_period;
   return std::make_unique<control::PassivityController>(
-      make_robot_model(scenario.controller.model), std::move(trajectory), scenario.controller.gains,
+      std::move(controller_model), std::move(trajectory), scenario.controller.gains,
       scenario.torque_limits, scenario.controller.x_c0, options);
 }
 

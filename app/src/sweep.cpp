@@ -177,7 +177,7 @@ long worst_index(const std::vector<SweepRecord>& records) {
 SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop) {
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(i)) set.push_back({o});
-  SweepRecord r = run_in_memory(spec.base, set, stop);
+  SweepRecord r = run_in_memory(spec.base, set, stop, spec.base_setup.get());
   r.run = i;
   return r;
 }
@@ -185,15 +185,16 @@ SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop
 }  // namespace
 
 SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
-                          const std::atomic<bool>* stop) {
+                          const std::atomic<bool>* stop, const Setup* previous) {
   SweepRecord r;
   try {
-    const Scenario s = load_scenario(base, set);
-    ScenarioParts parts = make_scenario_parts(s);
+    const std::shared_ptr<const Setup> setup = load_setup(base, set, previous);
+    const Scenario& s = setup->scenario();
+    RunParts parts = setup->make_parts();
     RunSettings settings = run_settings(s);
     settings.keep_rows = false;
     settings.stop = stop;
-    const Result result = run_scenario(s, parts, settings);
+    const Result result = run_scenario(*setup, parts, settings);
     if (result.status.interrupted) {
       r.status = "interrupted";
       return r;
@@ -209,7 +210,7 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& 
 
 std::string standalone_scenario(const std::string& base, std::vector<Override> set,
                                 const std::string& name, const std::string& comment) {
-  const Scenario first = load_scenario(base, set);
+  const Scenario first = load_spec(base, set);
   if (first.plant.model.type == "urdf") {
     set.push_back({"plant.urdf=" + fs::absolute(first.plant.model.urdf).string()});
   }
@@ -220,7 +221,7 @@ std::string standalone_scenario(const std::string& base, std::vector<Override> s
     set.push_back({"trajectory.file=" + fs::absolute(first.trajectory.file).string()});
   }
   set.push_back({"name=" + name});
-  return "# " + comment + "\n" + load_scenario(base, set).resolved_yaml;
+  return "# " + comment + "\n" + load_spec(base, set).resolved_yaml;
 }
 
 std::string sweep_file_of(const std::string& dir) {
@@ -433,7 +434,7 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   for (const std::string& o : spec.overrides(w)) set.push_back({o});
   write_file_atomically(
       (dir / "worst.yaml").string(),
-      standalone_scenario(spec.base, set, load_scenario(spec.base).name + "_sweep_worst",
+      standalone_scenario(spec.base, set, spec.base_setup->scenario().name + "_sweep_worst",
                           "The worst run of the sweep " + spec.source + " (run " +
                               std::to_string(w) + "): pera run worst.yaml"));
   long passed_count = 0;

@@ -253,7 +253,7 @@ SweepSpec load_sweep(const std::string& path) {
   // Every grid value, and a first random draw, validated as --set would: a typo in a key or a
   // value is found now, not after hours of runs.
   try {
-    (void)load_scenario(spec.base);
+    spec.base_setup = load_setup(spec.base);
   } catch (const ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
@@ -264,7 +264,7 @@ SweepSpec load_sweep(const std::string& path) {
                                                : std::vector<std::string>{spec.values(0)[k]};
     for (std::size_t v = 0; v < texts.size(); ++v) {
       try {
-        (void)load_scenario(spec.base, {{p.key + "=" + texts[v]}});
+        (void)load_setup(spec.base, {{p.key + "=" + texts[v]}}, spec.base_setup.get());
       } catch (const ScenarioError& e) {
         fail(path, params[k], "parameters[" + std::to_string(k) + "]",
              "value " + std::to_string(v) + " (" + texts[v].substr(0, 64) + "): " + e.what());

@@ -135,7 +135,7 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t k; (k = next.fetch_add(1)) < runs.size();) {
-      records[k] = run_in_memory(spec.base, runs[k]);
+      records[k] = run_in_memory(spec.base, runs[k], nullptr, spec.base_setup.get());
     }
   };
   std::vector<std::thread> pool;
@@ -271,7 +271,7 @@ TuneSpec load_tune(const std::string& path) {
   spec.base =
       (base.is_absolute() ? base : fs::path(path).parent_path() / base).lexically_normal().string();
   try {
-    (void)load_scenario(spec.base);
+    spec.base_setup = load_setup(spec.base);
   } catch (const ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
@@ -294,7 +294,7 @@ TuneSpec load_tune(const std::string& path) {
     }
     for (const auto& bound : {f.min, f.max}) {
       try {
-        (void)load_scenario(spec.base, {{f.key + "=" + list_text(bound)}});
+        (void)load_setup(spec.base, {{f.key + "=" + list_text(bound)}}, spec.base_setup.get());
       } catch (const ScenarioError& e) {
         fail(path, kv.first, at, e.what());
       }
@@ -323,7 +323,7 @@ TuneSpec load_tune(const std::string& path) {
         set.push_back({kv.first.Scalar() + "=" + out.c_str()});
       }
       try {
-        (void)load_scenario(spec.base, set);
+        (void)load_setup(spec.base, set, spec.base_setup.get());
       } catch (const ScenarioError& e) {
         fail(path, v[i], at, e.what());
       }
@@ -352,14 +352,15 @@ namespace {
 // The second start: the saturated law's designed gains (controller/starting_gains.hpp) for the
 // free ones, the base's stiffness alpha beta kept by the design's where alpha is not free. None
 // for another law, a design that fails, or no free gain the design has.
-std::optional<std::vector<double>> design_start(const Scenario& base, const TuneSpec& spec,
+std::optional<std::vector<double>> design_start(const Setup& setup, const TuneSpec& spec,
                                                 const std::vector<double>& x0,
                                                 const std::vector<double>& lo,
                                                 const std::vector<double>& hi) {
+  const Scenario& base = setup.scenario();
   if (base.controller.type != "saturated") return std::nullopt;
   control::StartingGains design;
   try {
-    design = design_starting_gains(base);
+    design = design_starting_gains(base, *setup.controller_model(), *setup.trajectory());
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -391,7 +392,7 @@ std::optional<std::vector<double>> design_start(const Scenario& base, const Tune
 
 TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
   TuneOutcome outcome;
-  const Scenario base = load_scenario(spec.base);
+  const Scenario& base = spec.base_setup->scenario();
   Problem p{&spec,
             threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()),
             quiet,
@@ -423,7 +424,8 @@ TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
   }
   const unsigned dim = static_cast<unsigned>(x0.size());
   const int starts = static_cast<int>(std::clamp(spec.budget / 40, 1L, 4L));
-  const std::optional<std::vector<double>> designed = design_start(base, spec, x0, lo, hi);
+  const std::optional<std::vector<double>> designed =
+      design_start(*spec.base_setup, spec, x0, lo, hi);
   std::vector<TuneEvaluation> cache;
   Callback cb{&p, &cache};
   for (int s = 0; s < starts && static_cast<long>(outcome.history.size()) < spec.budget; ++s) {
@@ -505,9 +507,10 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
 
 // A before/after run folder: the nominal scenario with these gains, its files and figures.
 void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& dir) {
-  const Scenario s = load_scenario(spec.base, gain_overrides(spec, e.gains));
-  const Result r = run_scenario(s);
-  write_run_folder(dir.string(), s, r);
+  const std::shared_ptr<const Setup> setup =
+      load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
+  const Result r = run_scenario(*setup);
+  write_run_folder(dir.string(), setup->scenario(), r);
   (void)make_run_figures(dir.string());
 }
 
@@ -580,7 +583,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   write_file_atomically(
       (dir / "tuned.yaml").string(),
       standalone_scenario(spec.base, gain_overrides(spec, after.gains),
-                          load_scenario(spec.base).name + "_tuned",
+                          spec.base_setup->scenario().name + "_tuned",
                           "Tuned by pera tune " + spec.source + " (evaluation " +
                               std::to_string(after.index) + "): pera run tuned.yaml"));
   write_run(spec, before, dir / "before");

@@ -80,9 +80,11 @@ bool in_main_thread() {
   return threading.attr("current_thread")().is(threading.attr("main_thread")());
 }
 
-/// A validated scenario; the C++ Scenario stays inside (immutable once loaded).
+/// A validated scenario, compiled: the C++ Setup stays inside (immutable, shared by every run
+/// and controller made from it).
 struct PyScenario {
-  std::shared_ptr<const app::Scenario> scenario;
+  std::shared_ptr<const app::Setup> setup;
+  const app::Scenario* scenario;  ///< &setup->scenario()
 };
 
 /// What pera.run returns.
@@ -97,8 +99,9 @@ struct PyRun {
 PyScenario load(const std::string& path, const std::optional<py::dict>& overrides) {
   const std::vector<app::Override> set =
       overrides ? overrides_from(*overrides) : std::vector<app::Override>{};
-  auto s = std::make_shared<app::Scenario>(app::load_scenario(path, set));
-  return {std::move(s)};
+  std::shared_ptr<const app::Setup> setup = app::load_setup(path, set);
+  const app::Scenario* scenario = &setup->scenario();
+  return {std::move(setup), scenario};
 }
 
 PyRun run(const PyScenario& ps) {
@@ -111,12 +114,12 @@ PyRun run(const PyScenario& ps) {
   {
     // Nothing below touches Python objects (the poll takes the GIL back for its signal check).
     py::gil_scoped_release release;
-    app::ScenarioParts parts = app::make_scenario_parts(s);
+    app::RunParts parts = ps.setup->make_parts();
     app::RunSettings settings = app::run_settings(s);
     settings.keep_rows = true;  // the rows go to numpy as the runner recorded them
     settings.rows = &poll;
     settings.stop = &stop;
-    result = app::run_scenario(s, parts, settings);
+    result = app::run_scenario(*ps.setup, parts, settings);
   }
   if (poll.raised()) {
     poll.restore_error();
@@ -138,8 +141,8 @@ class PyController {
  public:
   explicit PyController(const PyScenario& ps) {
     const app::Scenario& s = *ps.scenario;
-    trajectory_ = app::make_trajectory(s);
-    controller_ = app::make_controller(s, trajectory_);
+    trajectory_ = ps.setup->trajectory();
+    controller_ = ps.setup->make_controller();
     if (dynamic_cast<app::TrueVelocityController*>(controller_.get()) != nullptr) {
       throw py::value_error(s.source + ": controller.type " + s.controller.type +
                             " reads the true joint velocity, which only a simulation has; a "

@@ -23,7 +23,7 @@ TEST(BulletScenario, TorqueLimitsComeFromTheUrdf) {
   EXPECT_EQ(s.torque_limits, v3(18.77, 3.32, 7.72));
   ASSERT_TRUE(s.plant.model.description);
   EXPECT_EQ(s.plant.model.description->name(), "pera");
-  auto plant = make_plant(s);
+  auto plant = compile(s)->make_plant();
   auto* bullet = dynamic_cast<plant::BulletPlant*>(plant.get());
   ASSERT_NE(bullet, nullptr);
   EXPECT_EQ(bullet->effort_limits(), v3(18.77, 3.32, 7.72));
@@ -33,7 +33,7 @@ TEST(BulletScenario, TorqueLimitsComeFromTheUrdf) {
 TEST(BulletScenario, LoweredLimitsReachThePlant) {
   const Scenario s = load_scenario(kBulletPaper, {{"torque_limits=[10, 3, 7]"}});
   EXPECT_EQ(s.torque_limits, v3(10, 3, 7));
-  auto plant = make_plant(s);
+  auto plant = compile(s)->make_plant();
   EXPECT_EQ(dynamic_cast<plant::BulletPlant&>(*plant).effort_limits(), v3(10, 3, 7));
 }
 
@@ -66,17 +66,18 @@ TEST(BulletScenario, DescriptionErrorsNameTheUrdfKey) {
 TEST(BulletScenario, SensorsWrapAnyPlant) {
   const Scenario s = load_scenario(kBulletPaper, {{"plant.sensors.delay_ticks=1"},
                                                   {"plant.sensors.counts_per_revolution=4096"}});
-  auto plant = make_plant(s);
+  auto plant = compile(s)->make_plant();
   auto* sensed = dynamic_cast<plant::SensedPlant*>(plant.get());
   ASSERT_NE(sensed, nullptr);
   EXPECT_NE(dynamic_cast<plant::BulletPlant*>(&sensed->inner()), nullptr);
   const Scenario model =
       load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
                     {{"plant.sensors.noise_std=[1e-4, 1e-4, 1e-4]"}});
-  EXPECT_NE(dynamic_cast<plant::SensedPlant*>(make_plant(model).get()), nullptr);
+  EXPECT_NE(dynamic_cast<plant::SensedPlant*>(compile(model)->make_plant().get()), nullptr);
   // Without sensor effects the plant is not wrapped at all.
-  EXPECT_EQ(dynamic_cast<plant::SensedPlant*>(make_plant(load_scenario(kBulletPaper)).get()),
-            nullptr);
+  EXPECT_EQ(
+      dynamic_cast<plant::SensedPlant*>(compile(load_scenario(kBulletPaper))->make_plant().get()),
+      nullptr);
 }
 
 // The ModelPlant can integrate the URDF's rigid-body model too (plant.type model, model urdf):
@@ -86,7 +87,7 @@ TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
       load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
                     {{"plant.model=urdf"}, {"duration=1"}, {"metrics.settle_time=0"}});
   EXPECT_EQ(s.plant.model.type, "urdf");
-  EXPECT_NE(dynamic_cast<plant::ModelPlant*>(make_plant(s).get()), nullptr);
+  EXPECT_NE(dynamic_cast<plant::ModelPlant*>(compile(s)->make_plant().get()), nullptr);
   const Result r = run_scenario(s);
   EXPECT_TRUE(r.status.completed) << r.status.message;
   EXPECT_THROW(load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
@@ -106,13 +107,16 @@ TEST(BulletScenario, JointLimitsReachThePlants) {
   const std::string bullet = std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
   const Scenario on = load_scenario(bullet);
   EXPECT_TRUE(on.plant.joint_limits);
-  EXPECT_TRUE(dynamic_cast<plant::BulletPlant&>(*make_plant(on)).options().joint_limits);
+  EXPECT_TRUE(dynamic_cast<plant::BulletPlant&>(*compile(on)->make_plant()).options().joint_limits);
   const Scenario off = load_scenario(bullet, {{"plant.joint_limits=false"}});
-  EXPECT_FALSE(dynamic_cast<plant::BulletPlant&>(*make_plant(off)).options().joint_limits);
+  EXPECT_FALSE(
+      dynamic_cast<plant::BulletPlant&>(*compile(off)->make_plant()).options().joint_limits);
 
   const std::string paper = std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml";
   const Scenario urdf_model = load_scenario(paper, {{"plant.model=urdf"}});
-  EXPECT_TRUE(dynamic_cast<plant::ModelPlant&>(*make_plant(urdf_model)).joint_stops().has_value());
+  EXPECT_TRUE(dynamic_cast<plant::ModelPlant&>(*compile(urdf_model)->make_plant())
+                  .joint_stops()
+                  .has_value());
   EXPECT_FALSE(load_scenario(paper).plant.joint_limits);
   EXPECT_THROW(load_scenario(paper, {{"plant.joint_limits=true"}}), ScenarioError);
 

@@ -135,7 +135,7 @@ void expect_summary_matches_recording(const Scenario& s, const Result& r) {
   }
   EXPECT_EQ(r.certificate->max_error, largest);
   ASSERT_TRUE(r.certificate->tube_radius.has_value());
-  EXPECT_EQ(*r.certificate->tube_radius, torque_certificate(s, false)->tube_radius);
+  EXPECT_EQ(*r.certificate->tube_radius, compile(s)->certificate(false)->tube_radius);
   EXPECT_EQ(*r.certificate->stayed_in_tube, largest <= *r.certificate->tube_radius);
   const std::string summary = format_summary_yaml(s, r);
   EXPECT_NE(summary.find("certificate:\n  tube_radius_rad: "), std::string::npos) << summary;
@@ -173,7 +173,7 @@ TEST(CertificateSummary, TheUnsaturatedLawHasNullRadius) {
   const std::string summary = format_summary_yaml(s, r);
   EXPECT_NE(summary.find("  tube_radius_rad: null\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("  stayed_in_tube: null\n"), std::string::npos) << summary;
-  EXPECT_THROW(torque_certificate(s, false), std::invalid_argument);
+  EXPECT_THROW(compile(s)->certificate(false), std::invalid_argument);
 }
 
 // Computed once per distinct (model, alpha, trajectory, ticks, limits): beta, K_c, R_c and the
@@ -185,19 +185,26 @@ TEST(CertificateCache, IsKeyedOnWhatTheCertificateDependsOn) {
     o.insert(o.end(), more.begin(), more.end());
     return load_scenario(kConfigs + "paper_simulation.yaml", o);
   };
-  const auto first = torque_certificate(load({}), false);
-  EXPECT_EQ(torque_certificate(load({}), false), first);
-  EXPECT_EQ(
-      torque_certificate(load({{"controller.beta=[10,10,10]"}, {"controller.K_c=[2,2,2]"}}), false),
-      first);
-  EXPECT_NE(torque_certificate(load({{"controller.alpha=[11,1.6,6]"}}), false), first);
-  EXPECT_NE(torque_certificate(load({{"duration=2"}}), false), first);
-  EXPECT_NE(torque_certificate(load({{"torque_limits=[18,3.32,7.72]"}}), false), first);
-  EXPECT_NE(torque_certificate(load({{"trajectory.radius=0.1"}}), false), first);
-  EXPECT_NE(torque_certificate(load({{"controller.parameters.m2=1.1"}}), false), first);
+  // The certificate lives with the Setups that hold it: while `held` lives, a Setup compiled
+  // apart with equal inputs shares its computation (a sweep's runs, a tune's variations).
+  const std::shared_ptr<const app::Setup> held = compile(load({}));
+  const auto first = held->certificate(false);
+  const long computed = build_counts().certificates.load();
+  EXPECT_EQ(compile(load({}))->certificate(false), first);
+  EXPECT_EQ(compile(load({{"controller.beta=[10,10,10]"}, {"controller.K_c=[2,2,2]"}}))
+                ->certificate(false),
+            first);
+  EXPECT_EQ(build_counts().certificates.load(), computed);
+  EXPECT_NE(compile(load({{"controller.alpha=[11,1.6,6]"}}))->certificate(false), first);
+  EXPECT_NE(compile(load({{"duration=2"}}))->certificate(false), first);
+  EXPECT_NE(compile(load({{"torque_limits=[18,3.32,7.72]"}}))->certificate(false), first);
+  EXPECT_NE(compile(load({{"trajectory.radius=0.1"}}))->certificate(false), first);
+  EXPECT_NE(compile(load({{"controller.parameters.m2=1.1"}}))->certificate(false), first);
   // One with the bounds serves a request without them too.
-  const auto full = torque_certificate(load({{"duration=0.5"}}), true);
-  EXPECT_EQ(torque_certificate(load({{"duration=0.5"}}), false), full);
+  const std::shared_ptr<const app::Setup> with_bounds = compile(load({{"duration=0.5"}}));
+  const auto full = with_bounds->certificate(true);
+  EXPECT_EQ(with_bounds->certificate(false), full);
+  EXPECT_EQ(compile(load({{"duration=0.5"}}))->certificate(false), full);
 }
 
 }  // namespace

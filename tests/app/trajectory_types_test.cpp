@@ -49,7 +49,7 @@ TEST(TrajectoryTypes, WaypointsLoadAndOverridesAreBlamed) {
   const Scenario s = parse_scenario(yaml, "w.yaml");
   ASSERT_EQ(s.trajectory.times.size(), 3u);
   EXPECT_EQ(s.trajectory.waypoints[1](2), 0.9);
-  const auto traj = make_trajectory(s);
+  const auto traj = compile(s)->trajectory();
   EXPECT_EQ(traj->sample(1.0).q, s.trajectory.waypoints[1]);
   EXPECT_EQ(traj->sample(5.0).q, s.trajectory.waypoints[2]);  // holds after the last
   EXPECT_EQ(error_of(yaml, "w.yaml", {{"trajectory.times=[0, 1, 0.9]"}}),
@@ -245,7 +245,7 @@ controller: {type: pd_gravity, model: paper, K_p: [1, 1, 1], K_d: [1, 1, 1]}
 )";
   EXPECT_NE(error_of(yaml, "c.yaml").find("needs trajectory.posture"), std::string::npos);
   const Scenario s = parse_scenario(yaml, "c.yaml", {{"trajectory.posture=[0, 0, 1.2]"}});
-  const Vector q_d0 = make_trajectory(s)->sample(0.0).q;
+  const Vector q_d0 = compile(s)->trajectory()->sample(0.0).q;
   EXPECT_LE((s.q0 - q_d0).cwiseAbs().maxCoeff() - 0.01, 1e-15);
   EXPECT_EQ(error_of(yaml, "c.yaml",
                      {{"trajectory.posture=[0, 0, 1.2]"}, {"trajectory.tool_frame=tool0"}}),

@@ -87,7 +87,7 @@ void BM_ControllerUpdate(benchmark::State& state) {
                                     ? paper_scenario()
                                     : pera::app::load_scenario(std::string(PERA_SOURCE_DIR) +
                                                                "/configs/bullet_urdf_model.yaml");
-  auto controller = pera::app::make_controller(s, pera::app::make_trajectory(s));
+  auto controller = pera::app::compile(s)->make_controller();
   Vector q(3);
   q << 0.01, 0.02, 1.1;
   long k = 0;
@@ -100,7 +100,7 @@ BENCHMARK(BM_ControllerUpdate)->Arg(0)->Arg(1);
 
 // One 1 ms RK4 step of the paper-model plant (four evaluations of M, C v and gravity).
 void BM_ModelPlantStep(benchmark::State& state) {
-  auto plant = pera::app::make_plant(paper_scenario());
+  auto plant = pera::app::compile(paper_scenario())->make_plant();
   Vector q0(3), u(3);
   q0 << 0.3, 0.2, 1.0;
   u << 0.5, -0.1, 0.2;
@@ -121,9 +121,10 @@ void measure_closed_loop_ticks(benchmark::State& state, const std::string& file,
              {"metrics.settle_time=0"},
              {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
   s.output.decimation = 1;
-  const auto trajectory = pera::app::make_trajectory(s);
-  auto plant = pera::app::make_plant(s);
-  auto controller = pera::app::make_controller(s, trajectory);
+  const auto setup = pera::app::compile(s);
+  const auto trajectory = setup->trajectory();
+  auto plant = setup->make_plant();
+  auto controller = setup->make_controller();
   const pera::app::RunSettings settings = pera::app::run_settings(s);
   long ticks = 0;
   for (auto _ : state) {
@@ -281,14 +282,14 @@ void BM_CheckLoad(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckLoad)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 void BM_CheckReport(benchmark::State& state) {
-  const pera::app::Scenario s = pera::app::load_scenario(check_config(state));
-  for (auto _ : state) benchmark::DoNotOptimize(pera::app::check_report(s));
+  const auto setup = pera::app::load_setup(check_config(state));
+  for (auto _ : state) benchmark::DoNotOptimize(pera::app::check_report(*setup));
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckReport)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 void BM_CheckBuilds(benchmark::State& state) {
-  const pera::app::Scenario s = pera::app::load_scenario(check_config(state));
-  for (auto _ : state) pera::app::check_builds(s);
+  const auto setup = pera::app::load_setup(check_config(state));
+  for (auto _ : state) pera::app::check_builds(*setup);
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckBuilds)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);

@@ -158,17 +158,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     overrides.push_back({"budget.max_path_samples=2e4"});
   }
 
-  Scenario s;
+  // Loaded and compiled (the trajectory's inverse kinematics, the gain design): both stages'
+  // errors are the user's and must be well formed.
+  std::shared_ptr<const pera::app::Setup> setup;
   try {
-    s = pera::app::parse_scenario(text, kSource, overrides, read_urdf);
+    setup = pera::app::compile(pera::app::parse_spec(text, kSource, overrides, read_urdf));
   } catch (const ScenarioError& e) {
     check_message(e);
     return 0;
   }
+  const Scenario& s = setup->scenario();
   check_consistent(s);
   if (s.plant.type == "model") {
     try {
-      pera::app::check_builds(s);
+      pera::app::check_builds(*setup);
     } catch (const ScenarioError& e) {
       finding("a scenario the loader accepted does not build", e.what());
     }

@@ -14,6 +14,7 @@
 #include "pera/app/row_sink.hpp"
 #include "pera/app/run_metrics.hpp"
 #include "pera/app/scenario.hpp"
+#include "pera/app/setup.hpp"
 #include "pera/controller/controller.hpp"
 #include "pera/controller/trajectory.hpp"
 #include "pera/plant/plant.hpp"
@@ -79,20 +80,16 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
 /// The loop settings a scenario asks for.
 RunSettings run_settings(const Scenario& scenario);
 
-/// The objects a scenario runs on. Building them may throw (e.g. a URDF that cannot be read):
-/// that is before the run starts.
-struct ScenarioParts {
-  std::shared_ptr<const control::Trajectory> trajectory;
-  std::unique_ptr<plant::Plant> plant;
-  std::unique_ptr<control::Controller> controller;
-};
-ScenarioParts make_scenario_parts(const Scenario& scenario);
+/// Runs a compiled scenario on its per-run parts (setup.make_parts()) with the given settings
+/// (from run_settings(setup.scenario()), plus a stop flag or a row sink). The summary's
+/// certificate section comes from the Setup's certificate (computed on first use, then kept).
+Result run_scenario(const Setup& setup, RunParts& parts, const RunSettings& settings);
 
-/// Runs a scenario on its parts with the given settings (from run_settings(scenario), plus a
-/// stop flag or a row sink).
-Result run_scenario(const Scenario& scenario, ScenarioParts& parts, const RunSettings& settings);
+/// Makes the parts of a Setup and runs it, keeping the rows in memory.
+Result run_scenario(const Setup& setup);
 
-/// Builds the parts of a validated scenario and runs it, keeping the rows in memory.
+/// Compiles a spec and runs it, keeping the rows in memory (tests and one-off callers; a command
+/// that runs a scenario more than once keeps its Setup).
 Result run_scenario(const Scenario& scenario);
 
 }  // namespace pera::app

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -133,7 +134,18 @@ struct BudgetSpec {
   double max_path_samples = 4e5;
 };
 
-/// A scenario: the simulation (duration through metrics) and its outputs.
+/// Where the keys of a scenario were written (file:line:col, or the --set that brought them), so
+/// that a check made after loading (compile(), setup.hpp) blames a key as the loader would.
+struct SpecLocations {
+  std::string source;                          ///< the scenario's file (or source name)
+  std::map<std::string, std::string> written;  ///< key path -> where it was written
+  /// Throws ScenarioError at `path`'s location, or, for a default, the nearest section's.
+  [[noreturn]] void fail_at(const std::string& path, const std::string& message) const;
+};
+
+/// A scenario: the simulation (duration through metrics) and its outputs. The loader gives it
+/// validated, with nothing built (the spec); compile() (setup.hpp) resolves what needs building:
+/// q0 for an offset start and `gains: auto`.
 struct Scenario {
   std::string name;           ///< from `name:` or the file name
   std::string source;         ///< the file it was loaded from
@@ -142,7 +154,9 @@ struct Scenario {
   double duration = 0.0;         ///< [s]
   double control_period = 1e-3;  ///< [s]
   PlantSpec plant;
-  Vector q0;      ///< initial joint angles [rad]
+  Vector q0;  ///< initial joint angles [rad]; for an offset start, set by compile()
+  /// initial_state.q_offset_from_desired: q0 is this plus the target's first sample [rad]
+  std::optional<Vector> q_offset;
   Vector q_dot0;  ///< initial joint velocities [rad/s]
   TrajectorySpec trajectory;
   ControllerSpec controller;
@@ -151,7 +165,11 @@ struct Scenario {
   OutputSpec output;         ///< what the run writes, and where
   BudgetSpec budget;         ///< the limits the run is checked against
 
-  int dof() const { return static_cast<int>(q0.size()); }
+  /// Where each key was written; null for a scenario built in code.
+  std::shared_ptr<const SpecLocations> locations;
+
+  /// The joints (q_dot0 has one entry per joint from the loader on; q0 only once compiled).
+  int dof() const { return static_cast<int>(q0.size() > 0 ? q0.size() : q_dot0.size()); }
   /// Number of control periods in the run; ticks happen at k * control_period, k = 0..periods.
   long periods() const;
 };

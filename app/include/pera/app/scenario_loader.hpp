@@ -6,8 +6,10 @@
 //   validate  every check between values, on the final values, defaults included (physics step
 //             against control period, vector lengths against the robot, initial state against
 //             the URDF joint limits, torque limits against the efforts, the work budget)
-//   build     check_builds(): plant, controller and trajectory constructed once (pera check)
-// so that a scenario `pera check` calls valid starts in `pera run`.
+// The loader builds nothing: compile() (setup.hpp) turns the validated spec into a Setup
+// (trajectory and inverse kinematics, gain design, offset start), with errors that blame the
+// key as the loader's do; check_builds() then constructs a plant and a controller from it, as a
+// run would, so that a scenario `pera check` calls valid starts in `pera run`.
 //
 // Errors are ScenarioError: one line that says where (file:line:col, or the --set that brought
 // the value), which key (a path like controller.alpha[2]) and what was expected. Unknown keys,
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "pera/app/scenario.hpp"
+#include "pera/app/setup.hpp"
 
 namespace pera::app {
 
@@ -52,7 +55,17 @@ struct Override {
   std::string text;  ///< as given, "controller.alpha=[1,2,3]"
 };
 
-/// Loads and validates the scenario in `path` with `overrides` applied in order.
+/// Loads and validates the scenario in `path` with `overrides` applied in order: the spec,
+/// nothing built (q0 of an offset start and `gains: auto` unresolved until compile()).
+Scenario load_spec(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// load_spec, then compile() with `previous` (whose parts with equal inputs are shared).
+std::shared_ptr<const Setup> load_setup(const std::string& path,
+                                        const std::vector<Override>& overrides = {},
+                                        const Setup* previous = nullptr);
+
+/// The scenario as compiled (load_setup(...)->scenario()), for callers that want the resolved
+/// values alone: the Setup's trajectory is built and dropped, so a command keeps the Setup.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// A scenario key and its default as text ("" where it has none: required, or computed from
@@ -65,9 +78,9 @@ struct ScenarioKey {
 };
 const std::vector<ScenarioKey>& scenario_keys();
 
-/// The build stage: constructs the plant, the controller and the trajectory once, as a run
-/// would. Throws ScenarioError (naming the scenario file) for what a constructor rejects.
-void check_builds(const Scenario& scenario);
+/// Constructs a plant and a controller from the Setup, as a run would. Throws ScenarioError
+/// (naming the scenario file) for what a constructor rejects.
+void check_builds(const Setup& setup);
 
 /// How the resolve stage reads a URDF that a scenario names: `written_path` as plant.urdf or
 /// controller.urdf give it (or the default), `scenario_source` the scenario's name it is relative
@@ -80,7 +93,11 @@ void check_builds(const Scenario& scenario);
 using UrdfReader = std::function<std::shared_ptr<const urdf::RobotDescription>(
     const std::string& written_path, const std::string& scenario_source)>;
 
-/// The same from YAML text; `source_name` stands for the file name in messages.
+/// load_spec from YAML text; `source_name` stands for the file name in messages.
+Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
+                    const std::vector<Override>& overrides = {}, const UrdfReader& read_urdf = {});
+
+/// parse_spec, compiled (as load_scenario).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
                         const std::vector<Override>& overrides = {},
                         const UrdfReader& read_urdf = {});

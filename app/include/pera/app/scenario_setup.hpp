@@ -1,5 +1,6 @@
-// Turning a validated Scenario into the objects of a run: robot models, the desired
-// trajectory, the plant and the controller. The only place that wires plant and controller.
+// The builders compile() (setup.hpp) calls: robot models, the target trajectory, the gain
+// design, and the per-run plant and controller made from a Setup's parts. Each builds what it
+// is asked for every time it is called: a command reads a Setup instead of calling these.
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 
 #include "pera/app/scenario.hpp"
 #include "pera/controller/controller.hpp"
+#include "pera/controller/starting_gains.hpp"
 #include "pera/controller/trajectory.hpp"
 #include "pera/model/robot_model.hpp"
 #include "pera/model/tool_kinematics.hpp"
@@ -31,21 +33,25 @@ std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpe
 /// PERA's tool0); 0 if the URDF has no such frame.
 double forearm_length(const ModelSpec& spec);
 
-/// The trajectory to track, without the approach phase (the circle or the held configuration).
+/// The trajectory to track, without the approach phase (the circle, the path, the held
+/// configuration). Counted in build_counts() (setup.hpp).
 std::shared_ptr<const control::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model);
 
-/// The desired trajectory of the run: the target, preceded by the approach from q0 if asked.
-std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario);
+/// The saturated law's designed gains (control::starting_gains) for the scenario's limits,
+/// period, duration and controller.bandwidth, on the controller's model along the desired
+/// trajectory (approach included). Throws what control::starting_gains throws.
+control::StartingGains design_starting_gains(const Scenario& scenario,
+                                             const model::RobotModel& controller_model,
+                                             const control::Trajectory& trajectory);
 
-/// The saturated law's designed gains (control::starting_gains) for the scenario's controller
-/// model, trajectory (approach included), limits, period, duration and controller.bandwidth.
-/// Throws what control::starting_gains throws.
-control::StartingGains design_starting_gains(const Scenario& scenario);
+/// The plant of a run; `plant_model` is the model plant's robot (unused for Bullet).
+std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
+                                         std::shared_ptr<const model::RobotModel> plant_model);
 
-std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario);
-
+/// The controller of a run, on the controller's model and the desired trajectory.
 std::unique_ptr<control::Controller> make_controller(
-    const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory);
+    const Scenario& scenario, std::shared_ptr<const model::RobotModel> controller_model,
+    std::shared_ptr<const control::Trajectory> trajectory);
 
 }  // namespace pera::app

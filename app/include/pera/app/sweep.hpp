@@ -75,10 +75,12 @@ std::string sweep_file_of(const std::string& dir);
 void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
                    const std::string& out);
 
-/// Loads `base` with the overrides and runs it in memory: its status and flattened summary
-/// (a loader or construction error is a failed record that says why).
+/// Loads `base` with the overrides, compiles it against `previous` (its parts with equal inputs
+/// are shared: a sweep over gains solves the base's inverse kinematics once) and runs it in
+/// memory: its status and flattened summary (a loader or construction error is a failed record
+/// that says why).
 SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
-                          const std::atomic<bool>* stop = nullptr);
+                          const std::atomic<bool>* stop = nullptr, const Setup* previous = nullptr);
 
 /// A scenario file's text for `base` with the overrides applied, its URDF paths absolute (so it
 /// runs from any folder) and the given name, after a comment line.

@@ -19,8 +19,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "pera/app/setup.hpp"
 
 namespace pera::app {
 
@@ -44,6 +47,9 @@ struct SweepSpec {
   /// Bytes of the sweep file: a shard folder records them, so that shards of different sweeps
   /// are never merged.
   std::string text;
+  /// The base scenario compiled once: each run compiles against it, sharing what its values do
+  /// not change (the trajectory and its inverse kinematics, the certificate).
+  std::shared_ptr<const Setup> base_setup;
 
   /// Number of runs: the grid's product times samples.
   long runs() const;

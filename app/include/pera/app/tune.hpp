@@ -20,10 +20,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "pera/app/scenario_loader.hpp"
+#include "pera/app/setup.hpp"
 
 namespace pera::app {
 
@@ -39,6 +41,8 @@ struct TuneSpec {
   std::vector<std::vector<Override>> variations;
   long budget = 100;
   std::uint64_t seed = 1;
+  /// The base scenario compiled once; every evaluation's runs compile against it.
+  std::shared_ptr<const Setup> base_setup;
 };
 
 /// Reads and checks a tune file (ScenarioError with file:line:col); the base scenario with

@@ -1,0 +1,346 @@
+#include "pera/app/setup.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "pera/app/number_text.hpp"
+#include "pera/app/scenario_loader.hpp"
+#include "pera/app/scenario_setup.hpp"
+#include "pera/app/true_velocity_controller.hpp"
+#include "pera/controller/approach_trajectory.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/model/rigid_chain_model.hpp"
+
+namespace pera::app {
+
+BuildCounts& build_counts() {
+  static BuildCounts counts;
+  return counts;
+}
+
+// What Setups share when their inputs are equal: each part's key (the exact bits of every input
+// it depends on) and the lazily computed certificate.
+struct Setup::Parts {
+  std::string controller_model_key, plant_model_key, trajectory_key, design_key, certificate_key;
+  std::optional<control::StartingGains> design;
+
+  struct Certificate {
+    std::mutex mutex;
+    std::shared_ptr<const control::TorqueCertificate> radii;  ///< without bounds
+    std::shared_ptr<const control::TorqueCertificate> full;   ///< with bounds
+    double full_seconds = 0.0;
+  };
+  std::shared_ptr<Certificate> certificate = std::make_shared<Certificate>();
+};
+
+Setup::Setup(Scenario scenario) : scenario_(std::move(scenario)) {}
+Setup::~Setup() = default;
+
+namespace {
+
+// Exact text of a double (hexadecimal: two keys are equal only for the same bits).
+std::string exact(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+std::string exact(const Vector& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += exact(v(i)) + ",";
+  return s + "]";
+}
+
+template <typename MatrixLike>
+std::string exact_matrix(const MatrixLike& m) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < m.size(); ++i) s += exact(m.data()[i]) + ",";
+  return s + "]";
+}
+
+// A model's identity: every parameter its V, M, kinematics and limits depend on.
+std::string model_key(const model::RobotModel& m) {
+  if (const auto* p = dynamic_cast<const model::PaperModel*>(&m)) {
+    const model::PaperModelParameters& q = p->parameters();
+    return "paper " + exact(q.g) + exact(q.L1) + exact(q.L2) + exact(q.m1) + exact(q.m2) +
+           exact(q.I1) + exact(q.I2) + exact(q.I3);
+  }
+  if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
+    const model::RigidChainParameters& q = c->parameters();
+    std::string s = "chain " + q.name + exact_matrix(q.gravity);
+    for (const model::RigidBody& b : q.bodies) {
+      s += exact_matrix(b.joint_rotation);
+      s += exact_matrix(b.joint_translation);
+      s += exact_matrix(b.axis);
+      s += exact(b.mass);
+      s += exact_matrix(b.com);
+      s += exact_matrix(b.inertia);
+    }
+    return s + exact(q.limits.lower) + exact(q.limits.upper) + exact(q.limits.effort);
+  }
+  // An unknown kind is never taken for another: its own address (no sharing).
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%p", static_cast<const void*>(&m));
+  return std::string("model ") + buf;
+}
+
+// The target trajectory's inputs beyond the controller model: the spec's values for its type
+// (a csv file's rows as read: the file may change between runs). The tool frame's kinematics
+// come from the URDF, whose link poses are part of the model key only through the bodies: the
+// frame's name and the description's source are added for the Cartesian types.
+std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
+  std::string key = t.type;
+  if (t.type == "hold") {
+    key += exact(t.hold_q);
+  } else if (t.type == "waypoints" || t.type == "csv") {
+    for (std::size_t i = 0; i < t.times.size(); ++i) {
+      key += exact(t.times[i]) + exact(t.waypoints[i]);
+    }
+    if (t.velocities) {
+      for (const Vector& v : *t.velocities) key += exact(v);
+    }
+  } else if (t.type == "cartesian_waypoints" || t.type == "cartesian_circle") {
+    if (t.type == "cartesian_waypoints") {
+      for (std::size_t i = 0; i < t.times.size(); ++i) {
+        key += exact(t.times[i]) + exact_matrix(t.points[i]);
+      }
+    } else {
+      key += exact(t.radius) + exact(t.period) + exact_matrix(t.center) + exact_matrix(t.normal) +
+             exact(t.start_angle);
+    }
+    key += " " + t.tool_frame + exact(t.posture);
+    // Frames on the last body (a tool0 on a fixed joint) are not bodies of the chain model.
+    if (model.type == "urdf") {
+      for (const Eigen::Isometry3d& pose :
+           model.description->link_poses(Vector::Zero(model.description->dof()))) {
+        key += exact_matrix(pose.matrix());
+      }
+    }
+  } else {
+    key += exact(t.radius) + exact(t.period) + exact(forearm_length(model));
+  }
+  return key;
+}
+
+// Blames `path` for a failure found while compiling, where the loader would have.
+[[noreturn]] void fail_at(const Scenario& s, const std::string& path, const std::string& message) {
+  if (s.locations) s.locations->fail_at(path, message);
+  throw ScenarioError(s.source, path, message);
+}
+
+std::shared_ptr<const model::RobotModel> model_of(const ModelSpec& spec, const Setup* previous,
+                                                  bool controller, std::string& key) {
+  std::shared_ptr<const model::RobotModel> m = make_robot_model(spec);
+  key = model_key(*m);
+  if (previous == nullptr) return m;
+  const auto& reuse = controller ? previous->controller_model() : previous->plant_model();
+  return reuse && model_key(*reuse) == key ? reuse : m;
+}
+
+// initial_state.q_offset_from_desired: the start is the offset from the target's first sample,
+// which must be within the plant's URDF joint limits like a written initial_state.q.
+void resolve_offset_start(Scenario& s, const control::Trajectory& target) {
+  if (!s.q_offset) return;
+  s.q0 = *s.q_offset + target.sample(0.0).q;
+  const ModelSpec& robot = s.plant.model;
+  if (robot.type != "urdf") return;
+  const Vector lower = robot.description->lower_limits();
+  const Vector upper = robot.description->upper_limits();
+  for (int i = 0; i < s.q0.size(); ++i) {
+    if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
+      const std::string joint =
+          robot.description
+              ->joints()[static_cast<std::size_t>(robot.description->moving_joints()[i])]
+              .name;
+      fail_at(s, "initial_state.q_offset_from_desired[" + std::to_string(i) + "]",
+              "starts joint '" + joint + "' at " + format_number(s.q0(i)) +
+                  " rad, outside its URDF limits [" + format_number(lower(i)) + ", " +
+                  format_number(upper(i)) + "]");
+    }
+  }
+}
+
+// gains: auto: the design from the controller's model along the trajectory (approach included),
+// the limits and the period; the gains the file gives stay, and beta keeps the design's
+// stiffness alpha beta when alpha is given.
+void resolve_auto_gains(Scenario& s, const control::StartingGains& design) {
+  ControllerSpec& c = s.controller;
+  c.starting_gains = design;
+  control::PassivityGains& g = c.gains;
+  if (g.alpha.size() == 0) g.alpha = design.gains.alpha;
+  if (g.beta.size() == 0) g.beta = control::beta_keeping_stiffness(design, g.alpha);
+  if (g.k_c.size() == 0) g.k_c = design.gains.k_c;
+  if (g.r_c.size() == 0) g.r_c = design.gains.r_c;
+}
+
+// All of joint space for the paper's model; a URDF robot's joint-limit box.
+control::JointBox global_region(const model::RobotModel& m) {
+  if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
+    const model::JointLimits& l = c->parameters().limits;
+    if (l.lower.size() == m.dof() && l.upper.size() == m.dof()) {
+      return control::JointBox::revolute_limits(l.lower, l.upper);
+    }
+  }
+  return control::JointBox::torus(m.dof());
+}
+
+// Certificates by their inputs' key, alive while a Setup holds them: Setups compiled apart (the
+// runs of a sweep over two gains, a tune's variations) share one computation when their
+// certificate's inputs are equal, as `previous` cannot see.
+std::shared_ptr<Setup::Parts::Certificate> shared_certificate(const std::string& key) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<Setup::Parts::Certificate>> live;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = live.begin(); it != live.end();) {
+    it = it->second.expired() ? live.erase(it) : std::next(it);
+  }
+  std::weak_ptr<Setup::Parts::Certificate>& slot = live[key];
+  std::shared_ptr<Setup::Parts::Certificate> certificate = slot.lock();
+  if (!certificate) {
+    certificate = std::make_shared<Setup::Parts::Certificate>();
+    slot = certificate;
+  }
+  return certificate;
+}
+
+}  // namespace
+
+std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous) {
+  auto setup = std::make_shared<Setup>(spec);
+  Scenario& s = setup->scenario_;
+  auto parts = std::make_shared<Setup::Parts>();
+  const Setup::Parts* before = previous ? previous->parts_.get() : nullptr;
+
+  setup->controller_model_ =
+      model_of(s.controller.model, previous, /*controller=*/true, parts->controller_model_key);
+  if (s.plant.type == "model") {
+    setup->plant_model_ =
+        model_of(s.plant.model, previous, /*controller=*/false, parts->plant_model_key);
+  }
+
+  // The target: its inverse kinematics (Cartesian types) solved here, once.
+  const std::string target =
+      parts->controller_model_key + " " + target_key(s.trajectory, s.controller.model);
+  if (before && previous->target_ && before->trajectory_key.rfind(target + " start ", 0) == 0) {
+    setup->target_ = previous->target_;
+  } else {
+    try {
+      setup->target_ = make_target_trajectory(s.trajectory, s.controller.model);
+    } catch (const ScenarioError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail_at(s, "trajectory", e.what());
+    }
+  }
+  resolve_offset_start(s, *setup->target_);
+
+  // The approach from q0 at rest, when asked for.
+  parts->trajectory_key = target + " start ";
+  if (s.trajectory.approach_duration > 0.0) {
+    parts->trajectory_key += exact(s.trajectory.approach_duration) + exact(s.q0);
+  }
+  if (before && before->trajectory_key == parts->trajectory_key) {
+    setup->trajectory_ = previous->trajectory_;
+  } else if (s.trajectory.approach_duration > 0.0) {
+    setup->trajectory_ = std::make_shared<control::ApproachTrajectory>(
+        s.q0, setup->target_, s.trajectory.approach_duration);
+  } else {
+    setup->trajectory_ = setup->target_;
+  }
+
+  ControllerSpec& c = s.controller;
+  if (c.auto_gains) {
+    parts->design_key = parts->trajectory_key + " limits " + exact(s.torque_limits) + " period " +
+                        exact(s.control_period) + " duration " + exact(s.duration) + " bandwidth " +
+                        exact(c.bandwidth);
+    if (c.starting_gains) {
+      parts->design = c.starting_gains;  // compiled before: the spec carries its design
+    } else if (before && before->design && before->design_key == parts->design_key) {
+      parts->design = before->design;
+    } else {
+      try {
+        parts->design = design_starting_gains(s, *setup->controller_model_, *setup->trajectory_);
+      } catch (const std::exception& e) {
+        fail_at(s, "controller.gains", e.what());
+      }
+    }
+    resolve_auto_gains(s, *parts->design);
+  }
+
+  // As before the Setup existed (the outputs are held to their bytes): a baseline keeps the
+  // default shaping, so it is asked for a certificate, which fails on its empty alpha.
+  if (c.gains.shaping == control::PotentialShaping::kSaturated) {
+    parts->certificate_key = parts->trajectory_key + " alpha " + exact(c.gains.alpha) + " limits " +
+                             exact(s.torque_limits) + " ticks " + exact(s.control_period) + " " +
+                             std::to_string(s.periods());
+    parts->certificate = before && before->certificate_key == parts->certificate_key
+                             ? before->certificate
+                             : shared_certificate(parts->certificate_key);
+  }
+  setup->parts_ = std::move(parts);
+  return setup;
+}
+
+std::unique_ptr<plant::Plant> Setup::make_plant() const {
+  return app::make_plant(scenario_, plant_model_);
+}
+
+std::unique_ptr<control::Controller> Setup::make_controller() const {
+  return app::make_controller(scenario_, controller_model_, trajectory_);
+}
+
+RunParts Setup::make_parts() const {
+  RunParts parts;
+  parts.plant = make_plant();
+  parts.controller = make_controller();
+  // A state-feedback baseline reads the plant's true velocity (the simulation's privilege).
+  if (auto* adapter = dynamic_cast<TrueVelocityController*>(parts.controller.get())) {
+    adapter->read_velocities_of(parts.plant.get());
+  }
+  return parts;
+}
+
+bool Setup::has_certificate() const { return !parts_->certificate_key.empty(); }
+
+std::shared_ptr<const control::TorqueCertificate> Setup::certificate(bool bounds) const {
+  if (!has_certificate()) {
+    throw std::invalid_argument(
+        "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
+        "the error");
+  }
+  Parts::Certificate& slot = *parts_->certificate;
+  // Held while computing (a fraction of a second to seconds): a second thread waits for the
+  // first's result instead of computing it again.
+  const std::lock_guard<std::mutex> lock(slot.mutex);
+  // A certificate with bounds has the radii too (the same decisions).
+  if (slot.full) return slot.full;
+  if (!bounds && slot.radii) return slot.radii;
+  control::TorqueCertificateSettings settings;
+  settings.alpha = scenario_.controller.gains.alpha;
+  settings.torque_limit = scenario_.torque_limits;
+  settings.control_period = scenario_.control_period;
+  settings.periods = scenario_.periods();
+  settings.bounds = bounds;
+  ++build_counts().certificates;
+  const auto start = std::chrono::steady_clock::now();
+  auto certificate =
+      std::make_shared<const control::TorqueCertificate>(control::certify_torque_limits(
+          *controller_model_, *trajectory_, global_region(*controller_model_), settings));
+  if (bounds) {
+    slot.full_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  (bounds ? slot.full : slot.radii) = certificate;
+  return certificate;
+}
+
+double Setup::certificate_seconds() const {
+  const std::lock_guard<std::mutex> lock(parts_->certificate->mutex);
+  return parts_->certificate->full_seconds;
+}
+
+}  // namespace pera::app
