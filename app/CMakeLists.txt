@@ -14,6 +14,7 @@ add_library(pera_scenario
   src/picture_rows.cpp
   src/resource_paths.cpp
   src/run_metrics.cpp
+  src/run_summary.cpp
   src/runner.cpp
   src/scenario_cost.cpp
   src/scenario_loader.cpp

@@ -82,22 +82,6 @@ CertificateRunSummary certificate_run_summary(const Setup& setup, double max_err
   return s;
 }
 
-std::string format_certificate_summary_yaml(const CertificateRunSummary& s) {
-  std::string out = "certificate:\n";
-  out += "  tube_radius_rad: " + (s.tube_radius ? format_number(*s.tube_radius) : "null") + "\n";
-  out += "  max_error_rad: " + format_number(s.max_error) + "\n";
-  out += "  stayed_in_tube: " + (s.stayed_in_tube ? yes_no(*s.stayed_in_tube) : "null") + "\n";
-  if (!s.note.empty()) {
-    std::string quoted = "\"";
-    for (char ch : s.note) {
-      if (ch == '"' || ch == '\\') quoted += '\\';
-      quoted += ch;
-    }
-    out += "  note: " + quoted + "\"\n";
-  }
-  return out;
-}
-
 std::string format_certificate_table(const Setup& setup, const control::TorqueCertificate& c,
                                      double seconds) {
   std::string s;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "pera/app/run_summary.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 
 namespace pera::app {
@@ -22,19 +23,6 @@ std::string format_trajectory_csv(const RecordedTable& table) {
 
 namespace {
 
-std::string yaml_list(const Vector& v) {
-  std::string s = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (i) s += ", ";
-    s += format_number(v(i));
-  }
-  return s + "]";
-}
-
-std::string optional_number(const std::optional<double>& x) {
-  return x ? format_number(*x) : std::string("null");
-}
-
 std::string yaml_quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -47,76 +35,7 @@ std::string yaml_quoted(const std::string& s) {
 }  // namespace
 
 std::string format_summary_yaml(const Scenario& scenario, const Result& result) {
-  const RunMetrics& m = result.metrics;
-  const int n = static_cast<int>(m.max_abs_error.size());
-  Vector ratio(n);
-  Vector clamps(n);
-  for (int i = 0; i < n; ++i) {
-    ratio(i) = m.max_abs_command(i) / m.torque_limit(i);
-    clamps(i) = static_cast<double>(m.clamp_count[static_cast<std::size_t>(i)]);
-  }
-  std::string s;
-  s += "# pera run summary: deterministic figures of one run (units: SI, angles in rad).\n";
-  s += "scenario: " + yaml_quoted(scenario.name) + "\n";
-  const RunStatus& st = result.status;
-  s += "status: " +
-       std::string(st.completed     ? "completed"
-                   : st.interrupted ? "interrupted"
-                                    : "failed") +
-       "\n";
-  if (st.interrupted) {
-    s += "interruption: " + yaml_quoted(st.message) + "\n";
-    s += "interrupted_at_s: " + optional_number(st.failure_time) + "\n";
-  } else if (!st.completed) {
-    s += "failure: " + yaml_quoted(result.status.message) + "\n";
-    s += "failure_time_s: " + optional_number(result.status.failure_time) + "\n";
-  }
-  s += "ticks: " + std::to_string(m.ticks) + "\n";
-  s += "control_period_s: " + format_number(scenario.control_period) + "\n";
-  s += "simulated_time_s: " + format_number(m.simulated_time) + "\n";
-  s += "settle_time_s: " + format_number(m.settle_time) + "\n";
-  s += "tracking_error:\n";
-  // No tick at or after the settle time (a run stopped early): no figure, rather than zeros.
-  const bool settled = m.ticks_after_settle > 0;
-  s += "  max_abs_after_settle_rad: " +
-       (settled ? yaml_list(m.max_abs_error_after_settle) : std::string("null")) + "\n";
-  s += "  rms_after_settle_rad: " +
-       (settled ? yaml_list(m.rms_error_after_settle) : std::string("null")) + "\n";
-  s += "  max_abs_whole_run_rad: " + yaml_list(m.max_abs_error) + "\n";
-  s += "torque:\n";
-  s += "  limit_Nm: " + yaml_list(m.torque_limit) + "\n";
-  s += "  max_abs_command_Nm: " + yaml_list(m.max_abs_command) + "\n";
-  s += "  max_abs_applied_Nm: " + yaml_list(m.max_abs_torque) + "\n";
-  s += "  max_command_to_limit: " + yaml_list(ratio) + "\n";
-  s += "  clamp_count: " + yaml_list(clamps) + "\n";
-  s += "  first_clamp_time_s: " + optional_number(m.first_clamp_time) + "\n";
-  if (!m.lyapunov_recorded) {
-    // Not evaluated (output.lyapunov: false): no figures rather than zeros.
-    s += "lyapunov: null  # not recorded (output.lyapunov: false)\n";
-  } else {
-    s += "lyapunov:\n";
-    s += "  initial_J: " + optional_number(m.lyapunov_initial) + "\n";
-    s += "  final_J: " + optional_number(m.lyapunov_final) + "\n";
-    s += "  max_rise_per_tick_J: " + format_number(m.lyapunov_max_rise) + "\n";
-    s += "  max_rise_time_s: " + format_number(m.lyapunov_max_rise_time) + "\n";
-    if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
-      s += "  max_rise_per_tick_relative: " +
-           format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
-    }
-  }
-  // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
-  const plant::LimitContacts& c = result.limit_contacts;
-  if (!c.steps.empty()) {
-    Vector ticks(static_cast<Eigen::Index>(c.steps.size()));
-    for (std::size_t i = 0; i < c.steps.size(); ++i) {
-      ticks(static_cast<Eigen::Index>(i)) = static_cast<double>(c.steps[i]);
-    }
-    s += "joint_limits:\n";
-    s += "  contact_ticks: " + yaml_list(ticks) + "\n";
-    s += "  max_penetration_rad: " + yaml_list(c.max_penetration) + "\n";
-  }
-  if (result.certificate) s += format_certificate_summary_yaml(*result.certificate);
-  return s;
+  return format_summary_yaml(run_summary(scenario, result));
 }
 
 std::string format_timing_yaml(const Scenario& scenario, const Result& result) {

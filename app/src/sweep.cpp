@@ -200,7 +200,8 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& 
       return r;
     }
     r.status = result.status.completed ? "completed" : "failed";
-    r.metrics = flatten_summary(format_summary_yaml(s, result));
+    r.values = flatten(run_summary(s, result));
+    for (const auto& [key, value] : r.values) r.metrics.emplace_back(key, value.cell());
   } catch (const std::exception& e) {
     r.status = "failed";
     r.metrics = {{"failure", e.what()}};

@@ -71,17 +71,11 @@ std::vector<Override> gain_overrides(const TuneSpec& spec,
 }
 
 double metric(const SweepRecord& r, const std::string& key, double missing) {
-  for (const auto& [k, v] : r.metrics) {
-    if (k == key) {
-      if (v.empty() || v == "null" || v == "~") return missing;
-      return std::strtod(v.c_str(), nullptr);
-    }
-  }
-  return missing;
+  return summary_number(r.values, key, missing);
 }
 
 bool has_metric(const SweepRecord& r, const std::string& key) {
-  for (const auto& kv : r.metrics) {
+  for (const auto& kv : r.values) {
     if (kv.first == key) return true;
   }
   return false;

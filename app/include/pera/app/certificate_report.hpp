@@ -26,9 +26,6 @@ struct CertificateRunSummary {
 /// computed leaves the radius empty, with the reason in note).
 CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
 
-/// The `certificate:` block of summary.yaml.
-std::string format_certificate_summary_yaml(const CertificateRunSummary& summary);
-
 /// The table `pera check --certificate` prints, and the YAML file it writes. The certificate
 /// must have its bounds. seconds: how long it took, for the table only (the file is
 /// deterministic).

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "pera/app/run_summary.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_spec.hpp"
 
@@ -32,6 +33,9 @@ struct SweepRecord {
   long run = 0;
   std::string status;                                        ///< completed | failed
   std::vector<std::pair<std::string, std::string>> metrics;  ///< flattened summary, in order
+  /// The same, typed (run_summary.hpp), for a run made in this process; empty for a record read
+  /// back from its file (the records at rest are text: a sweep resumes and merges from them).
+  std::vector<std::pair<std::string, SummaryValue>> values;
 };
 
 struct SweepOptions {

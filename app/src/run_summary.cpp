@@ -1,0 +1,190 @@
+#include "pera/app/run_summary.hpp"
+
+#include "pera/app/number_text.hpp"
+
+namespace pera::app {
+
+std::string SummaryValue::cell() const {
+  switch (kind) {
+    case Kind::kNumber:
+      return format_number(number);
+    case Kind::kCount:
+      return std::to_string(static_cast<long>(number));
+    case Kind::kNull:
+      return "";  // an empty cell (runs.csv), as a YAML reader gives a null
+    case Kind::kBool:
+      return number != 0.0 ? "true" : "false";
+    case Kind::kWord:
+    case Kind::kText:
+      return text;
+  }
+  return "";
+}
+
+namespace {
+
+SummaryField scalar(std::string path, SummaryValue v, std::string comment = {}) {
+  return {std::move(path), {std::move(v)}, false, std::move(comment)};
+}
+
+SummaryField list(std::string path, const Vector& v) {
+  SummaryField f{std::move(path), {}, true, {}};
+  for (Eigen::Index i = 0; i < v.size(); ++i) f.values.push_back(SummaryValue::of(v(i)));
+  return f;
+}
+
+SummaryValue optional_number(const std::optional<double>& x) {
+  return x ? SummaryValue::of(*x) : SummaryValue::null();
+}
+
+// A double-quoted YAML scalar: quotes and backslashes escaped.
+std::string yaml_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string yaml_text(const SummaryValue& v) {
+  if (v.kind == SummaryValue::Kind::kNull) return "null";
+  return v.kind == SummaryValue::Kind::kText ? yaml_quoted(v.text) : v.cell();
+}
+
+}  // namespace
+
+RunSummary run_summary(const Scenario& scenario, const Result& result) {
+  const RunMetrics& m = result.metrics;
+  const int n = static_cast<int>(m.max_abs_error.size());
+  Vector ratio(n);
+  Vector clamps(n);
+  for (int i = 0; i < n; ++i) {
+    ratio(i) = m.max_abs_command(i) / m.torque_limit(i);
+    clamps(i) = static_cast<double>(m.clamp_count[static_cast<std::size_t>(i)]);
+  }
+  RunSummary s;
+  s.push_back(scalar("scenario", SummaryValue::of_text(scenario.name)));
+  const RunStatus& st = result.status;
+  s.push_back(scalar("status", SummaryValue::word(st.completed     ? "completed"
+                                                  : st.interrupted ? "interrupted"
+                                                                   : "failed")));
+  if (st.interrupted) {
+    s.push_back(scalar("interruption", SummaryValue::of_text(st.message)));
+    s.push_back(scalar("interrupted_at_s", optional_number(st.failure_time)));
+  } else if (!st.completed) {
+    s.push_back(scalar("failure", SummaryValue::of_text(st.message)));
+    s.push_back(scalar("failure_time_s", optional_number(st.failure_time)));
+  }
+  s.push_back(scalar("ticks", SummaryValue::count(m.ticks)));
+  s.push_back(scalar("control_period_s", SummaryValue::of(scenario.control_period)));
+  s.push_back(scalar("simulated_time_s", SummaryValue::of(m.simulated_time)));
+  s.push_back(scalar("settle_time_s", SummaryValue::of(m.settle_time)));
+  // No tick at or after the settle time (a run stopped early): no figure, rather than zeros.
+  if (m.ticks_after_settle > 0) {
+    s.push_back(list("tracking_error.max_abs_after_settle_rad", m.max_abs_error_after_settle));
+    s.push_back(list("tracking_error.rms_after_settle_rad", m.rms_error_after_settle));
+  } else {
+    s.push_back(scalar("tracking_error.max_abs_after_settle_rad", SummaryValue::null()));
+    s.push_back(scalar("tracking_error.rms_after_settle_rad", SummaryValue::null()));
+  }
+  s.push_back(list("tracking_error.max_abs_whole_run_rad", m.max_abs_error));
+  s.push_back(list("torque.limit_Nm", m.torque_limit));
+  s.push_back(list("torque.max_abs_command_Nm", m.max_abs_command));
+  s.push_back(list("torque.max_abs_applied_Nm", m.max_abs_torque));
+  s.push_back(list("torque.max_command_to_limit", ratio));
+  s.push_back(list("torque.clamp_count", clamps));
+  s.push_back(scalar("torque.first_clamp_time_s", optional_number(m.first_clamp_time)));
+  if (!m.lyapunov_recorded) {
+    // Not evaluated (output.lyapunov: false): no figures rather than zeros.
+    s.push_back(
+        scalar("lyapunov", SummaryValue::null(), "# not recorded (output.lyapunov: false)"));
+  } else {
+    s.push_back(scalar("lyapunov.initial_J", optional_number(m.lyapunov_initial)));
+    s.push_back(scalar("lyapunov.final_J", optional_number(m.lyapunov_final)));
+    s.push_back(scalar("lyapunov.max_rise_per_tick_J", SummaryValue::of(m.lyapunov_max_rise)));
+    s.push_back(scalar("lyapunov.max_rise_time_s", SummaryValue::of(m.lyapunov_max_rise_time)));
+    if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
+      s.push_back(scalar("lyapunov.max_rise_per_tick_relative",
+                         SummaryValue::of(m.lyapunov_max_rise / *m.lyapunov_initial)));
+    }
+  }
+  // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
+  const plant::LimitContacts& c = result.limit_contacts;
+  if (!c.steps.empty()) {
+    Vector ticks(static_cast<Eigen::Index>(c.steps.size()));
+    for (std::size_t i = 0; i < c.steps.size(); ++i) {
+      ticks(static_cast<Eigen::Index>(i)) = static_cast<double>(c.steps[i]);
+    }
+    s.push_back(list("joint_limits.contact_ticks", ticks));
+    s.push_back(list("joint_limits.max_penetration_rad", c.max_penetration));
+  }
+  if (const auto& cert = result.certificate) {
+    s.push_back(scalar("certificate.tube_radius_rad", optional_number(cert->tube_radius)));
+    s.push_back(scalar("certificate.max_error_rad", SummaryValue::of(cert->max_error)));
+    s.push_back(scalar("certificate.stayed_in_tube",
+                       cert->stayed_in_tube ? SummaryValue::boolean(*cert->stayed_in_tube)
+                                            : SummaryValue::null()));
+    if (!cert->note.empty())
+      s.push_back(scalar("certificate.note", SummaryValue::of_text(cert->note)));
+  }
+  return s;
+}
+
+std::string format_summary_yaml(const RunSummary& summary) {
+  std::string s =
+      "# pera run summary: deterministic figures of one run (units: SI, angles in rad).\n";
+  std::string section;  // the section whose keys are being written ("" at the top)
+  for (const SummaryField& f : summary) {
+    const std::size_t dot = f.path.find('.');
+    std::string key = f.path;
+    if (dot == std::string::npos) {
+      section.clear();
+    } else {
+      const std::string sec = f.path.substr(0, dot);
+      if (sec != section) s += sec + ":\n";
+      section = sec;
+      key = "  " + f.path.substr(dot + 1);
+    }
+    s += key + ": ";
+    if (f.list) {
+      s += "[";
+      for (std::size_t i = 0; i < f.values.size(); ++i)
+        s += (i ? ", " : "") + yaml_text(f.values[i]);
+      s += "]";
+    } else {
+      s += yaml_text(f.values.front());
+    }
+    if (!f.comment.empty()) s += "  " + f.comment;
+    s += "\n";
+  }
+  return s;
+}
+
+std::vector<std::pair<std::string, SummaryValue>> flatten(const RunSummary& summary) {
+  std::vector<std::pair<std::string, SummaryValue>> out;
+  for (const SummaryField& f : summary) {
+    if (f.path == "scenario" || f.path == "status") continue;
+    if (!f.list) {
+      out.emplace_back(f.path, f.values.front());
+      continue;
+    }
+    for (std::size_t i = 0; i < f.values.size(); ++i) {
+      out.emplace_back(f.path + "[" + std::to_string(i) + "]", f.values[i]);
+    }
+  }
+  return out;
+}
+
+double summary_number(const std::vector<std::pair<std::string, SummaryValue>>& flat,
+                      const std::string& path, double missing) {
+  for (const auto& [key, value] : flat) {
+    if (key != path) continue;
+    const bool numeric =
+        value.kind == SummaryValue::Kind::kNumber || value.kind == SummaryValue::Kind::kCount;
+    return numeric ? value.number : missing;
+  }
+  return missing;
+}
+
+}  // namespace pera::app
