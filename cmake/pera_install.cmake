@@ -3,7 +3,7 @@
 #
 # Layout under the prefix (resource_paths.cpp finds the data relative to bin/pera):
 #   bin/pera
-#   include/pera/{model,urdf,controller,plant}/
+#   include/pera/{common,model,urdf,planning,control,analysis,plant}/
 #   lib/libpera_*.a, lib/cmake/pera/
 #   share/pera/assets/pera/   the PERA's URDF and meshes
 #   share/pera/tools/plot_run.py, plot_sweep.py, slurm_sweep.sh, parallel_sweep.sh
@@ -22,10 +22,13 @@ set(PERA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pera)
 
 # One export set per component, so that a consumer loads (and finds the dependencies of) only
 # the components it asks for.
-set(_pera_components model controller urdf urdf_meshes plant)
+set(_pera_components common model planning control analysis urdf urdf_meshes plant)
 foreach(component IN LISTS _pera_components)
   set_target_properties(pera_${component} PROPERTIES EXPORT_NAME ${component})
-  if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)  # -DCMAKE_POSITION_INDEPENDENT_CODE=OFF: none
+  get_target_property(_pera_type pera_${component} TYPE)
+  # pera_common is headers only (nothing compiled); -DCMAKE_POSITION_INDEPENDENT_CODE=OFF: none.
+  if(_pera_type STREQUAL "INTERFACE_LIBRARY")
+  elseif(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
     set_target_properties(pera_${component} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     # PIC code by default lets a shared object's global functions be replaced at load time
     # (interposed), which costs GCC inlining and direct calls; a static library's never are.
@@ -44,7 +47,8 @@ foreach(component IN LISTS _pera_components)
 endforeach()
 
 # pera_urdf_meshes has no headers of its own: robot_meshes.hpp sits with the URDF reader's.
-foreach(dir model/include model/urdf/include controller/include plant/include)
+foreach(dir common/include model/include model/urdf/include planning/include control/include
+            analysis/include plant/include)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -1,7 +1,7 @@
 # model/: what a robot is.
 #   pera_model        robot models (the paper's, a rigid chain), their equations of motion, the
-#                     shared types and constants. Eigen only: the controller builds on it and
-#                     could run on the robot's control computer.
+#                     shared types and constants. Eigen and pera_common only: planning/ and
+#                     control/ build on it and could run on the robot's control computer.
 #   pera_urdf         a URDF robot description (urdfdom) and its rigid-chain model.
 #   pera_urdf_meshes  the description's triangles (assimp): for the renderer and the Bullet
 #                     plant's colliders, not for model-only users.
@@ -25,7 +25,7 @@ target_compile_features(pera_model PUBLIC cxx_std_20)
 target_include_directories(pera_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # The warnings target is this project's: a project that adds these folders builds without it.
-target_link_libraries(pera_model PUBLIC Eigen3::Eigen
+target_link_libraries(pera_model PUBLIC pera_common Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 
 find_package(PkgConfig REQUIRED)
@@ -41,7 +41,7 @@ add_library(pera_urdf
 add_library(pera::urdf ALIAS pera_urdf)
 target_include_directories(pera_urdf PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/urdf/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(pera_urdf PUBLIC pera_model
+target_link_libraries(pera_urdf PUBLIC pera_model pera_common
   PRIVATE PkgConfig::URDFDOM $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 
 add_library(pera_urdf_meshes urdf/src/robot_meshes.cpp)

@@ -1,7 +1,8 @@
 # pera_plant: the physics side. Builds on model/ (the equations of motion for the model plant,
-# the URDF description and its meshes for the Bullet plant) and Bullet; never on the controller
-# library. Third-party targets are IMPORTED, so their headers come in as SYSTEM includes and
-# their warnings do not break our -Werror build.
+# the URDF description and its meshes for the Bullet plant) and Bullet; never on planning/,
+# control/ or analysis/ (tests/architecture/dependency_rule_test.cpp). Third-party targets are
+# IMPORTED, so their headers come in as SYSTEM includes and their warnings do not break our
+# -Werror build.
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision (docs/bullet.md: plain find_package(Bullet) finds single precision).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

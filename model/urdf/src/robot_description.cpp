@@ -15,7 +15,7 @@
 #include <map>
 #include <mutex>
 
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
 
 namespace pera::urdf {
 
@@ -120,9 +120,9 @@ void check_numeric_attributes(const std::string& source, const std::string& text
 
 std::string read_bounded(const std::string& source, std::size_t max_bytes) {
   std::string text;
-  const BoundedRead read = read_bounded_file(source, max_bytes, text);
-  if (read == BoundedRead::kCannotOpen) fail(source, "cannot open the URDF file");
-  if (read == BoundedRead::kTooLarge) {
+  const common::BoundedRead read = common::read_bounded_file(source, max_bytes, text);
+  if (read == common::BoundedRead::kCannotOpen) fail(source, "cannot open the URDF file");
+  if (read == common::BoundedRead::kTooLarge) {
     fail(source, "larger than " + std::to_string(max_bytes >> 20) +
                      " MB (RobotDescription::Limits::max_file_bytes)");
   }

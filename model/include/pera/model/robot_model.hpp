@@ -53,7 +53,7 @@ class RobotModel {
   /// (+ dV/dq(q) with WithGravity::kYes), e.g. by recursive Newton-Euler, without forming M or
   /// its derivatives. Returns false, `torque` untouched, when the model provides none (the
   /// default): callers then use derivatives of M (the port-Hamiltonian feedforward of
-  /// controller/port_hamiltonian.hpp, model/robot_dynamics.hpp). A model whose M is not a rigid
+  /// control/port_hamiltonian.hpp, model/robot_dynamics.hpp). A model whose M is not a rigid
   /// chain's (the paper's) must not override it. Called from the control path: an override must
   /// not allocate or throw, and returns NaN rather than failing for non-finite input.
   virtual bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,

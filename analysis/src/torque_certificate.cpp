@@ -1,0 +1,135 @@
+#include "pera/analysis/torque_certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "pera/analysis/trajectory_tube.hpp"
+#include "pera/control/port_hamiltonian.hpp"
+
+namespace pera::analysis {
+
+namespace {
+
+void require_positive(const Vector& v, int n, const char* name) {
+  if (v.size() != n) {
+    throw std::invalid_argument(std::string("torque certificate: ") + name + " needs " +
+                                std::to_string(n) + " entries, got " + std::to_string(v.size()));
+  }
+  if (!(v.array() > 0.0).all() || !v.allFinite()) {
+    throw std::invalid_argument(std::string("torque certificate: ") + name +
+                                " must be positive and finite");
+  }
+}
+
+// The largest radius in [0, pi] whose tube keeps joint i's gravity torque within `threshold`,
+// to `resolution` from below; negative when not even radius 0 does.
+double largest_radius(const model::RobotModel& model, int joint, const TrajectoryTube& tube,
+                      double threshold, const TorqueCertificateSettings& s) {
+  auto certified = [&](double radius) {
+    // Undecided (a budget ran out) counts as not certified: the radius stays a lower bound.
+    return decide_gravity_torque_bound(model, joint, tube.region(radius), threshold, s.max_boxes) ==
+           BoundDecision::kBelow;
+  };
+  if (threshold < 0.0 || !certified(0.0)) return -1.0;
+  // The tube of radius pi holds every configuration (V is 2 pi-periodic): it certifies only if
+  // the global bound would, which the caller has found it does not, so hi = pi fails.
+  double lo = 0.0, hi = std::numbers::pi;
+  while (hi - lo > s.radius_resolution) {
+    const double mid = 0.5 * (lo + hi);
+    (certified(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+TorqueCertificate certify_torque_limits(const model::RobotModel& model,
+                                        const planning::Trajectory& trajectory, const JointBox& global_region,
+                                        const TorqueCertificateSettings& s) {
+  const int n = model.dof();
+  require_positive(s.alpha, n, "alpha");
+  require_positive(s.torque_limit, n, "torque_limit");
+  if (trajectory.dof() != n || global_region.dof() != n) {
+    throw std::invalid_argument("torque certificate: the trajectory and the region need " +
+                                std::to_string(n) + " joints");
+  }
+  if (!(s.control_period > 0.0) || !std::isfinite(s.control_period) || s.periods < 0) {
+    throw std::invalid_argument(
+        "torque certificate: needs a positive control period and periods >= 0");
+  }
+  if (!(s.tolerance > 0.0) || !(s.radius_resolution > 0.0) || s.max_boxes < 1) {
+    throw std::invalid_argument(
+        "torque certificate: tolerance, resolution and box budget must be positive");
+  }
+
+  TorqueCertificate c;
+  c.joints.resize(static_cast<std::size_t>(n));
+  c.global_lower = global_region.lower();
+  c.global_upper = global_region.upper();
+  c.ticks = s.periods + 1;
+
+  // The feedforward at every tick, as the law evaluates it.
+  for (long k = 0; k <= s.periods; ++k) {
+    const double t = static_cast<double>(k) * s.control_period;
+    const planning::TrajectorySample d = trajectory.sample(t);
+    const Vector u = control::feedforward_torque(model, d.q, d.q_dot, d.q_ddot);
+    for (int i = 0; i < n; ++i) {
+      JointTorqueCertificate& j = c.joints[static_cast<std::size_t>(i)];
+      if (std::abs(u(i)) > j.feedforward || k == 0) {
+        j.feedforward = std::abs(u(i));
+        j.feedforward_time = t;
+      }
+    }
+  }
+
+  GravityTorqueBoundOptions options;
+  options.tolerance = s.tolerance;
+  options.max_boxes = s.max_boxes;
+  const TrajectoryTube tube(trajectory, s.control_period, s.periods);
+  c.tube_radius = std::numbers::pi;
+  c.tube_certified = true;
+  for (int i = 0; i < n; ++i) {
+    JointTorqueCertificate& j = c.joints[static_cast<std::size_t>(i)];
+    j.limit = s.torque_limit(i);
+    j.alpha = s.alpha(i);
+    // What the gravity torque may use of the limit.
+    const double threshold = j.limit - j.alpha - j.feedforward;
+    j.global_certified =
+        threshold >= 0.0 && decide_gravity_torque_bound(model, i, global_region, threshold,
+                                                        s.max_boxes) == BoundDecision::kBelow;
+    if (s.bounds) {
+      GravityTorqueBound b = gravity_torque_bound(model, i, global_region, options);
+      // Either proof certifies; a proved threshold is a bound as good as the search's.
+      if (b.upper <= threshold) j.global_certified = true;
+      if (j.global_certified) b.upper = std::min(b.upper, threshold);
+      j.global_bound = b.upper + j.alpha + j.feedforward;
+      j.global_gravity = std::move(b);
+    }
+    if (j.global_certified) {
+      j.tube_radius = std::numbers::pi;
+      j.tube_certified = true;
+    } else {
+      const double r = largest_radius(model, i, tube, threshold, s);
+      j.tube_certified = r >= 0.0;
+      j.tube_radius = std::max(r, 0.0);
+    }
+    c.tube_radius = std::min(c.tube_radius, j.tube_radius);
+    c.tube_certified = c.tube_certified && j.tube_certified;
+  }
+  if (!s.bounds) return c;
+
+  // Every joint's bound at the certificate's radius.
+  for (int i = 0; i < n; ++i) {
+    JointTorqueCertificate& j = c.joints[static_cast<std::size_t>(i)];
+    j.tube_gravity = c.tube_radius >= std::numbers::pi
+                         ? *j.global_gravity
+                         : gravity_torque_bound(model, i, tube.region(c.tube_radius), options);
+    j.tube_bound = j.tube_gravity->upper + j.alpha + j.feedforward;
+  }
+  return c;
+}
+
+}  // namespace pera::analysis
