@@ -21,7 +21,7 @@ add_library(pera_scenario
   src/waypoint_csv.cpp
 )
 target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_scenario PUBLIC pera_controller pera_plant pera_urdf pera_recording
+target_link_libraries(pera_scenario PUBLIC pera_analysis pera_plant pera_urdf pera_recording
   pera_picture_settings yaml-cpp PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
 
 # pera_app: pera_scenario with the run folders, the outputs, pera check's report, the sweeps and

@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "pera/app/atomic_file.hpp"
-#include "pera/app/number_text.hpp"
 #include "pera/app/scenario_setup.hpp"
+#include "pera/common/number_text.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
 
@@ -68,14 +68,14 @@ std::string model_key(const model::RobotModel& m) {
 }
 
 // All of joint space for the paper's model; a URDF robot's joint-limit box.
-control::JointBox global_region(const model::RobotModel& m) {
+analysis::JointBox global_region(const model::RobotModel& m) {
   if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
     const model::JointLimits& l = c->parameters().limits;
     if (l.lower.size() == m.dof() && l.upper.size() == m.dof()) {
-      return control::JointBox::revolute_limits(l.lower, l.upper);
+      return analysis::JointBox::revolute_limits(l.lower, l.upper);
     }
   }
-  return control::JointBox::torus(m.dof());
+  return analysis::JointBox::torus(m.dof());
 }
 
 std::string key_of(const Scenario& s, const model::RobotModel& m) {
@@ -110,8 +110,8 @@ std::string key_of(const Scenario& s, const model::RobotModel& m) {
 }
 
 struct CacheEntry {
-  std::shared_ptr<const control::TorqueCertificate> radii;  ///< without bounds
-  std::shared_ptr<const control::TorqueCertificate> full;   ///< with bounds
+  std::shared_ptr<const analysis::TorqueCertificate> radii;  ///< without bounds
+  std::shared_ptr<const analysis::TorqueCertificate> full;   ///< with bounds
 };
 
 std::mutex g_cache_mutex;
@@ -119,7 +119,7 @@ std::map<std::string, CacheEntry> g_cache;
 
 std::string yaml_list(const Vector& v) {
   std::string s = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v(i));
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + common::format_number(v(i));
   return s + "]";
 }
 
@@ -153,7 +153,7 @@ std::string angle_list(const Vector& v) {
   return s + "]";
 }
 
-bool periodic_everywhere(const control::TorqueCertificate& c) {
+bool periodic_everywhere(const analysis::TorqueCertificate& c) {
   return ((c.global_upper - c.global_lower).array() >= 2.0 * std::numbers::pi - 1e-15).all();
 }
 
@@ -163,8 +163,8 @@ bool has_torque_certificate(const Scenario& scenario) {
   return scenario.controller.gains.shaping == control::PotentialShaping::kSaturated;
 }
 
-std::shared_ptr<const control::TorqueCertificate> torque_certificate(const Scenario& scenario,
-                                                                     bool bounds) {
+std::shared_ptr<const analysis::TorqueCertificate> torque_certificate(const Scenario& scenario,
+                                                                      bool bounds) {
   if (!has_torque_certificate(scenario)) {
     throw std::invalid_argument(
         "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
@@ -182,15 +182,15 @@ std::shared_ptr<const control::TorqueCertificate> torque_certificate(const Scena
   }
   // Computed outside the lock (seconds): two threads asking at once may both compute it; the
   // first stored is kept, and they are equal anyway.
-  control::TorqueCertificateSettings settings;
+  analysis::TorqueCertificateSettings settings;
   settings.alpha = scenario.controller.gains.alpha;
   settings.torque_limit = scenario.torque_limits;
   settings.control_period = scenario.control_period;
   settings.periods = scenario.periods();
   settings.bounds = bounds;
-  const std::shared_ptr<const control::Trajectory> trajectory = make_trajectory(scenario);
-  auto certificate = std::make_shared<const control::TorqueCertificate>(
-      control::certify_torque_limits(*model, *trajectory, global_region(*model), settings));
+  const std::shared_ptr<const planning::Trajectory> trajectory = make_trajectory(scenario);
+  auto certificate = std::make_shared<const analysis::TorqueCertificate>(
+      analysis::certify_torque_limits(*model, *trajectory, global_region(*model), settings));
   const std::lock_guard<std::mutex> lock(g_cache_mutex);
   CacheEntry& entry = g_cache[key];
   auto& slot = bounds ? entry.full : entry.radii;
@@ -219,8 +219,9 @@ CertificateRunSummary certificate_run_summary(const Scenario& scenario, double m
 
 std::string format_certificate_summary_yaml(const CertificateRunSummary& s) {
   std::string out = "certificate:\n";
-  out += "  tube_radius_rad: " + (s.tube_radius ? format_number(*s.tube_radius) : "null") + "\n";
-  out += "  max_error_rad: " + format_number(s.max_error) + "\n";
+  out += "  tube_radius_rad: " + (s.tube_radius ? common::format_number(*s.tube_radius) : "null") +
+         "\n";
+  out += "  max_error_rad: " + common::format_number(s.max_error) + "\n";
   out += "  stayed_in_tube: " + (s.stayed_in_tube ? yes_no(*s.stayed_in_tube) : "null") + "\n";
   if (!s.note.empty()) {
     std::string quoted = "\"";
@@ -233,7 +234,7 @@ std::string format_certificate_summary_yaml(const CertificateRunSummary& s) {
   return out;
 }
 
-std::string format_certificate_table(const Scenario& scenario, const control::TorqueCertificate& c,
+std::string format_certificate_table(const Scenario& scenario, const analysis::TorqueCertificate& c,
                                      double seconds) {
   std::string s;
   s += "torque certificate of the saturated law: |u_i| <= sup |dV/dq_i| + alpha_i + max_k "
@@ -247,7 +248,7 @@ std::string format_certificate_table(const Scenario& scenario, const control::To
   s += "  joint  limit  sup|dV/dq|  alpha  max|u_ff|  global bound  certified  tube radius\n";
   char line[200];
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const control::JointTorqueCertificate& j = c.joints[i];
+    const analysis::JointTorqueCertificate& j = c.joints[i];
     std::snprintf(line, sizeof line, "  %5zu %6.4g %11.7f %6.4g %10.6f %13.7f  %-9s  %s\n", i + 1,
                   j.limit, j.global_gravity ? j.global_gravity->upper : std::nan(""), j.alpha,
                   j.feedforward, j.global_bound ? *j.global_bound : std::nan(""),
@@ -267,7 +268,8 @@ std::string format_certificate_table(const Scenario& scenario, const control::To
   return s;
 }
 
-std::string format_certificate_yaml(const Scenario& scenario, const control::TorqueCertificate& c) {
+std::string format_certificate_yaml(const Scenario& scenario,
+                                    const analysis::TorqueCertificate& c) {
   std::string s;
   s += "# pera torque certificate of the saturated law (docs/torque_certificate.md):\n";
   s += "# |u_i| <= sup over the region of |dV/dq_i| + alpha_i + max over the ticks of "
@@ -278,36 +280,36 @@ std::string format_certificate_yaml(const Scenario& scenario, const control::Tor
   s += "  lower_rad: " + yaml_list(c.global_lower) + "\n";
   s += "  upper_rad: " + yaml_list(c.global_upper) + "\n";
   s += "ticks: " + std::to_string(c.ticks) + "\n";
-  s += "tube_radius_rad: " + format_number(c.tube_radius) + "\n";
+  s += "tube_radius_rad: " + common::format_number(c.tube_radius) + "\n";
   s += "tube_certified: " + yes_no(c.tube_certified) + "\n";
   s += "joints:\n";
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const control::JointTorqueCertificate& j = c.joints[i];
-    const control::GravityTorqueBound& g = *j.global_gravity;
-    const control::GravityTorqueBound& t = *j.tube_gravity;
+    const analysis::JointTorqueCertificate& j = c.joints[i];
+    const analysis::GravityTorqueBound& g = *j.global_gravity;
+    const analysis::GravityTorqueBound& t = *j.tube_gravity;
     s += "  - joint: " + std::to_string(i + 1) + "\n";
-    s += "    limit_Nm: " + format_number(j.limit) + "\n";
-    s += "    global_bound_Nm: " + format_number(*j.global_bound) + "\n";
+    s += "    limit_Nm: " + common::format_number(j.limit) + "\n";
+    s += "    global_bound_Nm: " + common::format_number(*j.global_bound) + "\n";
     s += "    global_certified: " + yes_no(j.global_certified) + "\n";
-    s += "    tube_radius_rad: " + format_number(j.tube_radius) + "\n";
+    s += "    tube_radius_rad: " + common::format_number(j.tube_radius) + "\n";
     s += "    tube_certified: " + yes_no(j.tube_certified) + "\n";
     s += "    terms:\n";
-    s += "      gravity_global_Nm: " + format_number(g.upper) + "\n";
-    s += "      gravity_global_attained_Nm: " + format_number(g.best) + "\n";
+    s += "      gravity_global_Nm: " + common::format_number(g.upper) + "\n";
+    s += "      gravity_global_attained_Nm: " + common::format_number(g.best) + "\n";
     s += "      gravity_global_attained_at_rad: " + yaml_list(g.best_q) + "\n";
-    s += "      alpha_Nm: " + format_number(j.alpha) + "\n";
-    s += "      feedforward_max_Nm: " + format_number(j.feedforward) + "\n";
-    s += "      feedforward_max_time_s: " + format_number(j.feedforward_time) + "\n";
+    s += "      alpha_Nm: " + common::format_number(j.alpha) + "\n";
+    s += "      feedforward_max_Nm: " + common::format_number(j.feedforward) + "\n";
+    s += "      feedforward_max_time_s: " + common::format_number(j.feedforward_time) + "\n";
     s += "    at_tube_radius:\n";
-    s += "      gravity_Nm: " + format_number(t.upper) + "\n";
-    s += "      bound_Nm: " + format_number(*j.tube_bound) + "\n";
+    s += "      gravity_Nm: " + common::format_number(t.upper) + "\n";
+    s += "      bound_Nm: " + common::format_number(*j.tube_bound) + "\n";
   }
   return s;
 }
 
 int certificate_command(const Scenario& scenario, const std::string& file, std::ostream& out,
                         std::ostream& err) {
-  std::shared_ptr<const control::TorqueCertificate> c;
+  std::shared_ptr<const analysis::TorqueCertificate> c;
   const auto start = std::chrono::steady_clock::now();
   try {
     c = torque_certificate(scenario, true);

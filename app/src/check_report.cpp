@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <sstream>
 
-#include "pera/app/number_text.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/common/number_text.hpp"
+#include "pera/control/passivity_controller.hpp"
 
 namespace pera::app {
 namespace {
@@ -39,9 +39,9 @@ std::string check_report(const Scenario& s) {
   const BudgetSpec& b = s.budget;
   std::ostringstream out;
   out << s.source << ": valid\n";
-  out << "  ticks:          " << count(c.ticks) << " of " << format_number(s.control_period)
-      << " s over " << format_number(s.duration) << " s (budget.max_ticks " << count(b.max_ticks)
-      << ")\n";
+  out << "  ticks:          " << count(c.ticks) << " of " << common::format_number(s.control_period)
+      << " s over " << common::format_number(s.duration) << " s (budget.max_ticks "
+      << count(b.max_ticks) << ")\n";
   out << "  plant:          " << count(c.plant_steps) << " "
       << (s.plant.type == "bullet" ? "Bullet" : "RK4") << " steps, "
       << count(c.plant_steps_per_tick) << " a tick (budget.max_plant_steps_per_tick "
@@ -50,15 +50,15 @@ std::string check_report(const Scenario& s) {
   if (!xc.empty()) out << "  controller:     " << xc << "\n";
   out << "  recorded:       " << count(c.rows) << " rows of " << c.columns << " values, every "
       << s.output.decimation << (s.output.decimation == 1 ? " tick" : " ticks") << "\n";
-  out << "  trajectory.csv: about " << format_bytes(c.csv_bytes_typical) << ", at most "
-      << format_bytes(c.csv_bytes_at_most) << " (budget.max_output_bytes "
-      << format_bytes(b.max_output_bytes) << ")\n";
+  out << "  trajectory.csv: about " << common::format_bytes(c.csv_bytes_typical) << ", at most "
+      << common::format_bytes(c.csv_bytes_at_most) << " (budget.max_output_bytes "
+      << common::format_bytes(b.max_output_bytes) << ")\n";
   if (c.pictures > 0.0) {
     out << "  snapshots:      " << count(c.pictures) << " (budget.max_pictures "
         << count(b.max_pictures) << ")\n";
   }
   if (c.kept_rows_bytes > 0.0) {
-    out << "  memory:         at most " << format_bytes(c.kept_rows_bytes)
+    out << "  memory:         at most " << common::format_bytes(c.kept_rows_bytes)
         << " of rows kept for the snapshots\n";
   }
   out << "  outputs to:     " << s.output.dir << "/\n";

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <exception>
 
+#include "pera/analysis/joint_loop_stability.hpp"
 #include "pera/app/certificate_report.hpp"
 #include "pera/app/scenario_setup.hpp"
-#include "pera/controller/joint_loop_stability.hpp"
 
 namespace pera::app {
 namespace {
@@ -31,31 +31,32 @@ double stiffness(const control::PassivityGains& g, int i) {
   return g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
 }
 
-control::JointLoopStability loop_at(const Scenario& s, int i, double m) {
+analysis::JointLoopStability loop_at(const Scenario& s, int i, double m) {
   const control::PassivityGains& g = s.controller.gains;
-  control::JointLoop l;
+  analysis::JointLoop l;
   l.stiffness = stiffness(g, i);
   l.inertia = m;
   l.k_c = g.k_c(i);
   l.r_c = g.r_c(i);
   l.period = s.control_period;
-  l.delay_ticks = std::min(s.plant.sensors.delay_ticks, control::kMaxAnalysedDelayTicks);
-  return control::sampled_loop_stability(l);
+  l.delay_ticks = std::min(s.plant.sensors.delay_ticks, analysis::kMaxAnalysedDelayTicks);
+  return analysis::sampled_loop_stability(l);
 }
 
 void check_loops(const Scenario& s, GainCheck& out) {
   const int n = s.dof();
-  const control::TrajectoryLoads loads =
-      s.controller.starting_gains ? s.controller.starting_gains->loads
-                                  : control::trajectory_loads(*make_robot_model(s.controller.model),
-                                                              *make_trajectory(s), s.duration);
+  const analysis::TrajectoryLoads loads =
+      s.controller.starting_gains
+          ? s.controller.starting_gains->loads
+          : analysis::trajectory_loads(*make_robot_model(s.controller.model), *make_trajectory(s),
+                                       s.duration);
   Vector rho(n), omega_h(n);
   for (int i = 0; i < n; ++i) {
     // The smallest M_ii gives the fastest loop; the largest can be the less damped one.
-    const control::JointLoopStability fast = loop_at(s, i, loads.inertia_min(i));
-    const control::JointLoopStability slow = loop_at(s, i, loads.inertia_max(i));
+    const analysis::JointLoopStability fast = loop_at(s, i, loads.inertia_min(i));
+    const analysis::JointLoopStability slow = loop_at(s, i, loads.inertia_max(i));
     const bool fast_worse = fast.spectral_radius >= slow.spectral_radius;
-    const control::JointLoopStability& worst = fast_worse ? fast : slow;
+    const analysis::JointLoopStability& worst = fast_worse ? fast : slow;
     rho(i) = worst.spectral_radius;
     omega_h(i) = fast.omega_h;
     if (!worst.stable()) {
@@ -75,9 +76,9 @@ void check_loops(const Scenario& s, GainCheck& out) {
   out.lines.push_back("joint loops:    omega h " + list(omega_h, "%.3g") +
                       ", spectral radius a tick " + list(rho, "%.5g") +
                       " (linearised and sampled; < 1 is stable)");
-  if (s.plant.sensors.delay_ticks > control::kMaxAnalysedDelayTicks) {
+  if (s.plant.sensors.delay_ticks > analysis::kMaxAnalysedDelayTicks) {
     out.lines.push_back("                (analysed with " +
-                        std::to_string(control::kMaxAnalysedDelayTicks) + " ticks of delay, not " +
+                        std::to_string(analysis::kMaxAnalysedDelayTicks) + " ticks of delay, not " +
                         std::to_string(s.plant.sensors.delay_ticks) + ": optimistic)");
   }
 }
@@ -116,7 +117,7 @@ GainCheck gain_check(const Scenario& s, bool with_certificate) {
   const ControllerSpec& c = s.controller;
   if (c.is_baseline()) return out;
   if (c.starting_gains) {
-    const control::StartingGains& d = *c.starting_gains;
+    const analysis::StartingGains& d = *c.starting_gains;
     out.lines.push_back("gains:          auto, bandwidth " + list(d.bandwidth) + " rad/s");
     out.lines.push_back("                alpha " + list(c.gains.alpha) + ", beta " +
                         list(c.gains.beta) + ", K_c " + list(c.gains.k_c) + ", R_c " +

@@ -12,7 +12,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "pera/app/number_text.hpp"
 #include "pera/app/picture_choices.hpp"
 #include "pera/app/progress_bar.hpp"
 #include "pera/app/renderer_loader.hpp"
@@ -20,6 +19,7 @@
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
 #include "pera/app/trajectory_fit.hpp"
+#include "pera/common/number_text.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/video_request.hpp"
 
@@ -218,12 +218,12 @@ int render_command(const std::vector<std::string>& args) {
     const long limit = max_frames.value_or(render::kDefaultMaxFrames);
     const double frames = render::frame_count(start, end, rate);
     if (!(frames <= static_cast<double>(limit))) {
-      std::cerr << "pera: render: " << option << format_number(rate) << " over "
-                << format_number(start) << ".." << format_number(end) << " s is "
-                << format_number(frames) << " frames, more than the " << limit << " allowed"
+      std::cerr << "pera: render: " << option << common::format_number(rate) << " over "
+                << common::format_number(start) << ".." << common::format_number(end) << " s is "
+                << common::format_number(frames) << " frames, more than the " << limit << " allowed"
                 << (frames <= static_cast<double>(render::kMaxFramesCeiling)
                         ? " (raise the limit on purpose with --max-frames " +
-                              format_number(frames) + ")"
+                              common::format_number(frames) + ")"
                         : " (at most " + std::to_string(render::kMaxFramesCeiling) +
                               " with --max-frames: ask for fewer frames a second)")
                 << "\n";

@@ -1,6 +1,6 @@
 #include "pera/app/run_output.hpp"
 
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -26,13 +26,13 @@ std::string yaml_list(const Vector& v) {
   std::string s = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (i) s += ", ";
-    s += format_number(v(i));
+    s += common::format_number(v(i));
   }
   return s + "]";
 }
 
 std::string optional_number(const std::optional<double>& x) {
-  return x ? format_number(*x) : std::string("null");
+  return x ? common::format_number(*x) : std::string("null");
 }
 
 std::string yaml_quoted(const std::string& s) {
@@ -72,9 +72,9 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
     s += "failure_time_s: " + optional_number(result.status.failure_time) + "\n";
   }
   s += "ticks: " + std::to_string(m.ticks) + "\n";
-  s += "control_period_s: " + format_number(scenario.control_period) + "\n";
-  s += "simulated_time_s: " + format_number(m.simulated_time) + "\n";
-  s += "settle_time_s: " + format_number(m.settle_time) + "\n";
+  s += "control_period_s: " + common::format_number(scenario.control_period) + "\n";
+  s += "simulated_time_s: " + common::format_number(m.simulated_time) + "\n";
+  s += "settle_time_s: " + common::format_number(m.settle_time) + "\n";
   s += "tracking_error:\n";
   // No tick at or after the settle time (a run stopped early): no figure, rather than zeros.
   const bool settled = m.ticks_after_settle > 0;
@@ -97,11 +97,11 @@ std::string format_summary_yaml(const Scenario& scenario, const Result& result) 
     s += "lyapunov:\n";
     s += "  initial_J: " + optional_number(m.lyapunov_initial) + "\n";
     s += "  final_J: " + optional_number(m.lyapunov_final) + "\n";
-    s += "  max_rise_per_tick_J: " + format_number(m.lyapunov_max_rise) + "\n";
-    s += "  max_rise_time_s: " + format_number(m.lyapunov_max_rise_time) + "\n";
+    s += "  max_rise_per_tick_J: " + common::format_number(m.lyapunov_max_rise) + "\n";
+    s += "  max_rise_time_s: " + common::format_number(m.lyapunov_max_rise_time) + "\n";
     if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
       s += "  max_rise_per_tick_relative: " +
-           format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
+           common::format_number(m.lyapunov_max_rise / *m.lyapunov_initial) + "\n";
     }
   }
   // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
@@ -125,14 +125,14 @@ std::string format_timing_yaml(const Scenario& scenario, const Result& result) {
   std::string s;
   s += "# pera run timing: varies from run to run (not part of the deterministic outputs).\n";
   s += "scenario: " + yaml_quoted(scenario.name) + "\n";
-  s += "wall_time_s: " + format_number(wall) + "\n";
-  s += "simulated_time_s: " + format_number(simulated) + "\n";
-  s += "real_time_factor: " + format_number(wall > 0.0 ? simulated / wall : 0.0) + "\n";
+  s += "wall_time_s: " + common::format_number(wall) + "\n";
+  s += "simulated_time_s: " + common::format_number(simulated) + "\n";
+  s += "real_time_factor: " + common::format_number(wall > 0.0 ? simulated / wall : 0.0) + "\n";
   s += "ticks: " + std::to_string(result.metrics.ticks) + "\n";
   s += "ns_per_tick: " +
-       format_number(result.metrics.ticks > 0
-                         ? wall * 1e9 / static_cast<double>(result.metrics.ticks)
-                         : 0.0) +
+       common::format_number(result.metrics.ticks > 0
+                                 ? wall * 1e9 / static_cast<double>(result.metrics.ticks)
+                                 : 0.0) +
        "\n";
   return s;
 }

@@ -53,7 +53,7 @@ std::string format_state_problem(const Vector& q, const Vector& v, double limit)
 }  // namespace
 
 Result simulate(plant::Plant& plant, control::Controller& controller,
-                const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
+                const planning::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings) {
   const int n = plant.dof();
   Result result;
@@ -90,7 +90,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       }
       const Vector& q = plant.positions();
       const Vector& v = plant.velocities();
-      const control::TrajectorySample desired = trajectory.sample(t);
+      const planning::TrajectorySample desired = trajectory.sample(t);
       const Vector error = q - desired.q;
       const std::optional<double> lyapunov =
           settings.lyapunov ? controller.lyapunov(q, v) : std::nullopt;

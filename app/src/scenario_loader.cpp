@@ -1,12 +1,12 @@
 #include "pera/app/scenario_loader.hpp"
 
-#include "pera/app/number_text.hpp"
 #include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/waypoint_csv.hpp"
-#include "pera/controller/cartesian_waypoint_trajectory.hpp"
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/number_text.hpp"
+#include "pera/planning/cartesian_waypoint_trajectory.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/video_request.hpp"
 
@@ -377,8 +377,8 @@ double read_in_range(const YAML::Node& node, const std::string& path, const Cont
   const double v = read_number(node, path, ctx);
   if (!(v >= low && v <= high)) {
     ctx.fail(path, node,
-             "must be in [" + format_number(low) + ", " + format_number(high) + "] (not " +
-                 shown(node.Scalar()) + ")");
+             "must be in [" + common::format_number(low) + ", " + common::format_number(high) +
+                 "] (not " + shown(node.Scalar()) + ")");
   }
   return v;
 }
@@ -818,8 +818,9 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
       if (i == 0 && x != 0.0)
         ctx.fail(p, times[i], "the first time must be 0 (not " + shown(times[i].Scalar()) + ")");
       if (i > 0 && !(x > spec.times.back())) {
-        ctx.fail(p, times[i],
-                 "must be after the previous time (" + format_number(spec.times.back()) + " s)");
+        ctx.fail(
+            p, times[i],
+            "must be after the previous time (" + common::format_number(spec.times.back()) + " s)");
       }
       spec.times.push_back(x);
     }
@@ -1044,14 +1045,14 @@ void require_size(const Context& ctx, const std::string& path, const Vector& v, 
 void validate_timing(Scenario& s, const Context& ctx, int n) {
   if (s.control_period > s.duration) {
     ctx.fail_at("control_period",
-                "must not exceed the duration (" + format_number(s.duration) + " s)");
+                "must not exceed the duration (" + common::format_number(s.duration) + " s)");
   }
   const BudgetSpec& budget = s.budget;
   const double ticks = s.duration / s.control_period;
   if (!(ticks <= budget.max_ticks)) {
     ctx.fail_at(ctx.blame({"duration", "control_period", "budget.max_ticks"}, "duration"),
-                "duration " + format_number(s.duration) + " s at control_period " +
-                    format_number(s.control_period) + " s is " + format_short(ticks) +
+                "duration " + common::format_number(s.duration) + " s at control_period " +
+                    common::format_number(s.control_period) + " s is " + format_short(ticks) +
                     " control ticks, more than budget.max_ticks (" +
                     format_short(budget.max_ticks) + "; raise it on purpose to run this)");
   }
@@ -1064,17 +1065,17 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
     const double steps = s.control_period / h;
     if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
       ctx.fail_at("plant.physics_step",
-                  "must divide the control period (" + format_number(s.control_period) +
+                  "must divide the control period (" + common::format_number(s.control_period) +
                       " s) into a whole number of steps (" + format_short(steps) + " here" +
                       (ctx.written("plant.physics_step")
                            ? std::string(")")
-                           : ", with the default " + format_number(h) + " s: set it)"));
+                           : ", with the default " + common::format_number(h) + " s: set it)"));
     }
     if (!(steps <= budget.max_plant_steps_per_tick)) {
       ctx.fail_at(
           ctx.blame({"plant.physics_step", "control_period", "budget.max_plant_steps_per_tick"},
                     "plant.physics_step"),
-          "a step of " + format_number(h) + " s gives " + format_short(steps) +
+          "a step of " + common::format_number(h) + " s gives " + format_short(steps) +
               " physics steps per control period, more than "
               "budget.max_plant_steps_per_tick (" +
               format_short(budget.max_plant_steps_per_tick) + "; raise it on purpose to run this)");
@@ -1082,17 +1083,18 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
   } else {
     const double steps = std::ceil(s.control_period / s.plant.substep);
     if (!(steps <= budget.max_plant_steps_per_tick)) {
-      ctx.fail_at(
-          ctx.blame({"plant.substep", "control_period", "budget.max_plant_steps_per_tick"},
-                    "plant.substep"),
-          "a step of " + format_number(s.plant.substep) + " s gives " + format_short(steps) +
-              " RK4 steps per control period, more than budget.max_plant_steps_per_tick (" +
-              format_short(budget.max_plant_steps_per_tick) + "; raise it on purpose to run this)");
+      ctx.fail_at(ctx.blame({"plant.substep", "control_period", "budget.max_plant_steps_per_tick"},
+                            "plant.substep"),
+                  "a step of " + common::format_number(s.plant.substep) + " s gives " +
+                      format_short(steps) +
+                      " RK4 steps per control period, more than budget.max_plant_steps_per_tick (" +
+                      format_short(budget.max_plant_steps_per_tick) +
+                      "; raise it on purpose to run this)");
     }
   }
   if (!(s.settle_time >= 0.0 && s.settle_time < s.duration)) {
     ctx.fail_at("metrics.settle_time",
-                "must be in [0, duration) = [0, " + format_number(s.duration) + ")");
+                "must be in [0, duration) = [0, " + common::format_number(s.duration) + ")");
   }
   // Recording: every 1 ms by default, whatever the control period (at least every tick).
   if (!ctx.written("output.decimation")) {
@@ -1108,10 +1110,10 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
     ctx.fail_at(
         ctx.blame({"duration", "control_period", "output.decimation", "budget.max_output_bytes"},
                   ctx.written("output.decimation") ? "output.decimation" : "duration"),
-        "trajectory.csv would take up to " + format_bytes(cost.csv_bytes_at_most) + " (" +
+        "trajectory.csv would take up to " + common::format_bytes(cost.csv_bytes_at_most) + " (" +
             format_short(cost.rows) + " rows of " + std::to_string(cost.columns) +
             " values), more than budget.max_output_bytes (" +
-            format_bytes(budget.max_output_bytes) +
+            common::format_bytes(budget.max_output_bytes) +
             "): record less often (output.decimation) or raise the budget on purpose");
   }
   // The snapshots, counted before any list of them is made (every: 0.01 over 1e5 s would be
@@ -1140,18 +1142,19 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
     const double frames = render::frame_count(0.0, s.duration, render::kDefaultVideoFps);
     if (!(frames <= static_cast<double>(render::kDefaultMaxFrames))) {
       ctx.fail_at(ctx.blame({"output.video", "duration"}, "output.video"),
-                  "a video of " + format_number(s.duration) + " s at " +
-                      format_number(render::kDefaultVideoFps) + " fps is " + format_short(frames) +
-                      " frames, more than " + std::to_string(render::kDefaultMaxFrames) +
+                  "a video of " + common::format_number(s.duration) + " s at " +
+                      common::format_number(render::kDefaultVideoFps) + " fps is " +
+                      format_short(frames) + " frames, more than " +
+                      std::to_string(render::kDefaultMaxFrames) +
                       " (make it afterwards with pera render --video FPS --max-frames N)");
     }
   }
   for (std::size_t i = 0; i < s.output.snapshots.times.size(); ++i) {
     const double t = s.output.snapshots.times[i];
     if (!(t >= 0.0 && t <= s.duration)) {
-      ctx.fail_at(
-          "output.snapshots.times[" + std::to_string(i) + "]",
-          "must be in [0, " + format_number(s.duration) + "] (not " + format_number(t) + ")");
+      ctx.fail_at("output.snapshots.times[" + std::to_string(i) + "]",
+                  "must be in [0, " + common::format_number(s.duration) + "] (not " +
+                      common::format_number(t) + ")");
     }
   }
 }
@@ -1215,8 +1218,9 @@ void check_within_limits(const Scenario& s, const Context& ctx, const std::strin
     if (!(q(i) >= lower(i) && q(i) <= upper(i))) {
       ctx.fail_at(path + "[" + std::to_string(i) + "]",
                   what + " joint '" + joint_name(*robot.description, static_cast<int>(i)) +
-                      "' at " + format_number(q(i)) + " rad, outside its URDF limits [" +
-                      format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+                      "' at " + common::format_number(q(i)) + " rad, outside its URDF limits [" +
+                      common::format_number(lower(i)) + ", " + common::format_number(upper(i)) +
+                      "]");
     }
   }
 }
@@ -1274,8 +1278,9 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
         if (!(q >= lower(i) && q <= upper(i))) {
           throw ScenarioError(t.file + ":" + std::to_string(table.lines[r]), "",
                               "puts joint '" + joint_name(*robot.description, i) + "' at " +
-                                  format_number(q) + " rad, outside its URDF limits [" +
-                                  format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+                                  common::format_number(q) + " rad, outside its URDF limits [" +
+                                  common::format_number(lower(i)) + ", " +
+                                  common::format_number(upper(i)) + "]");
         }
       }
     }
@@ -1314,12 +1319,12 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
     }
     // The path's samples, counted before inverse kinematics solves them.
     if (t.type == "cartesian_waypoints" && !t.times.empty()) {
-      const double samples = std::ceil(t.times.back() / control::kCartesianPathStep);
+      const double samples = std::ceil(t.times.back() / planning::kCartesianPathStep);
       if (!(samples <= s.budget.max_path_samples)) {
         ctx.fail_at(ctx.blame({"trajectory.times", "budget.max_path_samples"}, "trajectory.times"),
-                    "a path of " + format_number(t.times.back()) + " s is " +
+                    "a path of " + common::format_number(t.times.back()) + " s is " +
                         format_short(samples) + " inverse-kinematics samples of " +
-                        format_number(control::kCartesianPathStep) +
+                        common::format_number(planning::kCartesianPathStep) +
                         " s, more than budget.max_path_samples (" +
                         format_short(s.budget.max_path_samples) +
                         (s.budget.max_path_samples < kCeilingPathSamples
@@ -1353,7 +1358,7 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
   if (!(t.radius < l2)) {
     ctx.fail_at("trajectory.radius",
                 "must be smaller than the controller model's forearm length L2 = " +
-                    format_number(l2) + " m");
+                    common::format_number(l2) + " m");
   }
 }
 
@@ -1387,8 +1392,9 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
     if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
       ctx.fail_at(key + "[" + std::to_string(i) + "]",
                   "starts joint '" + joint_name(*robot.description, i) + "' at " +
-                      format_number(s.q0(i)) + " rad, outside its URDF limits [" +
-                      format_number(lower(i)) + ", " + format_number(upper(i)) + "]");
+                      common::format_number(s.q0(i)) + " rad, outside its URDF limits [" +
+                      common::format_number(lower(i)) + ", " + common::format_number(upper(i)) +
+                      "]");
     }
   }
   if (s.trajectory.type == "hold")
@@ -1416,7 +1422,8 @@ void validate_torque_limits(Scenario& s, const Context& ctx, int n) {
     if (s.torque_limits(i) > urdf_limits(i)) {
       ctx.fail_at("torque_limits[" + std::to_string(i) + "]",
                   "must not exceed the URDF's effort limit of joint '" +
-                      joint_name(*limited.description, i) + "' (" + format_number(urdf_limits(i)) +
+                      joint_name(*limited.description, i) + "' (" +
+                      common::format_number(urdf_limits(i)) +
                       " N m): a scenario may lower limits, never raise them");
     }
   }
@@ -1465,7 +1472,7 @@ void apply_starting_gains(Scenario& s, const Context& ctx) {
   const control::PassivityGains& design = c.starting_gains->gains;
   control::PassivityGains& g = c.gains;
   if (g.alpha.size() == 0) g.alpha = design.alpha;
-  if (g.beta.size() == 0) g.beta = control::beta_keeping_stiffness(*c.starting_gains, g.alpha);
+  if (g.beta.size() == 0) g.beta = analysis::beta_keeping_stiffness(*c.starting_gains, g.alpha);
   if (g.k_c.size() == 0) g.k_c = design.k_c;
   if (g.r_c.size() == 0) g.r_c = design.r_c;
 }
@@ -1567,11 +1574,11 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   }
   // Bounded: a scenario is a few kB; reading stops past the limit instead of filling memory.
   std::string text;
-  const BoundedRead read = read_bounded_file(path, kMaxScenarioBytes, text);
-  if (read == BoundedRead::kCannotOpen) {
+  const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, text);
+  if (read == common::BoundedRead::kCannotOpen) {
     throw ScenarioError(path, "", "cannot open the scenario file");
   }
-  if (read == BoundedRead::kTooLarge) {
+  if (read == common::BoundedRead::kTooLarge) {
     throw ScenarioError(
         path, "",
         "larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MB: not a scenario file");
@@ -1583,7 +1590,7 @@ const std::vector<ScenarioKey>& scenario_keys() {
   static const std::vector<ScenarioKey> keys = [] {
     const Scenario s;
     const PlantSpec& p = s.plant;
-    auto number = [](double x) { return format_number(x); };
+    auto number = [](double x) { return common::format_number(x); };
     auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
     return std::vector<ScenarioKey>{
         {"name", ""},

@@ -4,15 +4,15 @@
 
 #include <optional>
 
-#include "pera/controller/approach_trajectory.hpp"
-#include "pera/controller/cartesian_circle_trajectory.hpp"
-#include "pera/controller/cartesian_waypoint_trajectory.hpp"
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/constant_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
-#include "pera/controller/waypoint_trajectory.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/approach_trajectory.hpp"
+#include "pera/planning/cartesian_circle_trajectory.hpp"
+#include "pera/planning/cartesian_waypoint_trajectory.hpp"
+#include "pera/planning/circle_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
+#include "pera/planning/waypoint_trajectory.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_stops.hpp"
 #include "pera/plant/model_plant.hpp"
@@ -47,47 +47,47 @@ double forearm_length(const ModelSpec& spec) {
   return length;
 }
 
-std::shared_ptr<const control::Trajectory> make_target_trajectory(
+std::shared_ptr<const planning::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model) {
-  if (spec.type == "hold") return std::make_shared<control::ConstantTrajectory>(spec.hold_q);
+  if (spec.type == "hold") return std::make_shared<planning::ConstantTrajectory>(spec.hold_q);
   if (spec.type == "waypoints" || spec.type == "csv") {
-    return control::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
+    return planning::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
   }
   if (spec.type == "cartesian_waypoints") {
-    return control::make_cartesian_waypoint_trajectory(
+    return planning::make_cartesian_waypoint_trajectory(
         spec.times, spec.points, *make_tool_kinematics(controller_model, spec.tool_frame),
         spec.posture);
   }
   if (spec.type == "cartesian_circle") {
-    control::CartesianCircle c;
+    planning::CartesianCircle c;
     c.center = spec.center;
     c.normal = spec.normal;
     c.radius = spec.radius;
     c.period = spec.period;
     c.start_angle = spec.start_angle;
-    return control::make_cartesian_circle_trajectory(
+    return planning::make_cartesian_circle_trajectory(
         c, *make_tool_kinematics(controller_model, spec.tool_frame), spec.posture);
   }
-  return std::make_shared<control::CircleTrajectory>(spec.radius, spec.period,
-                                                     forearm_length(controller_model));
+  return std::make_shared<planning::CircleTrajectory>(spec.radius, spec.period,
+                                                      forearm_length(controller_model));
 }
 
-std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario) {
+std::shared_ptr<const planning::Trajectory> make_trajectory(const Scenario& scenario) {
   auto target = make_target_trajectory(scenario.trajectory, scenario.controller.model);
   if (scenario.trajectory.approach_duration > 0.0) {
-    return std::make_shared<control::ApproachTrajectory>(scenario.q0, std::move(target),
-                                                         scenario.trajectory.approach_duration);
+    return std::make_shared<planning::ApproachTrajectory>(scenario.q0, std::move(target),
+                                                          scenario.trajectory.approach_duration);
   }
   return target;
 }
 
-control::StartingGains design_starting_gains(const Scenario& s) {
-  control::StartingGainsRequest r;
+analysis::StartingGains design_starting_gains(const Scenario& s) {
+  analysis::StartingGainsRequest r;
   r.torque_limits = s.torque_limits;
   r.period = s.control_period;
   r.duration = s.duration;
   r.bandwidth = s.controller.bandwidth;
-  return control::starting_gains(*make_robot_model(s.controller.model), *make_trajectory(s), r);
+  return analysis::starting_gains(*make_robot_model(s.controller.model), *make_trajectory(s), r);
 }
 
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
@@ -118,7 +118,7 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario) {
 }
 
 std::unique_ptr<control::Controller> make_controller(
-    const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory) {
+    const Scenario& scenario, std::shared_ptr<const planning::Trajectory> trajectory) {
   // The loop's period is the nominal one: a tick that comes late is reported in its status.
   const ControllerSpec& c = scenario.controller;
   if (c.type == "pd_gravity" || c.type == "computed_torque") {

@@ -16,13 +16,13 @@
 #include <thread>
 
 #include "pera/app/atomic_file.hpp"
-#include "pera/app/number_text.hpp"
 #include "pera/app/progress_bar.hpp"
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 namespace {
@@ -48,7 +48,7 @@ std::string marker_text(const SweepSpec& spec, long shard, long shards) {
 
 std::string read_small(const fs::path& p) {
   std::string text;
-  read_bounded_file(p.string(), 1 << 20, text);
+  common::read_bounded_file(p.string(), 1 << 20, text);
   return text;
 }
 
@@ -405,7 +405,7 @@ std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepR
   const double h = headline(worst);
   out << YAML::Key << "max_abs_error_after_settle_rad" << YAML::Value;
   if (std::isfinite(h)) {
-    out << format_number(h);
+    out << common::format_number(h);
   } else {
     out << YAML::Null;
   }

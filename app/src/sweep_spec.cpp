@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pera/app/number_text.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/yaml_location.hpp"
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 namespace {
@@ -138,7 +138,7 @@ std::vector<std::string> SweepSpec::values(long i) const {
         case SweepParameter::Kind::kValues:
           break;
       }
-      drawn += (e ? ", " : "") + format_number(x);
+      drawn += (e ? ", " : "") + common::format_number(x);
     }
     out.push_back(drawn + (p.vector ? "]" : ""));
   }
@@ -159,9 +159,10 @@ SweepSpec load_sweep(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw ScenarioError(path, "", "is a folder, not a sweep file");
   }
-  const BoundedRead read = read_bounded_file(path, kMaxScenarioBytes, spec.text);
-  if (read == BoundedRead::kCannotOpen) throw ScenarioError(path, "", "cannot open the sweep file");
-  if (read == BoundedRead::kTooLarge) throw ScenarioError(path, "", "larger than 1 MB");
+  const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, spec.text);
+  if (read == common::BoundedRead::kCannotOpen)
+    throw ScenarioError(path, "", "cannot open the sweep file");
+  if (read == common::BoundedRead::kTooLarge) throw ScenarioError(path, "", "larger than 1 MB");
   YAML::Node root;
   try {
     root = YAML::Load(spec.text);
@@ -248,7 +249,7 @@ SweepSpec load_sweep(const std::string& path) {
   }
   if (!(runs <= kMaxSweepRuns)) {
     fail(path, params, "parameters",
-         "the sweep would have " + format_number(runs) + " runs, more than 1e7");
+         "the sweep would have " + common::format_number(runs) + " runs, more than 1e7");
   }
   // Every grid value, and a first random draw, validated as --set would: a typo in a key or a
   // value is found now, not after hours of runs.

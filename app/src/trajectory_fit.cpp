@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 
@@ -63,12 +63,13 @@ void check_trajectory_fits(const RecordedTable& table, const std::string& source
   // Rows are in strictly increasing time (the parser checked): the first and last bound them.
   const std::size_t time = table.column_index("t_s");
   const double first = table.at(0, time), last = table.at(table.rows() - 1, time);
-  if (first < 0.0) fail(2, "t_s = " + format_number(first) + " s, before the run's start at 0 s");
+  if (first < 0.0)
+    fail(2, "t_s = " + common::format_number(first) + " s, before the run's start at 0 s");
   const double slack = 1e-9 * std::max(1.0, expected.duration);
   if (!(last <= expected.duration + slack)) {
-    fail(table.rows() + 1, "t_s = " + format_number(last) + " s, after the scenario's duration (" +
-                               format_number(expected.duration) +
-                               " s): not the trajectory of this scenario");
+    fail(table.rows() + 1,
+         "t_s = " + common::format_number(last) + " s, after the scenario's duration (" +
+             common::format_number(expected.duration) + " s): not the trajectory of this scenario");
   }
 }
 

@@ -15,7 +15,6 @@
 #include <thread>
 
 #include "pera/app/atomic_file.hpp"
-#include "pera/app/number_text.hpp"
 #include "pera/app/resource_paths.hpp"
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
@@ -23,7 +22,8 @@
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/sweep.hpp"
 #include "pera/app/yaml_location.hpp"
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 namespace {
@@ -57,7 +57,7 @@ std::vector<double> numbers(const std::string& source, const YAML::Node& node,
 
 std::string list_text(const std::vector<double>& v) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + common::format_number(v[i]);
   return s + "]";
 }
 
@@ -194,13 +194,14 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
   }
   if (!p.quiet) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
-    std::fprintf(stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n",
-                 e.index + 1, spec.budget, p.start, spec.objective.c_str(), e.objective,
-                 e.feasible ? "" : " (infeasible)",
-                 o.best < 0
-                     ? "none yet"
-                     : format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
-                 s);
+    std::fprintf(
+        stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n", e.index + 1,
+        spec.budget, p.start, spec.objective.c_str(), e.objective,
+        e.feasible ? "" : " (infeasible)",
+        o.best < 0
+            ? "none yet"
+            : common::format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
+        s);
   }
   return e;
 }
@@ -243,11 +244,11 @@ TuneSpec load_tune(const std::string& path) {
   TuneSpec spec;
   spec.source = path;
   std::string text;
-  const BoundedRead read = read_bounded_file(path, kMaxScenarioBytes, text);
-  if (read != BoundedRead::kOk) {
+  const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, text);
+  if (read != common::BoundedRead::kOk) {
     throw ScenarioError(
         path, "",
-        read == BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
+        read == common::BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
   }
   YAML::Node root;
   try {
@@ -357,7 +358,7 @@ std::optional<std::vector<double>> design_start(const Scenario& base, const Tune
                                                 const std::vector<double>& lo,
                                                 const std::vector<double>& hi) {
   if (base.controller.type != "saturated") return std::nullopt;
-  control::StartingGains design;
+  analysis::StartingGains design;
   try {
     design = design_starting_gains(base);
   } catch (const std::exception&) {
@@ -367,7 +368,7 @@ std::optional<std::vector<double>> design_start(const Scenario& base, const Tune
   bool alpha_free = false;
   for (const TuneFree& f : spec.free) alpha_free |= f.key == "controller.alpha";
   const Vector alpha = alpha_free ? d.alpha : base.controller.gains.alpha;
-  const Vector beta = control::beta_keeping_stiffness(design, alpha);
+  const Vector beta = analysis::beta_keeping_stiffness(design, alpha);
   std::vector<double> x = x0;
   bool any = false;
   std::size_t at = 0;
@@ -481,24 +482,25 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
   out << YAML::Key << "gains" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < spec.free.size(); ++k) {
     out << YAML::Key << spec.free[k].key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (double g : e.gains[k]) out << format_number(g);
+    for (double g : e.gains[k]) out << common::format_number(g);
     out << YAML::EndSeq;
   }
   out << YAML::EndMap;
   out << YAML::Key << "nominal_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
       << YAML::BeginSeq;
-  for (double x : e.errors.front()) out << format_number(x);
+  for (double x : e.errors.front()) out << common::format_number(x);
   out << YAML::EndSeq;
   out << YAML::Key << "worst_case_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
       << YAML::BeginSeq;
-  for (double x : worst_case(e)) out << format_number(x);
+  for (double x : worst_case(e)) out << common::format_number(x);
   out << YAML::EndSeq;
   double clamps = 0.0;
   for (double c : e.clamps) clamps += c;
-  out << YAML::Key << "clamped_ticks" << YAML::Value << format_number(clamps);
-  out << YAML::Key << "max_command_to_limit" << YAML::Value << format_number(e.clamp_margin + 1.0);
+  out << YAML::Key << "clamped_ticks" << YAML::Value << common::format_number(clamps);
+  out << YAML::Key << "max_command_to_limit" << YAML::Value
+      << common::format_number(e.clamp_margin + 1.0);
   out << YAML::Key << "certificate_margin_rad" << YAML::Value
-      << format_number(-e.certificate_margin);
+      << common::format_number(-e.certificate_margin);
   out << YAML::Key << "feasible" << YAML::Value << e.feasible;
   out << YAML::EndMap;
 }
@@ -533,12 +535,12 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     };
     csv += std::to_string(e.index);
     cell(std::to_string(e.start));
-    cell(format_number(e.objective));
+    cell(common::format_number(e.objective));
     cell(e.feasible ? "1" : "0");
-    cell(format_number(e.clamp_margin + 1.0));
-    cell(format_number(-e.certificate_margin));
+    cell(common::format_number(e.clamp_margin + 1.0));
+    cell(common::format_number(-e.certificate_margin));
     for (const auto& g : e.gains) {
-      for (double x : g) cell(format_number(x));
+      for (double x : g) cell(common::format_number(x));
     }
     csv += "\n";
   }
@@ -550,7 +552,8 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   out << YAML::Key << "evaluations" << YAML::Value << static_cast<long>(o.history.size());
   out << YAML::Key << "runs_per_evaluation" << YAML::Value
       << static_cast<long>(1 + spec.variations.size());
-  out << YAML::Key << "wall_time_s" << YAML::Value << format_number(std::round(o.wall_s * 10) / 10);
+  out << YAML::Key << "wall_time_s" << YAML::Value
+      << common::format_number(std::round(o.wall_s * 10) / 10);
   out << YAML::Key << "before" << YAML::Value;
   write_evaluation(out, spec, before);
   out << YAML::Key << "after" << YAML::Value;
@@ -558,9 +561,9 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
     write_evaluation(out, spec, after);
     out << YAML::Key << "nominal_improvement" << YAML::Value
-        << format_number(max_of(before.errors.front()) / max_of(after.errors.front()));
+        << common::format_number(max_of(before.errors.front()) / max_of(after.errors.front()));
     out << YAML::Key << "worst_case_improvement" << YAML::Value
-        << format_number(max_of(worst_case(before)) / max_of(worst_case(after)));
+        << common::format_number(max_of(worst_case(before)) / max_of(worst_case(after)));
   } else {
     out << YAML::Null;
   }
@@ -590,10 +593,11 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   std::snprintf(line, sizeof line,
                 "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
                 "worst case",
-                o.history.size(), o.wall_s, format_number(max_of(before.errors.front())).c_str(),
-                format_number(max_of(after.errors.front())).c_str(),
-                format_number(max_of(worst_case(before))).c_str(),
-                format_number(max_of(worst_case(after))).c_str());
+                o.history.size(), o.wall_s,
+                common::format_number(max_of(before.errors.front())).c_str(),
+                common::format_number(max_of(after.errors.front())).c_str(),
+                common::format_number(max_of(worst_case(before))).c_str(),
+                common::format_number(max_of(worst_case(after))).c_str());
   lines.emplace_back(line);
   lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +
                   "; before/ and after/ runs, " + "history.csv, summary.yaml");

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pera/app/number_text.hpp"
-#include "pera/model/bounded_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 
@@ -45,9 +45,10 @@ std::string shown(const std::string& s) {
 WaypointTable read_waypoint_csv(const std::string& path, const std::string& file,
                                 const std::vector<std::string>& names) {
   std::string text;
-  const BoundedRead read = read_bounded_file(path, kMaxWaypointCsvBytes, text);
-  if (read == BoundedRead::kCannotOpen) throw WaypointCsvError(file, "cannot open the file");
-  if (read == BoundedRead::kTooLarge) {
+  const common::BoundedRead read = common::read_bounded_file(path, kMaxWaypointCsvBytes, text);
+  if (read == common::BoundedRead::kCannotOpen)
+    throw WaypointCsvError(file, "cannot open the file");
+  if (read == common::BoundedRead::kTooLarge) {
     throw WaypointCsvError(file, "larger than " + std::to_string(kMaxWaypointCsvBytes >> 20) +
                                      " MB: not a waypoint file");
   }
@@ -132,12 +133,13 @@ WaypointTable read_waypoint_csv(const std::string& path, const std::string& file
       }
     }
     if (table.times.empty() && t != 0.0) {
-      throw WaypointCsvError(where, "the first time must be 0 (not " + format_number(t) + " s)");
+      throw WaypointCsvError(where,
+                             "the first time must be 0 (not " + common::format_number(t) + " s)");
     }
     if (!table.times.empty() && !(t > table.times.back())) {
-      throw WaypointCsvError(where, "time " + format_number(t) +
+      throw WaypointCsvError(where, "time " + common::format_number(t) +
                                         " s is not after the previous row's (" +
-                                        format_number(table.times.back()) + " s)");
+                                        common::format_number(table.times.back()) + " s)");
     }
     table.times.push_back(t);
     table.q.push_back(q);

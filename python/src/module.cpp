@@ -19,7 +19,7 @@
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/true_velocity_controller.hpp"
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "python_overrides.hpp"
 #include "signal_poll.hpp"
@@ -147,7 +147,7 @@ class PyController {
     }
   }
 
-  PyController(std::shared_ptr<const control::Trajectory> trajectory,
+  PyController(std::shared_ptr<const planning::Trajectory> trajectory,
                std::unique_ptr<control::Controller> controller)
       : trajectory_(std::move(trajectory)), controller_(std::move(controller)) {}
 
@@ -167,7 +167,7 @@ class PyController {
   }
   Array x_c() const { return to_numpy(controller_->internal_state()); }
   py::dict desired(double t) const {
-    const control::TrajectorySample d = trajectory_->sample(t);
+    const planning::TrajectorySample d = trajectory_->sample(t);
     py::dict out;
     out["q"] = to_numpy(d.q);
     out["q_dot"] = to_numpy(d.q_dot);
@@ -176,7 +176,7 @@ class PyController {
   }
 
  private:
-  std::shared_ptr<const control::Trajectory> trajectory_;
+  std::shared_ptr<const planning::Trajectory> trajectory_;
   std::unique_ptr<control::Controller> controller_;
   const control::ControlOutput* last_ = nullptr;
 };
@@ -252,7 +252,7 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
   control::PassivityOptions options;
   if (!control_period.is_none()) options.nominal_period = control_period.cast<double>();
 
-  std::shared_ptr<const control::Trajectory> target = app::make_target_trajectory(spec, model);
+  std::shared_ptr<const planning::Trajectory> target = app::make_target_trajectory(spec, model);
   // The constructor checks the gains' sizes and signs, the limits and the options
   // (std::invalid_argument: a ValueError in Python).
   auto controller = std::make_unique<control::PassivityController>(

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace py = pybind11;
 
@@ -31,7 +31,7 @@ std::string quoted(const std::string& s) {
 std::string number(double x) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  return app::format_number(x);
+  return common::format_number(x);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 
 #include "pera/app/run_output.hpp"
 
-#include "pera/controller/constant_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
 
 namespace pera::app {
 namespace {
@@ -89,7 +89,7 @@ RunSettings settings(long periods, int decimation, double settle) {
 TEST(Runner, TicksRecordsAndMeasuresEveryTick) {
   ScriptedPlant plant(1e9);
   EchoController controller;
-  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const planning::ConstantTrajectory zero(Vector::Zero(2));
   const Result r =
       simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
   ASSERT_TRUE(r.status.completed);
@@ -121,7 +121,7 @@ TEST(Runner, TicksRecordsAndMeasuresEveryTick) {
 TEST(Runner, NonFiniteStateStopsTheRunAndKeepsTheRecording) {
   ScriptedPlant plant(0.305);
   EchoController controller;
-  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const planning::ConstantTrajectory zero(Vector::Zero(2));
   const Result r =
       simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
   EXPECT_FALSE(r.status.completed);
@@ -157,7 +157,7 @@ class FaultingController final : public control::Controller {
 TEST(Runner, ControllerFaultStopsTheRun) {
   ScriptedPlant plant(1e9);
   FaultingController controller;
-  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const planning::ConstantTrajectory zero(Vector::Zero(2));
   const Result r =
       simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
   EXPECT_FALSE(r.status.completed);
@@ -205,7 +205,7 @@ TEST(Runner, AnExceptionInTheLoopFailsTheRunAndKeepsTheRecording) {
   for (const auto fault : {FaultyPlant::Fault::kThrow, FaultyPlant::Fault::kBadAlloc}) {
     FaultyPlant plant(0.2, fault);
     EchoController controller;
-    const control::ConstantTrajectory zero(Vector::Zero(2));
+    const planning::ConstantTrajectory zero(Vector::Zero(2));
     const Result r =
         simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
     EXPECT_FALSE(r.status.completed);
@@ -227,7 +227,7 @@ TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
   std::atomic<bool> stop{false};
   FaultyPlant plant(0.2, FaultyPlant::Fault::kStop, &stop);
   EchoController controller;
-  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const planning::ConstantTrajectory zero(Vector::Zero(2));
   RunSettings s = settings(100, 1, 0.5);
   s.stop = &stop;
   const Result r = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
@@ -262,7 +262,7 @@ class CollectingSink final : public RowSink {
 TEST(Runner, ASinkGetsTheRowsTheTableWouldHold) {
   ScriptedPlant plant(1e9);
   EchoController controller;
-  const control::ConstantTrajectory zero(Vector::Zero(2));
+  const planning::ConstantTrajectory zero(Vector::Zero(2));
   const Result kept =
       simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
   CollectingSink sink(1000);

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
@@ -50,7 +50,7 @@ struct Case {
 };
 
 void run(const Case& c, std::vector<long>& ns) {
-  auto circle = std::make_shared<pera::control::CircleTrajectory>(0.2, 10.0, 0.48);
+  auto circle = std::make_shared<pera::planning::CircleTrajectory>(0.2, 10.0, 0.48);
   pera::control::PassivityOptions options;
   options.nominal_period = 1e-3;
   pera::control::PassivityController controller(c.model, circle, c.gains, vec3(18.77, 3.32, 7.72),

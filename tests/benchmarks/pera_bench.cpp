@@ -14,11 +14,11 @@
 #include "pera/app/runner.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/control/passivity_controller.hpp"
+#include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
@@ -36,7 +36,7 @@ pera::app::Scenario paper_scenario(std::vector<pera::app::Override> overrides = 
 // The feedforward alone (AutoDiff Cholesky, brackets): the costliest part of an update.
 void BM_Feedforward(benchmark::State& state) {
   const pera::model::PaperModel model;
-  const pera::control::CircleTrajectory circle(0.2, 10.0, 0.48);
+  const pera::planning::CircleTrajectory circle(0.2, 10.0, 0.48);
   double t = 0.0;
   for (auto _ : state) {
     const auto d = circle.sample(t);

@@ -9,10 +9,10 @@
 
 #include <Eigen/Cholesky>
 
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 
 namespace {
 
@@ -61,7 +61,7 @@ State rk4(const pera::model::EquationsOfMotion& eom, const State& s, const pera:
 int main() {
   const auto model = std::make_shared<const pera::model::PaperModel>();
   const pera::model::EquationsOfMotion eom(model);
-  const auto circle = std::make_shared<const pera::control::CircleTrajectory>(
+  const auto circle = std::make_shared<const pera::planning::CircleTrajectory>(
       0.2, 10.0, model->parameters().L2);  // r [m], T [s], L2 [m]
 
   pera::control::PassivityGains gains;

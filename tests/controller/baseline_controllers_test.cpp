@@ -1,6 +1,6 @@
 // The baselines: each law's formula at a state, computed torque's exact error dynamics on its own
 // model, the filtered velocity estimate, clamping and faults.
-#include "pera/controller/baseline_controllers.hpp"
+#include "pera/control/baseline_controllers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <type_traits>
 
 #include "paper_setup.hpp"
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/constant_trajectory.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/circle_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
 #include "pera/plant/model_plant.hpp"
 
 namespace pera::control {

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <string>
 
-#include "pera/controller/cartesian_circle_trajectory.hpp"
-#include "pera/controller/inverse_kinematics.hpp"
+#include "pera/planning/cartesian_circle_trajectory.hpp"
+#include "pera/planning/inverse_kinematics.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
 

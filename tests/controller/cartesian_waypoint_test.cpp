@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/cartesian_waypoint_trajectory.hpp"
+#include "pera/planning/cartesian_waypoint_trajectory.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
 

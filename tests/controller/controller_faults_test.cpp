@@ -15,12 +15,12 @@
 #include <string>
 
 #include "paper_setup.hpp"
-#include "pera/controller/cartesian_circle_trajectory.hpp"
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/constant_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
-#include "pera/controller/waypoint_trajectory.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/cartesian_circle_trajectory.hpp"
+#include "pera/planning/circle_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
+#include "pera/planning/waypoint_trajectory.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
 namespace {

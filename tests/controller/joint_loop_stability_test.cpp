@@ -4,16 +4,16 @@
 // tanh stays in its linear zone. The error's growth or decay per tick, read off the simulation,
 // must be the eigenvalue analysis's spectral radius. And the starting-gains design against the
 // polynomial it claims: a triple pole at -omega.
-#include "pera/controller/joint_loop_stability.hpp"
+#include "pera/analysis/joint_loop_stability.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "pera/controller/constant_trajectory.hpp"
-#include "pera/controller/starting_gains.hpp"
+#include "pera/analysis/starting_gains.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/rigid_chain_model.hpp"
+#include "pera/planning/constant_trajectory.hpp"
 #include "pera/plant/model_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
 

@@ -3,7 +3,7 @@
 // limits ([18.77, 3.32, 7.72] N m), written once for every suite that needs them.
 #pragma once
 
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 
 namespace pera::control::testing {
 

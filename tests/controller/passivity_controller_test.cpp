@@ -1,5 +1,5 @@
 // The control law's discrete-time behaviour, clamping and interface.
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "paper_setup.hpp"
 
 #include <gtest/gtest.h>
@@ -9,12 +9,12 @@
 #include <memory>
 #include <type_traits>
 
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/constant_trajectory.hpp"
-#include "pera/controller/lyapunov.hpp"
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/control/lyapunov.hpp"
+#include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/robot_dynamics.hpp"
+#include "pera/planning/circle_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
 
 namespace pera::control {
 

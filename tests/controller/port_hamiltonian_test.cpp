@@ -1,5 +1,5 @@
 // The port-Hamiltonian machinery against independent computations.
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/control/port_hamiltonian.hpp"
 
 #include <gtest/gtest.h>
 

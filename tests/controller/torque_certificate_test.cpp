@@ -3,7 +3,7 @@
 // search, the feedforward from Christoffel inverse dynamics at the ticks, the tube at radius 0
 // as a plain maximum over the ticks. And that it fails when it must: alpha raised past the
 // limit is flagged, and the tube radius found is the largest that certifies.
-#include "pera/controller/torque_certificate.hpp"
+#include "pera/analysis/torque_certificate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,11 +18,11 @@
 
 #include "coupled_test_model.hpp"
 #include "paper_setup.hpp"
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/gravity_torque_bound.hpp"
-#include "pera/controller/trajectory_tube.hpp"
+#include "pera/analysis/gravity_torque_bound.hpp"
+#include "pera/analysis/trajectory_tube.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/robot_dynamics.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <numbers>
 
-#include "pera/controller/approach_trajectory.hpp"
-#include "pera/controller/circle_trajectory.hpp"
+#include "pera/planning/approach_trajectory.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 
 namespace pera::control {
 namespace {

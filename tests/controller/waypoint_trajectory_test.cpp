@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "pera/controller/quintic_spline_trajectory.hpp"
-#include "pera/controller/waypoint_trajectory.hpp"
+#include "pera/planning/quintic_spline_trajectory.hpp"
+#include "pera/planning/waypoint_trajectory.hpp"
 
 namespace pera::control {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
 #include "pera/model/robot_dynamics.hpp"

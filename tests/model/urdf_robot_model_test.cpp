@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "pera/controller/port_hamiltonian.hpp"
+#include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/robot_dynamics.hpp"
 

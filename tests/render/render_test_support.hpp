@@ -15,7 +15,7 @@
 
 #include "pera/app/recorded_table.hpp"
 #include "pera/app/runner.hpp"
-#include "pera/controller/circle_trajectory.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/scene.hpp"
 #include "pera/urdf/robot_description.hpp"
@@ -75,7 +75,7 @@ inline Eigen::Vector3d tip(const Eigen::Vector3d& q) { return forearm_point(q, k
 // q = q_d + offset (so e = offset); the other columns are zero.
 inline app::RecordedTable circle_recording(double duration, const Eigen::Vector3d& offset,
                                            double dt = 1e-3) {
-  const control::CircleTrajectory circle(0.2, 10.0, kL2);
+  const planning::CircleTrajectory circle(0.2, 10.0, kL2);
   app::RecordedTable table(app::trajectory_columns(3));
   const long rows = std::lround(duration / dt);
   for (long k = 0; k <= rows; ++k) {
@@ -96,7 +96,7 @@ inline app::RecordedTable circle_recording(double duration, const Eigen::Vector3
 }
 
 inline Eigen::Vector3d circle_q_d(double t) {
-  const control::CircleTrajectory circle(0.2, 10.0, kL2);
+  const planning::CircleTrajectory circle(0.2, 10.0, kL2);
   const Vector q = circle.sample(t).q;
   return {q(0), q(1), q(2)};
 }

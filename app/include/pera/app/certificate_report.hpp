@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "pera/analysis/torque_certificate.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/controller/torque_certificate.hpp"
 
 namespace pera::app {
 
@@ -25,9 +25,9 @@ bool has_torque_certificate(const Scenario& scenario);
 /// trajectory and approach, control period and duration, torque limits), whatever else differs
 /// (beta, K_c, R_c, the plant): sweeps reuse it. Thread-safe. Throws std::invalid_argument for a
 /// scenario without a certificate (has_torque_certificate false), and what
-/// control::certify_torque_limits throws.
-std::shared_ptr<const control::TorqueCertificate> torque_certificate(const Scenario& scenario,
-                                                                     bool bounds);
+/// analysis::certify_torque_limits throws.
+std::shared_ptr<const analysis::TorqueCertificate> torque_certificate(const Scenario& scenario,
+                                                                      bool bounds);
 
 /// What a run's summary says of the certificate.
 struct CertificateRunSummary {
@@ -48,9 +48,10 @@ std::string format_certificate_summary_yaml(const CertificateRunSummary& summary
 /// must have its bounds. seconds: how long it took, for the table only (the file is
 /// deterministic).
 std::string format_certificate_table(const Scenario& scenario,
-                                     const control::TorqueCertificate& certificate, double seconds);
+                                     const analysis::TorqueCertificate& certificate,
+                                     double seconds);
 std::string format_certificate_yaml(const Scenario& scenario,
-                                    const control::TorqueCertificate& certificate);
+                                    const analysis::TorqueCertificate& certificate);
 
 /// `pera check SCENARIO --certificate FILE`: computes the certificate, prints the table to
 /// `out`, writes the YAML to `file` (atomically). Returns the exit code: 0, 1 for a scenario

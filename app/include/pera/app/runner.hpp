@@ -14,8 +14,8 @@
 #include "pera/app/row_sink.hpp"
 #include "pera/app/run_metrics.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/controller/controller.hpp"
-#include "pera/controller/trajectory.hpp"
+#include "pera/control/controller.hpp"
+#include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
@@ -73,7 +73,7 @@ std::vector<std::string> trajectory_columns(int dof);
 /// controller or the recording (std::bad_alloc included) ends the run with status failed, the
 /// metrics and rows up to then kept.
 Result simulate(plant::Plant& plant, control::Controller& controller,
-                const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
+                const planning::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
 
 /// The loop settings a scenario asks for.
@@ -82,7 +82,7 @@ RunSettings run_settings(const Scenario& scenario);
 /// The objects a scenario runs on. Building them may throw (e.g. a URDF that cannot be read):
 /// that is before the run starts.
 struct ScenarioParts {
-  std::shared_ptr<const control::Trajectory> trajectory;
+  std::shared_ptr<const planning::Trajectory> trajectory;
   std::unique_ptr<plant::Plant> plant;
   std::unique_ptr<control::Controller> controller;
 };

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pera/controller/baseline_controllers.hpp"
-#include "pera/controller/passivity_controller.hpp"
-#include "pera/controller/starting_gains.hpp"
+#include "pera/analysis/starting_gains.hpp"
+#include "pera/control/baseline_controllers.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/types.hpp"
 #include "pera/plant/bullet_plant.hpp"
@@ -90,10 +90,10 @@ struct ControllerSpec {
   Vector x_c0;
   control::PdGains baseline;  ///< the baselines: K_p, K_d, velocity_cutoff
   /// `gains: auto` (saturated law): the gains the file does not give come from
-  /// control::starting_gains at `bandwidth` (0: its default); the design is kept here.
+  /// analysis::starting_gains at `bandwidth` (0: its default); the design is kept here.
   bool auto_gains = false;
   double bandwidth = 0.0;  ///< [rad/s]
-  std::optional<control::StartingGains> starting_gains;
+  std::optional<analysis::StartingGains> starting_gains;
 
   bool is_baseline() const {
     return type == "pd_gravity" || type == "pd_gravity_filtered" || type == "computed_torque";

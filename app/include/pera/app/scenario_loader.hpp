@@ -43,7 +43,7 @@ inline constexpr double kCeilingTicks = 1e12;
 inline constexpr double kCeilingPlantStepsPerTick = 1e9;
 inline constexpr double kCeilingOutputBytes = 1e15;
 inline constexpr double kCeilingPictures = 1e9;
-inline constexpr double kCeilingPathSamples = 4e5;  // control::kMaxCartesianPathSamples
+inline constexpr double kCeilingPathSamples = 4e5;  // planning::kMaxCartesianPathSamples
 /// A scenario file is a few kB; reading stops past this.
 inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 

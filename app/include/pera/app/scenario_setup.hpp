@@ -7,10 +7,10 @@
 #include <string>
 
 #include "pera/app/scenario.hpp"
-#include "pera/controller/controller.hpp"
-#include "pera/controller/trajectory.hpp"
+#include "pera/control/controller.hpp"
 #include "pera/model/robot_model.hpp"
 #include "pera/model/tool_kinematics.hpp"
+#include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
@@ -32,20 +32,20 @@ std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpe
 double forearm_length(const ModelSpec& spec);
 
 /// The trajectory to track, without the approach phase (the circle or the held configuration).
-std::shared_ptr<const control::Trajectory> make_target_trajectory(
+std::shared_ptr<const planning::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model);
 
 /// The desired trajectory of the run: the target, preceded by the approach from q0 if asked.
-std::shared_ptr<const control::Trajectory> make_trajectory(const Scenario& scenario);
+std::shared_ptr<const planning::Trajectory> make_trajectory(const Scenario& scenario);
 
-/// The saturated law's designed gains (control::starting_gains) for the scenario's controller
+/// The saturated law's designed gains (analysis::starting_gains) for the scenario's controller
 /// model, trajectory (approach included), limits, period, duration and controller.bandwidth.
-/// Throws what control::starting_gains throws.
-control::StartingGains design_starting_gains(const Scenario& scenario);
+/// Throws what analysis::starting_gains throws.
+analysis::StartingGains design_starting_gains(const Scenario& scenario);
 
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario);
 
 std::unique_ptr<control::Controller> make_controller(
-    const Scenario& scenario, std::shared_ptr<const control::Trajectory> trajectory);
+    const Scenario& scenario, std::shared_ptr<const planning::Trajectory> trajectory);
 
 }  // namespace pera::app

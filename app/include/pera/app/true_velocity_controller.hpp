@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "pera/controller/controller.hpp"
-#include "pera/controller/state_feedback_controller.hpp"
+#include "pera/control/controller.hpp"
+#include "pera/control/state_feedback_controller.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
