@@ -8,7 +8,7 @@
 #include "pera/planning/approach_trajectory.hpp"
 #include "pera/planning/circle_trajectory.hpp"
 
-namespace pera::control {
+namespace pera::planning {
 namespace {
 
 // Central differences of q and q_dot against the analytic q_dot and q_ddot. h = 1e-5 on
@@ -71,4 +71,4 @@ TEST(ApproachTrajectory, RejectsBadArguments) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::planning

@@ -126,7 +126,7 @@ Vector clamped(const Vector& u, const Vector& limit) { return u.cwiseMax(-limit)
 // q of the right size (`safe_q`), clamped.
 template <typename Bad>
 void expect_latched_fault(const std::shared_ptr<const RobotModel>& model,
-                          const std::shared_ptr<const Trajectory>& trajectory, Bad bad,
+                          const std::shared_ptr<const planning::Trajectory>& trajectory, Bad bad,
                           ControlStatus kind, const Vector& safe_q) {
   const Vector limits = pera_limits();
   PassivityController c(model, trajectory, paper_gains(), limits, vec3(0.01, -0.02, 0.03));
@@ -160,8 +160,8 @@ void expect_latched_fault(const std::shared_ptr<const RobotModel>& model,
 }
 
 std::shared_ptr<const RobotModel> paper_model() { return std::make_shared<PaperModel>(); }
-std::shared_ptr<const Trajectory> circle() {
-  return std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+std::shared_ptr<const planning::Trajectory> circle() {
+  return std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
 }
 const Vector kQ1 = vec3(0.06, 0.08, 1.02);  // the last good tick's q in expect_latched_fault
 
@@ -237,7 +237,7 @@ TEST(ControllerFaults, OverflowingCommand) {
 TEST(ControllerFaults, MassMatrixNotPositiveDefinite) {
   // The feedforward factorizes M(q_d): a q_d where M is not positive definite is a model fault,
   // reported without an exception (the throwing Cholesky is not on the control path).
-  auto bad_hold = std::make_shared<ConstantTrajectory>(vec3(1.5, 0.0, 1.0));
+  auto bad_hold = std::make_shared<planning::ConstantTrajectory>(vec3(1.5, 0.0, 1.0));
   auto model = std::make_shared<FailingModel>();
   const Vector x_c0 = vec3(0.01, -0.02, 0.03);
   PassivityController c(model, bad_hold, paper_gains(), pera_limits(), x_c0);
@@ -286,7 +286,7 @@ TEST(ControllerStatus, NamesAreStable) {
 }
 
 TEST(ControllerStatus, ClampedIsReported) {
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
   PassivityGains g = paper_gains();
   g.alpha = vec3(100, 1.0, 1.0);  // joint 1's feedback alone exceeds its 18.77 N m
   PassivityController c(paper_model(), hold, g, pera_limits(), Vector::Zero(3));
@@ -332,7 +332,7 @@ double equilibrium_by_bisection(double alpha, double beta, double k, double e) {
 // gap x_c must sit at the equilibrium of its held-error ODE, reached monotonically, at a cost
 // that does not depend on the gap (the old RK4 rule would have taken 2e11 substeps).
 TEST(ControllerStiffStep, HugeGainAndLongGapLandOnTheEquilibrium) {
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
   PassivityGains g = paper_gains();
   g.r_c = vec3(1e6, 1e6, 1e6);
   const double inf = std::numeric_limits<double>::infinity();
@@ -363,7 +363,7 @@ TEST(ControllerStiffStep, HugeGainAndLongGapLandOnTheEquilibrium) {
 // overflow) still give a finite x_c and a finite torque within the limits, and no undefined
 // behaviour (the sanitizer build runs this too).
 TEST(ControllerStiffStep, InfiniteGapAndAbsurdGains) {
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
   const Vector q = vec3(0.05, -0.04, 1.2);
   {
     PassivityController c(paper_model(), hold, paper_gains(), pera_limits(), Vector::Zero(3));
@@ -398,7 +398,7 @@ TEST(ControllerStiffStep, InfiniteGapAndAbsurdGains) {
 // (1, -2.5, 5) rad, whose tanh saturates for most of the gap (the hard case for the implicit
 // steps).
 TEST(ControllerStiffStep, LateTickWithThePaperGainsStaysAccurate) {
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
   const PassivityGains g = paper_gains();
   // Measured |x_c - reference| / |x*|, worst over the gaps and joints: small error 1.2e-6 (joint 2
   // at 0.2 s, still on the RK4 path: 6 substeps; the stiff path <= 5e-8); saturated error
@@ -443,7 +443,7 @@ TEST(ControllerRealTime, UpdateNeverAllocates) {
     auto probe = std::make_unique<int>(1);  // the counter does see allocations
     EXPECT_EQ(g_allocations.load(), before + 1);
   }
-  auto traj = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  auto traj = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
   PassivityOptions options;
   options.nominal_period = 1e-3;
   PassivityController c(paper_model(), traj, paper_gains(), pera_limits(), Vector::Zero(3),
@@ -473,7 +473,7 @@ TEST(ControllerRealTime, UpdateNeverAllocates) {
 TEST(ControllerRealTime, UpdateOnARigidChainNeverAllocates) {
   const auto chain = urdf::make_urdf_robot_model(
       urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
-  auto traj = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  auto traj = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
   PassivityController c(chain, traj, paper_gains(), pera_limits(), Vector::Zero(3));
   const Vector offset = vec3(0.01, -0.005, 0.02);
   long ok = 0;
@@ -490,19 +490,19 @@ TEST(ControllerRealTime, UpdateOnARigidChainNeverAllocates) {
 // The splines (waypoints, csv, cartesian_circle, cartesian_waypoints) are built before the run
 // and sampled in the loop: sample() and the controller's update on them never allocate.
 TEST(ControllerRealTime, SplineTrajectoriesNeverAllocate) {
-  const auto waypoints = make_waypoint_trajectory(
+  const auto waypoints = planning::make_waypoint_trajectory(
       {0.0, 1.0, 2.5, 4.0},
       {vec3(0, 0, 0.5), vec3(0.3, 0.2, 1.0), vec3(0, 0.4, 1.3), vec3(0, 0, 0.8)});
-  CartesianCircle circle;
+  planning::CartesianCircle circle;
   circle.center = Eigen::Vector3d(-0.43634, 0.0, -0.32);
   circle.normal = Eigen::Vector3d(-1, 0, 0);
   circle.radius = 0.2;
   circle.period = 10.0;
   const model::PaperToolKinematics kin(0.32, 0.48);
-  const auto cartesian = make_cartesian_circle_trajectory(circle, kin, vec3(0, 0, 1.2));
-  for (const std::shared_ptr<const Trajectory>& traj :
-       {std::shared_ptr<const Trajectory>(waypoints),
-        std::shared_ptr<const Trajectory>(cartesian)}) {
+  const auto cartesian = planning::make_cartesian_circle_trajectory(circle, kin, vec3(0, 0, 1.2));
+  for (const std::shared_ptr<const planning::Trajectory>& traj :
+       {std::shared_ptr<const planning::Trajectory>(waypoints),
+        std::shared_ptr<const planning::Trajectory>(cartesian)}) {
     PassivityOptions options;
     options.nominal_period = 1e-3;
     PassivityController c(paper_model(), traj, paper_gains(), pera_limits(), Vector::Zero(3),
@@ -511,7 +511,7 @@ TEST(ControllerRealTime, SplineTrajectoriesNeverAllocate) {
     double sum = 0.0;
     for (long k = 0; k < 30000; ++k) {
       const double t = static_cast<double>(k) * 1e-3;
-      const TrajectorySample d = traj->sample(t);
+      const planning::TrajectorySample d = traj->sample(t);
       sum += d.q_ddot(0);
       c.update(t, d.q + vec3(0.01, -0.005, 0.02));
     }

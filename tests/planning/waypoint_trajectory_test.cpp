@@ -8,7 +8,7 @@
 #include "pera/planning/quintic_spline_trajectory.hpp"
 #include "pera/planning/waypoint_trajectory.hpp"
 
-namespace pera::control {
+namespace pera::planning {
 namespace {
 
 Vector vec(std::initializer_list<double> x) {
@@ -148,4 +148,4 @@ TEST(QuinticSplineTrajectory, RepeatsAPeriodicSpline) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::planning

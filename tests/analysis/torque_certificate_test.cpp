@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "coupled_test_model.hpp"
-#include "paper_setup.hpp"
+#include "../control/coupled_test_model.hpp"
+#include "../control/paper_setup.hpp"
 #include "pera/analysis/gravity_torque_bound.hpp"
 #include "pera/analysis/trajectory_tube.hpp"
 #include "pera/model/paper_model.hpp"
@@ -26,12 +26,12 @@
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
-namespace pera::control {
+namespace pera::analysis {
 namespace {
 
-using testing::paper_gains;
-using testing::pera_limits;
-using testing::vec3;
+using control::testing::paper_gains;
+using control::testing::pera_limits;
+using control::testing::vec3;
 
 const std::string kRepo = PERA_SOURCE_DIR;
 constexpr double kTolerance = 1e-6;  // what the certificate promises: upper - sup <= 1e-6 N m
@@ -167,7 +167,7 @@ TEST(GravityTorqueBound, GeneralChainAgreesWithADenseSearch) {
 }
 
 TEST(GravityTorqueBound, RefusesAModelWithoutDerivativeBounds) {
-  const testing::CoupledTestModel model(3);
+  const control::testing::CoupledTestModel model(3);
   EXPECT_THROW(gravity_torque_bound(model, 0, JointBox::torus(3)), std::invalid_argument);
   const model::PaperModel paper;
   EXPECT_THROW(gravity_torque_bound(paper, 3, JointBox::torus(3)), std::invalid_argument);
@@ -176,7 +176,7 @@ TEST(GravityTorqueBound, RefusesAModelWithoutDerivativeBounds) {
 // The paper's simulation set-up over one period of the circle (the feedforward is periodic).
 struct PaperRun {
   std::shared_ptr<const model::PaperModel> model = std::make_shared<model::PaperModel>();
-  CircleTrajectory trajectory{0.2, 10.0, 0.48};
+  planning::CircleTrajectory trajectory{0.2, 10.0, 0.48};
   double h = 1e-3;
   long periods = 10000;
 
@@ -193,7 +193,7 @@ struct PaperRun {
   Vector feedforward_maximum() const {
     Vector largest = Vector::Zero(3);
     for (long k = 0; k <= periods; ++k) {
-      const TrajectorySample d = trajectory.sample(static_cast<double>(k) * h);
+      const planning::TrajectorySample d = trajectory.sample(static_cast<double>(k) * h);
       const Vector u =
           model->mass_matrix(d.q) * d.q_ddot + model::coriolis_forces(*model, d.q, d.q_dot);
       largest = largest.cwiseMax(u.cwiseAbs());
@@ -403,4 +403,4 @@ TEST(TrajectoryTube, MeetsBoxesNearTheTicksOnly) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::analysis

@@ -17,7 +17,7 @@
 #include "pera/plant/model_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
 
-namespace pera::control {
+namespace pera::analysis {
 namespace {
 
 // A disc of inertia `inertia` about the vertical axis z: gravity along -z exerts no torque.
@@ -35,13 +35,13 @@ std::shared_ptr<const model::RigidChainModel> disc(double inertia) {
 double measured_factor(const JointLoop& l, double alpha, int settle, int window) {
   const double beta = l.stiffness / alpha;
   const auto model = disc(l.inertia);
-  PassivityGains g;
+  control::PassivityGains g;
   g.alpha = Vector::Constant(1, alpha);
   g.beta = Vector::Constant(1, beta);
   g.k_c = Vector::Constant(1, l.k_c);
   g.r_c = Vector::Constant(1, l.r_c);
-  const auto hold = std::make_shared<ConstantTrajectory>(Vector::Zero(1));
-  PassivityController c(model, hold, g, Vector::Constant(1, 1e9), Vector::Zero(1));
+  const auto hold = std::make_shared<planning::ConstantTrajectory>(Vector::Zero(1));
+  control::PassivityController c(model, hold, g, Vector::Constant(1, 1e9), Vector::Zero(1));
   std::unique_ptr<plant::Plant> p = std::make_unique<plant::ModelPlant>(
       std::make_shared<model::EquationsOfMotion>(model), l.period / 4.0);
   plant::SensorOptions s;
@@ -50,7 +50,7 @@ double measured_factor(const JointLoop& l, double alpha, int settle, int window)
   p->reset(Vector::Constant(1, 1e-9), Vector::Zero(1));
   double max1 = 0.0, max2 = 0.0;
   for (int k = 0; k < settle + 2 * window; ++k) {
-    const ControlOutput& out = c.update(k * l.period, p->measured_positions());
+    const control::ControlOutput& out = c.update(k * l.period, p->measured_positions());
     const double e = std::abs(p->positions()(0));
     if (k >= settle + window) {
       max2 = std::max(max2, e);
@@ -110,7 +110,7 @@ TEST(JointLoopStability, BadValuesAreRefused) {
 // rounding only).
 TEST(StartingGains, PlaceATriplePoleAtTheBandwidth) {
   const auto model = disc(0.3);
-  const auto hold = std::make_shared<ConstantTrajectory>(Vector::Zero(1));
+  const auto hold = std::make_shared<planning::ConstantTrajectory>(Vector::Zero(1));
   StartingGainsRequest r;
   r.torque_limits = Vector::Constant(1, 4.0);
   r.period = 1e-3;
@@ -131,7 +131,7 @@ TEST(StartingGains, PlaceATriplePoleAtTheBandwidth) {
 // stable (at 1 kHz, 2000 rad/s is omega h = 3.5).
 TEST(StartingGains, HalveATooFastBandwidth) {
   const auto model = disc(0.3);
-  const auto hold = std::make_shared<ConstantTrajectory>(Vector::Zero(1));
+  const auto hold = std::make_shared<planning::ConstantTrajectory>(Vector::Zero(1));
   StartingGainsRequest r;
   r.torque_limits = Vector::Constant(1, 4.0);
   r.duration = 1.0;
@@ -149,4 +149,4 @@ TEST(StartingGains, HalveATooFastBandwidth) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::analysis

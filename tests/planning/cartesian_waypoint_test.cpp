@@ -11,7 +11,7 @@
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
 
-namespace pera::control {
+namespace pera::planning {
 namespace {
 
 const std::string kRepo = PERA_SOURCE_DIR;
@@ -99,4 +99,4 @@ TEST(CartesianWaypoints, APathTooLongToSampleIsRefused) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::planning

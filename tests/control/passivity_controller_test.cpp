@@ -33,14 +33,14 @@ static_assert(std::is_same_v<decltype(&Controller::update),
 // term by term from the paper's formula.
 TEST(PassivityController, FirstTickIsThePaperFormula) {
   auto model = std::make_shared<PaperModel>();
-  auto circle = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  auto circle = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
   const PassivityGains g = paper_gains();
   const Vector x_c0 = vec3(0.01, -0.02, 0.03);
   PassivityController c(model, circle, g, pera_limits(), x_c0);
   const Vector q = vec3(0.05, 0.1, 1.0);
   const double t = 1.3;
   const ControlOutput& out = c.update(t, q);
-  const TrajectorySample d = circle->sample(t);
+  const planning::TrajectorySample d = circle->sample(t);
   const Vector expected_ff =
       model->mass_matrix(d.q) * d.q_ddot + coriolis_forces(*model, d.q, d.q_dot);
   for (int i = 0; i < 3; ++i) {
@@ -58,7 +58,7 @@ TEST(PassivityController, FirstTickIsThePaperFormula) {
 // here).
 TEST(PassivityController, ControllerStateIntegratesWithTheErrorHeld) {
   auto model = std::make_shared<PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 1.0));
   const PassivityGains g = paper_gains();
   PassivityController c(model, hold, g, pera_limits(), Vector::Zero(3));
   const Vector q = vec3(0.02, -0.05, 1.1);
@@ -86,7 +86,7 @@ TEST(PassivityController, ControllerStateIntegratesWithTheErrorHeld) {
 // is kept.
 TEST(PassivityController, ClampsToThePerJointLimitsAndReportsIt) {
   auto model = std::make_shared<PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
   PassivityGains g = paper_gains();
   g.alpha = vec3(100, 1.0, 1.0);  // joint 1's feedback alone exceeds its 18.77 N m
   const Vector limits = pera_limits();
@@ -102,7 +102,7 @@ TEST(PassivityController, ClampsToThePerJointLimitsAndReportsIt) {
 // The saturated feedback can never exceed alpha, whatever the error: |u - dV/dq - u_ff| < alpha.
 TEST(PassivityController, SaturatedFeedbackIsBoundedByAlpha) {
   auto model = std::make_shared<PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
   const PassivityGains g = paper_gains();
   const double inf = std::numeric_limits<double>::infinity();
   PassivityController c(model, hold, g, vec3(inf, inf, inf), Vector::Zero(3));
@@ -115,7 +115,7 @@ TEST(PassivityController, SaturatedFeedbackIsBoundedByAlpha) {
 
 TEST(PassivityController, RejectsBadConfigurationAndTimeGoingBack) {
   auto model = std::make_shared<PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0.0, 0.0, 0.0));
   PassivityGains g = paper_gains();
   g.k_c = vec3(1, 0, 1);
   EXPECT_THROW(PassivityController(model, hold, g, pera_limits(), Vector::Zero(3)),
@@ -137,7 +137,7 @@ TEST(PassivityController, RejectsBadConfigurationAndTimeGoingBack) {
 // Reset brings back the first-tick behaviour exactly (sweeps reuse controllers).
 TEST(PassivityController, ResetRestoresTheInitialState) {
   auto model = std::make_shared<PaperModel>();
-  auto circle = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  auto circle = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
   PassivityController c(model, circle, paper_gains(), pera_limits(), Vector::Zero(3));
   const Vector first = c.update(0.0, vec3(0.1, 0.2, 0.3)).command;
   c.update(0.001, vec3(0.1, 0.2, 0.3));

@@ -16,7 +16,7 @@
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
 
-namespace pera::control {
+namespace pera::planning {
 namespace {
 
 const std::string kRepo = PERA_SOURCE_DIR;
@@ -176,4 +176,4 @@ TEST(InverseKinematics, ReachesAPointToTolerance) {
 }
 
 }  // namespace
-}  // namespace pera::control
+}  // namespace pera::planning

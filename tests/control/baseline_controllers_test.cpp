@@ -53,13 +53,13 @@ Vector gravity_by_differences(const model::RobotModel& m, const Vector& q) {
 
 TEST(Baselines, PdGravityIsItsFormula) {
   auto model = std::make_shared<model::PaperModel>();
-  auto circle = std::make_shared<CircleTrajectory>(0.2, 10.0, 0.48);
+  auto circle = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
   const Vector k_p = vec3(50, 20, 30), k_d = vec3(3, 2, 1);
   PdGravityController c(model, circle, gains(k_p, k_d), Vector::Constant(3, 1e6));
   const Vector q = vec3(0.05, 0.1, 1.0), v = vec3(0.2, -0.1, 0.3);
   const double t = 2.7;
   const ControlOutput& out = c.update(t, q, v);
-  const TrajectorySample d = circle->sample(t);
+  const planning::TrajectorySample d = circle->sample(t);
   const Vector g = gravity_by_differences(*model, q);
   for (int i = 0; i < 3; ++i) {
     const double expected = g(i) + k_p(i) * (d.q(i) - q(i)) + k_d(i) * (d.q_dot(i) - v(i));
@@ -74,7 +74,7 @@ TEST(Baselines, PdGravityIsItsFormula) {
 TEST(Baselines, ComputedTorqueGivesTheDesignedErrorDynamics) {
   auto model = std::make_shared<model::PaperModel>();
   const Vector q_d = vec3(0.3, 0.2, 1.2);
-  auto hold = std::make_shared<ConstantTrajectory>(q_d);
+  auto hold = std::make_shared<planning::ConstantTrajectory>(q_d);
   const double w = 10.0;
   const Vector e0 = vec3(0.05, -0.04, 0.03);
   const Vector limits = Vector::Constant(3, 1e6);
@@ -98,7 +98,7 @@ TEST(Baselines, ComputedTorqueGivesTheDesignedErrorDynamics) {
 // v (1 - exp(-w h)^k) (the first tick has no difference and estimates zero).
 TEST(Baselines, FilteredVelocityFollowsTheLowPass) {
   auto model = std::make_shared<model::PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0, 0, 0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0, 0, 0));
   const double w = 200.0, h = 1e-3;
   FilteredPdGravityController c(model, hold, gains(vec3(1, 1, 1), vec3(0, 0, 0), w),
                                 Vector::Constant(3, 1e6));
@@ -112,7 +112,7 @@ TEST(Baselines, FilteredVelocityFollowsTheLowPass) {
 
 TEST(Baselines, ClampsAndLatchesFaults) {
   auto model = std::make_shared<model::PaperModel>();
-  auto hold = std::make_shared<ConstantTrajectory>(vec3(0, 0, 0));
+  auto hold = std::make_shared<planning::ConstantTrajectory>(vec3(0, 0, 0));
   PdGravityController c(model, hold, gains(vec3(1000, 1000, 1000), vec3(0, 0, 0)), pera_limits());
   const ControlOutput& big = c.update(0.0, vec3(1, 1, 1), vec3(0, 0, 0));
   EXPECT_EQ(big.status, ControlStatus::kClamped);
