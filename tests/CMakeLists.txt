@@ -21,16 +21,26 @@ function(pera_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-pera_test(controller_tests
-  controller/baseline_controllers_test.cpp
-  controller/joint_loop_stability_test.cpp
-  controller/cartesian_circle_test.cpp
-  controller/cartesian_waypoint_test.cpp
-  controller/passivity_controller_test.cpp
-  controller/port_hamiltonian_test.cpp
-  controller/torque_certificate_test.cpp
-  controller/trajectory_test.cpp
-  controller/waypoint_trajectory_test.cpp
+# One executable per layer (planning, control, analysis: tests/<layer>/); the fixtures shared by
+# the control and analysis suites (the paper's gains, a coupled test arm) are in tests/control/.
+pera_test(planning_tests
+  planning/cartesian_circle_test.cpp
+  planning/cartesian_waypoint_test.cpp
+  planning/trajectory_test.cpp
+  planning/waypoint_trajectory_test.cpp
+)
+pera_test(control_tests
+  control/baseline_controllers_test.cpp
+  control/passivity_controller_test.cpp
+  control/port_hamiltonian_test.cpp
+)
+# Its own executable: it replaces the global operator new/delete to count allocations.
+pera_test(control_fault_tests
+  control/controller_faults_test.cpp
+)
+pera_test(analysis_tests
+  analysis/joint_loop_stability_test.cpp
+  analysis/torque_certificate_test.cpp
 )
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
@@ -40,10 +50,12 @@ pera_test(model_tests
   model/tool_kinematics_test.cpp
   model/urdf_robot_model_test.cpp
 )
-# Its own executable: it replaces the global operator new/delete to count allocations.
-pera_test(controller_fault_tests
-  controller/controller_faults_test.cpp
-)
+# The dependency rule of the layers: reads the source tree, links no layer.
+add_executable(architecture_tests architecture/dependency_rule_test.cpp)
+target_link_libraries(architecture_tests PRIVATE GTest::gtest GTest::gtest_main pera_warnings)
+target_compile_definitions(architecture_tests PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(architecture_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     DISCOVERY_TIMEOUT 60)
 pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/bullet_plant_test.cpp
