@@ -4,8 +4,8 @@
 #       a fresh `cmake --install BUILD_DIR --prefix PREFIX`, and the files the layout promises
 #   install_test.sh consumer PREFIX CONSUMER_SRC CXX [SANITIZE]
 #       configure tests/consumer against PREFIX alone, with the lookups of everything a
-#       model-and-controller consumer must not need disabled; build it, run its closed loop,
-#       and check its link line and loaded libraries. Exits 77 (skipped) when SANITIZE is ON:
+#       control-computer consumer (model, planning, control) must not need disabled; build it,
+#       run its closed loop, and check its link line and loaded libraries. Exits 77 (skipped) when SANITIZE is ON:
 #       the sanitizer flags and runtime are not passed to an outside project.
 #   install_test.sh plant_consumer PREFIX CONSUMER_SRC CXX [SANITIZE]
 #       the same for tests/consumer/plant (COMPONENTS plant: the static libraries' private
@@ -41,7 +41,9 @@ install)
   rm -rf "$prefix"
   cmake --install "$build" --prefix "$prefix" >/dev/null
   for f in bin/pera lib/cmake/pera/peraConfig.cmake lib/cmake/pera/peraConfigVersion.cmake \
-    include/pera/model/equations_of_motion.hpp include/pera/controller/passivity_controller.hpp \
+    include/pera/model/equations_of_motion.hpp include/pera/control/passivity_controller.hpp \
+    include/pera/common/bounded_file.hpp include/pera/planning/trajectory.hpp \
+    include/pera/analysis/torque_certificate.hpp \
     include/pera/urdf/robot_description.hpp include/pera/plant/model_plant.hpp \
     share/pera/assets/pera/pera.urdf share/pera/tools/plot_run.py \
     share/pera/tools/slurm_sweep.sh share/pera/tools/parallel_sweep.sh \
@@ -71,7 +73,8 @@ consumer | plant_consumer)
     exit 0
   fi
   # Only the prefix is searched; pkg-config (urdfdom, Bullet), assimp and yaml-cpp cannot be
-  # found at all, so a package that needs them for model and controller fails to configure.
+  # found at all, so a package that needs them for model, planning and control fails to
+  # configure.
   env -u CMAKE_PREFIX_PATH -u PKG_CONFIG_PATH cmake -S "$src" -B "$work/build" \
     -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
@@ -81,8 +84,9 @@ consumer | plant_consumer)
     { cat "$work/configure.log"; fail "the consumer does not configure"; }
   cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
   link="$work/build/CMakeFiles/pera_consumer.dir/link.txt"
-  if grep -Eio 'bullet|yaml|assimp|urdfdom|pera_urdf|pera_plant|pera_app' "$link"; then
-    fail "the consumer's link line has more than pera_model and pera_controller: $(cat "$link")"
+  if grep -Eio 'bullet|yaml|assimp|urdfdom|pera_urdf|pera_plant|pera_analysis|pera_app' "$link"; then
+    fail "the consumer's link line has more than pera_model, pera_planning and pera_control:" \
+      "$(cat "$link")"
   fi
   if ldd "$work/build/pera_consumer" | grep -Ei 'bullet|yaml|assimp|urdf'; then
     fail "the consumer loads a library it does not use"

@@ -1,6 +1,7 @@
-// A closed loop of the paper's simulation written against the installed pera::model and
-// pera::controller only: the saturated law (Proposition 3) with the paper's simulation gains on
-// the paper's analytic model, integrated here by RK4 with the torque held over each step.
+// A closed loop of the paper's simulation written against the installed pera::model,
+// pera::planning and pera::control only (what a robot's control computer links): the saturated
+// law (Proposition 3) with the paper's simulation gains on the paper's analytic model,
+// integrated here by RK4 with the torque held over each step.
 //
 // Exit code 0 when the tracking error after 5 s is below kMaxError, 1 otherwise.
 #include <cmath>
