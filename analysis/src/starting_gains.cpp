@@ -45,8 +45,9 @@ Vector beta_keeping_stiffness(const StartingGains& design, const Vector& alpha) 
   return design.gains.alpha.cwiseProduct(design.gains.beta).cwiseQuotient(alpha);
 }
 
-TrajectoryLoads trajectory_loads(const model::RobotModel& model, const planning::Trajectory& trajectory,
-                                 double duration, int samples) {
+TrajectoryLoads trajectory_loads(const model::RobotModel& model,
+                                 const planning::Trajectory& trajectory, double duration,
+                                 int samples) {
   const int n = model.dof();
   if (trajectory.dof() != n || samples < 2 || !(duration >= 0.0 && std::isfinite(duration))) {
     throw std::invalid_argument("trajectory loads: bad sizes, samples or duration");

@@ -47,7 +47,8 @@ double largest_radius(const model::RobotModel& model, int joint, const Trajector
 }  // namespace
 
 TorqueCertificate certify_torque_limits(const model::RobotModel& model,
-                                        const planning::Trajectory& trajectory, const JointBox& global_region,
+                                        const planning::Trajectory& trajectory,
+                                        const JointBox& global_region,
                                         const TorqueCertificateSettings& s) {
   const int n = model.dof();
   require_positive(s.alpha, n, "alpha");

@@ -9,8 +9,8 @@
 
 namespace pera::analysis {
 
-TrajectoryTube::TrajectoryTube(const planning::Trajectory& trajectory, double control_period, long periods,
-                               std::size_t max_leaves, std::size_t ticks_per_leaf)
+TrajectoryTube::TrajectoryTube(const planning::Trajectory& trajectory, double control_period,
+                               long periods, std::size_t max_leaves, std::size_t ticks_per_leaf)
     : trajectory_(&trajectory), control_period_(control_period) {
   if (!(control_period > 0.0) || !std::isfinite(control_period)) {
     throw std::invalid_argument("trajectory tube: the control period must be positive");

@@ -10,8 +10,8 @@
 namespace pera::control {
 
 BaselineCore::BaselineCore(std::shared_ptr<const model::RobotModel> model,
-                           std::shared_ptr<const planning::Trajectory> trajectory, const PdGains& gains,
-                           const Vector& torque_limit)
+                           std::shared_ptr<const planning::Trajectory> trajectory,
+                           const PdGains& gains, const Vector& torque_limit)
     : model_(std::move(model)),
       trajectory_(std::move(trajectory)),
       gains_(gains),
@@ -96,8 +96,9 @@ const ControlOutput& ComputedTorqueController::update(double t, const Vector& q,
 }
 
 FilteredPdGravityController::FilteredPdGravityController(
-    std::shared_ptr<const model::RobotModel> model, std::shared_ptr<const planning::Trajectory> trajectory,
-    const PdGains& gains, const Vector& torque_limit)
+    std::shared_ptr<const model::RobotModel> model,
+    std::shared_ptr<const planning::Trajectory> trajectory, const PdGains& gains,
+    const Vector& torque_limit)
     : BaselineCore(std::move(model), std::move(trajectory), gains, torque_limit) {
   if (!(gains_.velocity_cutoff > 0.0) || !std::isfinite(gains_.velocity_cutoff)) {
     throw std::invalid_argument("pd_gravity_filtered: the velocity cut-off must be positive");

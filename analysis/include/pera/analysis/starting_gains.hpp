@@ -38,14 +38,15 @@ struct TrajectoryLoads {
   Vector inertia_min, inertia_max;      ///< M_ii [kg m^2]
   Vector gravity_max, feedforward_max;  ///< [N m]
 };
-TrajectoryLoads trajectory_loads(const model::RobotModel& model, const planning::Trajectory& trajectory,
-                                 double duration, int samples = 2001);
+TrajectoryLoads trajectory_loads(const model::RobotModel& model,
+                                 const planning::Trajectory& trajectory, double duration,
+                                 int samples = 2001);
 
 struct StartingGains {
-  control::PassivityGains gains;    ///< saturated: alpha, beta, K_c, R_c
-  Vector bandwidth;        ///< omega_i per joint after any halving [rad/s]
-  TrajectoryLoads loads;   ///< what the design was computed from
-  Vector spectral_radius;  ///< of the sampled loop, the larger of its two ends of M_ii
+  control::PassivityGains gains;  ///< saturated: alpha, beta, K_c, R_c
+  Vector bandwidth;               ///< omega_i per joint after any halving [rad/s]
+  TrajectoryLoads loads;          ///< what the design was computed from
+  Vector spectral_radius;         ///< of the sampled loop, the larger of its two ends of M_ii
 };
 
 /// beta for a given alpha that keeps the design's stiffness alpha beta (what `gains: auto`

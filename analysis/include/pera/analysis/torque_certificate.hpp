@@ -80,7 +80,8 @@ struct TorqueCertificate {
 /// Throws std::invalid_argument for mis-sized or non-positive settings or a model without a
 /// third-derivative bound, std::domain_error when M(q_d) is not positive definite at a tick.
 TorqueCertificate certify_torque_limits(const model::RobotModel& model,
-                                        const planning::Trajectory& trajectory, const JointBox& global_region,
+                                        const planning::Trajectory& trajectory,
+                                        const JointBox& global_region,
                                         const TorqueCertificateSettings& settings);
 
 }  // namespace pera::analysis

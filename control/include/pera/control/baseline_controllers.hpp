@@ -71,8 +71,8 @@ class ComputedTorqueController final : public StateFeedbackController, private B
 class FilteredPdGravityController final : public Controller, private BaselineCore {
  public:
   FilteredPdGravityController(std::shared_ptr<const model::RobotModel> model,
-                              std::shared_ptr<const planning::Trajectory> trajectory, const PdGains& gains,
-                              const Vector& torque_limit);
+                              std::shared_ptr<const planning::Trajectory> trajectory,
+                              const PdGains& gains, const Vector& torque_limit);
   int dof() const override { return n_; }
   void reset() override;
   const ControlOutput& update(double t, const Vector& q_measured) noexcept override;

@@ -64,8 +64,8 @@ class PassivityController final : public Controller {
   /// Throws std::invalid_argument for missing or mis-sized gains, non-positive gains or limits,
   /// a trajectory of another size than the model, or invalid options.
   PassivityController(std::shared_ptr<const model::RobotModel> model,
-                      std::shared_ptr<const planning::Trajectory> trajectory, const PassivityGains& gains,
-                      const Vector& torque_limit, const Vector& x_c0,
+                      std::shared_ptr<const planning::Trajectory> trajectory,
+                      const PassivityGains& gains, const Vector& torque_limit, const Vector& x_c0,
                       const PassivityOptions& options = {});
 
   int dof() const override { return n_; }
@@ -113,7 +113,7 @@ class PassivityController final : public Controller {
   bool has_previous_tick_ = false;
   double previous_t_ = 0.0;
   planning::TrajectorySample desired_;  ///< q_d at the last tick
-  Vector last_phi_;           ///< phi(z) at the last tick
+  Vector last_phi_;                     ///< phi(z) at the last tick
   ControlStatus fault_ = ControlStatus::kOk;
   bool has_finite_q_ = false;  ///< a finite q of the right size was seen since the last reset
   Vector last_finite_q_;       ///< the latest one: where the safe torque compensates gravity
