@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "pera/app/atomic_file.hpp"
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 
@@ -23,7 +23,7 @@ constexpr int kOutputError = 3;
 
 std::string yaml_list(const Vector& v) {
   std::string s = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v(i));
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + common::format_number(v(i));
   return s + "]";
 }
 
@@ -57,7 +57,7 @@ std::string angle_list(const Vector& v) {
   return s + "]";
 }
 
-bool periodic_everywhere(const control::TorqueCertificate& c) {
+bool periodic_everywhere(const analysis::TorqueCertificate& c) {
   return ((c.global_upper - c.global_lower).array() >= 2.0 * std::numbers::pi - 1e-15).all();
 }
 
@@ -82,7 +82,7 @@ CertificateRunSummary certificate_run_summary(const Setup& setup, double max_err
   return s;
 }
 
-std::string format_certificate_table(const Setup& setup, const control::TorqueCertificate& c,
+std::string format_certificate_table(const Setup& setup, const analysis::TorqueCertificate& c,
                                      double seconds) {
   std::string s;
   s += "torque certificate of the saturated law: |u_i| <= sup |dV/dq_i| + alpha_i + max_k "
@@ -95,7 +95,7 @@ std::string format_certificate_table(const Setup& setup, const control::TorqueCe
   s += "  joint  limit  sup|dV/dq|  alpha  max|u_ff|  global bound  certified  tube radius\n";
   char line[200];
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const control::JointTorqueCertificate& j = c.joints[i];
+    const analysis::JointTorqueCertificate& j = c.joints[i];
     std::snprintf(line, sizeof line, "  %5zu %6.4g %11.7f %6.4g %10.6f %13.7f  %-9s  %s\n", i + 1,
                   j.limit, j.global_gravity ? j.global_gravity->upper : std::nan(""), j.alpha,
                   j.feedforward, j.global_bound ? *j.global_bound : std::nan(""),
@@ -115,7 +115,7 @@ std::string format_certificate_table(const Setup& setup, const control::TorqueCe
   return s;
 }
 
-std::string format_certificate_yaml(const Setup& setup, const control::TorqueCertificate& c) {
+std::string format_certificate_yaml(const Setup& setup, const analysis::TorqueCertificate& c) {
   const Scenario& scenario = setup.scenario();
   std::string s;
   s += "# pera torque certificate of the saturated law (docs/torque_certificate.md):\n";
@@ -127,29 +127,29 @@ std::string format_certificate_yaml(const Setup& setup, const control::TorqueCer
   s += "  lower_rad: " + yaml_list(c.global_lower) + "\n";
   s += "  upper_rad: " + yaml_list(c.global_upper) + "\n";
   s += "ticks: " + std::to_string(c.ticks) + "\n";
-  s += "tube_radius_rad: " + format_number(c.tube_radius) + "\n";
+  s += "tube_radius_rad: " + common::format_number(c.tube_radius) + "\n";
   s += "tube_certified: " + yes_no(c.tube_certified) + "\n";
   s += "joints:\n";
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const control::JointTorqueCertificate& j = c.joints[i];
-    const control::GravityTorqueBound& g = *j.global_gravity;
-    const control::GravityTorqueBound& t = *j.tube_gravity;
+    const analysis::JointTorqueCertificate& j = c.joints[i];
+    const analysis::GravityTorqueBound& g = *j.global_gravity;
+    const analysis::GravityTorqueBound& t = *j.tube_gravity;
     s += "  - joint: " + std::to_string(i + 1) + "\n";
-    s += "    limit_Nm: " + format_number(j.limit) + "\n";
-    s += "    global_bound_Nm: " + format_number(*j.global_bound) + "\n";
+    s += "    limit_Nm: " + common::format_number(j.limit) + "\n";
+    s += "    global_bound_Nm: " + common::format_number(*j.global_bound) + "\n";
     s += "    global_certified: " + yes_no(j.global_certified) + "\n";
-    s += "    tube_radius_rad: " + format_number(j.tube_radius) + "\n";
+    s += "    tube_radius_rad: " + common::format_number(j.tube_radius) + "\n";
     s += "    tube_certified: " + yes_no(j.tube_certified) + "\n";
     s += "    terms:\n";
-    s += "      gravity_global_Nm: " + format_number(g.upper) + "\n";
-    s += "      gravity_global_attained_Nm: " + format_number(g.best) + "\n";
+    s += "      gravity_global_Nm: " + common::format_number(g.upper) + "\n";
+    s += "      gravity_global_attained_Nm: " + common::format_number(g.best) + "\n";
     s += "      gravity_global_attained_at_rad: " + yaml_list(g.best_q) + "\n";
-    s += "      alpha_Nm: " + format_number(j.alpha) + "\n";
-    s += "      feedforward_max_Nm: " + format_number(j.feedforward) + "\n";
-    s += "      feedforward_max_time_s: " + format_number(j.feedforward_time) + "\n";
+    s += "      alpha_Nm: " + common::format_number(j.alpha) + "\n";
+    s += "      feedforward_max_Nm: " + common::format_number(j.feedforward) + "\n";
+    s += "      feedforward_max_time_s: " + common::format_number(j.feedforward_time) + "\n";
     s += "    at_tube_radius:\n";
-    s += "      gravity_Nm: " + format_number(t.upper) + "\n";
-    s += "      bound_Nm: " + format_number(*j.tube_bound) + "\n";
+    s += "      gravity_Nm: " + common::format_number(t.upper) + "\n";
+    s += "      bound_Nm: " + common::format_number(*j.tube_bound) + "\n";
   }
   return s;
 }
@@ -157,7 +157,7 @@ std::string format_certificate_yaml(const Setup& setup, const control::TorqueCer
 int certificate_command(const Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err) {
   const Scenario& scenario = setup.scenario();
-  std::shared_ptr<const control::TorqueCertificate> c;
+  std::shared_ptr<const analysis::TorqueCertificate> c;
   try {
     c = setup.certificate(true);
   } catch (const std::exception& e) {

@@ -1,6 +1,6 @@
 #include "pera/app/run_output.hpp"
 
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -44,14 +44,14 @@ std::string format_timing_yaml(const Scenario& scenario, const Result& result) {
   std::string s;
   s += "# pera run timing: varies from run to run (not part of the deterministic outputs).\n";
   s += "scenario: " + yaml_quoted(scenario.name) + "\n";
-  s += "wall_time_s: " + format_number(wall) + "\n";
-  s += "simulated_time_s: " + format_number(simulated) + "\n";
-  s += "real_time_factor: " + format_number(wall > 0.0 ? simulated / wall : 0.0) + "\n";
+  s += "wall_time_s: " + common::format_number(wall) + "\n";
+  s += "simulated_time_s: " + common::format_number(simulated) + "\n";
+  s += "real_time_factor: " + common::format_number(wall > 0.0 ? simulated / wall : 0.0) + "\n";
   s += "ticks: " + std::to_string(result.metrics.ticks) + "\n";
   s += "ns_per_tick: " +
-       format_number(result.metrics.ticks > 0
-                         ? wall * 1e9 / static_cast<double>(result.metrics.ticks)
-                         : 0.0) +
+       common::format_number(result.metrics.ticks > 0
+                                 ? wall * 1e9 / static_cast<double>(result.metrics.ticks)
+                                 : 0.0) +
        "\n";
   return s;
 }

@@ -1,13 +1,13 @@
 #include "pera/app/run_summary.hpp"
 
-#include "pera/app/number_text.hpp"
+#include "pera/common/number_text.hpp"
 
 namespace pera::app {
 
 std::string SummaryValue::cell() const {
   switch (kind) {
     case Kind::kNumber:
-      return format_number(number);
+      return common::format_number(number);
     case Kind::kCount:
       return std::to_string(static_cast<long>(number));
     case Kind::kNull:

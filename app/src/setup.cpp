@@ -7,13 +7,13 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "pera/app/number_text.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/true_velocity_controller.hpp"
-#include "pera/controller/approach_trajectory.hpp"
+#include "pera/common/number_text.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
+#include "pera/planning/approach_trajectory.hpp"
 
 namespace pera::app {
 
@@ -26,12 +26,12 @@ BuildCounts& build_counts() {
 // it depends on) and the lazily computed certificate.
 struct Setup::Parts {
   std::string controller_model_key, plant_model_key, trajectory_key, design_key, certificate_key;
-  std::optional<control::StartingGains> design;
+  std::optional<analysis::StartingGains> design;
 
   struct Certificate {
     std::mutex mutex;
-    std::shared_ptr<const control::TorqueCertificate> radii;  ///< without bounds
-    std::shared_ptr<const control::TorqueCertificate> full;   ///< with bounds
+    std::shared_ptr<const analysis::TorqueCertificate> radii;  ///< without bounds
+    std::shared_ptr<const analysis::TorqueCertificate> full;   ///< with bounds
     double full_seconds = 0.0;
   };
   std::shared_ptr<Certificate> certificate = std::make_shared<Certificate>();
@@ -143,7 +143,7 @@ std::shared_ptr<const model::RobotModel> model_of(const ModelSpec& spec, const S
 
 // initial_state.q_offset_from_desired: the start is the offset from the target's first sample,
 // which must be within the plant's URDF joint limits like a written initial_state.q.
-void resolve_offset_start(Scenario& s, const control::Trajectory& target) {
+void resolve_offset_start(Scenario& s, const planning::Trajectory& target) {
   if (!s.q_offset) return;
   s.q0 = *s.q_offset + target.sample(0.0).q;
   const ModelSpec& robot = s.plant.model;
@@ -157,9 +157,9 @@ void resolve_offset_start(Scenario& s, const control::Trajectory& target) {
               ->joints()[static_cast<std::size_t>(robot.description->moving_joints()[i])]
               .name;
       fail_at(s, "initial_state.q_offset_from_desired[" + std::to_string(i) + "]",
-              "starts joint '" + joint + "' at " + format_number(s.q0(i)) +
-                  " rad, outside its URDF limits [" + format_number(lower(i)) + ", " +
-                  format_number(upper(i)) + "]");
+              "starts joint '" + joint + "' at " + common::format_number(s.q0(i)) +
+                  " rad, outside its URDF limits [" + common::format_number(lower(i)) + ", " +
+                  common::format_number(upper(i)) + "]");
     }
   }
 }
@@ -167,25 +167,25 @@ void resolve_offset_start(Scenario& s, const control::Trajectory& target) {
 // gains: auto: the design from the controller's model along the trajectory (approach included),
 // the limits and the period; the gains the file gives stay, and beta keeps the design's
 // stiffness alpha beta when alpha is given.
-void resolve_auto_gains(Scenario& s, const control::StartingGains& design) {
+void resolve_auto_gains(Scenario& s, const analysis::StartingGains& design) {
   ControllerSpec& c = s.controller;
   c.starting_gains = design;
   control::PassivityGains& g = c.gains;
   if (g.alpha.size() == 0) g.alpha = design.gains.alpha;
-  if (g.beta.size() == 0) g.beta = control::beta_keeping_stiffness(design, g.alpha);
+  if (g.beta.size() == 0) g.beta = analysis::beta_keeping_stiffness(design, g.alpha);
   if (g.k_c.size() == 0) g.k_c = design.gains.k_c;
   if (g.r_c.size() == 0) g.r_c = design.gains.r_c;
 }
 
 // All of joint space for the paper's model; a URDF robot's joint-limit box.
-control::JointBox global_region(const model::RobotModel& m) {
+analysis::JointBox global_region(const model::RobotModel& m) {
   if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
     const model::JointLimits& l = c->parameters().limits;
     if (l.lower.size() == m.dof() && l.upper.size() == m.dof()) {
-      return control::JointBox::revolute_limits(l.lower, l.upper);
+      return analysis::JointBox::revolute_limits(l.lower, l.upper);
     }
   }
-  return control::JointBox::torus(m.dof());
+  return analysis::JointBox::torus(m.dof());
 }
 
 // Certificates by their inputs' key, alive while a Setup holds them: Setups compiled apart (the
@@ -246,7 +246,7 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   if (before && before->trajectory_key == parts->trajectory_key) {
     setup->trajectory_ = previous->trajectory_;
   } else if (s.trajectory.approach_duration > 0.0) {
-    setup->trajectory_ = std::make_shared<control::ApproachTrajectory>(
+    setup->trajectory_ = std::make_shared<planning::ApproachTrajectory>(
         s.q0, setup->target_, s.trajectory.approach_duration);
   } else {
     setup->trajectory_ = setup->target_;
@@ -306,7 +306,7 @@ RunParts Setup::make_parts() const {
 
 bool Setup::has_certificate() const { return !parts_->certificate_key.empty(); }
 
-std::shared_ptr<const control::TorqueCertificate> Setup::certificate(bool bounds) const {
+std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(bool bounds) const {
   if (!has_certificate()) {
     throw std::invalid_argument(
         "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
@@ -319,7 +319,7 @@ std::shared_ptr<const control::TorqueCertificate> Setup::certificate(bool bounds
   // A certificate with bounds has the radii too (the same decisions).
   if (slot.full) return slot.full;
   if (!bounds && slot.radii) return slot.radii;
-  control::TorqueCertificateSettings settings;
+  analysis::TorqueCertificateSettings settings;
   settings.alpha = scenario_.controller.gains.alpha;
   settings.torque_limit = scenario_.torque_limits;
   settings.control_period = scenario_.control_period;
@@ -328,7 +328,7 @@ std::shared_ptr<const control::TorqueCertificate> Setup::certificate(bool bounds
   ++build_counts().certificates;
   const auto start = std::chrono::steady_clock::now();
   auto certificate =
-      std::make_shared<const control::TorqueCertificate>(control::certify_torque_limits(
+      std::make_shared<const analysis::TorqueCertificate>(analysis::certify_torque_limits(
           *controller_model_, *trajectory_, global_region(*controller_model_), settings));
   if (bounds) {
     slot.full_seconds =

@@ -1,6 +1,7 @@
-// A closed loop of the paper's simulation written against the installed pera::model and
-// pera::controller only: the saturated law (Proposition 3) with the paper's simulation gains on
-// the paper's analytic model, integrated here by RK4 with the torque held over each step.
+// A closed loop of the paper's simulation written against the installed pera::model,
+// pera::planning and pera::control only (what a robot's control computer links): the saturated
+// law (Proposition 3) with the paper's simulation gains on the paper's analytic model,
+// integrated here by RK4 with the torque held over each step.
 //
 // Exit code 0 when the tracking error after 5 s is below kMaxError, 1 otherwise.
 #include <cmath>
@@ -9,10 +10,10 @@
 
 #include <Eigen/Cholesky>
 
-#include "pera/controller/circle_trajectory.hpp"
-#include "pera/controller/passivity_controller.hpp"
+#include "pera/control/passivity_controller.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/planning/circle_trajectory.hpp"
 
 namespace {
 
@@ -61,7 +62,7 @@ State rk4(const pera::model::EquationsOfMotion& eom, const State& s, const pera:
 int main() {
   const auto model = std::make_shared<const pera::model::PaperModel>();
   const pera::model::EquationsOfMotion eom(model);
-  const auto circle = std::make_shared<const pera::control::CircleTrajectory>(
+  const auto circle = std::make_shared<const pera::planning::CircleTrajectory>(
       0.2, 10.0, model->parameters().L2);  // r [m], T [s], L2 [m]
 
   pera::control::PassivityGains gains;

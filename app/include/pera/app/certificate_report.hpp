@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
+#include "pera/analysis/torque_certificate.hpp"
 #include "pera/app/scenario.hpp"
 #include "pera/app/setup.hpp"
-#include "pera/controller/torque_certificate.hpp"
 
 namespace pera::app {
 
@@ -30,9 +30,10 @@ CertificateRunSummary certificate_run_summary(const Setup& setup, double max_err
 /// must have its bounds. seconds: how long it took, for the table only (the file is
 /// deterministic).
 std::string format_certificate_table(const Setup& setup,
-                                     const control::TorqueCertificate& certificate, double seconds);
+                                     const analysis::TorqueCertificate& certificate,
+                                     double seconds);
 std::string format_certificate_yaml(const Setup& setup,
-                                    const control::TorqueCertificate& certificate);
+                                    const analysis::TorqueCertificate& certificate);
 
 /// `pera check SCENARIO --certificate FILE`: computes the certificate, prints the table to
 /// `out`, writes the YAML to `file` (atomically). Returns the exit code: 0, 1 for a scenario

@@ -15,8 +15,8 @@
 #include "pera/app/run_metrics.hpp"
 #include "pera/app/scenario.hpp"
 #include "pera/app/setup.hpp"
-#include "pera/controller/controller.hpp"
-#include "pera/controller/trajectory.hpp"
+#include "pera/control/controller.hpp"
+#include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
@@ -74,7 +74,7 @@ std::vector<std::string> trajectory_columns(int dof);
 /// controller or the recording (std::bad_alloc included) ends the run with status failed, the
 /// metrics and rows up to then kept.
 Result simulate(plant::Plant& plant, control::Controller& controller,
-                const control::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
+                const planning::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
 
 /// The loop settings a scenario asks for.

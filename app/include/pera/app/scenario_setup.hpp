@@ -7,12 +7,12 @@
 #include <memory>
 #include <string>
 
+#include "pera/analysis/starting_gains.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/controller/controller.hpp"
-#include "pera/controller/starting_gains.hpp"
-#include "pera/controller/trajectory.hpp"
+#include "pera/control/controller.hpp"
 #include "pera/model/robot_model.hpp"
 #include "pera/model/tool_kinematics.hpp"
+#include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
@@ -35,15 +35,15 @@ double forearm_length(const ModelSpec& spec);
 
 /// The trajectory to track, without the approach phase (the circle, the path, the held
 /// configuration). Counted in build_counts() (setup.hpp).
-std::shared_ptr<const control::Trajectory> make_target_trajectory(
+std::shared_ptr<const planning::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model);
 
-/// The saturated law's designed gains (control::starting_gains) for the scenario's limits,
+/// The saturated law's designed gains (analysis::starting_gains) for the scenario's limits,
 /// period, duration and controller.bandwidth, on the controller's model along the desired
-/// trajectory (approach included). Throws what control::starting_gains throws.
-control::StartingGains design_starting_gains(const Scenario& scenario,
-                                             const model::RobotModel& controller_model,
-                                             const control::Trajectory& trajectory);
+/// trajectory (approach included). Throws what analysis::starting_gains throws.
+analysis::StartingGains design_starting_gains(const Scenario& scenario,
+                                              const model::RobotModel& controller_model,
+                                              const planning::Trajectory& trajectory);
 
 /// The plant of a run; `plant_model` is the model plant's robot (unused for Bullet).
 std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
@@ -52,6 +52,6 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
 /// The controller of a run, on the controller's model and the desired trajectory.
 std::unique_ptr<control::Controller> make_controller(
     const Scenario& scenario, std::shared_ptr<const model::RobotModel> controller_model,
-    std::shared_ptr<const control::Trajectory> trajectory);
+    std::shared_ptr<const planning::Trajectory> trajectory);
 
 }  // namespace pera::app

@@ -17,12 +17,12 @@
 #include <optional>
 #include <string>
 
+#include "pera/analysis/starting_gains.hpp"
+#include "pera/analysis/torque_certificate.hpp"
 #include "pera/app/scenario.hpp"
-#include "pera/controller/controller.hpp"
-#include "pera/controller/starting_gains.hpp"
-#include "pera/controller/torque_certificate.hpp"
-#include "pera/controller/trajectory.hpp"
+#include "pera/control/controller.hpp"
 #include "pera/model/robot_model.hpp"
+#include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 
 namespace pera::app {
@@ -55,9 +55,9 @@ class Setup {
   }
   const std::shared_ptr<const model::RobotModel>& plant_model() const { return plant_model_; }
   /// The desired trajectory of the run: the target preceded by the approach when asked for.
-  const std::shared_ptr<const control::Trajectory>& trajectory() const { return trajectory_; }
+  const std::shared_ptr<const planning::Trajectory>& trajectory() const { return trajectory_; }
   /// The target alone (the circle, the path, the held configuration).
-  const std::shared_ptr<const control::Trajectory>& target() const { return target_; }
+  const std::shared_ptr<const planning::Trajectory>& target() const { return target_; }
 
   /// Per-run state: a fresh plant and controller, wired (a state-feedback baseline reads the
   /// plant's true velocity). Throws what a constructor rejects.
@@ -73,8 +73,8 @@ class Setup {
   /// YAML of `pera check --certificate`); without, the radii and decisions only (what a run's
   /// summary needs). A certificate with bounds serves a request without. Thread-safe: two
   /// threads asking at once compute it once. Throws std::invalid_argument without a
-  /// certificate, and what control::certify_torque_limits throws.
-  std::shared_ptr<const control::TorqueCertificate> certificate(bool bounds) const;
+  /// certificate, and what analysis::certify_torque_limits throws.
+  std::shared_ptr<const analysis::TorqueCertificate> certificate(bool bounds) const;
   /// How long the certificate with bounds took to compute [s] (0 until it is), for the table.
   double certificate_seconds() const;
 
@@ -86,7 +86,7 @@ class Setup {
   friend std::shared_ptr<const Setup> compile(const Scenario&, const Setup*);
   Scenario scenario_;
   std::shared_ptr<const model::RobotModel> controller_model_, plant_model_;
-  std::shared_ptr<const control::Trajectory> target_, trajectory_;
+  std::shared_ptr<const planning::Trajectory> target_, trajectory_;
   std::shared_ptr<Parts> parts_;
 };
 
