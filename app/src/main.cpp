@@ -390,6 +390,8 @@ void report_build_counts() {
 // Nothing escapes: run_command maps the failures of each phase to its exit code, and what
 // still gets here happened before any run started.
 int main(int argc, char** argv) {
+  // The counters first: constructed before the handler is registered, they outlive it.
+  (void)pera::app::build_counts();
   std::atexit(report_build_counts);
   try {
     return dispatch(argc, argv);
