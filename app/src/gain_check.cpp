@@ -82,8 +82,8 @@ void check_loops(const Setup& setup, GainCheck& out) {
   }
 }
 
-void check_certificate(const Setup& setup, GainCheck& out) {
-  const auto c = setup.certificate(/*bounds=*/false);
+void check_certificate(const Setup& setup, bool bounds, GainCheck& out) {
+  const auto c = setup.certificate(bounds);
   out.lines.push_back("certificate:    torque limits proven within " + num(c->tube_radius) +
                       " rad of the trajectory" +
                       (c->tube_radius >= 3.14159 ? " (everywhere)" : ""));
@@ -111,7 +111,7 @@ void check_certificate(const Setup& setup, GainCheck& out) {
 
 }  // namespace
 
-GainCheck gain_check(const Setup& setup, bool with_certificate) {
+GainCheck gain_check(const Setup& setup, bool with_certificate, bool certificate_bounds) {
   const Scenario& s = setup.scenario();
   GainCheck out;
   const ControllerSpec& c = s.controller;
@@ -130,7 +130,7 @@ GainCheck gain_check(const Setup& setup, bool with_certificate) {
   }
   if (with_certificate && setup.has_certificate()) {
     try {
-      check_certificate(setup, out);
+      check_certificate(setup, certificate_bounds, out);
     } catch (const std::exception& e) {
       out.lines.push_back(std::string("certificate:    not computed (") + e.what() + ")");
     }

@@ -212,17 +212,11 @@ int check_command(const pera::app::Setup& setup, const std::optional<std::string
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  // With --certificate, the certificate with bounds first: the gain check's radii are part of
-  // it, so it is computed once.
-  if (certificate && setup.has_certificate()) {
-    try {
-      (void)setup.certificate(/*bounds=*/true);
-    } catch (const std::exception&) {
-      // certificate_command reports it below.
-    }
-  }
+  // With --certificate, the gain check reads the certificate with bounds, whose table follows:
+  // one computation, and the line agrees with the table.
   std::cout << pera::app::check_report(setup);
-  const pera::app::GainCheck gains = pera::app::gain_check(setup, /*with_certificate=*/true);
+  const pera::app::GainCheck gains = pera::app::gain_check(
+      setup, /*with_certificate=*/true, /*certificate_bounds=*/certificate.has_value());
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
   for (const std::string& w : gains.warnings) std::cerr << "pera: warning: " << w << "\n";
   if (!certificate) return kOk;

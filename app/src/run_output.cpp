@@ -21,19 +21,6 @@ std::string format_trajectory_csv(const RecordedTable& table) {
   return out;
 }
 
-namespace {
-
-std::string yaml_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 std::string format_summary_yaml(const Scenario& scenario, const Result& result) {
   return format_summary_yaml(run_summary(scenario, result));
 }

@@ -15,8 +15,16 @@ std::string SummaryValue::cell() const {
     case Kind::kBool:
       return number != 0.0 ? "true" : "false";
     case Kind::kWord:
-    case Kind::kText:
       return text;
+    case Kind::kText: {
+      // One line: a record file holds a value a line, and a YAML reader folds a line break of a
+      // quoted scalar into a space too.
+      std::string line = text;
+      for (char& c : line) {
+        if (c == '\n' || c == '\r') c = ' ';
+      }
+      return line;
+    }
   }
   return "";
 }
@@ -37,22 +45,31 @@ SummaryValue optional_number(const std::optional<double>& x) {
   return x ? SummaryValue::of(*x) : SummaryValue::null();
 }
 
-// A double-quoted YAML scalar: quotes and backslashes escaped.
-std::string yaml_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string yaml_text(const SummaryValue& v) {
   if (v.kind == SummaryValue::Kind::kNull) return "null";
   return v.kind == SummaryValue::Kind::kText ? yaml_quoted(v.text) : v.cell();
 }
 
 }  // namespace
+
+std::string yaml_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
 
 RunSummary run_summary(const Scenario& scenario, const Result& result) {
   const RunMetrics& m = result.metrics;

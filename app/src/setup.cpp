@@ -25,7 +25,8 @@ BuildCounts& build_counts() {
 // What Setups share when their inputs are equal: each part's key (the exact bits of every input
 // it depends on) and the lazily computed certificate.
 struct Setup::Parts {
-  std::string controller_model_key, plant_model_key, trajectory_key, design_key, certificate_key;
+  std::string controller_model_key, plant_model_key, target_key, trajectory_key, design_key,
+      certificate_key;
   std::optional<analysis::StartingGains> design;
 
   struct Certificate {
@@ -55,6 +56,14 @@ std::string exact(const Vector& v) {
   return s + "]";
 }
 
+// A name in a key: its length first, so that no name can pass for the text that follows it.
+std::string exact(const std::string& name) {
+  std::string s = std::to_string(name.size());  // built in place: GCC 12's false -Wrestrict
+  s += ':';
+  s += name;
+  return s;
+}
+
 template <typename MatrixLike>
 std::string exact_matrix(const MatrixLike& m) {
   std::string s = "[";
@@ -71,7 +80,7 @@ std::string model_key(const model::RobotModel& m) {
   }
   if (const auto* c = dynamic_cast<const model::RigidChainModel*>(&m)) {
     const model::RigidChainParameters& q = c->parameters();
-    std::string s = "chain " + q.name + exact_matrix(q.gravity);
+    std::string s = "chain " + exact(q.name) + exact_matrix(q.gravity);
     for (const model::RigidBody& b : q.bodies) {
       s += exact_matrix(b.joint_rotation);
       s += exact_matrix(b.joint_translation);
@@ -112,9 +121,14 @@ std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
       key += exact(t.radius) + exact(t.period) + exact_matrix(t.center) + exact_matrix(t.normal) +
              exact(t.start_angle);
     }
-    key += " " + t.tool_frame + exact(t.posture);
-    // Frames on the last body (a tool0 on a fixed joint) are not bodies of the chain model.
+    key += ' ';
+    key += exact(t.tool_frame);
+    key += exact(t.posture);
+    // Frames on the last body (a tool0 on a fixed joint) are not bodies of the chain model; the
+    // tool frame is found by name, so its link's index is part of what the path depends on.
     if (model.type == "urdf") {
+      key += " tool ";
+      key += std::to_string(model.description->link_index(t.tool_frame));
       for (const Eigen::Isometry3d& pose :
            model.description->link_poses(Vector::Zero(model.description->dof()))) {
         key += exact_matrix(pose.matrix());
@@ -132,9 +146,15 @@ std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
   throw ScenarioError(s.source, path, message);
 }
 
-std::shared_ptr<const model::RobotModel> model_of(const ModelSpec& spec, const Setup* previous,
+std::shared_ptr<const model::RobotModel> model_of(const Scenario& s, const Setup* previous,
                                                   bool controller, std::string& key) {
-  std::shared_ptr<const model::RobotModel> m = make_robot_model(spec);
+  const ModelSpec& spec = controller ? s.controller.model : s.plant.model;
+  std::shared_ptr<const model::RobotModel> m;
+  try {
+    m = make_robot_model(spec);
+  } catch (const std::exception& e) {
+    fail_at(s, controller ? "controller" : "plant", std::string("its robot model: ") + e.what());
+  }
   key = model_key(*m);
   if (previous == nullptr) return m;
   const auto& reuse = controller ? previous->controller_model() : previous->plant_model();
@@ -170,6 +190,9 @@ void resolve_offset_start(Scenario& s, const planning::Trajectory& target) {
 void resolve_auto_gains(Scenario& s, const analysis::StartingGains& design) {
   ControllerSpec& c = s.controller;
   c.starting_gains = design;
+  // The compiled scenario's gains are all given: compiled again (edited, say), it keeps them
+  // rather than redesigning on top of them; starting_gains stays as the record of the design.
+  c.auto_gains = false;
   control::PassivityGains& g = c.gains;
   if (g.alpha.size() == 0) g.alpha = design.gains.alpha;
   if (g.beta.size() == 0) g.beta = analysis::beta_keeping_stiffness(design, g.alpha);
@@ -216,16 +239,15 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   const Setup::Parts* before = previous ? previous->parts_.get() : nullptr;
 
   setup->controller_model_ =
-      model_of(s.controller.model, previous, /*controller=*/true, parts->controller_model_key);
+      model_of(s, previous, /*controller=*/true, parts->controller_model_key);
   if (s.plant.type == "model") {
-    setup->plant_model_ =
-        model_of(s.plant.model, previous, /*controller=*/false, parts->plant_model_key);
+    setup->plant_model_ = model_of(s, previous, /*controller=*/false, parts->plant_model_key);
   }
 
   // The target: its inverse kinematics (Cartesian types) solved here, once.
-  const std::string target =
-      parts->controller_model_key + " " + target_key(s.trajectory, s.controller.model);
-  if (before && previous->target_ && before->trajectory_key.rfind(target + " start ", 0) == 0) {
+  parts->target_key =
+      parts->controller_model_key + " target " + target_key(s.trajectory, s.controller.model);
+  if (before && previous->target_ && before->target_key == parts->target_key) {
     setup->target_ = previous->target_;
   } else {
     try {
@@ -239,15 +261,19 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   resolve_offset_start(s, *setup->target_);
 
   // The approach from q0 at rest, when asked for.
-  parts->trajectory_key = target + " start ";
+  parts->trajectory_key = parts->target_key + " start ";
   if (s.trajectory.approach_duration > 0.0) {
     parts->trajectory_key += exact(s.trajectory.approach_duration) + exact(s.q0);
   }
   if (before && before->trajectory_key == parts->trajectory_key) {
     setup->trajectory_ = previous->trajectory_;
   } else if (s.trajectory.approach_duration > 0.0) {
-    setup->trajectory_ = std::make_shared<planning::ApproachTrajectory>(
-        s.q0, setup->target_, s.trajectory.approach_duration);
+    try {
+      setup->trajectory_ = std::make_shared<planning::ApproachTrajectory>(
+          s.q0, setup->target_, s.trajectory.approach_duration);
+    } catch (const std::exception& e) {
+      fail_at(s, "trajectory.approach_duration", e.what());
+    }
   } else {
     setup->trajectory_ = setup->target_;
   }
@@ -257,9 +283,7 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
     parts->design_key = parts->trajectory_key + " limits " + exact(s.torque_limits) + " period " +
                         exact(s.control_period) + " duration " + exact(s.duration) + " bandwidth " +
                         exact(c.bandwidth);
-    if (c.starting_gains) {
-      parts->design = c.starting_gains;  // compiled before: the spec carries its design
-    } else if (before && before->design && before->design_key == parts->design_key) {
+    if (before && before->design && before->design_key == parts->design_key) {
       parts->design = before->design;
     } else {
       try {
@@ -316,8 +340,10 @@ std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(bool bound
   // Held while computing (a fraction of a second to seconds): a second thread waits for the
   // first's result instead of computing it again.
   const std::lock_guard<std::mutex> lock(slot.mutex);
-  // A certificate with bounds has the radii too (the same decisions).
-  if (slot.full) return slot.full;
+  // The two are kept apart: with its sups, the certificate with bounds can decide a joint that
+  // the radii's capped decision leaves open, so its radius may be larger. A run's summary always
+  // reads the radii, whatever else the process computed.
+  if (bounds && slot.full) return slot.full;
   if (!bounds && slot.radii) return slot.radii;
   analysis::TorqueCertificateSettings settings;
   settings.alpha = scenario_.controller.gains.alpha;

@@ -200,11 +200,16 @@ TEST(CertificateCache, IsKeyedOnWhatTheCertificateDependsOn) {
   EXPECT_NE(compile(load({{"torque_limits=[18,3.32,7.72]"}}))->certificate(false), first);
   EXPECT_NE(compile(load({{"trajectory.radius=0.1"}}))->certificate(false), first);
   EXPECT_NE(compile(load({{"controller.parameters.m2=1.1"}}))->certificate(false), first);
-  // One with the bounds serves a request without them too.
+  // The one with bounds is kept apart from the radii (it may decide more: docs/
+  // torque_certificate.md), so a run's summary never depends on what else was computed; on the
+  // paper's model both decide every joint and give the same radius.
   const std::shared_ptr<const app::Setup> with_bounds = compile(load({{"duration=0.5"}}));
   const auto full = with_bounds->certificate(true);
-  EXPECT_EQ(with_bounds->certificate(false), full);
-  EXPECT_EQ(compile(load({{"duration=0.5"}}))->certificate(false), full);
+  EXPECT_EQ(with_bounds->certificate(true), full);
+  const auto radii = with_bounds->certificate(false);
+  EXPECT_NE(radii, full);
+  EXPECT_EQ(radii->tube_radius, full->tube_radius);
+  EXPECT_EQ(compile(load({{"duration=0.5"}}))->certificate(false), radii);
 }
 
 }  // namespace

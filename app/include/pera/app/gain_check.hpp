@@ -18,7 +18,9 @@ struct GainCheck {
 
 /// The torque certificate is looked at only when `with_certificate` (a fraction of a second to a
 /// second: its radii). Never throws: what cannot be computed is said in a line.
-GainCheck gain_check(const Setup& setup, bool with_certificate);
+/// `certificate_bounds`: read the certificate with its bounds (`pera check --certificate`, which
+/// prints its table next), so that one certificate is computed and the line and the table agree.
+GainCheck gain_check(const Setup& setup, bool with_certificate, bool certificate_bounds = false);
 
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.

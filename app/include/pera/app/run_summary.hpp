@@ -46,6 +46,10 @@ using RunSummary = std::vector<SummaryField>;
 /// certificate).
 RunSummary run_summary(const Scenario& scenario, const Result& result);
 
+/// A double-quoted YAML scalar: quotes and backslashes escaped, line breaks and tabs as \n, \r,
+/// \t (so that a key stays on one line).
+std::string yaml_quoted(const std::string& text);
+
 /// summary.yaml's text: deterministic (the same bytes for the same scenario and binary).
 std::string format_summary_yaml(const RunSummary& summary);
 

@@ -71,7 +71,8 @@ class Setup {
   /// The torque certificate of the saturated law (docs/torque_certificate.md), computed on first
   /// use and kept. `bounds`: with the sups of the gravity torques (seconds; the table and the
   /// YAML of `pera check --certificate`); without, the radii and decisions only (what a run's
-  /// summary needs). A certificate with bounds serves a request without. Thread-safe: two
+  /// summary needs). The two are computed and kept apart (with its sups, the one with bounds
+  /// can certify a joint the radii's capped decision leaves open). Thread-safe: two
   /// threads asking at once compute it once. Throws std::invalid_argument without a
   /// certificate, and what analysis::certify_torque_limits throws.
   std::shared_ptr<const analysis::TorqueCertificate> certificate(bool bounds) const;
