@@ -5,17 +5,14 @@ add_subdirectory(recording)
 add_subdirectory(render)
 
 # pera_scenario: a scenario from its file to a validated Scenario (the loader), what it costs (the
-# budget checks count the runner's columns and the rows kept for the pictures, so the runner,
-# its metrics and its certificate summary come along), and set up (plant, controller,
+# budget checks count the runner's columns and the rows kept for the pictures), and set up (plant, controller,
 # trajectory) and simulated in memory. Its own library so that the loader's fuzz target
 # (tests/fuzz) builds without the run folders, the outputs, the sweeps, tuning and the pictures.
 add_library(pera_scenario
   src/certificate_report.cpp
   src/picture_rows.cpp
-  src/resource_paths.cpp
-  src/run_metrics.cpp
+  src/run_setup.cpp
   src/run_summary.cpp
-  src/runner.cpp
   src/scenario_cost.cpp
   src/scenario_loader.cpp
   src/scenario_setup.cpp
@@ -23,8 +20,8 @@ add_library(pera_scenario
   src/waypoint_csv.cpp
 )
 target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_scenario PUBLIC pera_analysis pera_plant pera_urdf pera_recording
-  pera_picture_settings yaml-cpp PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
+target_link_libraries(pera_scenario PUBLIC pera_sim pera_analysis pera_plant pera_urdf pera_recording
+  pera_common_files pera_picture_settings yaml-cpp PRIVATE pera_warnings)
 
 # pera_app: pera_scenario with the run folders, the outputs, pera check's report, the sweeps and
 # tuning. The pera command is a thin CLI over it, so that tests and benchmarks call the same
@@ -32,7 +29,6 @@ target_link_libraries(pera_scenario PUBLIC pera_analysis pera_plant pera_urdf pe
 add_library(pera_app
   src/check_report.cpp
   src/gain_check.cpp
-  src/progress_bar.cpp
   src/run_figures.cpp
   src/run_folder.cpp
   src/run_output.cpp
@@ -48,10 +44,6 @@ target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(NLopt REQUIRED)
 target_link_libraries(pera_app PUBLIC pera_scenario pera_recording
   PRIVATE NLopt::nlopt pera_warnings)
-# The data (assets/, tools/plot_run.py) is found next to the installed binary; a binary of the
-# build tree falls back to this source tree (resource_paths.cpp only).
-set_source_files_properties(src/resource_paths.cpp PROPERTIES
-  COMPILE_DEFINITIONS PERA_SOURCE_TREE_FALLBACK="${PROJECT_SOURCE_DIR}")
 
 # The pictures side of the command: what a scenario's pictures show, `pera render`, and loading
 # the renderer module (dlopen) when pictures are asked for. It does not link the renderer.

@@ -22,7 +22,7 @@ find_package(Threads REQUIRED)
 
 add_library(pera_picture_settings INTERFACE)
 target_include_directories(pera_picture_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen pera_recording pera_urdf)
+target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen pera_recorded_table pera_urdf)
 
 add_library(pera_render STATIC
   src/camera.cpp
@@ -42,7 +42,8 @@ add_library(pera_render STATIC
 target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # osmesa is PUBLIC: its header is part of offscreen_context.hpp.
 target_link_libraries(pera_render
-  PUBLIC pera_picture_settings pera_recording pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
+  PUBLIC pera_picture_settings pera_recorded_table pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
+    pera_common_files
   PRIVATE PNG::PNG Freetype::Freetype PkgConfig::FFMPEG pera_warnings)
 
 # Everything linked into the module must be position-independent. For the model libraries the

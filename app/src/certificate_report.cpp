@@ -9,7 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "pera/app/atomic_file.hpp"
+#include "pera/common/atomic_file.hpp"
 #include "pera/common/number_text.hpp"
 
 namespace pera::app {
@@ -63,8 +63,8 @@ bool periodic_everywhere(const analysis::TorqueCertificate& c) {
 
 }  // namespace
 
-CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
-  CertificateRunSummary s;
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
+  sim::CertificateRunSummary s;
   s.max_error = max_error;
   if (!setup.has_certificate()) {
     s.note = "the unsaturated law has no torque bound";
@@ -166,7 +166,7 @@ int certificate_command(const Setup& setup, const std::string& file, std::ostrea
   }
   out << format_certificate_table(setup, *c, setup.certificate_seconds());
   try {
-    write_file_atomically(file, format_certificate_yaml(setup, *c));
+    common::write_file_atomically(file, format_certificate_yaml(setup, *c));
   } catch (const std::exception& e) {
     err << "pera: " << scenario.source << ": the certificate could not be written to " << file
         << " (" << e.what() << ")\n";

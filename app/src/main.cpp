@@ -18,7 +18,7 @@
 #include "pera/app/run_folder.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/run_pictures.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_command.hpp"
@@ -161,7 +161,7 @@ std::string list(const pera::Vector& v, const char* fmt) {
   return s + "]";
 }
 
-void print_summary(const pera::app::Scenario& s, const pera::app::Result& r,
+void print_summary(const pera::app::Scenario& s, const pera::sim::Result& r,
                    const std::string& dir) {
   const auto& m = r.metrics;
   std::printf("%s: %ld ticks, %.6g s simulated in %.3f s (real-time factor %.0f)\n", s.name.c_str(),
@@ -243,7 +243,7 @@ void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
 // manifest; the exit code says how the run ended.
 int write_outputs(const Args& args, const pera::app::Scenario& scenario,
                   pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
-                  const pera::app::Result& result, const pera::app::PictureRows* picture_rows) {
+                  const pera::sim::Result& result, const pera::app::PictureRows* picture_rows) {
   const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
   pera::app::RunPicturesReport pictures;
@@ -255,7 +255,7 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
     if (!result.status.interrupted && !g_stop.load()) {
       pictures = pera::app::make_run_pictures(
           dir, scenario,
-          picture_rows != nullptr ? picture_rows->table() : pera::app::RecordedTable(), &g_stop,
+          picture_rows != nullptr ? picture_rows->table() : pera::sim::RecordedTable(), &g_stop,
           args.quiet);
       print_pictures(pictures, args.quiet);
     }
@@ -272,7 +272,7 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
   }
   folder.unlock();
 
-  const pera::app::RunStatus& st = result.status;
+  const pera::sim::RunStatus& st = result.status;
   if (g_signal != 0) {
     std::cerr << "pera: " << scenario.name << ": " << signal_name(g_signal);
     if (st.interrupted) {
@@ -313,8 +313,8 @@ int run_command(const Args& args) {
   try {
     parts = setup->make_parts();
     folder.emplace(pera::app::RunFolder::open_for_run(scenario.output.dir));
-    writer.emplace(pera::app::TempFile(folder->path() / "trajectory.csv"),
-                   pera::app::trajectory_columns(scenario.dof()));
+    writer.emplace(pera::common::TempFile(folder->path() / "trajectory.csv"),
+                   pera::sim::trajectory_columns(scenario.dof()));
   } catch (const std::exception& e) {
     std::cerr << "pera: " << scenario.source << ": cannot run: " << e.what() << "\n";
     return kBadInput;
@@ -322,22 +322,22 @@ int run_command(const Args& args) {
 
   // The run: simulate() turns whatever goes wrong in the loop into a failed status.
   install_stop_handlers();
-  pera::app::RunSettings settings = pera::app::run_settings(scenario);
+  pera::sim::RunSettings settings = pera::app::run_settings(scenario);
   settings.stop = &g_stop;
   // The rows go to trajectory.csv as they are recorded; the snapshots, which trace the whole
   // run, keep a bounded selection of them (picture_rows.hpp); the figures' script reads the
   // file. So memory does not grow with the duration.
   settings.keep_rows = false;
   std::optional<pera::app::PictureRows> picture_rows;
-  std::optional<pera::app::RowFanOut> both;
+  std::optional<pera::sim::RowFanOut> both;
   settings.rows = &*writer;
   if (pera::app::pictures_asked(scenario)) {
-    picture_rows.emplace(pera::app::trajectory_columns(scenario.dof()), scenario.dof(),
+    picture_rows.emplace(pera::sim::trajectory_columns(scenario.dof()), scenario.dof(),
                          pera::app::kPictureRowSpacing, pera::app::picture_times(scenario));
-    both.emplace(std::vector<pera::app::RowSink*>{&*writer, &*picture_rows});
+    both.emplace(std::vector<pera::sim::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }
-  pera::app::Result result = pera::app::run_scenario(*setup, parts, settings);
+  pera::sim::Result result = pera::app::run_scenario(*setup, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);
   }

@@ -1,10 +1,10 @@
 #include "pera/app/picture_choices.hpp"
 
-#include "pera/app/resource_paths.hpp"
+#include "pera/common/resource_paths.hpp"
 
 namespace pera::app {
 
-std::string default_robot_urdf() { return assets_dir() + "/pera/pera.urdf"; }
+std::string default_robot_urdf() { return common::assets_dir() + "/pera/pera.urdf"; }
 
 std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const Scenario& scenario) {
   if (scenario.plant.model.description) return scenario.plant.model.description;

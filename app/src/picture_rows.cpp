@@ -84,8 +84,8 @@ bool PictureRows::add_row(const double* row, std::size_t cols) {
   return true;
 }
 
-RecordedTable PictureRows::table() const {
-  RecordedTable t(names_);
+sim::RecordedTable PictureRows::table() const {
+  sim::RecordedTable t(names_);
   const std::size_t cols = names_.size();
   const std::size_t rows = pinned_.size() + (any_ && !previous_kept_ ? 1 : 0);
   t.reserve(rows);

@@ -13,13 +13,13 @@
 #include <stdexcept>
 
 #include "pera/app/picture_choices.hpp"
-#include "pera/app/progress_bar.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
 #include "pera/app/trajectory_fit.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/common/progress_bar.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/video_request.hpp"
 
@@ -189,7 +189,7 @@ int render_command(const std::vector<std::string>& args) {
   const std::string csv = (dir / "trajectory.csv").string();
   std::optional<RunFolder> folder;
   Scenario scenario;
-  RecordedTable table;
+  sim::RecordedTable table;
   std::shared_ptr<const urdf::RobotDescription> robot;
   try {
     folder.emplace(RunFolder::open_existing(run_dir));
@@ -247,7 +247,7 @@ int render_command(const std::vector<std::string>& args) {
       request.view = chosen_view;
       install_stop_handlers();
       request.stop = &g_stop;
-      std::optional<ProgressBar> bar;
+      std::optional<common::ProgressBar> bar;
       request.progress = [&](long done, long total) {
         if (!bar) bar.emplace("video", "frames", total, 0, false);
         bar->update(done);

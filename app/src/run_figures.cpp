@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "pera/app/resource_paths.hpp"
+#include "pera/common/resource_paths.hpp"
 
 extern char** environ;
 
@@ -44,7 +44,7 @@ bool run(const std::vector<std::string>& args, bool quiet) {
 
 }  // namespace
 
-std::string plot_script_path() { return tools_dir() + "/plot_run.py"; }
+std::string plot_script_path() { return common::tools_dir() + "/plot_run.py"; }
 
 std::optional<std::string> find_matplotlib_python() {
   std::vector<std::string> candidates;
@@ -83,7 +83,7 @@ FiguresOutcome make_run_figures(const std::string& run_dir) {
 
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {
   return run_plot_script_for(
-      tools_dir() + "/plot_sweep.py", sweep_dir,
+      common::tools_dir() + "/plot_sweep.py", sweep_dir,
       "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");
 }
 

@@ -161,12 +161,12 @@ RunFolder RunFolder::open_for_run(const std::string& dir) {
     if (!is_regular_no_follow(manifest)) {
       // Under the lock no claim is under way: anything here but the lock file is not pera's.
       if (has_foreign_entries(d, false)) throw refuse();
-      write_file_atomically(manifest.string(), format_manifest({}));
+      common::write_file_atomically(manifest.string(), format_manifest({}));
       sync_directory(d);
     } else {
       folder.listed_files();  // a malformed manifest is an error now, not after the run
     }
-  } catch (const OutputError& e) {
+  } catch (const common::OutputError& e) {
     folder.unlock();
     if (!existed) fs::remove_all(d, ec);
     throw RunFolderError(std::string("the run folder cannot be used: ") + e.what());
@@ -190,12 +190,12 @@ void RunFolder::lock() {
   if (lock_fd_ >= 0) return;
   const fs::path p = dir_ / kLockFile;
   const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd < 0) throw OutputError("cannot open " + p.string() + ": " + errno_text(errno));
+  if (fd < 0) throw common::OutputError("cannot open " + p.string() + ": " + errno_text(errno));
   while (::flock(fd, LOCK_EX) != 0) {
     if (errno != EINTR) {
       const int err = errno;
       ::close(fd);
-      throw OutputError("cannot lock " + p.string() + ": " + errno_text(err));
+      throw common::OutputError("cannot lock " + p.string() + ": " + errno_text(err));
     }
   }
   lock_fd_ = fd;
@@ -216,12 +216,12 @@ std::vector<std::string> RunFolder::listed_files() const {
 
 void RunFolder::commit_manifest(const std::vector<std::string>& files,
                                 const std::function<bool(const std::string&)>& replaced) {
-  if (lock_fd_ < 0) throw OutputError("commit_manifest without the folder's lock");
+  if (lock_fd_ < 0) throw common::OutputError("commit_manifest without the folder's lock");
   std::vector<std::string> previous;
   try {
     previous = listed_files();
   } catch (const RunFolderError& e) {
-    throw OutputError(e.what());
+    throw common::OutputError(e.what());
   }
   const std::set<std::string> now(files.begin(), files.end());
   std::vector<std::string> listed = files;
@@ -245,7 +245,7 @@ void RunFolder::commit_manifest(const std::vector<std::string>& files,
   for (const fs::path& d : emptied) ::rmdir(d.c_str());  // fails, harmlessly, if not empty
   std::sort(listed.begin(), listed.end());
   listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
-  write_file_atomically((dir_ / kManifestFile).string(), format_manifest(listed));
+  common::write_file_atomically((dir_ / kManifestFile).string(), format_manifest(listed));
   sync_directory(dir_);
 }
 

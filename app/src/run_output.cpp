@@ -12,7 +12,7 @@ namespace pera::app {
 
 namespace fs = std::filesystem;
 
-std::string format_trajectory_csv(const RecordedTable& table) {
+std::string format_trajectory_csv(const sim::RecordedTable& table) {
   std::string out;
   // ~12 characters a number: one allocation for the whole file.
   out.reserve((table.rows() + 1) * table.cols() * 13);
@@ -34,11 +34,11 @@ std::string yaml_quoted(const std::string& s) {
 
 }  // namespace
 
-std::string format_summary_yaml(const Scenario& scenario, const Result& result) {
+std::string format_summary_yaml(const Scenario& scenario, const sim::Result& result) {
   return format_summary_yaml(run_summary(scenario, result));
 }
 
-std::string format_timing_yaml(const Scenario& scenario, const Result& result) {
+std::string format_timing_yaml(const Scenario& scenario, const sim::Result& result) {
   const double simulated = result.metrics.simulated_time;
   const double wall = result.wall_time_s;
   std::string s;
@@ -57,16 +57,16 @@ std::string format_timing_yaml(const Scenario& scenario, const Result& result) {
 }
 
 std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
-                                          const Result& result, TempFile* trajectory) {
+                                          const sim::Result& result, common::TempFile* trajectory) {
   const fs::path d = folder.path();
-  std::optional<TempFile> in_memory;
+  std::optional<common::TempFile> in_memory;
   if (!trajectory) {
     in_memory.emplace(d / "trajectory.csv");
     const std::string csv = format_trajectory_csv(result.trajectory);
     in_memory->write(csv.data(), csv.size());
     trajectory = &*in_memory;
   }
-  std::vector<TempFile> files;
+  std::vector<common::TempFile> files;
   auto add = [&](const char* name, const std::string& content) {
     files.emplace_back(d / name);
     files.back().write(content.data(), content.size());
@@ -77,11 +77,11 @@ std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& sce
   // Everything is written and only renames are left: take the lock for them.
   folder.lock();
   trajectory->commit();
-  for (TempFile& f : files) f.commit();
+  for (common::TempFile& f : files) f.commit();
   return {"scenario.yaml", "summary.yaml", "timing.yaml", "trajectory.csv"};
 }
 
-void write_run_folder(const std::string& dir, const Scenario& scenario, const Result& result) {
+void write_run_folder(const std::string& dir, const Scenario& scenario, const sim::Result& result) {
   RunFolder folder = RunFolder::open_for_run(dir);
   const std::vector<std::string> written = commit_run_files(folder, scenario, result, nullptr);
   folder.commit_manifest(written, [](const std::string&) { return true; });

@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "pera/app/picture_choices.hpp"
-#include "pera/app/progress_bar.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_figures.hpp"
+#include "pera/common/progress_bar.hpp"
 
 namespace pera::app {
 
@@ -36,7 +36,7 @@ timespec now() {
 }  // namespace
 
 RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
-                                    const RecordedTable& table, const std::atomic<bool>* stop,
+                                    const sim::RecordedTable& table, const std::atomic<bool>* stop,
                                     bool quiet) {
   RunPicturesReport report;
   const timespec start = now();
@@ -75,7 +75,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
     try {
       render::VideoRequest request;
       request.stop = stop;
-      std::optional<ProgressBar> progress;
+      std::optional<common::ProgressBar> progress;
       request.progress = [&](long done, long total) {
         if (!progress) progress.emplace("video", "frames", total, 0, quiet);
         progress->update(done);

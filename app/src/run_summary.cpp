@@ -54,8 +54,8 @@ std::string yaml_text(const SummaryValue& v) {
 
 }  // namespace
 
-RunSummary run_summary(const Scenario& scenario, const Result& result) {
-  const RunMetrics& m = result.metrics;
+RunSummary run_summary(const Scenario& scenario, const sim::Result& result) {
+  const sim::RunMetrics& m = result.metrics;
   const int n = static_cast<int>(m.max_abs_error.size());
   Vector ratio(n);
   Vector clamps(n);
@@ -65,7 +65,7 @@ RunSummary run_summary(const Scenario& scenario, const Result& result) {
   }
   RunSummary s;
   s.push_back(scalar("scenario", SummaryValue::of_text(scenario.name)));
-  const RunStatus& st = result.status;
+  const sim::RunStatus& st = result.status;
   s.push_back(scalar("status", SummaryValue::word(st.completed     ? "completed"
                                                   : st.interrupted ? "interrupted"
                                                                    : "failed")));

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "pera/app/picture_rows.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 
 namespace pera::app {
 
@@ -18,7 +18,7 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   c.plant_steps = periods * c.plant_steps_per_tick;
   // The runner records tick k when k % decimation == 0: k = 0, d, 2d, ... <= periods.
   c.rows = std::floor(periods / s.output.decimation) + 1.0;
-  c.columns = static_cast<int>(trajectory_columns(dof).size());
+  c.columns = static_cast<int>(sim::trajectory_columns(dof).size());
   const double values = c.rows * c.columns;
   const double header = 24.0 * c.columns;  // column names are at most ~20 characters
   c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;

@@ -2,12 +2,12 @@
 
 #include "pera/app/setup.hpp"
 
-#include "pera/app/resource_paths.hpp"
 #include "pera/app/scenario_cost.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/waypoint_csv.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/common/resource_paths.hpp"
 #include "pera/planning/cartesian_waypoint_trajectory.hpp"
 #include "pera/render/frame_sequence.hpp"
 #include "pera/render/video_request.hpp"
@@ -352,7 +352,7 @@ std::string resolve_input_path(const std::string& written, const Context& ctx) {
     if (dir == dir.parent_path()) break;
   }
   if (!fs::is_regular_file(p, ec)) {
-    if (const fs::path data = fs::path(data_dir()) / p; fs::is_regular_file(data, ec)) {
+    if (const fs::path data = fs::path(common::data_dir()) / p; fs::is_regular_file(data, ec)) {
       return data.lexically_normal().string();
     }
   }

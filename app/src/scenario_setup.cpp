@@ -1,7 +1,7 @@
 #include "pera/app/scenario_setup.hpp"
 
 #include "pera/app/setup.hpp"
-#include "pera/app/true_velocity_controller.hpp"
+#include "pera/sim/true_velocity_controller.hpp"
 
 #include <optional>
 
@@ -132,7 +132,7 @@ std::unique_ptr<control::Controller> make_controller(
       law = std::make_unique<control::ComputedTorqueController>(
           std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
     }
-    return std::make_unique<TrueVelocityController>(std::move(law));
+    return std::make_unique<sim::TrueVelocityController>(std::move(law));
   }
   if (c.type == "pd_gravity_filtered") {
     return std::make_unique<control::FilteredPdGravityController>(

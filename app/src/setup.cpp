@@ -9,11 +9,11 @@
 
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
-#include "pera/app/true_velocity_controller.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
 #include "pera/planning/approach_trajectory.hpp"
+#include "pera/sim/true_velocity_controller.hpp"
 
 namespace pera::app {
 
@@ -298,7 +298,7 @@ RunParts Setup::make_parts() const {
   parts.plant = make_plant();
   parts.controller = make_controller();
   // A state-feedback baseline reads the plant's true velocity (the simulation's privilege).
-  if (auto* adapter = dynamic_cast<TrueVelocityController*>(parts.controller.get())) {
+  if (auto* adapter = dynamic_cast<sim::TrueVelocityController*>(parts.controller.get())) {
     adapter->read_velocities_of(parts.plant.get());
   }
   return parts;

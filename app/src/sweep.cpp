@@ -15,14 +15,14 @@
 #include <sstream>
 #include <thread>
 
-#include "pera/app/atomic_file.hpp"
-#include "pera/app/progress_bar.hpp"
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
+#include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/common/progress_bar.hpp"
 
 namespace pera::app {
 namespace {
@@ -131,7 +131,7 @@ void claim_folder(const SweepSpec& spec, const fs::path& dir, long shard, long s
                        e.path().filename().string() + ")");
     }
   }
-  write_file_atomically((dir / kMarker).string(), want);
+  common::write_file_atomically((dir / kMarker).string(), want);
 }
 
 // The worst run: a failed one (the first), else the largest max |error| after settle.
@@ -191,10 +191,10 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& 
     const std::shared_ptr<const Setup> setup = load_setup(base, set, previous);
     const Scenario& s = setup->scenario();
     RunParts parts = setup->make_parts();
-    RunSettings settings = run_settings(s);
+    sim::RunSettings settings = run_settings(s);
     settings.keep_rows = false;
     settings.stop = stop;
-    const Result result = run_scenario(*setup, parts, settings);
+    const sim::Result result = run_scenario(*setup, parts, settings);
     if (result.status.interrupted) {
       r.status = "interrupted";
       return r;
@@ -240,8 +240,8 @@ void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_
   const std::vector<SweepRecord> records = collect_records(spec, shard_dirs);
   claim_folder(spec, out, 0, 1);
   for (const SweepRecord& r : records) {
-    write_file_atomically((fs::path(out) / "records" / record_name(r.run)).string(),
-                          format_record(r));
+    common::write_file_atomically((fs::path(out) / "records" / record_name(r.run)).string(),
+                                  format_record(r));
   }
 }
 
@@ -277,7 +277,7 @@ SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir_text,
   std::atomic<long> done{progress.done};
   std::mutex io;
   std::string error;
-  ProgressBar bar("sweep", "runs", share, progress.resumed, options.quiet);
+  common::ProgressBar bar("sweep", "runs", share, progress.resumed, options.quiet);
   auto worker = [&] {
     for (;;) {
       if (options.stop && options.stop->load()) return;
@@ -286,7 +286,8 @@ SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir_text,
       const SweepRecord r = run_one(spec, todo[k], options.stop);
       if (r.status == "interrupted") return;
       try {
-        write_file_atomically((dir / "records" / record_name(r.run)).string(), format_record(r));
+        common::write_file_atomically((dir / "records" / record_name(r.run)).string(),
+                                      format_record(r));
       } catch (const std::exception& e) {
         const std::lock_guard lock(io);
         if (error.empty()) error = e.what();
@@ -426,14 +427,15 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
                                              const std::string& dir_text) {
   const fs::path dir(dir_text);
   std::vector<std::string> lines;
-  write_file_atomically((dir / "runs.csv").string(), format_runs_csv(spec, records));
-  write_file_atomically((dir / "summary.yaml").string(), format_sweep_summary(spec, records));
+  common::write_file_atomically((dir / "runs.csv").string(), format_runs_csv(spec, records));
+  common::write_file_atomically((dir / "summary.yaml").string(),
+                                format_sweep_summary(spec, records));
   // worst.yaml: the base scenario with the worst run's values, its URDFs and a csv trajectory's
   // file as absolute paths so that it runs from wherever the folder is.
   const long w = worst_index(records);
   std::vector<Override> set;
   for (const std::string& o : spec.overrides(w)) set.push_back({o});
-  write_file_atomically(
+  common::write_file_atomically(
       (dir / "worst.yaml").string(),
       standalone_scenario(spec.base, set, spec.base_setup->scenario().name + "_sweep_worst",
                           "The worst run of the sweep " + spec.source + " (run " +

@@ -22,7 +22,8 @@ void append_csv_row(std::string& out, const double* row, std::size_t cols) {
   out += '\n';
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(TempFile file, const std::vector<std::string>& columns)
+TrajectoryCsvWriter::TrajectoryCsvWriter(common::TempFile file,
+                                         const std::vector<std::string>& columns)
     : file_(std::move(file)) {
   // A row is at most 25 characters a number: a chunk plus one row never reallocates.
   buffer_.reserve(kChunkBytes + 25 * columns.size() + 64);
@@ -41,16 +42,16 @@ void TrajectoryCsvWriter::flush() {
   if (failed()) return;
   try {
     file_.write(buffer_.data(), buffer_.size());
-  } catch (const OutputError& e) {
+  } catch (const common::OutputError& e) {
     error_ = e.what();
     file_.discard();  // free the disk at once: a full disk is the usual cause
   }
   buffer_.clear();
 }
 
-TempFile& TrajectoryCsvWriter::finish() {
+common::TempFile& TrajectoryCsvWriter::finish() {
   flush();
-  if (failed()) throw OutputError(error_);
+  if (failed()) throw common::OutputError(error_);
   return file_;
 }
 

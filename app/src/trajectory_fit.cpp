@@ -35,7 +35,7 @@ long joint_angle_index(const std::string& name) {
 
 }  // namespace
 
-void check_trajectory_fits(const RecordedTable& table, const std::string& source,
+void check_trajectory_fits(const sim::RecordedTable& table, const std::string& source,
                            const TrajectoryExpectation& expected) {
   auto fail = [&](std::size_t line, const std::string& what) {
     throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);

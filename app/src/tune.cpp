@@ -14,16 +14,16 @@
 #include <optional>
 #include <thread>
 
-#include "pera/app/atomic_file.hpp"
-#include "pera/app/resource_paths.hpp"
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/app/sweep.hpp"
 #include "pera/app/yaml_location.hpp"
+#include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/common/resource_paths.hpp"
 
 namespace pera::app {
 namespace {
@@ -505,7 +505,7 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
 void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& dir) {
   const std::shared_ptr<const Setup> setup =
       load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
-  const Result r = run_scenario(*setup);
+  const sim::Result r = run_scenario(*setup);
   write_run_folder(dir.string(), setup->scenario(), r);
   (void)make_run_figures(dir.string());
 }
@@ -541,7 +541,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     }
     csv += "\n";
   }
-  write_file_atomically((dir / "history.csv").string(), csv);
+  common::write_file_atomically((dir / "history.csv").string(), csv);
   const TuneEvaluation& before = o.history.front();
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -565,10 +565,11 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     out << YAML::Null;
   }
   out << YAML::EndMap;
-  write_file_atomically((dir / "summary.yaml").string(),
-                        "# pera tune summary: before = the base gains, after = the best feasible "
-                        "evaluation\n" +
-                            std::string(out.c_str()) + "\n");
+  common::write_file_atomically(
+      (dir / "summary.yaml").string(),
+      "# pera tune summary: before = the base gains, after = the best feasible "
+      "evaluation\n" +
+          std::string(out.c_str()) + "\n");
   if (o.best < 0) {
     lines.push_back(
         "no evaluation met the constraints (no clamping, certificate, no failed run): "
@@ -577,7 +578,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     return lines;
   }
   const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
-  write_file_atomically(
+  common::write_file_atomically(
       (dir / "tuned.yaml").string(),
       standalone_scenario(spec.base, gain_overrides(spec, after.gains),
                           spec.base_setup->scenario().name + "_tuned",
@@ -585,7 +586,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
                               std::to_string(after.index) + "): pera run tuned.yaml"));
   write_run(spec, before, dir / "before");
   write_run(spec, after, dir / "after");
-  (void)run_plot_script_for(tools_dir() + "/plot_tune.py", dir_text);
+  (void)run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
   char line[256];
   std::snprintf(line, sizeof line,
                 "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "

@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
-#include "pera/app/true_velocity_controller.hpp"
 #include "pera/control/passivity_controller.hpp"
+#include "pera/sim/true_velocity_controller.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "python_overrides.hpp"
 #include "signal_poll.hpp"
@@ -58,9 +58,9 @@ Vector to_vector(const py::handle& value, const char* what) {
 
 /// The recorded table handed to numpy without a copy: a (rows, cols) array that owns the table,
 /// and one view a column (strided: the table is row-major, as the runner records it).
-py::dict columns_of(app::RecordedTable&& recorded) {
-  auto* table = new app::RecordedTable(std::move(recorded));
-  py::capsule owner(table, [](void* p) { delete static_cast<app::RecordedTable*>(p); });
+py::dict columns_of(sim::RecordedTable&& recorded) {
+  auto* table = new sim::RecordedTable(std::move(recorded));
+  py::capsule owner(table, [](void* p) { delete static_cast<sim::RecordedTable*>(p); });
   const auto rows = static_cast<py::ssize_t>(table->rows());
   const auto cols = static_cast<py::ssize_t>(table->cols());
   constexpr auto size = static_cast<py::ssize_t>(sizeof(double));
@@ -110,12 +110,12 @@ PyRun run(const PyScenario& ps) {
   // The clock read about every 32 ticks, whatever the recording's decimation.
   SignalPoll poll(in_main_thread(), &stop,
                   static_cast<unsigned>(std::max(1, 32 / s.output.decimation)));
-  app::Result result;
+  sim::Result result;
   {
     // Nothing below touches Python objects (the poll takes the GIL back for its signal check).
     py::gil_scoped_release release;
     app::RunParts parts = ps.setup->make_parts();
-    app::RunSettings settings = app::run_settings(s);
+    sim::RunSettings settings = app::run_settings(s);
     settings.keep_rows = true;  // the rows go to numpy as the runner recorded them
     settings.rows = &poll;
     settings.stop = &stop;
@@ -143,7 +143,7 @@ class PyController {
     const app::Scenario& s = *ps.scenario;
     trajectory_ = ps.setup->trajectory();
     controller_ = ps.setup->make_controller();
-    if (dynamic_cast<app::TrueVelocityController*>(controller_.get()) != nullptr) {
+    if (dynamic_cast<sim::TrueVelocityController*>(controller_.get()) != nullptr) {
       throw py::value_error(s.source + ": controller.type " + s.controller.type +
                             " reads the true joint velocity, which only a simulation has; a "
                             "controller on its own takes joint angles only");
@@ -304,7 +304,8 @@ PYBIND11_MODULE(pera, m) {
       .def_property_readonly("controller_type",
                              [](const PyScenario& s) { return s.scenario->controller.type; })
       .def_property_readonly(
-          "columns", [](const PyScenario& s) { return app::trajectory_columns(s.scenario->dof()); },
+          "columns",
+          [](const PyScenario& s) { return pera::sim::trajectory_columns(s.scenario->dof()); },
           "trajectory.csv's column names, in order")
       .def_property_readonly(
           "yaml", [](const PyScenario& s) { return s.scenario->resolved_yaml; },

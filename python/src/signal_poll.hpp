@@ -7,11 +7,11 @@
 #include <chrono>
 #include <cstddef>
 
-#include "pera/app/row_sink.hpp"
+#include "pera/sim/row_sink.hpp"
 
 namespace pera::python {
 
-class SignalPoll final : public app::RowSink {
+class SignalPoll final : public sim::RowSink {
  public:
   /// enabled: the run is in Python's main thread (the only one that runs signal handlers).
   /// When a handler raises (KeyboardInterrupt), `stop` is set (the runner ends the run after

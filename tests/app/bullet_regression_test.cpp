@@ -10,7 +10,7 @@
 #include <numbers>
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
@@ -23,7 +23,7 @@ constexpr double kPaperBound = 0.05;
 
 // No torque ever beyond its limit, and none clamped: alpha is chosen so that the law never
 // asks for more than the motors give (docs/control_law.md, "Torque limits").
-void expect_within_limits_unclamped(const RunMetrics& m) {
+void expect_within_limits_unclamped(const sim::RunMetrics& m) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(m.clamp_count[static_cast<std::size_t>(i)], 0) << "joint " << i + 1;
     EXPECT_LE(m.max_abs_command(i), m.torque_limit(i)) << "joint " << i + 1;
@@ -37,10 +37,10 @@ void expect_within_limits_unclamped(const RunMetrics& m) {
 // [0.0018, 0.0118, 0.0185] rad over 10-20 s, and 0.3-2x the forearm inertia keeps joint 3
 // within 0.014-0.026 rad (docs/pera_models.md); so 0.05 is a robust headline, and a result near
 // it means something is wrong. `bound`: the per-joint bounds near this code's measured values.
-void expect_tracks_the_circle(const Result& r, const char* label,
+void expect_tracks_the_circle(const sim::Result& r, const char* label,
                               const std::array<double, 3>& bound) {
   ASSERT_TRUE(r.status.completed) << r.status.message;
-  const RunMetrics& m = r.metrics;
+  const sim::RunMetrics& m = r.metrics;
   EXPECT_EQ(m.ticks, 30001);
   EXPECT_EQ(m.settle_time, 10.0);
   for (int i = 0; i < 3; ++i) {
@@ -86,10 +86,10 @@ TEST(BulletRegression, UrdfModelControllerTracksTheCircle) {
 TEST(BulletRegression, EncoderQuantizationKeepsTheBound) {
   const Scenario s = load_scenario(kConfigs + "bullet_paper_model.yaml",
                                    {{"plant.sensors.counts_per_revolution=65536"}});
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   expect_tracks_the_circle(r, "bullet_paper_model, 2^16 counts", {0.006, 0.025, 0.035});
   const double res = 2.0 * std::numbers::pi / 65536.0;
-  const RecordedTable& t = r.trajectory;
+  const sim::RecordedTable& t = r.trajectory;
   double off_grid = 0.0, quantization = 0.0;
   for (int i = 1; i <= 3; ++i) {
     // Built with append: GCC 12 gives a false -Wrestrict on "literal" + string + "literal".
@@ -135,7 +135,7 @@ TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
   EXPECT_EQ(g.beta, v3(400.0, 100.0, 120.0));
   EXPECT_EQ(g.k_c, v3(30.0, 20.0, 200.0));
   EXPECT_EQ(g.r_c, v3(1e-4, 1e-5, 0.45));
-  const Result with = run_scenario(s);
+  const sim::Result with = run_scenario(s);
   ASSERT_TRUE(with.status.completed) << with.status.message;
   const std::array<double, 3> bound = {0.009, 0.004, 0.009};
   for (int i = 0; i < 3; ++i) {
@@ -145,7 +145,7 @@ TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
   }
   expect_within_limits_unclamped(with.metrics);
 
-  const Result without = run_scenario(load_scenario(
+  const sim::Result without = run_scenario(load_scenario(
       file, {{"plant.friction.viscous=[0,0,0]"}, {"plant.friction.coulomb=[0,0,0]"}}));
   EXPECT_GT(without.metrics.max_abs_error_after_settle(1), 0.3);
   std::printf(

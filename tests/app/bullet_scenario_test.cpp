@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/plant/bullet_plant.hpp"
@@ -88,7 +88,7 @@ TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
                     {{"plant.model=urdf"}, {"duration=1"}, {"metrics.settle_time=0"}});
   EXPECT_EQ(s.plant.model.type, "urdf");
   EXPECT_NE(dynamic_cast<plant::ModelPlant*>(compile(s)->make_plant().get()), nullptr);
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   EXPECT_TRUE(r.status.completed) << r.status.message;
   EXPECT_THROW(load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
                              {{"plant.model=urdf"}, {"torque_limits=[18.77, 3.4, 7.72]"}}),
@@ -121,7 +121,7 @@ TEST(BulletScenario, JointLimitsReachThePlants) {
   EXPECT_THROW(load_scenario(paper, {{"plant.joint_limits=true"}}), ScenarioError);
 
   // 0.2 s of the circle stays far from the PERA's limits: contacts are counted, and zero.
-  const Result r =
+  const sim::Result r =
       run_scenario(load_scenario(bullet, {{"duration=0.2"}, {"metrics.settle_time=0"}}));
   ASSERT_EQ(r.limit_contacts.steps.size(), 3u);
   for (long c : r.limit_contacts.steps) EXPECT_EQ(c, 0);

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "test_files.hpp"
 
@@ -118,9 +118,9 @@ TEST(CertificateCommand, IsAnOptionOfCheckOnly) {
 // The summary's figures against the run's own recording: max_error_rad is the largest
 // |q_meas - q_d| of any joint at any tick (the recording has every tick: 1 kHz, 1 ms rows),
 // stayed_in_tube compares it with the certificate's radius.
-void expect_summary_matches_recording(const Scenario& s, const Result& r) {
+void expect_summary_matches_recording(const Scenario& s, const sim::Result& r) {
   ASSERT_TRUE(r.certificate.has_value());
-  const RecordedTable& t = r.trajectory;
+  const sim::RecordedTable& t = r.trajectory;
   auto column = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(t.columns().begin(), t.columns().end(), name) -
                                     t.columns().begin());
@@ -150,7 +150,7 @@ TEST(CertificateSummary, ARunReportsItsErrorAgainstTheTube) {
   // elbow, inside the 1.405 rad tube of the paper's gains.
   Scenario s = load_scenario(kConfigs + "paper_simulation.yaml",
                              {{"duration=2"}, {"metrics.settle_time=1"}});
-  Result r = run_scenario(s);
+  sim::Result r = run_scenario(s);
   expect_summary_matches_recording(s, r);
   EXPECT_TRUE(*r.certificate->stayed_in_tube);
   // A larger alpha on the shoulder yaw shrinks the tube below that start's error.
@@ -165,7 +165,7 @@ TEST(CertificateSummary, ARunReportsItsErrorAgainstTheTube) {
 TEST(CertificateSummary, TheUnsaturatedLawHasNullRadius) {
   const Scenario s =
       load_scenario(kConfigs + "paper_prop1.yaml", {{"duration=0.5"}, {"metrics.settle_time=0"}});
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.certificate.has_value());
   EXPECT_FALSE(r.certificate->tube_radius.has_value());
   EXPECT_FALSE(r.certificate->stayed_in_tube.has_value());

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
@@ -18,7 +18,7 @@ struct Bytes {
 };
 
 Bytes run_bytes(const Scenario& s) {
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   return {format_trajectory_csv(r.trajectory), format_summary_yaml(s, r)};
 }
 

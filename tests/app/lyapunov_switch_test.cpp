@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
@@ -41,7 +41,7 @@ TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
     const Scenario on_s = scenario(config, true), off_s = scenario(config, false);
     EXPECT_TRUE(on_s.output.lyapunov);
     EXPECT_FALSE(off_s.output.lyapunov);
-    const Result on = run_scenario(on_s), off = run_scenario(off_s);
+    const sim::Result on = run_scenario(on_s), off = run_scenario(off_s);
     ASSERT_TRUE(on.status.completed && off.status.completed) << config;
     ASSERT_EQ(on.trajectory.rows(), off.trajectory.rows());
     ASSERT_EQ(on.trajectory.columns(), off.trajectory.columns());

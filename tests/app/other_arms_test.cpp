@@ -7,7 +7,7 @@
 #include <string>
 
 #include "pera/app/gain_check.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/urdf/mass_changes.hpp"
 
@@ -25,7 +25,7 @@ void expect_holds(const std::string& config, int dof) {
   ASSERT_EQ(s.dof(), dof);
   EXPECT_EQ(urdf::tip_link(*s.plant.model.description), "tool0");
   EXPECT_TRUE(gain_check(*compile(s), false).warnings.empty());
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {
     EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-8) << config << " joint " << i + 1;
@@ -48,7 +48,7 @@ void expect_tracks(const std::string& config, int dof, double regression_bound) 
   const Scenario s = load_scenario(kArms + config);
   ASSERT_EQ(s.dof(), dof);
   EXPECT_TRUE(gain_check(*compile(s), false).warnings.empty()) << config;
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {
     EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 0.05) << config << " joint " << i + 1;

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
@@ -21,7 +21,8 @@ const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
 // The paper's tracking bound [rad].
 constexpr double kPaperBound = 0.05;
 
-void expect_errors_after_settle_below(const RunMetrics& m, const std::array<double, 3>& bound) {
+void expect_errors_after_settle_below(const sim::RunMetrics& m,
+                                      const std::array<double, 3>& bound) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_LT(m.max_abs_error_after_settle(i), kPaperBound) << "joint " << i + 1;
     EXPECT_LE(m.max_abs_error_after_settle(i), bound[static_cast<std::size_t>(i)])
@@ -29,7 +30,7 @@ void expect_errors_after_settle_below(const RunMetrics& m, const std::array<doub
   }
 }
 
-void expect_no_clamping(const RunMetrics& m) {
+void expect_no_clamping(const sim::RunMetrics& m) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(m.clamp_count[static_cast<std::size_t>(i)], 0) << "joint " << i + 1;
     EXPECT_LE(m.max_abs_command(i), m.torque_limit(i)) << "joint " << i + 1;
@@ -45,9 +46,9 @@ void expect_no_clamping(const RunMetrics& m) {
 // on joint 1 during the swing-up; continuous time 7.7), within the limits.
 TEST(PaperRegression, SaturatedLawTracksTheCircle) {
   const Scenario s = load_scenario(kConfigs + "paper_simulation.yaml");
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
-  const RunMetrics& m = r.metrics;
+  const sim::RunMetrics& m = r.metrics;
   EXPECT_EQ(m.ticks, 30001);
   EXPECT_EQ(m.settle_time, 20.0);
   expect_errors_after_settle_below(m, {5e-6, 3.5e-4, 4e-4});
@@ -69,7 +70,7 @@ TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
   const Scenario fine =
       load_scenario(kConfigs + "paper_simulation.yaml", {{"control_period=1e-4"}});
   ASSERT_EQ(fine.output.decimation, 10);  // both record every 1 ms, so rows align
-  const Result a = run_scenario(coarse), b = run_scenario(fine);
+  const sim::Result a = run_scenario(coarse), b = run_scenario(fine);
   ASSERT_TRUE(a.status.completed && b.status.completed);
   ASSERT_EQ(a.trajectory.rows(), b.trajectory.rows());
   const std::size_t t_col = a.trajectory.column_index("t_s");
@@ -89,7 +90,7 @@ TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
   EXPECT_LE(worst, 1.5e-3);
   EXPECT_GT(worst, 0.0);  // two different discretisations do differ
 
-  const RunMetrics& m = b.metrics;
+  const sim::RunMetrics& m = b.metrics;
   ASSERT_TRUE(m.lyapunov_initial.has_value());
   EXPECT_LE(m.lyapunov_max_rise, 1e-10 * *m.lyapunov_initial)
       << "at t = " << m.lyapunov_max_rise_time << " s";
@@ -105,9 +106,9 @@ TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
 // gravity term, u_ff or the law moves by more.
 TEST(PaperRegression, UnsaturatedLawFromAnOffsetStart) {
   const Scenario s = load_scenario(kConfigs + "paper_prop1.yaml");
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
-  const RunMetrics& m = r.metrics;
+  const sim::RunMetrics& m = r.metrics;
   expect_errors_after_settle_below(m, {2.5e-6, 4e-4, 1e-4});
   // The start really is 0.05 rad off on every joint (measured whole-run max [0.050, 0.058,
   // 0.050] rad: joint 2 overshoots a little before its slow mode takes over).

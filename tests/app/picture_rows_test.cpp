@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
 
 constexpr int kDof = 3;
-const std::vector<std::string> kColumns = trajectory_columns(kDof);
+const std::vector<std::string> kColumns = sim::trajectory_columns(kDof);
 
 // A row of the run's columns at tick k of period h: every value a function of (k, column), so
 // that a kept row can be checked against the row it came from.
@@ -28,7 +28,7 @@ std::vector<double> row_at(long k, double h) {
 }
 
 // The kept row whose time is t must hold the values of the run's row at t.
-void expect_row_is_the_runs(const RecordedTable& kept, std::size_t r, double h) {
+void expect_row_is_the_runs(const sim::RecordedTable& kept, std::size_t r, double h) {
   const long k = std::lround(kept.at(r, 0) / h);
   const std::vector<double> original = row_at(k, h);
   for (std::size_t c = 1; c < kept.cols(); ++c) {
@@ -39,7 +39,7 @@ void expect_row_is_the_runs(const RecordedTable& kept, std::size_t r, double h) 
 }
 
 // The last kept row at or before t (what the renderer draws a snapshot at t from).
-double kept_time_at(const RecordedTable& kept, double t) {
+double kept_time_at(const sim::RecordedTable& kept, double t) {
   double best = -1.0;
   for (std::size_t r = 0; r < kept.rows(); ++r) {
     if (kept.at(r, 0) <= t + 1e-9) best = kept.at(r, 0);
@@ -63,7 +63,7 @@ TEST(PictureRows, ShortRunKeepsARowEverySpacing) {
   const long periods = 2000;  // 2 s
   PictureRows rows(kColumns, kDof, 0.005, {0.0123, 1.0, 2.0});
   for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
-  const RecordedTable kept = rows.table();
+  const sim::RecordedTable kept = rows.table();
   // 401 rows on the 5 ms grid (0 to 2 s) and the row at 12 ms for the snapshot at 12.3 ms.
   EXPECT_EQ(kept.rows(), 402u);
   EXPECT_DOUBLE_EQ(kept_time_at(kept, 0.0123), 0.012);
@@ -79,7 +79,7 @@ TEST(PictureRows, LongRunStaysWithinTheBound) {
   const std::vector<double> snapshots = {0.5, 333.3333, 999.9995, 1000.0};
   PictureRows rows(kColumns, kDof, 0.005, snapshots);
   for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
-  const RecordedTable kept = rows.table();
+  const sim::RecordedTable kept = rows.table();
   EXPECT_LE(kept.rows(), PictureRows::kMaxRows + PictureRows::kHeadRows + snapshots.size() + 2);
   // More than half the bound: thinning halves the ordinary rows at most once past it.
   EXPECT_GT(kept.rows(), PictureRows::kMaxRows / 2);
@@ -122,7 +122,7 @@ output: {video: true, snapshots: {final: true, times: [0.0123]}}
   const double h = 1e-3;
   PictureRows rows(kColumns, kDof, 0.005, times);
   for (long k = 0; k <= 2000; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
-  const RecordedTable kept = rows.table();
+  const sim::RecordedTable kept = rows.table();
   for (int k = 0; k <= 60; ++k) {
     const double t = k / 30.0;
     EXPECT_DOUBLE_EQ(kept_time_at(kept, t), std::floor(1000.0 * k / 30.0 + 1e-9) * h)

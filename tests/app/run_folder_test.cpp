@@ -122,7 +122,7 @@ TEST(TempFile, ASymlinkAtTheTargetIsReplacedNotFollowed) {
   fs::create_symlink(dir / "victim.txt", dir / "summary.yaml");
   // The name today's code used for its temporary file, planted too.
   fs::create_symlink(dir / "victim.txt", dir / "summary.yaml.tmp");
-  write_file_atomically((dir / "summary.yaml").string(), "new");
+  common::write_file_atomically((dir / "summary.yaml").string(), "new");
   EXPECT_EQ(slurp(dir / "victim.txt"), "precious");
   EXPECT_FALSE(fs::is_symlink(dir / "summary.yaml"));
   EXPECT_EQ(slurp(dir / "summary.yaml"), "new");
@@ -133,8 +133,8 @@ TEST(TempFile, AnUncommittedFileLeavesNothingAndTheTargetIntact) {
   fs::create_directories(dir);
   put(dir / "trajectory.csv", "old");
   {
-    TempFile a(dir / "trajectory.csv");
-    TempFile b(dir / "trajectory.csv");  // a second writer gets its own name
+    common::TempFile a(dir / "trajectory.csv");
+    common::TempFile b(dir / "trajectory.csv");  // a second writer gets its own name
     EXPECT_NE(a.temp_path(), b.temp_path());
     a.write("new", 3);
     EXPECT_EQ(entries(dir).size(), 3u);
@@ -149,8 +149,8 @@ TEST(TrajectoryCsvWriter, StreamsTheBytesOfTheInMemoryTable) {
   const fs::path dir = scratch("stream");
   fs::create_directories(dir);
   const std::vector<std::string> columns{"t_s", "a", "b", "c"};
-  RecordedTable table(columns);
-  TrajectoryCsvWriter writer(TempFile(dir / "trajectory.csv"), columns);
+  sim::RecordedTable table(columns);
+  TrajectoryCsvWriter writer(common::TempFile(dir / "trajectory.csv"), columns);
   const double specials[] = {std::nan(""), -0.0, 5e-324, 0.1, 1.0 / 3.0, -123456.789e-12};
   for (int k = 0; k < 40000; ++k) {  // about 1.5 MB: six chunks
     double* row = table.append_row();

@@ -1,5 +1,5 @@
 // The runner loop's contract, on small hand-made parts whose behaviour is known exactly.
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -76,8 +76,8 @@ class EchoController final : public control::Controller {
   control::ControlOutput out_;
 };
 
-RunSettings settings(long periods, int decimation, double settle) {
-  RunSettings s;
+sim::RunSettings settings(long periods, int decimation, double settle) {
+  sim::RunSettings s;
   s.control_period = 0.01;
   s.periods = periods;
   s.decimation = decimation;
@@ -90,8 +90,8 @@ TEST(Runner, TicksRecordsAndMeasuresEveryTick) {
   ScriptedPlant plant(1e9);
   EchoController controller;
   const planning::ConstantTrajectory zero(Vector::Zero(2));
-  const Result r =
-      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
+  const sim::Result r = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
+                                      settings(100, 7, 0.5));
   ASSERT_TRUE(r.status.completed);
   EXPECT_EQ(controller.ticks, 101);  // k = 0..100
   EXPECT_EQ(plant.steps, 100);       // no step after the last tick
@@ -122,8 +122,8 @@ TEST(Runner, NonFiniteStateStopsTheRunAndKeepsTheRecording) {
   ScriptedPlant plant(0.305);
   EchoController controller;
   const planning::ConstantTrajectory zero(Vector::Zero(2));
-  const Result r =
-      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
+  const sim::Result r = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
+                                      settings(100, 1, 0.0));
   EXPECT_FALSE(r.status.completed);
   ASSERT_TRUE(r.status.failure_time.has_value());
   EXPECT_NEAR(*r.status.failure_time, 0.31, 1e-12);
@@ -158,8 +158,8 @@ TEST(Runner, ControllerFaultStopsTheRun) {
   ScriptedPlant plant(1e9);
   FaultingController controller;
   const planning::ConstantTrajectory zero(Vector::Zero(2));
-  const Result r =
-      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
+  const sim::Result r = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
+                                      settings(100, 1, 0.0));
   EXPECT_FALSE(r.status.completed);
   ASSERT_TRUE(r.status.failure_time.has_value());
   EXPECT_NEAR(*r.status.failure_time, 0.04, 1e-12);
@@ -206,8 +206,8 @@ TEST(Runner, AnExceptionInTheLoopFailsTheRunAndKeepsTheRecording) {
     FaultyPlant plant(0.2, fault);
     EchoController controller;
     const planning::ConstantTrajectory zero(Vector::Zero(2));
-    const Result r =
-        simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 1, 0.0));
+    const sim::Result r = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
+                                        settings(100, 1, 0.0));
     EXPECT_FALSE(r.status.completed);
     EXPECT_FALSE(r.status.interrupted);
     EXPECT_EQ(r.status.message,
@@ -228,9 +228,9 @@ TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
   FaultyPlant plant(0.2, FaultyPlant::Fault::kStop, &stop);
   EchoController controller;
   const planning::ConstantTrajectory zero(Vector::Zero(2));
-  RunSettings s = settings(100, 1, 0.5);
+  sim::RunSettings s = settings(100, 1, 0.5);
   s.stop = &stop;
-  const Result r = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  const sim::Result r = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
   EXPECT_FALSE(r.status.completed);
   EXPECT_TRUE(r.status.interrupted);
   EXPECT_EQ(r.trajectory.rows(), 21u);  // t = 0 .. 0.2
@@ -246,7 +246,7 @@ TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
 }
 
 // Collects what a sink is given.
-class CollectingSink final : public RowSink {
+class CollectingSink final : public sim::RowSink {
  public:
   explicit CollectingSink(long accept) : accept_(accept) {}
   bool add_row(const double* row, std::size_t cols) override {
@@ -263,13 +263,14 @@ TEST(Runner, ASinkGetsTheRowsTheTableWouldHold) {
   ScriptedPlant plant(1e9);
   EchoController controller;
   const planning::ConstantTrajectory zero(Vector::Zero(2));
-  const Result kept =
-      simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), settings(100, 7, 0.5));
+  const sim::Result kept = sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2),
+                                         settings(100, 7, 0.5));
   CollectingSink sink(1000);
-  RunSettings s = settings(100, 7, 0.5);
+  sim::RunSettings s = settings(100, 7, 0.5);
   s.rows = &sink;
   s.keep_rows = false;
-  const Result streamed = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  const sim::Result streamed =
+      sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
   EXPECT_TRUE(streamed.status.completed);
   EXPECT_EQ(streamed.trajectory.rows(), 0u);
   ASSERT_EQ(sink.values.size(), kept.trajectory.rows() * kept.trajectory.cols());
@@ -280,14 +281,15 @@ TEST(Runner, ASinkGetsTheRowsTheTableWouldHold) {
   // A sink that refuses (a full disk) stops the run.
   CollectingSink full(3);
   s.rows = &full;
-  const Result refused = simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
+  const sim::Result refused =
+      sim::simulate(plant, controller, zero, Vector::Zero(2), Vector::Zero(2), s);
   EXPECT_FALSE(refused.status.completed);
   EXPECT_EQ(refused.status.message, "the recording could not be written");
   EXPECT_EQ(full.values.size(), 3 * kept.trajectory.cols());
 }
 
 TEST(Runner, ColumnsCarryUnits) {
-  const auto c = trajectory_columns(2);
+  const auto c = sim::trajectory_columns(2);
   EXPECT_EQ(c.front(), "t_s");
   EXPECT_EQ(c.back(), "H_J");
   EXPECT_EQ(c.size(), 1u + 10u * 2u + 1u);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "pera/app/picture_rows.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
 
 // The bytes of trajectory.csv for this result, as the run's writer formats them.
-double csv_bytes(const Result& r) {
+double csv_bytes(const sim::Result& r) {
   std::string text;
   append_csv_header(text, r.trajectory.columns());
   for (std::size_t i = 0; i < r.trajectory.rows(); ++i) {
@@ -30,7 +30,7 @@ void expect_cost_matches_the_run(const std::string& config, const std::vector<Ov
   SCOPED_TRACE(config);
   const Scenario s = load_scenario(kConfigs + config, set);
   const ScenarioCost c = scenario_cost(s, s.dof(), true);
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   EXPECT_EQ(c.ticks, static_cast<double>(s.periods() + 1));
   EXPECT_EQ(c.rows, static_cast<double>(r.trajectory.rows()));
@@ -40,7 +40,7 @@ void expect_cost_matches_the_run(const std::string& config, const std::vector<Ov
   for (std::size_t i = 0; i < r.trajectory.rows(); ++i) {
     kept.add_row(r.trajectory.row(i), r.trajectory.cols());
   }
-  const RecordedTable kept_table = kept.table();
+  const sim::RecordedTable kept_table = kept.table();
   EXPECT_LE(8.0 * kept_table.rows() * kept_table.cols(), c.kept_rows_bytes);
   const double bytes = csv_bytes(r);
   // "At most" is a bound: it must hold for every run. "About" is an estimate: within a factor of

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "pera/app/gain_check.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 
 namespace pera::app {
@@ -86,7 +86,7 @@ TEST(AutoGains, ErrorsNameTheKey) {
 // 3x those, so that a design that loses its damping fails long before the 0.05 rad bound.
 TEST(AutoGains, TrackThePaperCircle) {
   const Scenario s = load_scenario(kConfigs + "paper_simulation.yaml", {{kAutoPaper}});
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const double bound[] = {1.5e-7, 2e-7, 8e-6};
   for (int i = 0; i < 3; ++i) {
@@ -100,7 +100,7 @@ TEST(AutoGains, TrackThePaperCircle) {
 // [9.0e-5, 1.65e-3, 1.79e-3] rad, largest command 0.22 of a limit; bounds 3x the errors.
 TEST(AutoGains, TrackOnThePhysicalArm) {
   const Scenario s = load_scenario(kConfigs + "bullet_auto_gains.yaml");
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const double bound[] = {2.7e-4, 5e-3, 5.4e-3};
   for (int i = 0; i < 3; ++i) {

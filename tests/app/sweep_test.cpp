@@ -12,7 +12,7 @@
 #include <string>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "test_files.hpp"
 
@@ -61,7 +61,7 @@ TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
     std::vector<Override> set;
     for (const std::string& o : spec.overrides(i)) set.push_back({o});
     const Scenario s = load_scenario(spec.base, set);
-    const Result r = run_scenario(s);
+    const sim::Result r = run_scenario(s);
     EXPECT_EQ(records[static_cast<std::size_t>(i)].metrics,
               flatten_summary(format_summary_yaml(s, r)));
     EXPECT_EQ(records[static_cast<std::size_t>(i)].status, "completed");

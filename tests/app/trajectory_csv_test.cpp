@@ -28,7 +28,7 @@ std::string error_of(const std::string& text, const TrajectoryCsvLimits& limits 
 }
 
 TEST(TrajectoryCsv, ReadsBackWhatTheRunWrote) {
-  RecordedTable table({"t_s", "q1_rad", "H_J"});
+  sim::RecordedTable table({"t_s", "q1_rad", "H_J"});
   double* r = table.append_row();
   r[0] = 0.0;
   r[1] = -1.0 / 3.0;
@@ -37,7 +37,7 @@ TEST(TrajectoryCsv, ReadsBackWhatTheRunWrote) {
   r[0] = 1e-3;
   r[1] = 1.5707963267948966;
   r[2] = 2.5e-300;
-  const RecordedTable back = parse_trajectory_csv(format_trajectory_csv(table), "x");
+  const sim::RecordedTable back = parse_trajectory_csv(format_trajectory_csv(table), "x");
   ASSERT_EQ(back.columns(), table.columns());
   ASSERT_EQ(back.rows(), 2u);
   EXPECT_EQ(back.at(0, 1), -1.0 / 3.0);  // shortest round-trip text: exact

@@ -6,14 +6,14 @@
 
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 
 namespace pera::app {
 namespace {
 
 // `rows` rows of the columns the runner writes for 3 joints, every 1 ms from `t0`.
-RecordedTable recording(long rows, double t0 = 0.0) {
-  RecordedTable table(trajectory_columns(3));
+sim::RecordedTable recording(long rows, double t0 = 0.0) {
+  sim::RecordedTable table(sim::trajectory_columns(3));
   for (long k = 0; k < rows; ++k) {
     double* row = table.append_row();
     for (std::size_t c = 0; c < table.cols(); ++c) row[c] = 0.0;
@@ -22,7 +22,7 @@ RecordedTable recording(long rows, double t0 = 0.0) {
   return table;
 }
 
-std::string error_of(const RecordedTable& table, const TrajectoryExpectation& expected) {
+std::string error_of(const sim::RecordedTable& table, const TrajectoryExpectation& expected) {
   try {
     check_trajectory_fits(table, "run/trajectory.csv", expected);
   } catch (const std::runtime_error& e) {
@@ -48,18 +48,18 @@ TEST(TrajectoryFit, TheColumnsAreThoseOfTheRobotsJoints) {
   EXPECT_EQ(error_of(recording(10), {2, "arm2", 2.0}),
             "run/trajectory.csv:1: column 4 (q3_rad) is a joint angle, but the scenario's robot "
             "'arm2' has 2 joints");
-  RecordedTable no_error({"t_s", "q1_rad", "q_d1_rad"});
+  sim::RecordedTable no_error({"t_s", "q1_rad", "q_d1_rad"});
   no_error.append_row()[0] = 0.0;
   EXPECT_EQ(error_of(no_error, {1, "arm1", 2.0}),
             "run/trajectory.csv:1: no column e1_rad (the scenario's robot 'arm1' has 1 joint)");
   // Names that only look like joint angles are other columns.
-  RecordedTable other({"t_s", "q1_rad", "q_d1_rad", "e1_rad", "q01_rad", "q2x_rad", "q_rad"});
+  sim::RecordedTable other({"t_s", "q1_rad", "q_d1_rad", "e1_rad", "q01_rad", "q2x_rad", "q_rad"});
   other.append_row()[0] = 0.0;
   EXPECT_EQ(error_of(other, {1, "arm1", 2.0}), "no error");
 }
 
 TEST(TrajectoryFit, TimesAreWithinTheScenariosDuration) {
-  EXPECT_EQ(error_of(RecordedTable(trajectory_columns(3)), {3, "pera", 2.0}),
+  EXPECT_EQ(error_of(sim::RecordedTable(sim::trajectory_columns(3)), {3, "pera", 2.0}),
             "run/trajectory.csv:1: no rows after the header");
   // 2002 rows: the last, at 2.001 s, is line 2003.
   EXPECT_EQ(error_of(recording(2002), {3, "pera", 2.0}),

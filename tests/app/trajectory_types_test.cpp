@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "test_files.hpp"
@@ -178,7 +178,7 @@ TEST(TrajectoryTypes, CartesianCircleOnAnotherArm) {
 )";
   const Scenario s = parse_scenario(four_joint_arm(circle), kRepo + "/tests/arm.yaml");
   EXPECT_EQ(s.trajectory.posture, s.q0);  // the default posture
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   // Computed torque with the plant's own model: the error is the torque hold over the 1 ms
   // period. Measured after 4 s [1.0e-6, 1.0e-5, 1.6e-5, 3.6e-5] rad; bound 1e-4 (2.8x).
@@ -211,7 +211,7 @@ TEST(TrajectoryTypes, CartesianWaypointsOnAnotherArm) {
   // Settled from 1.5 s, while the path still moves (until 3 s).
   const Scenario s = parse_scenario(four_joint_arm(path), kRepo + "/tests/arm.yaml",
                                     {{"metrics.settle_time=1.5"}});
-  const Result r = run_scenario(s);
+  const sim::Result r = run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   // Measured after 1.5 s [1.3e-5, 3.2e-5, 3.8e-5, 4.8e-5] rad; bound 1.5e-4 (3.1x).
   for (int i = 0; i < 4; ++i) {
@@ -262,7 +262,7 @@ TEST(TrajectoryTypes, ExampleConfigsTrackWithinThePapersBand) {
   for (const char* name :
        {"pera_waypoints", "pera_csv", "pera_cartesian_circle", "pera_cartesian_waypoints"}) {
     const Scenario s = load_scenario(kRepo + "/configs/examples/" + name + ".yaml");
-    const Result r = run_scenario(s);
+    const sim::Result r = run_scenario(s);
     ASSERT_TRUE(r.status.completed) << name << ": " << r.status.message;
     for (int i = 0; i < 3; ++i) {
       EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 0.05) << name << " joint " << i + 1;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "test_files.hpp"
 
@@ -40,7 +40,7 @@ TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   // tuned.yaml is a scenario that pera runs, giving the tuned nominal errors exactly.
-  const Result r = run_scenario(load_scenario((dir / "tuned.yaml").string()));
+  const sim::Result r = run_scenario(load_scenario((dir / "tuned.yaml").string()));
   ASSERT_TRUE(r.status.completed);
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(r.metrics.max_abs_error_after_settle(j), best.errors.front()[j]) << j;

@@ -28,8 +28,10 @@ namespace fs = std::filesystem;
 // (plant); and the plant and the control law never include each other, so that the controller
 // runs on the real arm unchanged and the simulated arm knows nothing of the law it is driven by.
 // Each layer builds on those before it only: common <- model (urdf) <- planning <- control <-
-// analysis, and plant on model and urdf. pera_model itself is below its URDF reader (pera_urdf
-// links pera_model), so model/ without model/urdf/ may not include pera/urdf.
+// analysis, and plant on model and urdf. sim (the closed loop) is the one place where a plant
+// meets a controller: it builds on plant, control and planning, never on analysis (it computes
+// no certificate) nor on a scenario (no spec, no YAML). pera_model itself is below its URDF reader
+// (pera_urdf links pera_model), so model/ without model/urdf/ may not include pera/urdf.
 struct LayerRule {
   std::string folder;
   std::optional<std::set<std::string>> allowed;
@@ -37,13 +39,14 @@ struct LayerRule {
 
 const std::vector<LayerRule>& layer_rules() {
   static const std::vector<LayerRule> rules = {
-      {"common", std::set<std::string>{}},
+      {"common", std::set<std::string>{"common"}},
       {"model", std::set<std::string>{"common", "model"}},
       {"model/urdf", std::set<std::string>{"common", "model", "urdf"}},
       {"planning", std::set<std::string>{"common", "model", "planning"}},
       {"control", std::set<std::string>{"common", "model", "planning", "control"}},
       {"analysis", std::set<std::string>{"common", "model", "planning", "control", "analysis"}},
       {"plant", std::set<std::string>{"common", "model", "urdf", "plant"}},
+      {"sim", std::set<std::string>{"common", "model", "planning", "control", "plant", "sim"}},
       {"app", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},

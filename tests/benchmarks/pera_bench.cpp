@@ -11,7 +11,7 @@
 #include "../model/test_chains.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/app/scenario_setup.hpp"
 #include "pera/control/passivity_controller.hpp"
@@ -125,10 +125,10 @@ void measure_closed_loop_ticks(benchmark::State& state, const std::string& file,
   const auto trajectory = setup->trajectory();
   auto plant = setup->make_plant();
   auto controller = setup->make_controller();
-  const pera::app::RunSettings settings = pera::app::run_settings(s);
+  const pera::sim::RunSettings settings = pera::app::run_settings(s);
   long ticks = 0;
   for (auto _ : state) {
-    const auto r = pera::app::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
+    const auto r = pera::sim::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
     ticks += r.metrics.ticks;
     benchmark::DoNotOptimize(r.trajectory.rows());
   }
@@ -142,7 +142,7 @@ BENCHMARK(BM_ClosedLoopTick)->Unit(benchmark::kMillisecond);
 
 // Formatting the recorded rows as CSV, per row (31 numbers at 3 joints).
 void BM_CsvFormatting(benchmark::State& state) {
-  const pera::app::Result r =
+  const pera::sim::Result r =
       pera::app::run_scenario(paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
   for (auto _ : state) {
     benchmark::DoNotOptimize(pera::app::format_trajectory_csv(r.trajectory));

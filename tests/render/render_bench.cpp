@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "pera/app/picture_choices.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario_loader.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/run_picture.hpp"
@@ -28,7 +28,7 @@ using namespace pera;
 
 struct PaperRun {
   app::Scenario scenario;
-  app::Result result;
+  pera::sim::Result result;
   urdf::RobotDescription robot;
   PaperRun()
       : scenario(

@@ -13,11 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/planning/circle_trajectory.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/scene.hpp"
+#include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render::testing {
@@ -73,10 +73,10 @@ inline Eigen::Vector3d tip(const Eigen::Vector3d& q) { return forearm_point(q, k
 
 // The paper's circle (r = 0.2 m, T = 10 s), recorded every `dt` for `duration`, with the arm at
 // q = q_d + offset (so e = offset); the other columns are zero.
-inline app::RecordedTable circle_recording(double duration, const Eigen::Vector3d& offset,
+inline sim::RecordedTable circle_recording(double duration, const Eigen::Vector3d& offset,
                                            double dt = 1e-3) {
   const planning::CircleTrajectory circle(0.2, 10.0, kL2);
-  app::RecordedTable table(app::trajectory_columns(3));
+  sim::RecordedTable table(sim::trajectory_columns(3));
   const long rows = std::lround(duration / dt);
   for (long k = 0; k <= rows; ++k) {
     const double t = static_cast<double>(k) * dt;

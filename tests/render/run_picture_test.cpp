@@ -84,7 +84,7 @@ double lit_material_residual(const Eigen::Vector3d& pixel, const Eigen::Vector3d
 }
 
 TEST_F(RunPictureTest, PointsInsideTheArmProjectOntoArmColouredPixels) {
-  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH);
   const Camera camera = oblique_camera();
   PictureLayers arm_only;
@@ -159,7 +159,7 @@ double dash_hit_fraction(RunPicture& picture, const Camera& camera, const Pictur
 TEST_F(RunPictureTest, DesiredCircleIsDrawnWhereItProjects) {
   PictureStyle style;
   style.dash_period_s = 10.0 / 40.0;  // what picture_style_for gives the 10 s circle
-  const app::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH, style);
   for (const Camera& camera : {side_camera(), oblique_camera()}) {
     int dashes = 0;
@@ -240,7 +240,7 @@ TEST_F(RunPictureTest, TraceMovesByTheProjectedEndEffectorOffset) {
 }
 
 TEST_F(RunPictureTest, SameInputSamePngBytes) {
-  const app::RecordedTable table =
+  const sim::RecordedTable table =
       testing::circle_recording(3.0, Eigen::Vector3d(0.01, 0.0, -0.02));
   app::SnapshotSpec spec;
   std::string first;
@@ -257,7 +257,7 @@ TEST_F(RunPictureTest, SameInputSamePngBytes) {
 }
 
 TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
-  const app::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH);
   const Eigen::Vector3d n = fit_plane_normal(picture.paths().desired, Eigen::Vector3d::UnitZ());
   // With q1 = 0 the tip is (-L2 sin q3 cos q2, -L2 sin q3 sin q2, -L1 - L2 cos q3): x varies by
@@ -280,7 +280,7 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
 // camera_side.direction replaces the fitted normal: the eye sits along it from the target, so
 // the view looks along its opposite (here down the y axis, across the circle's plane).
 TEST_F(RunPictureTest, SideViewDirectionIsTheGivenOne) {
-  const app::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH);
   app::SnapshotSpec spec;
   spec.camera_side.direction = Eigen::Vector3d(0.0, 2.0, 0.0);
@@ -292,7 +292,7 @@ TEST_F(RunPictureTest, SideViewDirectionIsTheGivenOne) {
 TEST_F(RunPictureTest, SideViewPlaneIgnoresTheApproachPhase) {
   // Desired path hanging straight down (q_d = 0, the tip at (0, 0, -0.8), off the circle's
   // plane) for the first 3 s, as during an approach, then the circle.
-  app::RecordedTable table = testing::circle_recording(13.0, Eigen::Vector3d::Zero());
+  sim::RecordedTable table = testing::circle_recording(13.0, Eigen::Vector3d::Zero());
   for (std::size_t r = 0; r < table.rows() && table.at(r, 0) < 3.0; ++r) {
     double* row = const_cast<double*>(table.row(r));
     for (const char* c : {"q_d1_rad", "q_d2_rad", "q_d3_rad"}) row[table.column_index(c)] = 0.0;
@@ -315,7 +315,7 @@ TEST_F(RunPictureTest, ExtremeTimesConvertNothingOutOfRange) {
   const PictureLayers trace_only{false, true, false, false, false, false};
   const PictureLayers desired_only{false, false, true, false, false, false};
   for (const double last : {1e-320, 1e300}) {
-    app::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero(), 1.0);
+    sim::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero(), 1.0);
     ASSERT_EQ(table.rows(), 2u);
     const_cast<double*>(table.row(1))[table.column_index("t_s")] = last;
     RunPicture picture(*robot_, table, 64, 48);

@@ -50,7 +50,7 @@ TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_snapshots";
   fs::remove_all(dir);
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
-  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   const RenderTiming t =
       render_snapshots(run_of(s, dir), table, robot, snapshot_requests(s.output.snapshots, 2.0));
@@ -65,7 +65,7 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_frames";
   fs::remove_all(dir);
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
-  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   const RenderTiming t = render_frames(run_of(s, dir), table, robot, 5.0, "3d");
   // 0, 0.2, ..., 2.0 s: 11 frames.
@@ -87,7 +87,7 @@ TEST(RunRendering, AFrameSequenceBeyondTheCeilingIsRefusedBeforeWriting) {
   fs::remove_all(dir);
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
   // Two rows, 1001 s apart: at 1000 frames a second, 1001001 frames.
-  const app::RecordedTable table =
+  const sim::RecordedTable table =
       testing::circle_recording(1001.0, Eigen::Vector3d::Zero(), 1001.0);
   ASSERT_EQ(table.rows(), 2u);
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());

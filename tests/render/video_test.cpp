@@ -167,7 +167,7 @@ TEST(RunVideo, EveryFrameIsThePictureAtItsTime) {
   const fs::path dir = scratch("run");
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
   // 0.05 rad off the circle on the shoulder: the actual trace is visible beside the desired one.
-  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d(0.0, 0.05, 0.0));
+  const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d(0.0, 0.05, 0.0));
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   VideoRequest request;
   request.fps = 10.0;
@@ -218,7 +218,7 @@ TEST(RunVideo, AStopRequestLeavesNoFile) {
   testing::forget_display();
   const fs::path dir = scratch("stopped");
   const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
-  const app::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   std::atomic<bool> stop{false};
   VideoRequest request;
@@ -239,7 +239,7 @@ TEST(RunVideo, AnOddPictureSizeIsRefused) {
   const fs::path dir = scratch("odd_run");
   app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
   s.output.snapshots.width = 321;
-  const app::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero());
+  const sim::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   EXPECT_THROW(render_video(run_of(s, dir), table, robot, VideoRequest{}), RenderError);
   EXPECT_TRUE(files_in(dir).empty());

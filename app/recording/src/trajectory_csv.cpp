@@ -24,8 +24,8 @@ std::string number_text(double x) {
 
 }  // namespace
 
-RecordedTable parse_trajectory_csv(const std::string& text, const std::string& source,
-                                   const TrajectoryCsvLimits& limits) {
+sim::RecordedTable parse_trajectory_csv(const std::string& text, const std::string& source,
+                                        const TrajectoryCsvLimits& limits) {
   std::size_t pos = 0;
   std::size_t line_number = 0;
   auto next_line = [&](std::string_view& line) {
@@ -69,7 +69,7 @@ RecordedTable parse_trajectory_csv(const std::string& text, const std::string& s
     throw fail(std::to_string(columns.size()) + " columns, more than the " +
                std::to_string(limits.max_values) + " numbers a trajectory may hold");
   }
-  RecordedTable table(std::move(columns));
+  sim::RecordedTable table(std::move(columns));
   const std::size_t cols = table.cols();
   const std::size_t max_rows = limits.max_values / cols;
   const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -119,7 +119,7 @@ RecordedTable parse_trajectory_csv(const std::string& text, const std::string& s
   return table;
 }
 
-RecordedTable read_trajectory_csv(const std::string& path, const TrajectoryCsvLimits& limits) {
+sim::RecordedTable read_trajectory_csv(const std::string& path, const TrajectoryCsvLimits& limits) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);

@@ -25,7 +25,7 @@ std::size_t EndEffectorPaths::row_at(double time) const {
   return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
 }
 
-Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
+Vector joint_row(const sim::RecordedTable& table, std::size_t row, const std::string& stem,
                  int dof) {
   Vector q(dof);
   for (int i = 0; i < dof; ++i) {
@@ -55,7 +55,7 @@ int end_effector_link(const urdf::RobotDescription& robot) {
 }
 
 EndEffectorPaths compute_end_effector_paths(const urdf::RobotDescription& robot,
-                                            const app::RecordedTable& table, int tool_link) {
+                                            const sim::RecordedTable& table, int tool_link) {
   const int n = robot.dof();
   std::vector<std::size_t> q_cols, qd_cols;
   try {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "pera/app/atomic_file.hpp"
+#include "pera/common/atomic_file.hpp"
 
 namespace pera::render {
 
@@ -85,7 +85,7 @@ std::string encode_png(const Image& image, int compression_level) {
 }
 
 void write_png(const std::string& path, const Image& image, int compression_level) {
-  app::write_file_atomically(path, encode_png(image, compression_level));
+  common::write_file_atomically(path, encode_png(image, compression_level));
 }
 
 }  // namespace pera::render

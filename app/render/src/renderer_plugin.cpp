@@ -28,19 +28,19 @@ RenderOutcome outcome_of(Draw&& draw) {
   return out;
 }
 
-RenderOutcome plugin_render_snapshots(const RunToDraw& run, const app::RecordedTable& table,
+RenderOutcome plugin_render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                                       const urdf::RobotDescription& robot,
                                       const std::vector<SnapshotRequest>& requests) {
   return outcome_of([&] { return render_snapshots(run, table, robot, requests); });
 }
 
-RenderOutcome plugin_render_frames(const RunToDraw& run, const app::RecordedTable& table,
+RenderOutcome plugin_render_frames(const RunToDraw& run, const sim::RecordedTable& table,
                                    const urdf::RobotDescription& robot, double fps,
                                    const std::string& view) {
   return outcome_of([&] { return render_frames(run, table, robot, fps, view); });
 }
 
-RenderOutcome plugin_render_video(const RunToDraw& run, const app::RecordedTable& table,
+RenderOutcome plugin_render_video(const RunToDraw& run, const sim::RecordedTable& table,
                                   const urdf::RobotDescription& robot,
                                   const VideoRequest& request) {
   return outcome_of([&] { return render_video(run, table, robot, request); });

@@ -33,7 +33,7 @@ void check_style(const PictureStyle& style) {
 
 }  // namespace
 
-RunPicture::RunPicture(const urdf::RobotDescription& robot, const app::RecordedTable& table,
+RunPicture::RunPicture(const urdf::RobotDescription& robot, const sim::RecordedTable& table,
                        int width, int height, const PictureStyle& style)
     : robot_(robot),
       style_(style),

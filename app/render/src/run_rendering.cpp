@@ -59,7 +59,7 @@ long checked_frame_count(const RunPicture& picture, double fps) {
 
 }  // namespace
 
-RenderTiming render_snapshots(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                               const urdf::RobotDescription& robot,
                               const std::vector<SnapshotRequest>& requests) {
   const auto start = Clock::now();
@@ -84,7 +84,7 @@ RenderTiming render_snapshots(const RunToDraw& run, const app::RecordedTable& ta
   return timing;
 }
 
-RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_frames(const RunToDraw& run, const sim::RecordedTable& table,
                            const urdf::RobotDescription& robot, double fps,
                            const std::string& view) {
   if (!(fps > 0.0 && fps <= 1000.0)) {
@@ -139,7 +139,7 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
   return timing;
 }
 
-RenderTiming render_video(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
                           const urdf::RobotDescription& robot, const VideoRequest& request) {
   const double fps = request.fps;
   if (!(fps > 0.0 && fps <= 1000.0)) {

@@ -12,7 +12,7 @@ extern "C" {
 #include <cstring>
 #include <optional>
 
-#include "pera/app/atomic_file.hpp"
+#include "pera/common/atomic_file.hpp"
 
 namespace pera::render {
 
@@ -43,7 +43,7 @@ constexpr int kIoBufferBytes = 1 << 16;
 }  // namespace
 
 struct VideoEncoder::State {
-  std::optional<app::TempFile> file;
+  std::optional<common::TempFile> file;
   std::string io_error;  // the first write or seek failure, kept to be thrown after the call
   AVFormatContext* format = nullptr;
   AVIOContext* io = nullptr;

@@ -11,20 +11,13 @@
 #include "pera/analysis/torque_certificate.hpp"
 #include "pera/app/scenario.hpp"
 #include "pera/app/setup.hpp"
+#include "pera/sim/certificate_run_summary.hpp"
 
 namespace pera::app {
 
-/// What a run's summary says of the certificate.
-struct CertificateRunSummary {
-  std::optional<double> tube_radius;  ///< [rad]; none for a law without a certificate
-  double max_error = 0.0;  ///< max over the run's ticks of max_j |q_meas,j - q_d,j| [rad]
-  std::optional<bool> stayed_in_tube;  ///< max_error <= tube_radius; none without a radius
-  std::string note;  ///< why there is no radius (the law, or the certificate's failure)
-};
-
 /// The summary of a run that reached `max_error`: never throws (a certificate that cannot be
 /// computed leaves the radius empty, with the reason in note).
-CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
 
 /// The table `pera check --certificate` prints, and the YAML file it writes. The certificate
 /// must have its bounds. seconds: how long it took, for the table only (the file is

@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
-#include "pera/app/row_sink.hpp"
 #include "pera/app/scenario.hpp"
 #include "pera/render/picture_style.hpp"
+#include "pera/sim/recorded_table.hpp"
+#include "pera/sim/row_sink.hpp"
 
 namespace pera::app {
 
-class PictureRows final : public RowSink {
+class PictureRows final : public sim::RowSink {
  public:
   /// 2^17 rows: at the traces' 5 ms, 655 s of a run before the first thinning; a 3000 s run
   /// keeps a row every 23-46 ms, which still puts points in every dash of the desired path
@@ -40,7 +40,7 @@ class PictureRows final : public RowSink {
 
   bool add_row(const double* row, std::size_t cols) override;
   /// The kept rows, in time order, with the columns t_s, q{i}_rad, q_d{i}_rad, e{i}_rad.
-  RecordedTable table() const;
+  sim::RecordedTable table() const;
   /// Rows kept so far (pinned ones included).
   std::size_t rows() const { return pinned_.size(); }
   /// The largest number of values a run can keep: (kMaxRows + kHeadRows + pins) rows of

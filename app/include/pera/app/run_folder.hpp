@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include "pera/app/atomic_file.hpp"
+#include "pera/common/atomic_file.hpp"
 
 namespace pera::app {
 

@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "pera/app/run_folder.hpp"
-#include "pera/app/runner.hpp"
+#include "pera/app/run_setup.hpp"
 #include "pera/app/scenario.hpp"
 
 namespace pera::app {
 
-std::string format_trajectory_csv(const RecordedTable& table);
-std::string format_summary_yaml(const Scenario& scenario, const Result& result);
-std::string format_timing_yaml(const Scenario& scenario, const Result& result);
+std::string format_trajectory_csv(const sim::RecordedTable& table);
+std::string format_summary_yaml(const Scenario& scenario, const sim::Result& result);
+std::string format_timing_yaml(const Scenario& scenario, const sim::Result& result);
 
 /// Writes scenario.yaml, summary.yaml and timing.yaml to temporary files, then takes the
 /// folder's lock and renames them and the trajectory into place: `trajectory` is the streamed
@@ -25,11 +25,11 @@ std::string format_timing_yaml(const Scenario& scenario, const Result& result);
 /// commit_manifest. Returns the names written. Throws OutputError (the temporaries removed, the
 /// previous files intact).
 std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
-                                          const Result& result, TempFile* trajectory);
+                                          const sim::Result& result, common::TempFile* trajectory);
 
 /// The whole run folder from an in-memory result (library callers, tests): opens it for a run
 /// (RunFolderError), writes the four files and the manifest, replacing a previous run's files
 /// (OutputError).
-void write_run_folder(const std::string& dir, const Scenario& scenario, const Result& result);
+void write_run_folder(const std::string& dir, const Scenario& scenario, const sim::Result& result);
 
 }  // namespace pera::app

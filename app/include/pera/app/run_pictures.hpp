@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
 #include "pera/app/scenario.hpp"
+#include "pera/sim/recorded_table.hpp"
 
 namespace pera::app {
 
@@ -26,7 +26,7 @@ struct RunPicturesReport {
 /// `stop`: set by a signal; the video stops at the next frame. `quiet`: no progress bar while
 /// the video is encoded (it goes to stderr otherwise).
 RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
-                                    const RecordedTable& table,
+                                    const sim::RecordedTable& table,
                                     const std::atomic<bool>* stop = nullptr, bool quiet = false);
 
 }  // namespace pera::app

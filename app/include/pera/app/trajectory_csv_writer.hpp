@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/row_sink.hpp"
 #include "pera/app/run_folder.hpp"
+#include "pera/sim/row_sink.hpp"
 
 namespace pera::app {
 
@@ -16,13 +16,13 @@ void append_csv_row(std::string& out, const double* row, std::size_t cols);
 /// Appends the header row.
 void append_csv_header(std::string& out, const std::vector<std::string>& columns);
 
-class TrajectoryCsvWriter final : public RowSink {
+class TrajectoryCsvWriter final : public sim::RowSink {
  public:
   /// 256 KiB: large enough that writes cost nothing next to the simulation (about 500 rows of
   /// 3 joints a write), small next to the process.
   static constexpr std::size_t kChunkBytes = 256 * 1024;
 
-  TrajectoryCsvWriter(TempFile file, const std::vector<std::string>& columns);
+  TrajectoryCsvWriter(common::TempFile file, const std::vector<std::string>& columns);
 
   bool add_row(const double* row, std::size_t cols) override;
   bool failed() const { return !error_.empty(); }
@@ -31,11 +31,11 @@ class TrajectoryCsvWriter final : public RowSink {
 
   /// Writes what is buffered; the file is then ready for commit. Throws OutputError if any
   /// write failed.
-  TempFile& finish();
+  common::TempFile& finish();
 
  private:
   void flush();
-  TempFile file_;
+  common::TempFile file_;
   std::string buffer_;
   std::string error_;
   long rows_ = 0;

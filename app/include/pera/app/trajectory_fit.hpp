@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pera/app/recorded_table.hpp"
+#include "pera/sim/recorded_table.hpp"
 
 namespace pera::app {
 
@@ -21,7 +21,7 @@ struct TrajectoryExpectation {
 /// rows; it has the columns the pictures read for each joint i = 1..n (q{i}_rad, q_d{i}_rad,
 /// e{i}_rad) and no joint-angle column q{k}_rad with k > n; its times are within
 /// [0, duration] (up to rounding). Throws std::runtime_error "source:line: ...".
-void check_trajectory_fits(const RecordedTable& table, const std::string& source,
+void check_trajectory_fits(const sim::RecordedTable& table, const std::string& source,
                            const TrajectoryExpectation& expected);
 
 }  // namespace pera::app

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pera/app/recorded_table.hpp"
+#include "pera/sim/recorded_table.hpp"
 
 namespace pera::app {
 
@@ -33,11 +33,12 @@ struct TrajectoryCsvLimits {
 
 /// Parses CSV text as the header above says. Throws std::runtime_error naming `source` and the
 /// line ("source:12: ...") for anything that breaks it or the limits' max_values.
-RecordedTable parse_trajectory_csv(const std::string& text, const std::string& source,
-                                   const TrajectoryCsvLimits& limits = {});
+sim::RecordedTable parse_trajectory_csv(const std::string& text, const std::string& source,
+                                        const TrajectoryCsvLimits& limits = {});
 
 /// Reads and parses the file at `path`: a regular file (not a FIFO or a device, which could be
 /// endless) of at most limits.max_bytes, checked before reading it. Throws std::runtime_error.
-RecordedTable read_trajectory_csv(const std::string& path, const TrajectoryCsvLimits& limits = {});
+sim::RecordedTable read_trajectory_csv(const std::string& path,
+                                       const TrajectoryCsvLimits& limits = {});
 
 }  // namespace pera::app

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
+#include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
@@ -22,12 +22,12 @@ struct EndEffectorPaths {
 };
 
 /// The joint angles of one row, from columns `<stem>1_rad`..`<stem>n_rad`.
-Vector joint_row(const app::RecordedTable& table, std::size_t row, const std::string& stem,
+Vector joint_row(const sim::RecordedTable& table, std::size_t row, const std::string& stem,
                  int dof);
 
 /// Throws std::runtime_error if the table lacks a column the description's joints need.
 EndEffectorPaths compute_end_effector_paths(const urdf::RobotDescription& robot,
-                                            const app::RecordedTable& table, int tool_link);
+                                            const sim::RecordedTable& table, int tool_link);
 
 /// The end-effector link: `tool0` if the description has it, else the last link of the chain.
 int end_effector_link(const urdf::RobotDescription& robot);

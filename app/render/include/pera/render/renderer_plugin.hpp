@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
 #include "pera/render/render_timing.hpp"
 #include "pera/render/run_to_draw.hpp"
 #include "pera/render/snapshot_requests.hpp"
 #include "pera/render/video_request.hpp"
+#include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
@@ -34,15 +34,15 @@ struct RenderOutcome {
 struct RendererPlugin {
   int version = 0;  ///< kRendererPluginVersion of the module; checked first, at load
   /// render_snapshots of run_rendering.hpp.
-  RenderOutcome (*render_snapshots)(const RunToDraw& run, const app::RecordedTable& table,
+  RenderOutcome (*render_snapshots)(const RunToDraw& run, const sim::RecordedTable& table,
                                     const urdf::RobotDescription& robot,
                                     const std::vector<SnapshotRequest>& requests) = nullptr;
   /// render_frames of run_rendering.hpp.
-  RenderOutcome (*render_frames)(const RunToDraw& run, const app::RecordedTable& table,
+  RenderOutcome (*render_frames)(const RunToDraw& run, const sim::RecordedTable& table,
                                  const urdf::RobotDescription& robot, double fps,
                                  const std::string& view) = nullptr;
   /// render_video of run_rendering.hpp (since version 2).
-  RenderOutcome (*render_video)(const RunToDraw& run, const app::RecordedTable& table,
+  RenderOutcome (*render_video)(const RunToDraw& run, const sim::RecordedTable& table,
                                 const urdf::RobotDescription& robot,
                                 const VideoRequest& request) = nullptr;
 };

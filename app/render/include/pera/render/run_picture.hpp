@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
 #include "pera/render/camera.hpp"
 #include "pera/render/end_effector_paths.hpp"
 #include "pera/render/image.hpp"
@@ -15,6 +14,7 @@
 #include "pera/render/picture_style.hpp"
 #include "pera/render/scene.hpp"
 #include "pera/render/scene_renderer.hpp"
+#include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
@@ -33,7 +33,7 @@ class RunPicture {
  public:
   /// `robot` must outlive this object. Uploads the robot's visual meshes and computes the
   /// end-effector paths of `table` once. Throws RenderError or std::runtime_error.
-  RunPicture(const urdf::RobotDescription& robot, const app::RecordedTable& table, int width,
+  RunPicture(const urdf::RobotDescription& robot, const sim::RecordedTable& table, int width,
              int height, const PictureStyle& style = {});
 
   const EndEffectorPaths& paths() const { return paths_; }

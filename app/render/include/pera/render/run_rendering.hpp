@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/recorded_table.hpp"
 #include "pera/render/render_timing.hpp"
 #include "pera/render/run_to_draw.hpp"
 #include "pera/render/snapshot_requests.hpp"
 #include "pera/render/video_request.hpp"
+#include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::render {
@@ -19,13 +19,13 @@ namespace pera::render {
 /// Renders and writes run.run_dir/snapshots/<request.file> for each request. `robot` is a
 /// parsed description; its meshes are loaded here. Returns the timing; throws RenderError,
 /// DescriptionError or std::runtime_error.
-RenderTiming render_snapshots(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                               const urdf::RobotDescription& robot,
                               const std::vector<SnapshotRequest>& requests);
 
 /// Writes run.run_dir/frames/frame_00000.png ... at `fps` frames a second of simulated time,
 /// from one view. A second thread encodes frame k while frame k+1 renders.
-RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_frames(const RunToDraw& run, const sim::RecordedTable& table,
                            const urdf::RobotDescription& robot, double fps,
                            const std::string& view);
 
@@ -34,7 +34,7 @@ RenderTiming render_frames(const RunToDraw& run, const app::RecordedTable& table
 /// frame renders; no PNG is written. The file appears complete or not at all. Throws
 /// RenderInterrupted when request.stop is set (the temporary file removed), VideoError,
 /// RenderError or std::runtime_error.
-RenderTiming render_video(const RunToDraw& run, const app::RecordedTable& table,
+RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
                           const urdf::RobotDescription& robot, const VideoRequest& request);
 
 }  // namespace pera::render

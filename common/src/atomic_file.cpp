@@ -1,4 +1,4 @@
-#include "pera/app/atomic_file.hpp"
+#include "pera/common/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <random>
 
-namespace pera::app {
+namespace pera::common {
 
 namespace fs = std::filesystem;
 
@@ -130,4 +130,4 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   f.commit();
 }
 
-}  // namespace pera::app
+}  // namespace pera::common

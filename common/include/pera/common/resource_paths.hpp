@@ -11,7 +11,7 @@
 
 #include <string>
 
-namespace pera::app {
+namespace pera::common {
 
 /// The folder of the running executable (/proc/self/exe), empty when it cannot be read.
 std::string executable_dir();
@@ -26,4 +26,4 @@ std::string assets_dir();
 /// data_dir()/tools: plot_run.py.
 std::string tools_dir();
 
-}  // namespace pera::app
+}  // namespace pera::common

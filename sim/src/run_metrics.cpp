@@ -1,9 +1,9 @@
-#include "pera/app/run_metrics.hpp"
+#include "pera/sim/run_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace pera::app {
+namespace pera::sim {
 
 MetricsAccumulator::MetricsAccumulator(int dof, double settle_time, const Vector& torque_limit)
     : n_(dof) {
@@ -71,4 +71,4 @@ RunMetrics MetricsAccumulator::result() const {
   return r;
 }
 
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -1,7 +1,8 @@
 // The closed loop: a fixed control period; at each tick read the plant's measured joint angles,
 // call the controller, apply its (clamped) torque over the period. A library call with no
-// global state: a Scenario (or a plant, a controller and settings) in, a Result out, so that
-// sweeps can run many of them in parallel threads.
+// global state: a plant, a controller, a trajectory and settings in, a Result out, so that
+// sweeps can run many of them in parallel threads. No scenario and no YAML here: running a
+// compiled scenario is pera/app/run_setup.hpp.
 #pragma once
 
 #include <atomic>
@@ -9,17 +10,15 @@
 #include <optional>
 #include <string>
 
-#include "pera/app/certificate_report.hpp"
-#include "pera/app/recorded_table.hpp"
-#include "pera/app/row_sink.hpp"
-#include "pera/app/run_metrics.hpp"
-#include "pera/app/scenario.hpp"
-#include "pera/app/setup.hpp"
 #include "pera/control/controller.hpp"
 #include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
+#include "pera/sim/certificate_run_summary.hpp"
+#include "pera/sim/recorded_table.hpp"
+#include "pera/sim/row_sink.hpp"
+#include "pera/sim/run_metrics.hpp"
 
-namespace pera::app {
+namespace pera::sim {
 
 struct RunSettings {
   double control_period = 1e-3;  ///< [s]
@@ -62,7 +61,8 @@ struct Result {
   /// The plant's joint-limit contacts (empty when it enforces no limits).
   plant::LimitContacts limit_contacts;
   double wall_time_s = 0.0;  ///< the closed loop only, not setup or file output
-  /// The torque certificate's tube against the run's error (run_scenario fills it).
+  /// The torque certificate's tube against the run's error (run_scenario fills it; sim computes no
+  /// certificate).
   std::optional<CertificateRunSummary> certificate;
 };
 
@@ -77,19 +77,4 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
                 const planning::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
 
-/// The loop settings a scenario asks for.
-RunSettings run_settings(const Scenario& scenario);
-
-/// Runs a compiled scenario on its per-run parts (setup.make_parts()) with the given settings
-/// (from run_settings(setup.scenario()), plus a stop flag or a row sink). The summary's
-/// certificate section comes from the Setup's certificate (computed on first use, then kept).
-Result run_scenario(const Setup& setup, RunParts& parts, const RunSettings& settings);
-
-/// Makes the parts of a Setup and runs it, keeping the rows in memory.
-Result run_scenario(const Setup& setup);
-
-/// Compiles a spec and runs it, keeping the rows in memory (tests and one-off callers; a command
-/// that runs a scenario more than once keeps its Setup).
-Result run_scenario(const Scenario& scenario);
-
-}  // namespace pera::app
+}  // namespace pera::sim

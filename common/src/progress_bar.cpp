@@ -1,11 +1,11 @@
-#include "pera/app/progress_bar.hpp"
+#include "pera/common/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 #include <utility>
 
-namespace pera::app {
+namespace pera::common {
 
 ProgressBar::ProgressBar(std::string label, std::string unit, long total, long already, bool quiet)
     : label_(std::move(label)),
@@ -36,4 +36,4 @@ void ProgressBar::update(long done) {
   }
 }
 
-}  // namespace pera::app
+}  // namespace pera::common

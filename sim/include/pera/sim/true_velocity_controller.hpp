@@ -11,7 +11,7 @@
 #include "pera/control/state_feedback_controller.hpp"
 #include "pera/plant/plant.hpp"
 
-namespace pera::app {
+namespace pera::sim {
 
 class TrueVelocityController final : public control::Controller {
  public:
@@ -36,4 +36,4 @@ class TrueVelocityController final : public control::Controller {
   const plant::Plant* plant_ = nullptr;
 };
 
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace pera::app {
+namespace pera::sim {
 
 class RecordedTable {
  public:
@@ -35,4 +35,4 @@ class RecordedTable {
   std::vector<double> values_;
 };
 
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -1,11 +1,11 @@
-#include "pera/app/resource_paths.hpp"
+#include "pera/common/resource_paths.hpp"
 
 #include <dlfcn.h>
 
 #include <filesystem>
 #include <system_error>
 
-namespace pera::app {
+namespace pera::common {
 
 namespace {
 
@@ -58,4 +58,4 @@ std::string assets_dir() { return (fs::path(data_dir()) / "assets").string(); }
 
 std::string tools_dir() { return (fs::path(data_dir()) / "tools").string(); }
 
-}  // namespace pera::app
+}  // namespace pera::common

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <string>
 
-namespace pera::app {
+namespace pera::common {
 
 class ProgressBar {
  public:
@@ -25,4 +25,4 @@ class ProgressBar {
   long last_tenth_ = 0;
 };
 
-}  // namespace pera::app
+}  // namespace pera::common

@@ -9,7 +9,7 @@
 
 #include "pera/model/types.hpp"
 
-namespace pera::app {
+namespace pera::sim {
 
 struct RunMetrics {
   long ticks = 0;               ///< control ticks taken
@@ -54,4 +54,4 @@ class MetricsAccumulator {
   bool first_rise_ = true;
 };
 
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace pera::app {
+namespace pera::sim {
 
 class RowSink {
  public:
@@ -32,4 +32,4 @@ class RowFanOut final : public RowSink {
   std::vector<RowSink*> sinks_;
 };
 
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -1,8 +1,8 @@
-#include "pera/app/recorded_table.hpp"
+#include "pera/sim/recorded_table.hpp"
 
 #include <stdexcept>
 
-namespace pera::app {
+namespace pera::sim {
 
 std::size_t RecordedTable::column_index(const std::string& name) const {
   for (std::size_t i = 0; i < columns_.size(); ++i) {
@@ -18,4 +18,4 @@ std::vector<double> RecordedTable::column(const std::string& name) const {
   return out;
 }
 
-}  // namespace pera::app
+}  // namespace pera::sim

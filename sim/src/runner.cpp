@@ -1,10 +1,10 @@
-#include "pera/app/runner.hpp"
+#include "pera/sim/runner.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
-namespace pera::app {
+namespace pera::sim {
 
 std::vector<std::string> trajectory_columns(int n) {
   std::vector<std::string> c{"t_s"};
@@ -148,32 +148,4 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   return result;
 }
 
-RunSettings run_settings(const Scenario& scenario) {
-  RunSettings settings;
-  settings.control_period = scenario.control_period;
-  settings.periods = scenario.periods();
-  settings.settle_time = scenario.settle_time;
-  settings.decimation = scenario.output.decimation;
-  settings.torque_limits = scenario.torque_limits;
-  settings.lyapunov = scenario.output.lyapunov;
-  return settings;
-}
-
-Result run_scenario(const Setup& setup, RunParts& parts, const RunSettings& settings) {
-  const Scenario& scenario = setup.scenario();
-  Result r = simulate(*parts.plant, *parts.controller, *setup.trajectory(), scenario.q0,
-                      scenario.q_dot0, settings);
-  r.scenario_name = scenario.name;
-  r.limit_contacts = parts.plant->limit_contacts();
-  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error);
-  return r;
-}
-
-Result run_scenario(const Setup& setup) {
-  RunParts parts = setup.make_parts();
-  return run_scenario(setup, parts, run_settings(setup.scenario()));
-}
-
-Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
-
-}  // namespace pera::app
+}  // namespace pera::sim

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace pera::app {
+namespace pera::common {
 
 /// A file could not be written, synced or renamed.
 class OutputError : public std::runtime_error {
@@ -54,4 +54,4 @@ class TempFile {
 /// Writes `content` to `path` through a TempFile. Throws OutputError.
 void write_file_atomically(const std::string& path, const std::string& content);
 
-}  // namespace pera::app
+}  // namespace pera::common

@@ -1,0 +1,26 @@
+// Running a compiled scenario: the closed loop (pera/sim/runner.hpp) on a Setup's parts, with
+// the loop settings the scenario asks for and the certificate's summary of the run.
+#pragma once
+
+#include "pera/app/scenario.hpp"
+#include "pera/app/setup.hpp"
+#include "pera/sim/runner.hpp"
+
+namespace pera::app {
+
+/// The loop settings a scenario asks for.
+sim::RunSettings run_settings(const Scenario& scenario);
+
+/// Runs a compiled scenario on its per-run parts (setup.make_parts()) with the given settings
+/// (from run_settings(setup.scenario()), plus a stop flag or a row sink). The summary's
+/// certificate section comes from the Setup's certificate (computed on first use, then kept).
+sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings);
+
+/// Makes the parts of a Setup and runs it, keeping the rows in memory.
+sim::Result run_scenario(const Setup& setup);
+
+/// Compiles a spec and runs it, keeping the rows in memory (tests and one-off callers; a command
+/// that runs a scenario more than once keeps its Setup).
+sim::Result run_scenario(const Scenario& scenario);
+
+}  // namespace pera::app
