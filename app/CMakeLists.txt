@@ -4,34 +4,17 @@ set(PERA_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(recording)
 add_subdirectory(render)
 
-# pera_scenario: a scenario from its file to a validated Scenario (the loader), what it costs (the
-# budget checks count the runner's columns and the rows kept for the pictures), and set up (plant, controller,
-# trajectory) and simulated in memory. Its own library so that the loader's fuzz target
-# (tests/fuzz) builds without the run folders, the outputs, the sweeps, tuning and the pictures.
-add_library(pera_scenario
-  src/certificate_report.cpp
-  src/picture_rows.cpp
-  src/run_setup.cpp
-  src/run_summary.cpp
-  src/scenario_cost.cpp
-  src/scenario_loader.cpp
-  src/scenario_setup.cpp
-  src/setup.cpp
-  src/waypoint_csv.cpp
-)
-target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_scenario PUBLIC pera_sim pera_analysis pera_plant pera_urdf pera_recording
-  pera_common_files pera_picture_settings yaml-cpp PRIVATE pera_warnings)
-
-# pera_app: pera_scenario with the run folders, the outputs, pera check's report, the sweeps and
+# pera_app: the scenario (scenario/) with the run folders, the outputs, pera check's report, the sweeps and
 # tuning. The pera command is a thin CLI over it, so that tests and benchmarks call the same
 # library.
 add_library(pera_app
+  src/certificate_report.cpp
   src/check_report.cpp
   src/gain_check.cpp
   src/run_figures.cpp
   src/run_folder.cpp
   src/run_output.cpp
+  src/run_summary.cpp
   src/sweep.cpp
   src/sweep_command.cpp
   src/sweep_spec.cpp
@@ -42,7 +25,7 @@ add_library(pera_app
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.
 find_package(NLopt REQUIRED)
-target_link_libraries(pera_app PUBLIC pera_scenario pera_recording
+target_link_libraries(pera_app PUBLIC pera_scenario pera_recording pera_render_headers
   PRIVATE NLopt::nlopt pera_warnings)
 
 # The pictures side of the command: what a scenario's pictures show, `pera render`, and loading

@@ -2,9 +2,8 @@
 # FreeType, videos with FFmpeg's libraries. Only osmesa is linked for OpenGL: libGL or libOpenGL
 # in the link line would take the GL symbols and make every call a silent no-op
 # (docs/osmesa.md).
-#   pera_picture_settings  header-only plain data: the picture settings, the style, the list
-#                          of snapshots, the plugin's table; what the scenario and the pera
-#                          command use without linking the renderer.
+#   (pera_picture_settings, scenario/: which pictures a scenario asks for, plain data that the
+#                          renderer reads.)
 #   pera_render            the renderer (static, position-independent): on the URDF meshes
 #                          and a recorded table only, no pera_app, no Bullet. Tests link it.
 #   pera_render_plugin     pera_render as a module (pera_render.so) that the pera command
@@ -20,9 +19,12 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(pera_picture_settings INTERFACE)
-target_include_directories(pera_picture_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen pera_recorded_table pera_urdf)
+# The renderer's headers without the renderer: what the pera command's picture side
+# (picture_choices, renderer_loader) includes; it links nothing of OpenGL.
+add_library(pera_render_headers INTERFACE)
+target_include_directories(pera_render_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pera_render_headers INTERFACE pera_picture_settings pera_recorded_table
+  pera_urdf)
 
 add_library(pera_render STATIC
   src/camera.cpp

@@ -63,27 +63,8 @@ bool periodic_everywhere(const analysis::TorqueCertificate& c) {
 
 }  // namespace
 
-sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
-  sim::CertificateRunSummary s;
-  s.max_error = max_error;
-  if (!setup.has_certificate()) {
-    s.note = "the unsaturated law has no torque bound";
-    return s;
-  }
-  try {
-    const auto c = setup.certificate(false);
-    s.tube_radius = c->tube_radius;
-    // A radius of pi: every global bound holds, whatever the error.
-    s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;
-    if (!c->tube_certified) s.note = "not even the trajectory itself keeps every torque bound";
-  } catch (const std::exception& e) {
-    s.note = std::string("the certificate could not be computed: ") + e.what();
-  }
-  return s;
-}
-
-std::string format_certificate_table(const Setup& setup, const analysis::TorqueCertificate& c,
-                                     double seconds) {
+std::string format_certificate_table(const scenario::Setup& setup,
+                                     const analysis::TorqueCertificate& c, double seconds) {
   std::string s;
   s += "torque certificate of the saturated law: |u_i| <= sup |dV/dq_i| + alpha_i + max_k "
        "|u_ff,i(t_k)|\n";
@@ -115,8 +96,9 @@ std::string format_certificate_table(const Setup& setup, const analysis::TorqueC
   return s;
 }
 
-std::string format_certificate_yaml(const Setup& setup, const analysis::TorqueCertificate& c) {
-  const Scenario& scenario = setup.scenario();
+std::string format_certificate_yaml(const scenario::Setup& setup,
+                                    const analysis::TorqueCertificate& c) {
+  const scenario::Scenario& scenario = setup.scenario();
   std::string s;
   s += "# pera torque certificate of the saturated law (docs/torque_certificate.md):\n";
   s += "# |u_i| <= sup over the region of |dV/dq_i| + alpha_i + max over the ticks of "
@@ -154,9 +136,9 @@ std::string format_certificate_yaml(const Setup& setup, const analysis::TorqueCe
   return s;
 }
 
-int certificate_command(const Setup& setup, const std::string& file, std::ostream& out,
+int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err) {
-  const Scenario& scenario = setup.scenario();
+  const scenario::Scenario& scenario = setup.scenario();
   std::shared_ptr<const analysis::TorqueCertificate> c;
   try {
     c = setup.certificate(true);

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "pera/app/scenario_cost.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/control/passivity_controller.hpp"
+#include "pera/scenario/scenario_cost.hpp"
 
 namespace pera::app {
 namespace {
@@ -17,8 +17,8 @@ std::string count(double x) {
 }
 
 // "[1, 1, 1] RK4 substeps a tick", with "implicit" for a joint past the RK4 path.
-std::string x_c_cost(const Setup& setup) {
-  const Scenario& scenario = setup.scenario();
+std::string x_c_cost(const scenario::Setup& setup) {
+  const scenario::Scenario& scenario = setup.scenario();
   const auto controller = setup.make_controller();
   const auto* law = dynamic_cast<const control::PassivityController*>(controller.get());
   if (law == nullptr) return "";
@@ -34,10 +34,10 @@ std::string x_c_cost(const Setup& setup) {
 
 }  // namespace
 
-std::string check_report(const Setup& setup) {
-  const Scenario& s = setup.scenario();
-  const ScenarioCost c = scenario_cost(s, s.dof(), pictures_asked(s));
-  const BudgetSpec& b = s.budget;
+std::string check_report(const scenario::Setup& setup) {
+  const scenario::Scenario& s = setup.scenario();
+  const scenario::ScenarioCost c = scenario::scenario_cost(s, s.dof(), scenario::pictures_asked(s));
+  const scenario::BudgetSpec& b = s.budget;
   std::ostringstream out;
   out << s.source << ": valid\n";
   out << "  ticks:          " << count(c.ticks) << " of " << common::format_number(s.control_period)

@@ -30,7 +30,7 @@ double stiffness(const control::PassivityGains& g, int i) {
   return g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
 }
 
-analysis::JointLoopStability loop_at(const Scenario& s, int i, double m) {
+analysis::JointLoopStability loop_at(const scenario::Scenario& s, int i, double m) {
   const control::PassivityGains& g = s.controller.gains;
   analysis::JointLoop l;
   l.stiffness = stiffness(g, i);
@@ -42,8 +42,8 @@ analysis::JointLoopStability loop_at(const Scenario& s, int i, double m) {
   return analysis::sampled_loop_stability(l);
 }
 
-void check_loops(const Setup& setup, GainCheck& out) {
-  const Scenario& s = setup.scenario();
+void check_loops(const scenario::Setup& setup, GainCheck& out) {
+  const scenario::Scenario& s = setup.scenario();
   const int n = s.dof();
   const analysis::TrajectoryLoads loads =
       s.controller.starting_gains
@@ -82,7 +82,7 @@ void check_loops(const Setup& setup, GainCheck& out) {
   }
 }
 
-void check_certificate(const Setup& setup, GainCheck& out) {
+void check_certificate(const scenario::Setup& setup, GainCheck& out) {
   const auto c = setup.certificate(/*bounds=*/false);
   out.lines.push_back("certificate:    torque limits proven within " + num(c->tube_radius) +
                       " rad of the trajectory" +
@@ -111,10 +111,10 @@ void check_certificate(const Setup& setup, GainCheck& out) {
 
 }  // namespace
 
-GainCheck gain_check(const Setup& setup, bool with_certificate) {
-  const Scenario& s = setup.scenario();
+GainCheck gain_check(const scenario::Setup& setup, bool with_certificate) {
+  const scenario::Scenario& s = setup.scenario();
   GainCheck out;
-  const ControllerSpec& c = s.controller;
+  const scenario::ControllerSpec& c = s.controller;
   if (c.is_baseline()) return out;
   if (c.starting_gains) {
     const analysis::StartingGains& d = *c.starting_gains;

@@ -13,17 +13,17 @@
 #include "pera/app/certificate_report.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/gain_check.hpp"
-#include "pera/app/picture_rows.hpp"
 #include "pera/app/render_command.hpp"
 #include "pera/app/run_folder.hpp"
 #include "pera/app/run_output.hpp"
 #include "pera/app/run_pictures.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_cost.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_command.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
 #include "pera/app/tune.hpp"
+#include "pera/scenario/picture_rows.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_cost.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace {
 
@@ -97,7 +97,7 @@ struct Args {
   std::string command;
   std::string scenario;
   std::optional<std::string> out_dir;
-  std::vector<pera::app::Override> overrides;
+  std::vector<pera::scenario::Override> overrides;
   std::optional<std::string> certificate;  ///< check: write the torque certificate here
   bool quiet = false;
   bool help = false;
@@ -161,7 +161,7 @@ std::string list(const pera::Vector& v, const char* fmt) {
   return s + "]";
 }
 
-void print_summary(const pera::app::Scenario& s, const pera::sim::Result& r,
+void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r,
                    const std::string& dir) {
   const auto& m = r.metrics;
   std::printf("%s: %ld ticks, %.6g s simulated in %.3f s (real-time factor %.0f)\n", s.name.c_str(),
@@ -205,10 +205,11 @@ void install_stop_handlers() {
 
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
 
-int check_command(const pera::app::Setup& setup, const std::optional<std::string>& certificate) {
+int check_command(const pera::scenario::Setup& setup,
+                  const std::optional<std::string>& certificate) {
   try {
-    pera::app::check_builds(setup);
-  } catch (const pera::app::ScenarioError& e) {
+    pera::scenario::check_builds(setup);
+  } catch (const pera::scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
@@ -241,9 +242,10 @@ void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
 
 // After the loop: the recording, the summary and the pictures go into the folder, then its
 // manifest; the exit code says how the run ended.
-int write_outputs(const Args& args, const pera::app::Scenario& scenario,
+int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
                   pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
-                  const pera::sim::Result& result, const pera::app::PictureRows* picture_rows) {
+                  const pera::sim::Result& result,
+                  const pera::scenario::PictureRows* picture_rows) {
   const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
   pera::app::RunPicturesReport pictures;
@@ -295,19 +297,19 @@ int write_outputs(const Args& args, const pera::app::Scenario& scenario,
 
 int run_command(const Args& args) {
   // Before simulating: every problem is exit 1 and leaves nothing behind.
-  std::shared_ptr<const pera::app::Setup> setup;
+  std::shared_ptr<const pera::scenario::Setup> setup;
   try {
-    pera::app::Scenario spec = pera::app::load_spec(args.scenario, args.overrides);
+    pera::scenario::Scenario spec = pera::scenario::load_spec(args.scenario, args.overrides);
     if (args.out_dir) spec.output.dir = *args.out_dir;
-    setup = pera::app::compile(spec);
-  } catch (const pera::app::ScenarioError& e) {
+    setup = pera::scenario::compile(spec);
+  } catch (const pera::scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
   if (args.command == "check") return check_command(*setup, args.certificate);
-  const pera::app::Scenario& scenario = setup->scenario();
+  const pera::scenario::Scenario& scenario = setup->scenario();
 
-  pera::app::RunParts parts;
+  pera::scenario::RunParts parts;
   std::optional<pera::app::RunFolder> folder;
   std::optional<pera::app::TrajectoryCsvWriter> writer;
   try {
@@ -322,22 +324,23 @@ int run_command(const Args& args) {
 
   // The run: simulate() turns whatever goes wrong in the loop into a failed status.
   install_stop_handlers();
-  pera::sim::RunSettings settings = pera::app::run_settings(scenario);
+  pera::sim::RunSettings settings = pera::scenario::run_settings(scenario);
   settings.stop = &g_stop;
   // The rows go to trajectory.csv as they are recorded; the snapshots, which trace the whole
   // run, keep a bounded selection of them (picture_rows.hpp); the figures' script reads the
   // file. So memory does not grow with the duration.
   settings.keep_rows = false;
-  std::optional<pera::app::PictureRows> picture_rows;
+  std::optional<pera::scenario::PictureRows> picture_rows;
   std::optional<pera::sim::RowFanOut> both;
   settings.rows = &*writer;
-  if (pera::app::pictures_asked(scenario)) {
+  if (pera::scenario::pictures_asked(scenario)) {
     picture_rows.emplace(pera::sim::trajectory_columns(scenario.dof()), scenario.dof(),
-                         pera::app::kPictureRowSpacing, pera::app::picture_times(scenario));
+                         pera::scenario::kPictureRowSpacing,
+                         pera::scenario::picture_times(scenario));
     both.emplace(std::vector<pera::sim::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }
-  pera::sim::Result result = pera::app::run_scenario(*setup, parts, settings);
+  pera::sim::Result result = pera::scenario::run_scenario(*setup, parts, settings);
   if (result.status.interrupted) {
     result.status.message = std::string("interrupted by ") + signal_name(g_signal);
   }
@@ -377,7 +380,7 @@ int dispatch(int argc, char** argv) {
 // that hold compile-once to its word read them; setup.hpp).
 void report_build_counts() {
   if (std::getenv("PERA_BUILD_COUNTS") == nullptr) return;
-  const pera::app::BuildCounts& c = pera::app::build_counts();
+  const pera::scenario::BuildCounts& c = pera::scenario::build_counts();
   std::fprintf(stderr,
                "pera build counts: robot_models %ld target_trajectories %ld inverse_kinematics %ld "
                "gain_designs %ld certificates %ld\n",
@@ -391,7 +394,7 @@ void report_build_counts() {
 // still gets here happened before any run started.
 int main(int argc, char** argv) {
   // The counters first: constructed before the handler is registered, they outlive it.
-  (void)pera::app::build_counts();
+  (void)pera::scenario::build_counts();
   std::atexit(report_build_counts);
   try {
     return dispatch(argc, argv);

@@ -6,20 +6,20 @@ namespace pera::app {
 
 std::string default_robot_urdf() { return common::assets_dir() + "/pera/pera.urdf"; }
 
-std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const Scenario& scenario) {
+std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const scenario::Scenario& scenario) {
   if (scenario.plant.model.description) return scenario.plant.model.description;
   return std::make_shared<const urdf::RobotDescription>(
       urdf::RobotDescription::load(default_robot_urdf()));
 }
 
-render::PictureStyle picture_style_for(const Scenario& scenario) {
+render::PictureStyle picture_style_for(const scenario::Scenario& scenario) {
   render::PictureStyle style;
   if (scenario.trajectory.type == "circle") style.dash_period_s = scenario.trajectory.period / 40.0;
   style.plane_fit_from_s = scenario.trajectory.approach_duration;
   return style;
 }
 
-render::RunToDraw run_to_draw(const Scenario& scenario, const std::string& run_dir) {
+render::RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir) {
   return {run_dir, scenario.name, scenario.output.snapshots, picture_style_for(scenario)};
 }
 

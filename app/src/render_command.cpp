@@ -15,13 +15,13 @@
 #include "pera/app/picture_choices.hpp"
 #include "pera/app/renderer_loader.hpp"
 #include "pera/app/run_folder.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv.hpp"
 #include "pera/app/trajectory_fit.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
-#include "pera/render/frame_sequence.hpp"
-#include "pera/render/video_request.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/video_request.hpp"
 
 namespace pera::app {
 
@@ -136,7 +136,7 @@ int render_command(const std::vector<std::string>& args) {
       (a == "--at" ? at : fps) = *x;
     } else if (a == "--video") {
       // The rate is optional: a number after --video is it (a run folder is not a number).
-      video_fps = render::kDefaultVideoFps;
+      video_fps = scenario::kDefaultVideoFps;
       if (i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') {
         const std::optional<double> x = parse_number<double>(args[i + 1]);
         if (x) {
@@ -153,9 +153,9 @@ int render_command(const std::vector<std::string>& args) {
       const auto v = value("--max-frames");
       if (!v) return kBadInput;
       const std::optional<long> n = parse_number<long>(*v);
-      if (!n || *n < 1 || *n > render::kMaxFramesCeiling) {
+      if (!n || *n < 1 || *n > scenario::kMaxFramesCeiling) {
         std::cerr << "pera: render: --max-frames expects a whole number in 1.."
-                  << render::kMaxFramesCeiling << ", not '" << *v << "'\n";
+                  << scenario::kMaxFramesCeiling << ", not '" << *v << "'\n";
         return kBadInput;
       }
       max_frames = *n;
@@ -188,12 +188,13 @@ int render_command(const std::vector<std::string>& args) {
   const std::filesystem::path dir(run_dir);
   const std::string csv = (dir / "trajectory.csv").string();
   std::optional<RunFolder> folder;
-  Scenario scenario;
+  scenario::Scenario scenario;
   sim::RecordedTable table;
   std::shared_ptr<const urdf::RobotDescription> robot;
   try {
     folder.emplace(RunFolder::open_existing(run_dir));
-    scenario = load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
+    scenario =
+        scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
     table = read_trajectory_csv(csv);
     robot = robot_to_draw(scenario);
     check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
@@ -204,8 +205,8 @@ int render_command(const std::vector<std::string>& args) {
   const std::size_t time_col = table.column_index("t_s");
   const double start = table.at(0, time_col), end = table.at(table.rows() - 1, time_col);
   if (video_fps) {
-    const SnapshotSpec& size = scenario.output.snapshots;
-    const std::string odd = render::video_size_problem(size.width, size.height);
+    const scenario::SnapshotSpec& size = scenario.output.snapshots;
+    const std::string odd = scenario::video_size_problem(size.width, size.height);
     if (!odd.empty()) {
       std::cerr << "pera: render: --video: " << odd << " (output.snapshots.width and height of "
                 << (dir / "scenario.yaml").string() << ")\n";
@@ -215,16 +216,16 @@ int render_command(const std::vector<std::string>& args) {
   if (fps || video_fps) {
     const double rate = fps ? *fps : *video_fps;
     const char* const option = fps ? "--frames " : "--video ";
-    const long limit = max_frames.value_or(render::kDefaultMaxFrames);
-    const double frames = render::frame_count(start, end, rate);
+    const long limit = max_frames.value_or(scenario::kDefaultMaxFrames);
+    const double frames = scenario::frame_count(start, end, rate);
     if (!(frames <= static_cast<double>(limit))) {
       std::cerr << "pera: render: " << option << common::format_number(rate) << " over "
                 << common::format_number(start) << ".." << common::format_number(end) << " s is "
                 << common::format_number(frames) << " frames, more than the " << limit << " allowed"
-                << (frames <= static_cast<double>(render::kMaxFramesCeiling)
+                << (frames <= static_cast<double>(scenario::kMaxFramesCeiling)
                         ? " (raise the limit on purpose with --max-frames " +
                               common::format_number(frames) + ")"
-                        : " (at most " + std::to_string(render::kMaxFramesCeiling) +
+                        : " (at most " + std::to_string(scenario::kMaxFramesCeiling) +
                               " with --max-frames: ask for fewer frames a second)")
                 << "\n";
       return kBadInput;
@@ -242,7 +243,7 @@ int render_command(const std::vector<std::string>& args) {
     std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
     render::RenderTiming t;
     if (video_fps) {
-      render::VideoRequest request;
+      scenario::VideoRequest request;
       request.fps = *video_fps;
       request.view = chosen_view;
       install_stop_handlers();
@@ -262,7 +263,7 @@ int render_command(const std::vector<std::string>& args) {
       }
       if (!out.error.empty()) throw std::runtime_error(out.error);
       t = out.timing;
-      written.push_back(render::video_file_name(chosen_view));
+      written.push_back(scenario::video_file_name(chosen_view));
     } else if (fps) {
       const render::RenderOutcome out = plugin.render_frames(run, table, *robot, *fps, chosen_view);
       if (!out.error.empty()) throw std::runtime_error(out.error);
@@ -274,7 +275,7 @@ int render_command(const std::vector<std::string>& args) {
       }
       replaced_prefix = "frames/";
     } else {
-      render::SnapshotSpec spec = scenario.output.snapshots;
+      scenario::SnapshotSpec spec = scenario.output.snapshots;
       if (!view.empty()) spec.views = {view};
       if (at) {
         spec.times = {std::min(*at, end)};
@@ -283,18 +284,18 @@ int render_command(const std::vector<std::string>& args) {
       } else {
         replaced_prefix = "snapshots/";
       }
-      const auto requests = render::snapshot_requests(spec, end);
+      const auto requests = scenario::snapshot_requests(spec, end);
       const render::RenderOutcome out = plugin.render_snapshots(run, table, *robot, requests);
       if (!out.error.empty()) throw std::runtime_error(out.error);
       t = out.timing;
-      for (const render::SnapshotRequest& r : requests) written.push_back("snapshots/" + r.file);
+      for (const scenario::SnapshotRequest& r : requests) written.push_back("snapshots/" + r.file);
     }
     folder->commit_manifest(written, [&](const std::string& f) {
       return !replaced_prefix.empty() && f.rfind(replaced_prefix, 0) == 0;
     });
     folder->unlock();
     if (video_fps) {
-      const std::string file = (dir / render::video_file_name(chosen_view)).string();
+      const std::string file = (dir / scenario::video_file_name(chosen_view)).string();
       std::printf(
           "%d frames in %s in %.1f s (render %.1f ms, encode %.1f ms a frame, encoding on a "
           "second thread)\n",

@@ -34,11 +34,11 @@ std::string yaml_quoted(const std::string& s) {
 
 }  // namespace
 
-std::string format_summary_yaml(const Scenario& scenario, const sim::Result& result) {
+std::string format_summary_yaml(const scenario::Scenario& scenario, const sim::Result& result) {
   return format_summary_yaml(run_summary(scenario, result));
 }
 
-std::string format_timing_yaml(const Scenario& scenario, const sim::Result& result) {
+std::string format_timing_yaml(const scenario::Scenario& scenario, const sim::Result& result) {
   const double simulated = result.metrics.simulated_time;
   const double wall = result.wall_time_s;
   std::string s;
@@ -56,7 +56,7 @@ std::string format_timing_yaml(const Scenario& scenario, const sim::Result& resu
   return s;
 }
 
-std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
+std::vector<std::string> commit_run_files(RunFolder& folder, const scenario::Scenario& scenario,
                                           const sim::Result& result, common::TempFile* trajectory) {
   const fs::path d = folder.path();
   std::optional<common::TempFile> in_memory;
@@ -81,7 +81,8 @@ std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& sce
   return {"scenario.yaml", "summary.yaml", "timing.yaml", "trajectory.csv"};
 }
 
-void write_run_folder(const std::string& dir, const Scenario& scenario, const sim::Result& result) {
+void write_run_folder(const std::string& dir, const scenario::Scenario& scenario,
+                      const sim::Result& result) {
   RunFolder folder = RunFolder::open_for_run(dir);
   const std::vector<std::string> written = commit_run_files(folder, scenario, result, nullptr);
   folder.commit_manifest(written, [](const std::string&) { return true; });

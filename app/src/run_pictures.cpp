@@ -35,14 +35,14 @@ timespec now() {
 
 }  // namespace
 
-RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
+RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::Scenario& scenario,
                                     const sim::RecordedTable& table, const std::atomic<bool>* stop,
                                     bool quiet) {
   RunPicturesReport report;
   const timespec start = now();
   if (table.rows() > 0) {
     const double end = table.at(table.rows() - 1, table.column_index("t_s"));
-    const auto requests = render::snapshot_requests(scenario.output.snapshots, end);
+    const auto requests = scenario::snapshot_requests(scenario.output.snapshots, end);
     if (!requests.empty()) {
       try {
         const render::RenderOutcome out = renderer().render_snapshots(
@@ -50,7 +50,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
         if (!out.error.empty()) {
           report.lines.push_back("no snapshots: " + out.error);
           report.failed = true;
-          for (const render::SnapshotRequest& r : requests) {
+          for (const scenario::SnapshotRequest& r : requests) {
             const std::string f = "snapshots/" + r.file;
             if (written_since(std::filesystem::path(run_dir) / f, start)) report.files.push_back(f);
           }
@@ -60,7 +60,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
                         out.timing.pictures, run_dir.c_str(),
                         1e3 * out.timing.wall_s / out.timing.pictures);
           report.lines.emplace_back(line);
-          for (const render::SnapshotRequest& r : requests) {
+          for (const scenario::SnapshotRequest& r : requests) {
             report.files.push_back("snapshots/" + r.file);
           }
         }
@@ -71,9 +71,9 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& 
     }
   }
   if (scenario.output.video && table.rows() > 0 && !(stop && stop->load())) {
-    const std::string file = render::video_file_name("3d");
+    const std::string file = scenario::video_file_name("3d");
     try {
-      render::VideoRequest request;
+      scenario::VideoRequest request;
       request.stop = stop;
       std::optional<common::ProgressBar> progress;
       request.progress = [&](long done, long total) {

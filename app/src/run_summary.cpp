@@ -54,7 +54,7 @@ std::string yaml_text(const SummaryValue& v) {
 
 }  // namespace
 
-RunSummary run_summary(const Scenario& scenario, const sim::Result& result) {
+RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& result) {
   const sim::RunMetrics& m = result.metrics;
   const int n = static_cast<int>(m.max_abs_error.size());
   Vector ratio(n);

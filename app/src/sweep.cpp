@@ -17,12 +17,12 @@
 
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -175,7 +175,7 @@ long worst_index(const std::vector<SweepRecord>& records) {
 }
 
 SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop) {
-  std::vector<Override> set;
+  std::vector<scenario::Override> set;
   for (const std::string& o : spec.overrides(i)) set.push_back({o});
   SweepRecord r = run_in_memory(spec.base, set, stop, spec.base_setup.get());
   r.run = i;
@@ -184,17 +184,17 @@ SweepRecord run_one(const SweepSpec& spec, long i, const std::atomic<bool>* stop
 
 }  // namespace
 
-SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
-                          const std::atomic<bool>* stop, const Setup* previous) {
+SweepRecord run_in_memory(const std::string& base, const std::vector<scenario::Override>& set,
+                          const std::atomic<bool>* stop, const scenario::Setup* previous) {
   SweepRecord r;
   try {
-    const std::shared_ptr<const Setup> setup = load_setup(base, set, previous);
-    const Scenario& s = setup->scenario();
-    RunParts parts = setup->make_parts();
-    sim::RunSettings settings = run_settings(s);
+    const std::shared_ptr<const scenario::Setup> setup = scenario::load_setup(base, set, previous);
+    const scenario::Scenario& s = setup->scenario();
+    scenario::RunParts parts = setup->make_parts();
+    sim::RunSettings settings = scenario::run_settings(s);
     settings.keep_rows = false;
     settings.stop = stop;
-    const sim::Result result = run_scenario(*setup, parts, settings);
+    const sim::Result result = scenario::run_scenario(*setup, parts, settings);
     if (result.status.interrupted) {
       r.status = "interrupted";
       return r;
@@ -209,9 +209,9 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& 
   return r;
 }
 
-std::string standalone_scenario(const std::string& base, std::vector<Override> set,
+std::string standalone_scenario(const std::string& base, std::vector<scenario::Override> set,
                                 const std::string& name, const std::string& comment) {
-  const Scenario first = load_spec(base, set);
+  const scenario::Scenario first = scenario::load_spec(base, set);
   if (first.plant.model.type == "urdf") {
     set.push_back({"plant.urdf=" + fs::absolute(first.plant.model.urdf).string()});
   }
@@ -222,7 +222,7 @@ std::string standalone_scenario(const std::string& base, std::vector<Override> s
     set.push_back({"trajectory.file=" + fs::absolute(first.trajectory.file).string()});
   }
   set.push_back({"name=" + name});
-  return "# " + comment + "\n" + load_spec(base, set).resolved_yaml;
+  return "# " + comment + "\n" + scenario::load_spec(base, set).resolved_yaml;
 }
 
 std::string sweep_file_of(const std::string& dir) {
@@ -433,7 +433,7 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   // worst.yaml: the base scenario with the worst run's values, its URDFs and a csv trajectory's
   // file as absolute paths so that it runs from wherever the folder is.
   const long w = worst_index(records);
-  std::vector<Override> set;
+  std::vector<scenario::Override> set;
   for (const std::string& o : spec.overrides(w)) set.push_back({o});
   common::write_file_atomically(
       (dir / "worst.yaml").string(),

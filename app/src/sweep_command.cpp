@@ -8,8 +8,8 @@
 #include <iostream>
 #include <optional>
 
-#include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -147,7 +147,7 @@ int sweep_command(const std::vector<std::string>& args) {
   SweepSpec spec;
   try {
     spec = load_sweep(file);
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }

@@ -5,17 +5,17 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/yaml_location.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/yaml_location.hpp"
 
 namespace pera::app {
 namespace {
 
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
                        const std::string& message) {
-  fail_at_node(source, node, key, message);
+  scenario::fail_at_node(source, node, key, message);
 }
 
 // YAML flow text of a node, as --set reads it back: [1, 2], {type: saturated, alpha: [1, 2]}.
@@ -157,21 +157,24 @@ SweepSpec load_sweep(const std::string& path) {
   spec.source = path;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError(path, "", "is a folder, not a sweep file");
+    throw scenario::ScenarioError(path, "", "is a folder, not a sweep file");
   }
-  const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, spec.text);
+  const common::BoundedRead read =
+      common::read_bounded_file(path, scenario::kMaxScenarioBytes, spec.text);
   if (read == common::BoundedRead::kCannotOpen)
-    throw ScenarioError(path, "", "cannot open the sweep file");
-  if (read == common::BoundedRead::kTooLarge) throw ScenarioError(path, "", "larger than 1 MB");
+    throw scenario::ScenarioError(path, "", "cannot open the sweep file");
+  if (read == common::BoundedRead::kTooLarge)
+    throw scenario::ScenarioError(path, "", "larger than 1 MB");
   YAML::Node root;
   try {
     root = YAML::Load(spec.text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(
+    throw scenario::ScenarioError(
         path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
         "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw ScenarioError(path, "", "expected a mapping (base, parameters, ...)");
+  if (!root.IsMap())
+    throw scenario::ScenarioError(path, "", "expected a mapping (base, parameters, ...)");
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (k != "base" && k != "seed" && k != "samples" && k != "parameters") {
@@ -254,8 +257,8 @@ SweepSpec load_sweep(const std::string& path) {
   // Every grid value, and a first random draw, validated as --set would: a typo in a key or a
   // value is found now, not after hours of runs.
   try {
-    spec.base_setup = load_setup(spec.base);
-  } catch (const ScenarioError& e) {
+    spec.base_setup = scenario::load_setup(spec.base);
+  } catch (const scenario::ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
@@ -265,8 +268,8 @@ SweepSpec load_sweep(const std::string& path) {
                                                : std::vector<std::string>{spec.values(0)[k]};
     for (std::size_t v = 0; v < texts.size(); ++v) {
       try {
-        (void)load_setup(spec.base, {{p.key + "=" + texts[v]}}, spec.base_setup.get());
-      } catch (const ScenarioError& e) {
+        (void)scenario::load_setup(spec.base, {{p.key + "=" + texts[v]}}, spec.base_setup.get());
+      } catch (const scenario::ScenarioError& e) {
         fail(path, params[k], "parameters[" + std::to_string(k) + "]",
              "value " + std::to_string(v) + " (" + texts[v].substr(0, 64) + "): " + e.what());
       }

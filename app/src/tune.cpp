@@ -16,14 +16,14 @@
 
 #include "pera/app/run_figures.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/app/sweep.hpp"
-#include "pera/app/yaml_location.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/resource_paths.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_setup.hpp"
+#include "pera/scenario/yaml_location.hpp"
 
 namespace pera::app {
 namespace {
@@ -35,7 +35,7 @@ constexpr double kFailedObjective = 1e3;
 
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
                        const std::string& message) {
-  fail_at_node(source, node, key, message);
+  scenario::fail_at_node(source, node, key, message);
 }
 
 std::vector<double> numbers(const std::string& source, const YAML::Node& node,
@@ -61,9 +61,9 @@ std::string list_text(const std::vector<double>& v) {
   return s + "]";
 }
 
-std::vector<Override> gain_overrides(const TuneSpec& spec,
-                                     const std::vector<std::vector<double>>& gains) {
-  std::vector<Override> set;
+std::vector<scenario::Override> gain_overrides(const TuneSpec& spec,
+                                               const std::vector<std::vector<double>>& gains) {
+  std::vector<scenario::Override> set;
   for (std::size_t k = 0; k < spec.free.size(); ++k) {
     set.push_back({spec.free[k].key + "=" + list_text(gains[k])});
   }
@@ -118,10 +118,10 @@ std::vector<std::vector<double>> unpack(const Problem& p, const double* x) {
 // Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
 TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
   const TuneSpec& spec = *p.spec;
-  std::vector<std::vector<Override>> runs;
+  std::vector<std::vector<scenario::Override>> runs;
   runs.push_back(gain_overrides(spec, gains));
   for (const auto& v : spec.variations) {
-    std::vector<Override> set = runs.front();
+    std::vector<scenario::Override> set = runs.front();
     set.insert(set.end(), v.begin(), v.end());
     runs.push_back(set);
   }
@@ -238,9 +238,10 @@ TuneSpec load_tune(const std::string& path) {
   TuneSpec spec;
   spec.source = path;
   std::string text;
-  const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, text);
+  const common::BoundedRead read =
+      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
   if (read != common::BoundedRead::kOk) {
-    throw ScenarioError(
+    throw scenario::ScenarioError(
         path, "",
         read == common::BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
   }
@@ -248,11 +249,12 @@ TuneSpec load_tune(const std::string& path) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(
+    throw scenario::ScenarioError(
         path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
         "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw ScenarioError(path, "", "expected a mapping (base, free, ...)");
+  if (!root.IsMap())
+    throw scenario::ScenarioError(path, "", "expected a mapping (base, free, ...)");
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (k != "base" && k != "free" && k != "objective" && k != "variations" && k != "budget" &&
@@ -266,8 +268,8 @@ TuneSpec load_tune(const std::string& path) {
   spec.base =
       (base.is_absolute() ? base : fs::path(path).parent_path() / base).lexically_normal().string();
   try {
-    spec.base_setup = load_setup(spec.base);
-  } catch (const ScenarioError& e) {
+    spec.base_setup = scenario::load_setup(spec.base);
+  } catch (const scenario::ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
   const YAML::Node free = root["free"];
@@ -289,8 +291,9 @@ TuneSpec load_tune(const std::string& path) {
     }
     for (const auto& bound : {f.min, f.max}) {
       try {
-        (void)load_setup(spec.base, {{f.key + "=" + list_text(bound)}}, spec.base_setup.get());
-      } catch (const ScenarioError& e) {
+        (void)scenario::load_setup(spec.base, {{f.key + "=" + list_text(bound)}},
+                                   spec.base_setup.get());
+      } catch (const scenario::ScenarioError& e) {
         fail(path, kv.first, at, e.what());
       }
     }
@@ -309,7 +312,7 @@ TuneSpec load_tune(const std::string& path) {
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string at = "variations[" + std::to_string(i) + "]";
       if (!v[i].IsMap() || v[i].size() == 0) fail(path, v[i], at, "expected {key.path: value}");
-      std::vector<Override> set;
+      std::vector<scenario::Override> set;
       for (const auto& kv : v[i]) {
         YAML::Emitter out;
         out.SetMapFormat(YAML::Flow);
@@ -318,8 +321,8 @@ TuneSpec load_tune(const std::string& path) {
         set.push_back({kv.first.Scalar() + "=" + out.c_str()});
       }
       try {
-        (void)load_setup(spec.base, set, spec.base_setup.get());
-      } catch (const ScenarioError& e) {
+        (void)scenario::load_setup(spec.base, set, spec.base_setup.get());
+      } catch (const scenario::ScenarioError& e) {
         fail(path, v[i], at, e.what());
       }
       spec.variations.push_back(std::move(set));
@@ -347,15 +350,15 @@ namespace {
 // The second start: the saturated law's designed gains (controller/starting_gains.hpp) for the
 // free ones, the base's stiffness alpha beta kept by the design's where alpha is not free. None
 // for another law, a design that fails, or no free gain the design has.
-std::optional<std::vector<double>> design_start(const Setup& setup, const TuneSpec& spec,
+std::optional<std::vector<double>> design_start(const scenario::Setup& setup, const TuneSpec& spec,
                                                 const std::vector<double>& x0,
                                                 const std::vector<double>& lo,
                                                 const std::vector<double>& hi) {
-  const Scenario& base = setup.scenario();
+  const scenario::Scenario& base = setup.scenario();
   if (base.controller.type != "saturated") return std::nullopt;
   analysis::StartingGains design;
   try {
-    design = design_starting_gains(base, *setup.controller_model(), *setup.trajectory());
+    design = scenario::design_starting_gains(base, *setup.controller_model(), *setup.trajectory());
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -387,7 +390,7 @@ std::optional<std::vector<double>> design_start(const Setup& setup, const TuneSp
 
 TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
   TuneOutcome outcome;
-  const Scenario& base = spec.base_setup->scenario();
+  const scenario::Scenario& base = spec.base_setup->scenario();
   Problem p{&spec,
             threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()),
             quiet,
@@ -503,9 +506,9 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
 
 // A before/after run folder: the nominal scenario with these gains, its files and figures.
 void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& dir) {
-  const std::shared_ptr<const Setup> setup =
-      load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
-  const sim::Result r = run_scenario(*setup);
+  const std::shared_ptr<const scenario::Setup> setup =
+      scenario::load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
+  const sim::Result r = scenario::run_scenario(*setup);
   write_run_folder(dir.string(), setup->scenario(), r);
   (void)make_run_figures(dir.string());
 }
@@ -646,7 +649,7 @@ int tune_command(const std::vector<std::string>& args) {
   TuneSpec spec;
   try {
     spec = load_tune(file);
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return 1;
   }

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/control/passivity_controller.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 #include "pera/sim/true_velocity_controller.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "python_overrides.hpp"
@@ -83,8 +83,8 @@ bool in_main_thread() {
 /// A validated scenario, compiled: the C++ Setup stays inside (immutable, shared by every run
 /// and controller made from it).
 struct PyScenario {
-  std::shared_ptr<const app::Setup> setup;
-  const app::Scenario* scenario;  ///< &setup->scenario()
+  std::shared_ptr<const scenario::Setup> setup;
+  const scenario::Scenario* scenario;  ///< &setup->scenario()
 };
 
 /// What pera.run returns.
@@ -97,15 +97,15 @@ struct PyRun {
 };
 
 PyScenario load(const std::string& path, const std::optional<py::dict>& overrides) {
-  const std::vector<app::Override> set =
-      overrides ? overrides_from(*overrides) : std::vector<app::Override>{};
-  std::shared_ptr<const app::Setup> setup = app::load_setup(path, set);
-  const app::Scenario* scenario = &setup->scenario();
+  const std::vector<scenario::Override> set =
+      overrides ? overrides_from(*overrides) : std::vector<scenario::Override>{};
+  std::shared_ptr<const scenario::Setup> setup = scenario::load_setup(path, set);
+  const scenario::Scenario* scenario = &setup->scenario();
   return {std::move(setup), scenario};
 }
 
 PyRun run(const PyScenario& ps) {
-  const app::Scenario& s = *ps.scenario;
+  const scenario::Scenario& s = *ps.scenario;
   std::atomic<bool> stop{false};
   // The clock read about every 32 ticks, whatever the recording's decimation.
   SignalPoll poll(in_main_thread(), &stop,
@@ -114,12 +114,12 @@ PyRun run(const PyScenario& ps) {
   {
     // Nothing below touches Python objects (the poll takes the GIL back for its signal check).
     py::gil_scoped_release release;
-    app::RunParts parts = ps.setup->make_parts();
-    sim::RunSettings settings = app::run_settings(s);
+    scenario::RunParts parts = ps.setup->make_parts();
+    sim::RunSettings settings = scenario::run_settings(s);
     settings.keep_rows = true;  // the rows go to numpy as the runner recorded them
     settings.rows = &poll;
     settings.stop = &stop;
-    result = app::run_scenario(*ps.setup, parts, settings);
+    result = scenario::run_scenario(*ps.setup, parts, settings);
   }
   if (poll.raised()) {
     poll.restore_error();
@@ -140,7 +140,7 @@ PyRun run(const PyScenario& ps) {
 class PyController {
  public:
   explicit PyController(const PyScenario& ps) {
-    const app::Scenario& s = *ps.scenario;
+    const scenario::Scenario& s = *ps.scenario;
     trajectory_ = ps.setup->trajectory();
     controller_ = ps.setup->make_controller();
     if (dynamic_cast<sim::TrueVelocityController*>(controller_.get()) != nullptr) {
@@ -195,7 +195,7 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
                                   const py::object& R_c, const py::object& torque_limits,
                                   const py::object& x_c0, const py::object& control_period,
                                   double gravity) {
-  app::ModelSpec model;
+  scenario::ModelSpec model;
   model.type = "urdf";
   model.urdf = urdf;
   model.paper.g = gravity;
@@ -207,7 +207,7 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
   }
   const int n = model.description->dof();
 
-  app::TrajectorySpec spec;
+  scenario::TrajectorySpec spec;
   const std::string type = trajectory.contains("type") ? py::str(trajectory["type"]) : py::str("");
   for (const auto& item : trajectory) {
     const std::string key = py::str(item.first);
@@ -255,11 +255,12 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
   control::PassivityOptions options;
   if (!control_period.is_none()) options.nominal_period = control_period.cast<double>();
 
-  std::shared_ptr<const planning::Trajectory> target = app::make_target_trajectory(spec, model);
+  std::shared_ptr<const planning::Trajectory> target =
+      scenario::make_target_trajectory(spec, model);
   // The constructor checks the gains' sizes and signs, the limits and the options
   // (std::invalid_argument: a ValueError in Python).
   auto controller = std::make_unique<control::PassivityController>(
-      app::make_robot_model(model), target, gains, limits, x0, options);
+      scenario::make_robot_model(model), target, gains, limits, x0, options);
   return PyController(std::move(target), std::move(controller));
 }
 
@@ -279,7 +280,7 @@ PYBIND11_MODULE(pera, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const app::ScenarioError& e) {
+    } catch (const pera::scenario::ScenarioError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
@@ -340,7 +341,7 @@ PYBIND11_MODULE(pera, m) {
                   py::arg("beta") = py::none(), py::arg("K_I") = py::none(), py::arg("K_c"),
                   py::arg("R_c"), py::arg("torque_limits") = py::none(),
                   py::arg("x_c0") = py::none(), py::arg("control_period") = py::none(),
-                  py::arg("gravity") = pera::app::ModelSpec{}.paper.g,
+                  py::arg("gravity") = pera::scenario::ModelSpec{}.paper.g,
                   "The paper's law on a URDF robot's rigid-body model: alpha and beta "
                   "(saturated) or K_I (unsaturated), K_c, R_c; trajectory {'type': 'hold', 'q': "
                   "[...]} or {'type': 'circle', 'radius': r, 'period': T}; torque_limits default "

@@ -76,8 +76,8 @@ std::string yaml_flow(const py::handle& value) {
       py::str(py::type::of(value)).cast<std::string>());
 }
 
-std::vector<app::Override> overrides_from(const py::dict& overrides) {
-  std::vector<app::Override> out;
+std::vector<scenario::Override> overrides_from(const py::dict& overrides) {
+  std::vector<scenario::Override> out;
   for (const auto& item : overrides) {
     if (!py::isinstance<py::str>(item.first)) {
       throw py::type_error("override keys must be key paths (str), not " +

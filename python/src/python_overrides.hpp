@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::python {
 
@@ -20,6 +20,6 @@ std::string yaml_flow(const pybind11::handle& value);
 
 /// The overrides of a dict, in its order. Throws pybind11::type_error for a key that is not a
 /// str or a value yaml_flow does not take.
-std::vector<app::Override> overrides_from(const pybind11::dict& overrides);
+std::vector<scenario::Override> overrides_from(const pybind11::dict& overrides);
 
 }  // namespace pera::python

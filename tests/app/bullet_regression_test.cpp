@@ -10,8 +10,8 @@
 #include <numbers>
 #include <string>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -62,10 +62,10 @@ void expect_tracks_the_circle(const sim::Result& r, const char* label,
 // = 20 s, still decaying from the swing-up), max |command| [8.26, 0.35, 6.84] N m. Bounds
 // [0.006, 0.025, 0.035] rad: 2.5x, 2.2x, 2.4x.
 TEST(BulletRegression, PaperModelControllerTracksTheCircle) {
-  const Scenario s = load_scenario(kConfigs + "bullet_paper_model.yaml");
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + "bullet_paper_model.yaml");
   ASSERT_EQ(s.plant.type, "bullet");
   ASSERT_EQ(s.controller.model.type, "paper");
-  expect_tracks_the_circle(run_scenario(s), "bullet_paper_model", {0.006, 0.025, 0.035});
+  expect_tracks_the_circle(scenario::run_scenario(s), "bullet_paper_model", {0.006, 0.025, 0.035});
 }
 
 // With the plant's own model, joints 1 and 2 track far better than with the paper's model
@@ -74,9 +74,9 @@ TEST(BulletRegression, PaperModelControllerTracksTheCircle) {
 // max |command| [8.27, 0.352, 6.85] N m. Bounds [6e-4, 4e-4, 0.035] rad: 2.5x, 2.5x, 2.4x;
 // joints 1 and 2 stay far below the mismatched figures, so a model mix-up fails them.
 TEST(BulletRegression, UrdfModelControllerTracksTheCircle) {
-  const Scenario s = load_scenario(kConfigs + "bullet_urdf_model.yaml");
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + "bullet_urdf_model.yaml");
   ASSERT_EQ(s.controller.model.type, "urdf");
-  expect_tracks_the_circle(run_scenario(s), "bullet_urdf_model", {6e-4, 4e-4, 0.035});
+  expect_tracks_the_circle(scenario::run_scenario(s), "bullet_urdf_model", {6e-4, 4e-4, 0.035});
 }
 
 // 2^16 counts per revolution (resolution 9.6e-5 rad): every reading the controller got is a
@@ -84,9 +84,9 @@ TEST(BulletRegression, UrdfModelControllerTracksTheCircle) {
 // 0.0148] rad over 10-30 s (joint 1: +0.0003 from the quantization); the bounds of the
 // unquantized run hold (joint 1 at 2.2x).
 TEST(BulletRegression, EncoderQuantizationKeepsTheBound) {
-  const Scenario s = load_scenario(kConfigs + "bullet_paper_model.yaml",
-                                   {{"plant.sensors.counts_per_revolution=65536"}});
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(
+      kConfigs + "bullet_paper_model.yaml", {{"plant.sensors.counts_per_revolution=65536"}});
+  const sim::Result r = scenario::run_scenario(s);
   expect_tracks_the_circle(r, "bullet_paper_model, 2^16 counts", {0.006, 0.025, 0.035});
   const double res = 2.0 * std::numbers::pi / 65536.0;
   const sim::RecordedTable& t = r.trajectory;
@@ -126,7 +126,7 @@ Vector v3(double a, double b, double c) { return (Vector(3) << a, b, c).finished
 // measured value and 75x the bound with friction.
 TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
   const std::string file = kConfigs + "bullet_experiment.yaml";
-  const Scenario s = load_scenario(file);
+  const scenario::Scenario s = scenario::load_scenario(file);
   ASSERT_GT(s.trajectory.approach_duration, 0.0);
   ASSERT_TRUE(s.plant.friction.active());
   ASSERT_EQ(s.plant.sensors.counts_per_revolution, 65536);
@@ -135,7 +135,7 @@ TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
   EXPECT_EQ(g.beta, v3(400.0, 100.0, 120.0));
   EXPECT_EQ(g.k_c, v3(30.0, 20.0, 200.0));
   EXPECT_EQ(g.r_c, v3(1e-4, 1e-5, 0.45));
-  const sim::Result with = run_scenario(s);
+  const sim::Result with = scenario::run_scenario(s);
   ASSERT_TRUE(with.status.completed) << with.status.message;
   const std::array<double, 3> bound = {0.009, 0.004, 0.009};
   for (int i = 0; i < 3; ++i) {
@@ -145,7 +145,7 @@ TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
   }
   expect_within_limits_unclamped(with.metrics);
 
-  const sim::Result without = run_scenario(load_scenario(
+  const sim::Result without = scenario::run_scenario(scenario::load_scenario(
       file, {{"plant.friction.viscous=[0,0,0]"}, {"plant.friction.coulomb=[0,0,0]"}}));
   EXPECT_GT(without.metrics.max_abs_error_after_settle(1), 0.3);
   std::printf(

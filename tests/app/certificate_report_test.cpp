@@ -17,8 +17,8 @@
 #include <string>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -118,7 +118,7 @@ TEST(CertificateCommand, IsAnOptionOfCheckOnly) {
 // The summary's figures against the run's own recording: max_error_rad is the largest
 // |q_meas - q_d| of any joint at any tick (the recording has every tick: 1 kHz, 1 ms rows),
 // stayed_in_tube compares it with the certificate's radius.
-void expect_summary_matches_recording(const Scenario& s, const sim::Result& r) {
+void expect_summary_matches_recording(const scenario::Scenario& s, const sim::Result& r) {
   ASSERT_TRUE(r.certificate.has_value());
   const sim::RecordedTable& t = r.trajectory;
   auto column = [&](const std::string& name) {
@@ -135,7 +135,7 @@ void expect_summary_matches_recording(const Scenario& s, const sim::Result& r) {
   }
   EXPECT_EQ(r.certificate->max_error, largest);
   ASSERT_TRUE(r.certificate->tube_radius.has_value());
-  EXPECT_EQ(*r.certificate->tube_radius, compile(s)->certificate(false)->tube_radius);
+  EXPECT_EQ(*r.certificate->tube_radius, scenario::compile(s)->certificate(false)->tube_radius);
   EXPECT_EQ(*r.certificate->stayed_in_tube, largest <= *r.certificate->tube_radius);
   const std::string summary = format_summary_yaml(s, r);
   EXPECT_NE(summary.find("certificate:\n  tube_radius_rad: "), std::string::npos) << summary;
@@ -148,24 +148,25 @@ void expect_summary_matches_recording(const Scenario& s, const sim::Result& r) {
 TEST(CertificateSummary, ARunReportsItsErrorAgainstTheTube) {
   // The paper's start: q = 0 while q_d(0) = (0, 0, pi/2 - asin(0.2 / 0.48)), 1.14 rad off on the
   // elbow, inside the 1.405 rad tube of the paper's gains.
-  Scenario s = load_scenario(kConfigs + "paper_simulation.yaml",
-                             {{"duration=2"}, {"metrics.settle_time=1"}});
-  sim::Result r = run_scenario(s);
+  scenario::Scenario s = scenario::load_scenario(kConfigs + "paper_simulation.yaml",
+                                                 {{"duration=2"}, {"metrics.settle_time=1"}});
+  sim::Result r = scenario::run_scenario(s);
   expect_summary_matches_recording(s, r);
   EXPECT_TRUE(*r.certificate->stayed_in_tube);
   // A larger alpha on the shoulder yaw shrinks the tube below that start's error.
-  s = load_scenario(kConfigs + "paper_simulation.yaml",
-                    {{"duration=2"}, {"metrics.settle_time=1"}, {"controller.alpha=[11,1.85,6]"}});
-  r = run_scenario(s);
+  s = scenario::load_scenario(
+      kConfigs + "paper_simulation.yaml",
+      {{"duration=2"}, {"metrics.settle_time=1"}, {"controller.alpha=[11,1.85,6]"}});
+  r = scenario::run_scenario(s);
   expect_summary_matches_recording(s, r);
   EXPECT_LT(*r.certificate->tube_radius, 1.14);
   EXPECT_FALSE(*r.certificate->stayed_in_tube);
 }
 
 TEST(CertificateSummary, TheUnsaturatedLawHasNullRadius) {
-  const Scenario s =
-      load_scenario(kConfigs + "paper_prop1.yaml", {{"duration=0.5"}, {"metrics.settle_time=0"}});
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(
+      kConfigs + "paper_prop1.yaml", {{"duration=0.5"}, {"metrics.settle_time=0"}});
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.certificate.has_value());
   EXPECT_FALSE(r.certificate->tube_radius.has_value());
   EXPECT_FALSE(r.certificate->stayed_in_tube.has_value());
@@ -173,38 +174,39 @@ TEST(CertificateSummary, TheUnsaturatedLawHasNullRadius) {
   const std::string summary = format_summary_yaml(s, r);
   EXPECT_NE(summary.find("  tube_radius_rad: null\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("  stayed_in_tube: null\n"), std::string::npos) << summary;
-  EXPECT_THROW(compile(s)->certificate(false), std::invalid_argument);
+  EXPECT_THROW(scenario::compile(s)->certificate(false), std::invalid_argument);
 }
 
 // Computed once per distinct (model, alpha, trajectory, ticks, limits): beta, K_c, R_c and the
 // plant do not matter, alpha and the duration do.
 TEST(CertificateCache, IsKeyedOnWhatTheCertificateDependsOn) {
-  const std::vector<Override> base{{"duration=1"}, {"metrics.settle_time=0"}};
-  auto load = [&](std::vector<Override> more) {
-    std::vector<Override> o = base;
+  const std::vector<scenario::Override> base{{"duration=1"}, {"metrics.settle_time=0"}};
+  auto load = [&](std::vector<scenario::Override> more) {
+    std::vector<scenario::Override> o = base;
     o.insert(o.end(), more.begin(), more.end());
-    return load_scenario(kConfigs + "paper_simulation.yaml", o);
+    return scenario::load_scenario(kConfigs + "paper_simulation.yaml", o);
   };
   // The certificate lives with the Setups that hold it: while `held` lives, a Setup compiled
   // apart with equal inputs shares its computation (a sweep's runs, a tune's variations).
-  const std::shared_ptr<const app::Setup> held = compile(load({}));
+  const std::shared_ptr<const scenario::Setup> held = scenario::compile(load({}));
   const auto first = held->certificate(false);
-  const long computed = build_counts().certificates.load();
-  EXPECT_EQ(compile(load({}))->certificate(false), first);
-  EXPECT_EQ(compile(load({{"controller.beta=[10,10,10]"}, {"controller.K_c=[2,2,2]"}}))
+  const long computed = scenario::build_counts().certificates.load();
+  EXPECT_EQ(scenario::compile(load({}))->certificate(false), first);
+  EXPECT_EQ(scenario::compile(load({{"controller.beta=[10,10,10]"}, {"controller.K_c=[2,2,2]"}}))
                 ->certificate(false),
             first);
-  EXPECT_EQ(build_counts().certificates.load(), computed);
-  EXPECT_NE(compile(load({{"controller.alpha=[11,1.6,6]"}}))->certificate(false), first);
-  EXPECT_NE(compile(load({{"duration=2"}}))->certificate(false), first);
-  EXPECT_NE(compile(load({{"torque_limits=[18,3.32,7.72]"}}))->certificate(false), first);
-  EXPECT_NE(compile(load({{"trajectory.radius=0.1"}}))->certificate(false), first);
-  EXPECT_NE(compile(load({{"controller.parameters.m2=1.1"}}))->certificate(false), first);
+  EXPECT_EQ(scenario::build_counts().certificates.load(), computed);
+  EXPECT_NE(scenario::compile(load({{"controller.alpha=[11,1.6,6]"}}))->certificate(false), first);
+  EXPECT_NE(scenario::compile(load({{"duration=2"}}))->certificate(false), first);
+  EXPECT_NE(scenario::compile(load({{"torque_limits=[18,3.32,7.72]"}}))->certificate(false), first);
+  EXPECT_NE(scenario::compile(load({{"trajectory.radius=0.1"}}))->certificate(false), first);
+  EXPECT_NE(scenario::compile(load({{"controller.parameters.m2=1.1"}}))->certificate(false), first);
   // One with the bounds serves a request without them too.
-  const std::shared_ptr<const app::Setup> with_bounds = compile(load({{"duration=0.5"}}));
+  const std::shared_ptr<const scenario::Setup> with_bounds =
+      scenario::compile(load({{"duration=0.5"}}));
   const auto full = with_bounds->certificate(true);
   EXPECT_EQ(with_bounds->certificate(false), full);
-  EXPECT_EQ(compile(load({{"duration=0.5"}}))->certificate(false), full);
+  EXPECT_EQ(scenario::compile(load({{"duration=0.5"}}))->certificate(false), full);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/setup.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -132,13 +132,13 @@ TEST(CompileOnce, ASweepOverBetaSolvesTheInverseKinematicsOnceInAll) {
 // In process: compile(spec, previous) shares the parts whose inputs are equal, and only those.
 TEST(CompileOnce, ARecompileSharesOnlyWhatItsInputsLeaveEqual) {
   const std::string file = kSource + "/configs/examples/pera_cartesian_waypoints.yaml";
-  const auto base = load_setup(file);
-  const auto beta = load_setup(file, {{"controller.beta=[300, 100, 120]"}}, base.get());
+  const auto base = scenario::load_setup(file);
+  const auto beta = scenario::load_setup(file, {{"controller.beta=[300, 100, 120]"}}, base.get());
   EXPECT_EQ(beta->trajectory(), base->trajectory());
   EXPECT_EQ(beta->controller_model(), base->controller_model());
-  const auto moved = load_setup(file, {{"trajectory.times=[0, 3, 6, 9]"}}, base.get());
+  const auto moved = scenario::load_setup(file, {{"trajectory.times=[0, 3, 6, 9]"}}, base.get());
   EXPECT_NE(moved->trajectory(), base->trajectory());
-  const auto heavier = load_setup(file, {{"controller.parameters.m2=1.2"}}, base.get());
+  const auto heavier = scenario::load_setup(file, {{"controller.parameters.m2=1.2"}}, base.get());
   EXPECT_NE(heavier->trajectory(), base->trajectory());  // the IK is the model's
 }
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -17,21 +17,22 @@ struct Bytes {
   std::string csv, summary;
 };
 
-Bytes run_bytes(const Scenario& s) {
-  const sim::Result r = run_scenario(s);
+Bytes run_bytes(const scenario::Scenario& s) {
+  const sim::Result r = scenario::run_scenario(s);
   return {format_trajectory_csv(r.trajectory), format_summary_yaml(s, r)};
 }
 
-std::vector<Scenario> scenarios() {
+std::vector<scenario::Scenario> scenarios() {
   const std::string dir = std::string(PERA_SOURCE_DIR) + "/configs/";
   // 10 s each keeps the test short; the swing-up, where any nondeterminism would show, is in it.
-  return {
-      load_scenario(dir + "paper_simulation.yaml", {{"duration=10"}, {"metrics.settle_time=5"}}),
-      load_scenario(dir + "paper_prop1.yaml", {{"duration=10"}, {"metrics.settle_time=5"}})};
+  return {scenario::load_scenario(dir + "paper_simulation.yaml",
+                                  {{"duration=10"}, {"metrics.settle_time=5"}}),
+          scenario::load_scenario(dir + "paper_prop1.yaml",
+                                  {{"duration=10"}, {"metrics.settle_time=5"}})};
 }
 
 TEST(Determinism, TwoRunsGiveIdenticalBytes) {
-  const Scenario s = scenarios()[0];
+  const scenario::Scenario s = scenarios()[0];
   const Bytes a = run_bytes(s), b = run_bytes(s);
   EXPECT_GT(a.csv.size(), 100000u);
   EXPECT_TRUE(a.csv == b.csv);
@@ -39,7 +40,7 @@ TEST(Determinism, TwoRunsGiveIdenticalBytes) {
 }
 
 TEST(Determinism, ParallelThreadsGiveTheSameBytesAsSequentialRuns) {
-  const std::vector<Scenario> list = scenarios();
+  const std::vector<scenario::Scenario> list = scenarios();
   std::vector<Bytes> sequential;
   for (const auto& s : list) sequential.push_back(run_bytes(s));
   // Two threads per scenario, all at once.

@@ -8,19 +8,19 @@
 #include <vector>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
 
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
 
-Scenario scenario(const std::string& config, bool lyapunov) {
-  return load_scenario(kConfigs + config,
-                       {{"duration=1"},
-                        {"metrics.settle_time=0.5"},
-                        {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
+scenario::Scenario scenario(const std::string& config, bool lyapunov) {
+  return scenario::load_scenario(
+      kConfigs + config, {{"duration=1"},
+                          {"metrics.settle_time=0.5"},
+                          {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
 }
 
 // The summary without its lyapunov section (from "lyapunov:" to the next top-level key).
@@ -38,10 +38,10 @@ std::string without_lyapunov_section(const std::string& summary) {
 // paths: port-Hamiltonian u_ff and recursive Newton-Euler u_ff).
 TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
   for (const char* config : {"paper_simulation.yaml", "bullet_urdf_model.yaml"}) {
-    const Scenario on_s = scenario(config, true), off_s = scenario(config, false);
+    const scenario::Scenario on_s = scenario(config, true), off_s = scenario(config, false);
     EXPECT_TRUE(on_s.output.lyapunov);
     EXPECT_FALSE(off_s.output.lyapunov);
-    const sim::Result on = run_scenario(on_s), off = run_scenario(off_s);
+    const sim::Result on = scenario::run_scenario(on_s), off = scenario::run_scenario(off_s);
     ASSERT_TRUE(on.status.completed && off.status.completed) << config;
     ASSERT_EQ(on.trajectory.rows(), off.trajectory.rows());
     ASSERT_EQ(on.trajectory.columns(), off.trajectory.columns());
@@ -70,11 +70,11 @@ TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
 }
 
 TEST(LyapunovSwitch, IsOnByDefaultAndTakesOnlyBooleans) {
-  EXPECT_TRUE(load_scenario(kConfigs + "paper_simulation.yaml").output.lyapunov);
+  EXPECT_TRUE(scenario::load_scenario(kConfigs + "paper_simulation.yaml").output.lyapunov);
   try {
-    load_scenario(kConfigs + "paper_simulation.yaml", {{"output.lyapunov=1"}});
+    scenario::load_scenario(kConfigs + "paper_simulation.yaml", {{"output.lyapunov=1"}});
     ADD_FAILURE() << "output.lyapunov=1 was accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("--set output.lyapunov=1: output.lyapunov: expected true or false"),
               std::string::npos)

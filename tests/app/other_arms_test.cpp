@@ -7,8 +7,8 @@
 #include <string>
 
 #include "pera/app/gain_check.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/mass_changes.hpp"
 
 namespace pera::app {
@@ -21,11 +21,11 @@ const std::string kArms = std::string(PERA_SOURCE_DIR) + "/configs/arms/";
 // 1e-8 rad, is more than 100x both: a design that lost its damping or a model that disagrees
 // with the plant leaves errors orders of magnitude larger, while 0.05 rad would not notice.
 void expect_holds(const std::string& config, int dof) {
-  const Scenario s = load_scenario(kArms + config);
+  const scenario::Scenario s = scenario::load_scenario(kArms + config);
   ASSERT_EQ(s.dof(), dof);
   EXPECT_EQ(urdf::tip_link(*s.plant.model.description), "tool0");
-  EXPECT_TRUE(gain_check(*compile(s), false).warnings.empty());
-  const sim::Result r = run_scenario(s);
+  EXPECT_TRUE(gain_check(*scenario::compile(s), false).warnings.empty());
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {
     EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 1e-8) << config << " joint " << i + 1;
@@ -45,10 +45,10 @@ TEST(OtherArms, SixJointArmHoldsAPose) { expect_holds("arm6_hold.yaml", 6); }
 // 8.9e-6; arm6 circle 1.3e-5, waypoints 1.3e-4 rad, on the wrist pitch), so that a loop that
 // loses its damping fails long before the paper's bound.
 void expect_tracks(const std::string& config, int dof, double regression_bound) {
-  const Scenario s = load_scenario(kArms + config);
+  const scenario::Scenario s = scenario::load_scenario(kArms + config);
   ASSERT_EQ(s.dof(), dof);
-  EXPECT_TRUE(gain_check(*compile(s), false).warnings.empty()) << config;
-  const sim::Result r = run_scenario(s);
+  EXPECT_TRUE(gain_check(*scenario::compile(s), false).warnings.empty()) << config;
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {
     EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 0.05) << config << " joint " << i + 1;

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -45,8 +45,8 @@ void expect_no_clamping(const sim::RunMetrics& m) {
 // Largest unclamped command measured here [7.94, 0.843, 7.45] N m (the 1 kHz torque hold peaks
 // on joint 1 during the swing-up; continuous time 7.7), within the limits.
 TEST(PaperRegression, SaturatedLawTracksTheCircle) {
-  const Scenario s = load_scenario(kConfigs + "paper_simulation.yaml");
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + "paper_simulation.yaml");
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const sim::RunMetrics& m = r.metrics;
   EXPECT_EQ(m.ticks, 30001);
@@ -66,11 +66,11 @@ TEST(PaperRegression, SaturatedLawTracksTheCircle) {
 // functions"), so it is asserted only here. At 1 kHz it rises by up to 0.55% of H_sat(0) in the
 // first 0.1 s. H_sat(30 s) measured 1.32e-10 H_sat(0), bound 4e-10 (3x): it did decay.
 TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
-  const Scenario coarse = load_scenario(kConfigs + "paper_simulation.yaml");
-  const Scenario fine =
-      load_scenario(kConfigs + "paper_simulation.yaml", {{"control_period=1e-4"}});
+  const scenario::Scenario coarse = scenario::load_scenario(kConfigs + "paper_simulation.yaml");
+  const scenario::Scenario fine =
+      scenario::load_scenario(kConfigs + "paper_simulation.yaml", {{"control_period=1e-4"}});
   ASSERT_EQ(fine.output.decimation, 10);  // both record every 1 ms, so rows align
-  const sim::Result a = run_scenario(coarse), b = run_scenario(fine);
+  const sim::Result a = scenario::run_scenario(coarse), b = scenario::run_scenario(fine);
   ASSERT_TRUE(a.status.completed && b.status.completed);
   ASSERT_EQ(a.trajectory.rows(), b.trajectory.rows());
   const std::size_t t_col = a.trajectory.column_index("t_s");
@@ -105,8 +105,8 @@ TEST(PaperRegression, FinerControlPeriodAgreesAndLyapunovNeverRises) {
 // 2.5]), asserted within 5%: they are set by the start's transient, which a change in the
 // gravity term, u_ff or the law moves by more.
 TEST(PaperRegression, UnsaturatedLawFromAnOffsetStart) {
-  const Scenario s = load_scenario(kConfigs + "paper_prop1.yaml");
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + "paper_prop1.yaml");
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const sim::RunMetrics& m = r.metrics;
   expect_errors_after_settle_below(m, {2.5e-6, 4e-4, 1e-4});

@@ -1,6 +1,6 @@
 // The rows a run keeps for its snapshots: bounded for any duration, evenly spread, the first
 // rows (the transient) and the rows the snapshots draw kept exactly.
-#include "pera/app/picture_rows.hpp"
+#include "pera/scenario/picture_rows.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -48,12 +48,12 @@ double kept_time_at(const sim::RecordedTable& kept, double t) {
 }
 
 TEST(PictureRows, KeepsTheColumnsTheSnapshotsDraw) {
-  PictureRows rows(kColumns, kDof, 0.005, {});
+  scenario::PictureRows rows(kColumns, kDof, 0.005, {});
   EXPECT_EQ(rows.table().columns(),
             (std::vector<std::string>{"t_s", "q1_rad", "q2_rad", "q3_rad", "q_d1_rad", "q_d2_rad",
                                       "q_d3_rad", "e1_rad", "e2_rad", "e3_rad"}));
-  EXPECT_THROW(PictureRows({"t_s", "q1_rad"}, 1, 0.005, {}), std::invalid_argument);
-  EXPECT_THROW(PictureRows(kColumns, kDof, 0.0, {}), std::invalid_argument);
+  EXPECT_THROW(scenario::PictureRows({"t_s", "q1_rad"}, 1, 0.005, {}), std::invalid_argument);
+  EXPECT_THROW(scenario::PictureRows(kColumns, kDof, 0.0, {}), std::invalid_argument);
 }
 
 // A short run: a row every 5 ms of a 1 kHz recording, plus the rows of off-grid snapshot times
@@ -61,7 +61,7 @@ TEST(PictureRows, KeepsTheColumnsTheSnapshotsDraw) {
 TEST(PictureRows, ShortRunKeepsARowEverySpacing) {
   const double h = 1e-3;
   const long periods = 2000;  // 2 s
-  PictureRows rows(kColumns, kDof, 0.005, {0.0123, 1.0, 2.0});
+  scenario::PictureRows rows(kColumns, kDof, 0.005, {0.0123, 1.0, 2.0});
   for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
   const sim::RecordedTable kept = rows.table();
   // 401 rows on the 5 ms grid (0 to 2 s) and the row at 12 ms for the snapshot at 12.3 ms.
@@ -77,15 +77,16 @@ TEST(PictureRows, LongRunStaysWithinTheBound) {
   const double h = 1e-3;
   const long periods = 1'000'000;
   const std::vector<double> snapshots = {0.5, 333.3333, 999.9995, 1000.0};
-  PictureRows rows(kColumns, kDof, 0.005, snapshots);
+  scenario::PictureRows rows(kColumns, kDof, 0.005, snapshots);
   for (long k = 0; k <= periods; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
   const sim::RecordedTable kept = rows.table();
-  EXPECT_LE(kept.rows(), PictureRows::kMaxRows + PictureRows::kHeadRows + snapshots.size() + 2);
+  EXPECT_LE(kept.rows(), scenario::PictureRows::kMaxRows + scenario::PictureRows::kHeadRows +
+                             snapshots.size() + 2);
   // More than half the bound: thinning halves the ordinary rows at most once past it.
-  EXPECT_GT(kept.rows(), PictureRows::kMaxRows / 2);
+  EXPECT_GT(kept.rows(), scenario::PictureRows::kMaxRows / 2);
   for (std::size_t r = 1; r < kept.rows(); ++r) ASSERT_LT(kept.at(r - 1, 0), kept.at(r, 0));
   // The head: the first kHeadRows rows on the 5 ms grid, untouched by thinning.
-  for (std::size_t r = 0; r < PictureRows::kHeadRows; ++r) {
+  for (std::size_t r = 0; r < scenario::PictureRows::kHeadRows; ++r) {
     ASSERT_NEAR(kept.at(r, 0), 0.005 * static_cast<double>(r), 1e-12) << r;
   }
   // Spread: no gap between kept rows longer than the final spacing plus a recorded tick. 2e5
@@ -104,7 +105,7 @@ TEST(PictureRows, LongRunStaysWithinTheBound) {
 // before the frame's time, floor(1000 k / 30) ms for 1 ms rows, which the 5 ms grid mostly
 // misses (33 ms, 66 ms, ...).
 TEST(PictureRows, AVideoPinsTheRowOfEveryFrame) {
-  const Scenario s = parse_scenario(R"(
+  const scenario::Scenario s = scenario::parse_scenario(R"(
 duration: 2.0
 plant: {type: model, model: paper}
 initial_state: {q: [0, 0, 0]}
@@ -113,14 +114,14 @@ controller: {type: saturated, model: paper, alpha: [11, 1.7, 6], beta: [40, 30, 
              K_c: [1, 2, 0.1], R_c: [0.4, 0.11, 0.5]}
 output: {video: true, snapshots: {final: true, times: [0.0123]}}
 )",
-                                    "video.yaml");
-  const std::vector<double> times = picture_times(s);
+                                                        "video.yaml");
+  const std::vector<double> times = scenario::picture_times(s);
   // 61 frames (0 to 2 s at 30 fps) and the snapshot at 12.3 ms; the final one is at 2 s, a
   // frame's time too, and counted once.
   ASSERT_EQ(times.size(), 62u);
   EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
   const double h = 1e-3;
-  PictureRows rows(kColumns, kDof, 0.005, times);
+  scenario::PictureRows rows(kColumns, kDof, 0.005, times);
   for (long k = 0; k <= 2000; ++k) rows.add_row(row_at(k, h).data(), kColumns.size());
   const sim::RecordedTable kept = rows.table();
   for (int k = 0; k <= 60; ++k) {
@@ -129,9 +130,9 @@ output: {video: true, snapshots: {final: true, times: [0.0123]}}
         << "frame " << k;
   }
   for (std::size_t r = 0; r < kept.rows(); ++r) expect_row_is_the_runs(kept, r, h);
-  Scenario without = s;
+  scenario::Scenario without = s;
   without.output.video = false;
-  EXPECT_EQ(picture_times(without).size(), 2u);
+  EXPECT_EQ(scenario::picture_times(without).size(), 2u);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -58,7 +58,7 @@ bool same_value(const std::string& documented, const std::string& actual) {
 TEST(ReadmeKeys, EveryLoaderKeyIsDocumentedWithItsDefault) {
   const auto rows = readme_key_rows();
   ASSERT_GT(rows.size(), 20u) << "the README's key table was not found";
-  for (const ScenarioKey& k : scenario_keys()) {
+  for (const scenario::ScenarioKey& k : scenario::scenario_keys()) {
     const auto it = rows.find(k.path);
     if (it == rows.end()) {
       ADD_FAILURE() << "README.md has no row for the key " << k.path;
@@ -76,7 +76,7 @@ TEST(ReadmeKeys, EveryLoaderKeyIsDocumentedWithItsDefault) {
 TEST(ReadmeKeys, EveryDocumentedKeyIsTheLoaders) {
   for (const auto& [key, default_cell] : readme_key_rows()) {
     bool known = false;
-    for (const ScenarioKey& k : scenario_keys()) known |= k.path == key;
+    for (const scenario::ScenarioKey& k : scenario::scenario_keys()) known |= k.path == key;
     EXPECT_TRUE(known) << "README.md documents '" << key << "', which the loader does not read";
   }
 }

@@ -1,5 +1,5 @@
 // The runner loop's contract, on small hand-made parts whose behaviour is known exactly.
-#include "pera/app/run_setup.hpp"
+#include "pera/scenario/run_setup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -236,7 +236,7 @@ TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
   EXPECT_EQ(r.trajectory.rows(), 21u);  // t = 0 .. 0.2
   EXPECT_NEAR(*r.status.failure_time, 0.2, 1e-12);
   EXPECT_EQ(r.metrics.ticks_after_settle, 0);
-  Scenario scenario;
+  scenario::Scenario scenario;
   scenario.name = "stopped";
   scenario.control_period = 0.01;
   const std::string summary = format_summary_yaml(scenario, r);

@@ -1,15 +1,15 @@
 // What `pera check` says a run will cost, against what runs produce: the rows and columns
 // exactly, the size of trajectory.csv within its stated bound.
-#include "pera/app/scenario_cost.hpp"
+#include "pera/scenario/scenario_cost.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "pera/app/picture_rows.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/scenario/picture_rows.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -26,17 +26,19 @@ double csv_bytes(const sim::Result& r) {
   return static_cast<double>(text.size());
 }
 
-void expect_cost_matches_the_run(const std::string& config, const std::vector<Override>& set) {
+void expect_cost_matches_the_run(const std::string& config,
+                                 const std::vector<scenario::Override>& set) {
   SCOPED_TRACE(config);
-  const Scenario s = load_scenario(kConfigs + config, set);
-  const ScenarioCost c = scenario_cost(s, s.dof(), true);
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + config, set);
+  const scenario::ScenarioCost c = scenario::scenario_cost(s, s.dof(), true);
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   EXPECT_EQ(c.ticks, static_cast<double>(s.periods() + 1));
   EXPECT_EQ(c.rows, static_cast<double>(r.trajectory.rows()));
   EXPECT_EQ(c.columns, static_cast<int>(r.trajectory.cols()));
   // The rows a run keeps for its snapshots, fed the run's rows, within the stated bound.
-  PictureRows kept(r.trajectory.columns(), s.dof(), kPictureRowSpacing, snapshot_times(s));
+  scenario::PictureRows kept(r.trajectory.columns(), s.dof(), scenario::kPictureRowSpacing,
+                             scenario::snapshot_times(s));
   for (std::size_t i = 0; i < r.trajectory.rows(); ++i) {
     kept.add_row(r.trajectory.row(i), r.trajectory.cols());
   }
@@ -61,14 +63,15 @@ TEST(ScenarioCost, BulletRunWithSensorsAndFriction) {
 }
 
 TEST(ScenarioCost, PlantStepsPerTick) {
-  const Scenario model = load_scenario(kConfigs + "paper_simulation.yaml",
-                                       {{"plant.substep=3e-4"}, {"control_period=1e-3"}});
-  EXPECT_EQ(scenario_cost(model, 3, false).plant_steps_per_tick, 4.0);  // ceil(1e-3 / 3e-4)
-  EXPECT_EQ(scenario_cost(model, 3, false).kept_rows_bytes, 0.0);
-  const Scenario bullet =
-      load_scenario(kConfigs + "bullet_experiment.yaml", {{"plant.physics_step=2.5e-4"}});
-  EXPECT_EQ(scenario_cost(bullet, 3, false).plant_steps_per_tick, 4.0);
-  EXPECT_EQ(scenario_cost(bullet, 3, false).plant_steps, 4.0 * bullet.periods());
+  const scenario::Scenario model = scenario::load_scenario(
+      kConfigs + "paper_simulation.yaml", {{"plant.substep=3e-4"}, {"control_period=1e-3"}});
+  EXPECT_EQ(scenario::scenario_cost(model, 3, false).plant_steps_per_tick,
+            4.0);  // ceil(1e-3 / 3e-4)
+  EXPECT_EQ(scenario::scenario_cost(model, 3, false).kept_rows_bytes, 0.0);
+  const scenario::Scenario bullet =
+      scenario::load_scenario(kConfigs + "bullet_experiment.yaml", {{"plant.physics_step=2.5e-4"}});
+  EXPECT_EQ(scenario::scenario_cost(bullet, 3, false).plant_steps_per_tick, 4.0);
+  EXPECT_EQ(scenario::scenario_cost(bullet, 3, false).plant_steps, 4.0 * bullet.periods());
 }
 
 }  // namespace

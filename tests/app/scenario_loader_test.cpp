@@ -1,6 +1,6 @@
 // Scenario validation: every bad file under tests/scenarios/bad gives its expected one-line
 // error (the file's first line, "# expect: ..."), and --set overrides are validated the same.
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -44,10 +44,11 @@ std::string expected_error(const std::string& file) {
   return first.substr(tag.size());
 }
 
-std::string load_error(const std::string& file, const std::vector<Override>& overrides = {}) {
+std::string load_error(const std::string& file,
+                       const std::vector<scenario::Override>& overrides = {}) {
   try {
-    load_scenario(file, overrides);
-  } catch (const ScenarioError& e) {
+    scenario::load_scenario(file, overrides);
+  } catch (const scenario::ScenarioError& e) {
     return e.what();
   }
   return "(no error)";
@@ -66,7 +67,7 @@ TEST(ScenarioLoader, EachBadFileGivesItsExpectedOneLineError) {
 }
 
 TEST(ScenarioLoader, PaperScenarioLoadsWithItsValues) {
-  const Scenario s = load_scenario(kPaper);
+  const scenario::Scenario s = scenario::load_scenario(kPaper);
   EXPECT_EQ(s.name, "paper_simulation");
   EXPECT_EQ(s.duration, 30.0);
   EXPECT_EQ(s.control_period, 1e-3);
@@ -79,7 +80,7 @@ TEST(ScenarioLoader, PaperScenarioLoadsWithItsValues) {
 }
 
 TEST(ScenarioLoader, OverridesReachTheScenario) {
-  const Scenario s = load_scenario(
+  const scenario::Scenario s = scenario::load_scenario(
       kPaper, {{"control_period=1e-4"}, {"controller.alpha=[10, 1.5, 5]"}, {"output.dir=x/y"}});
   EXPECT_EQ(s.control_period, 1e-4);
   EXPECT_EQ(s.periods(), 300000);
@@ -88,9 +89,9 @@ TEST(ScenarioLoader, OverridesReachTheScenario) {
   EXPECT_EQ(s.output.dir, "x/y");
   EXPECT_NE(s.resolved_yaml.find("control_period: 1e-4"), std::string::npos) << s.resolved_yaml;
   // A section the file does not have is created.
-  EXPECT_EQ(load_scenario(kPaper, {{"output.decimation=5"}}).output.decimation, 5);
+  EXPECT_EQ(scenario::load_scenario(kPaper, {{"output.decimation=5"}}).output.decimation, 5);
   // Later overrides win.
-  EXPECT_EQ(load_scenario(kPaper, {{"duration=40"}, {"duration=35"}}).duration, 35.0);
+  EXPECT_EQ(scenario::load_scenario(kPaper, {{"duration=40"}, {"duration=35"}}).duration, 35.0);
 }
 
 TEST(ScenarioLoader, BadOverridesNameTheKeyPath) {
@@ -159,12 +160,12 @@ TEST(ScenarioLoader, WorkBudgetNamesTheKeyAndCanBeRaised) {
             0u);
   // 2e8 ticks: past the default budget, accepted once it is raised (recorded every 10 s, so
   // that the output budget holds too).
-  const std::vector<Override> long_run = {
+  const std::vector<scenario::Override> long_run = {
       {"duration=2e5"}, {"output.decimation=10000"}, {"output.snapshots=false"}};
   EXPECT_NE(load_error(kPaper, long_run).find("more than budget.max_ticks"), std::string::npos);
-  std::vector<Override> raised = long_run;
+  std::vector<scenario::Override> raised = long_run;
   raised.push_back({"budget.max_ticks=1e9"});
-  EXPECT_EQ(load_scenario(kPaper, raised).budget.max_ticks, 1e9);
+  EXPECT_EQ(scenario::load_scenario(kPaper, raised).budget.max_ticks, 1e9);
   // Beyond the ceiling, no budget helps: the count would not fit its integer.
   EXPECT_EQ(load_error(kPaper, {{"budget.max_ticks=1e13"}}),
             "--set budget.max_ticks=1e13: budget.max_ticks: at most 1e+12 (not 1e13): beyond it "
@@ -178,12 +179,12 @@ TEST(ScenarioLoader, WorkBudgetNamesTheKeyAndCanBeRaised) {
 TEST(ScenarioLoader, PathSampleBudgetIsCheckedBeforeInverseKinematics) {
   const std::string path =
       std::string(PERA_SOURCE_DIR) + "/configs/examples/pera_cartesian_waypoints.yaml";
-  EXPECT_EQ(load_scenario(path).budget.max_path_samples, 4e5);
+  EXPECT_EQ(scenario::load_scenario(path).budget.max_path_samples, 4e5);
   EXPECT_NE(load_error(path, {{"budget.max_path_samples=1000"}})
                 .find("budget.max_path_samples: a path of 8 s is 3200 inverse-kinematics samples "
                       "of 0.0025 s, more than budget.max_path_samples (1000; raise it on purpose"),
             std::string::npos);
-  EXPECT_NO_THROW(load_scenario(path, {{"budget.max_path_samples=3200"}}));
+  EXPECT_NO_THROW(scenario::load_scenario(path, {{"budget.max_path_samples=3200"}}));
   EXPECT_NE(load_error(path, {{"trajectory.times=[0, 3, 6, 2000]"}})
                 .find("trajectory.times: a path of 2000 s is 800000 inverse-kinematics samples"),
             std::string::npos);
@@ -197,7 +198,8 @@ TEST(ScenarioLoader, PlantStepBudgetNamesTheStepKey) {
             "--set plant.substep=1e-9: plant.substep: a step of 1e-09 s gives 1e+06 RK4 steps per "
             "control period, more than budget.max_plant_steps_per_tick (10000; raise it on "
             "purpose to run this)");
-  EXPECT_EQ(load_scenario(kPaper, {{"plant.substep=1e-7"}, {"budget.max_plant_steps_per_tick=1e5"}})
+  EXPECT_EQ(scenario::load_scenario(
+                kPaper, {{"plant.substep=1e-7"}, {"budget.max_plant_steps_per_tick=1e5"}})
                 .plant.substep,
             1e-7);
 }
@@ -209,7 +211,8 @@ TEST(ScenarioLoader, OutputBudgetBoundsTheRecording) {
             "--set duration=1e5: duration: trajectory.csv would take up to 80 GB (1e+08 rows of "
             "32 values), more than budget.max_output_bytes (10 GB): record less often "
             "(output.decimation) or raise the budget on purpose");
-  EXPECT_EQ(load_scenario(kPaper, {{"duration=1e5"}, {"output.decimation=100"}}).duration, 1e5);
+  EXPECT_EQ(scenario::load_scenario(kPaper, {{"duration=1e5"}, {"output.decimation=100"}}).duration,
+            1e5);
   EXPECT_NE(load_error(kPaper, {{"budget.max_output_bytes=1e6"}})
                 .find("--set budget.max_output_bytes=1e6: budget.max_output_bytes: "),
             std::string::npos);
@@ -221,11 +224,11 @@ TEST(ScenarioLoader, ReadsAtMostOneMegabyte) {
   std::ifstream in(kPaper);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text += "#";
-  text.resize(kMaxScenarioBytes - 1, 'x');
+  text.resize(scenario::kMaxScenarioBytes - 1, 'x');
   text += "\n";  // a comment fills the file to exactly the limit
   const std::string path = ::testing::TempDir() + "one_megabyte.yaml";
   std::ofstream(path, std::ios::binary) << text;
-  EXPECT_EQ(load_scenario(path).duration, 30.0);
+  EXPECT_EQ(scenario::load_scenario(path).duration, 30.0);
   std::ofstream(path, std::ios::binary | std::ios::app) << "\n";
   EXPECT_EQ(load_error(path), path + ": larger than 1 MB: not a scenario file");
 }
@@ -234,16 +237,19 @@ TEST(ScenarioLoader, ReadsAtMostOneMegabyte) {
 // and at 30 fps a run of more than 3333.3 s is more than the 100000 frames of pera render's
 // default budget.
 TEST(ScenarioLoader, VideoNeedsEvenSizesAndFitsTheFrameBudget) {
-  EXPECT_TRUE(load_scenario(kPaper, {{"output.video=true"}}).output.video);
-  EXPECT_FALSE(load_scenario(kPaper).output.video);
+  EXPECT_TRUE(scenario::load_scenario(kPaper, {{"output.video=true"}}).output.video);
+  EXPECT_FALSE(scenario::load_scenario(kPaper).output.video);
   EXPECT_NE(load_error(kPaper, {{"output.video=3"}}).find("output.video"), std::string::npos);
   EXPECT_EQ(load_error(kPaper, {{"output.video=true"}, {"output.snapshots.height=161"}}),
             "--set output.snapshots.height=161: output.snapshots.height: output.snapshots.height "
             "is 161: output.video needs an even width and height (H.264 in yuv420p)");
   // An odd size without a video is a picture like any other.
-  EXPECT_EQ(load_scenario(kPaper, {{"output.snapshots.height=161"}}).output.snapshots.height, 161);
+  EXPECT_EQ(
+      scenario::load_scenario(kPaper, {{"output.snapshots.height=161"}}).output.snapshots.height,
+      161);
   // 3333 s at 30 fps: 99991 frames fit; 3334 s: 100021 do not.
-  EXPECT_TRUE(load_scenario(kPaper, {{"output.video=true"}, {"duration=3333"}}).output.video);
+  EXPECT_TRUE(
+      scenario::load_scenario(kPaper, {{"output.video=true"}, {"duration=3333"}}).output.video);
   EXPECT_EQ(load_error(kPaper, {{"output.video=true"}, {"duration=3334"}}),
             "--set duration=3334: duration: a video of 3334 s at 30 fps is 100021 frames, more "
             "than 100000 (make it afterwards with pera render --video FPS --max-frames N)");
@@ -256,7 +262,9 @@ TEST(ScenarioLoader, PictureBudgetCountsTheSnapshots) {
             "snapshots (about 1 s each), more than budget.max_pictures (1000; raise it on purpose "
             "to draw them)");
   // 30 s every 0.1 s: 301 times, two views and the final one: 604 pictures fit the budget.
-  EXPECT_EQ(load_scenario(kPaper, {{"output.snapshots.every=0.1"}}).output.snapshots.every, 0.1);
+  EXPECT_EQ(
+      scenario::load_scenario(kPaper, {{"output.snapshots.every=0.1"}}).output.snapshots.every,
+      0.1);
   EXPECT_NE(load_error(kPaper, {{"output.snapshots.every=0.1"}, {"budget.max_pictures=600"}})
                 .find("asks for up to 604 snapshots"),
             std::string::npos);
@@ -266,7 +274,7 @@ TEST(ScenarioLoader, PictureBudgetCountsTheSnapshots) {
 TEST(ScenarioLoader, BaselineControllers) {
   const std::string pd =
       "controller={type: pd_gravity, model: paper, K_p: [1, 2, 3], K_d: [0.1, 0.2, 0.3]}";
-  const Scenario s = load_scenario(kPaper, {{pd}});
+  const scenario::Scenario s = scenario::load_scenario(kPaper, {{pd}});
   EXPECT_EQ(s.controller.type, "pd_gravity");
   EXPECT_EQ(s.controller.baseline.k_p(2), 3.0);
   EXPECT_TRUE(s.controller.is_baseline());
@@ -291,17 +299,19 @@ TEST(ScenarioLoader, BaselineControllers) {
 // the robustness question), even when both sections name one URDF.
 TEST(ScenarioLoader, MassChangesReachThePlantOnly) {
   const std::string bullet = std::string(PERA_SOURCE_DIR) + "/configs/bullet_experiment.yaml";
-  const Scenario s = load_scenario(bullet, {{"plant.payload={mass: 0.5, position: [0, 0, 0.01]}"},
-                                            {"plant.mass_scale=[1, 1, 2]"}});
+  const scenario::Scenario s = scenario::load_scenario(
+      bullet,
+      {{"plant.payload={mass: 0.5, position: [0, 0, 0.01]}"}, {"plant.mass_scale=[1, 1, 2]"}});
   const auto plant_bodies = s.plant.model.description->chain_bodies();
-  const Scenario nominal = load_scenario(bullet);
+  const scenario::Scenario nominal = scenario::load_scenario(bullet);
   const auto file_bodies = nominal.plant.model.description->chain_bodies();
   EXPECT_DOUBLE_EQ(plant_bodies[2].inertial.mass, 2.0 * file_bodies[2].inertial.mass + 0.5);
   EXPECT_DOUBLE_EQ(plant_bodies[1].inertial.mass, file_bodies[1].inertial.mass);
   EXPECT_EQ(s.plant.masses.payload->link, "");  // the default: the tip link
   const std::string urdf_controller =
       std::string(PERA_SOURCE_DIR) + "/configs/bullet_urdf_model.yaml";
-  const Scenario u = load_scenario(urdf_controller, {{"plant.payload.mass=0.5"}});
+  const scenario::Scenario u =
+      scenario::load_scenario(urdf_controller, {{"plant.payload.mass=0.5"}});
   EXPECT_DOUBLE_EQ(u.controller.model.description->chain_bodies()[2].inertial.mass,
                    file_bodies[2].inertial.mass);
   EXPECT_DOUBLE_EQ(u.plant.model.description->chain_bodies()[2].inertial.mass,
@@ -351,8 +361,8 @@ TEST(ScenarioLoader, AUrdfPathNotFoundIsEchoedEscapedAndCut) {
 TEST(ScenarioLoader, YamlSyntaxErrorsAreEchoedEscaped) {
   std::string e;
   try {
-    parse_scenario("duration: \"\\\xf8\"\n", "x.yaml");
-  } catch (const ScenarioError& error) {
+    scenario::parse_scenario("duration: \"\\\xf8\"\n", "x.yaml");
+  } catch (const scenario::ScenarioError& error) {
     e = error.what();
   }
   EXPECT_EQ(e.rfind("x.yaml:1:", 0), 0u) << e;  // the column is yaml-cpp's
@@ -397,8 +407,8 @@ TEST(ScenarioLoader, ASecondYamlDocumentIsAnError) {
   const std::string paper = testing::slurp(kPaper);
   const auto error = [](const std::string& text) {
     try {
-      parse_scenario(text, "x.yaml");
-    } catch (const ScenarioError& e) {
+      scenario::parse_scenario(text, "x.yaml");
+    } catch (const scenario::ScenarioError& e) {
       return std::string(e.what());
     }
     return std::string("(no error)");
@@ -428,8 +438,8 @@ TEST(ScenarioLoader, ATextOnWhichYamlCppLoopsIsRefused) {
     setrlimit(RLIMIT_AS, &two_gb);
 #endif
     try {
-      parse_scenario(",#\xe7\xff", "x.yaml");
-    } catch (const ScenarioError& e) {
+      scenario::parse_scenario(",#\xe7\xff", "x.yaml");
+    } catch (const scenario::ScenarioError& e) {
       _exit(std::string(e.what()) == "x.yaml: empty scenario (expected a mapping of keys to values)"
                 ? 0
                 : 1);
@@ -447,12 +457,12 @@ TEST(ScenarioLoader, ATextOnWhichYamlCppLoopsIsRefused) {
 
 // The peak resident memory [kB] of a child process that loads the paper's scenario with
 // `overrides`, which must refuse it (a ScenarioError). A child, so that the peak is this load's.
-long peak_kb_of_refused_load(const std::vector<Override>& overrides) {
+long peak_kb_of_refused_load(const std::vector<scenario::Override>& overrides) {
   const pid_t pid = fork();
   if (pid == 0) {
     try {
-      load_scenario(kPaper, overrides);
-    } catch (const ScenarioError&) {
+      scenario::load_scenario(kPaper, overrides);
+    } catch (const scenario::ScenarioError&) {
       _exit(0);
     } catch (...) {
       _exit(2);
@@ -474,9 +484,9 @@ long peak_kb_of_refused_load(const std::vector<Override>& overrides) {
 // below are refused by the count alone, so their peaks differ by the noise of the allocator, not
 // by a list: 32 MB is a tenth of what the list of the larger one takes.
 TEST(ScenarioLoader, SnapshotsAreCountedBeforeAnyListOfThemIsMade) {
-  const std::vector<Override> few = {
+  const std::vector<scenario::Override> few = {
       {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=100"}};
-  const std::vector<Override> many = {
+  const std::vector<scenario::Override> many = {
       {"control_period=0.01"}, {"duration=1e5"}, {"output.snapshots.every=0.1"}};
   EXPECT_NE(load_error(kPaper, few).find("asks for up to 2004 snapshots"), std::string::npos)
       << load_error(kPaper, few);
@@ -500,13 +510,15 @@ TEST(ScenarioLoader, AUrdfReaderIsAskedForEveryUrdfAndNothingIsOpened) {
   const auto pera = std::make_shared<const urdf::RobotDescription>(
       urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"));
   std::vector<std::pair<std::string, std::string>> asked;
-  const UrdfReader give_pera = [&](const std::string& written, const std::string& source) {
+  const scenario::UrdfReader give_pera = [&](const std::string& written,
+                                             const std::string& source) {
     asked.emplace_back(written, source);
     return pera;
   };
   // A source name under which the default lookup would find no URDF next to the scenario: the
   // reader is the only way the description gets in.
-  const Scenario s = parse_scenario(text, "/no/such/folder/x.yaml", {}, give_pera);
+  const scenario::Scenario s =
+      scenario::parse_scenario(text, "/no/such/folder/x.yaml", {}, give_pera);
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"},
       {"assets/pera/pera.urdf", "/no/such/folder/x.yaml"}};
@@ -515,25 +527,25 @@ TEST(ScenarioLoader, AUrdfReaderIsAskedForEveryUrdfAndNothingIsOpened) {
   EXPECT_EQ(s.controller.model.description, pera);
   EXPECT_EQ(s.plant.model.urdf, pera->source());
 
-  const UrdfReader none = [](const std::string&, const std::string&) {
+  const scenario::UrdfReader none = [](const std::string&, const std::string&) {
     return std::shared_ptr<const urdf::RobotDescription>();
   };
   try {
-    parse_scenario(text, "x.yaml", {}, none);
+    scenario::parse_scenario(text, "x.yaml", {}, none);
     ADD_FAILURE() << "a URDF the reader does not have was accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
               "x.yaml:11:9: plant.urdf: URDF file 'assets/pera/pera.urdf' not found (looked next "
               "to the scenario, in its parent folders and in the working directory)");
   }
-  const UrdfReader broken =
+  const scenario::UrdfReader broken =
       [](const std::string&, const std::string&) -> std::shared_ptr<const urdf::RobotDescription> {
     throw urdf::DescriptionError("robot.urdf: cannot parse the URDF");
   };
   try {
-    parse_scenario(text, "x.yaml", {}, broken);
+    scenario::parse_scenario(text, "x.yaml", {}, broken);
     ADD_FAILURE() << "a URDF the reader cannot read was accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), "x.yaml:11:9: plant.urdf: robot.urdf: cannot parse the URDF");
   }
 }

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "pera/app/gain_check.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 namespace {
@@ -16,10 +16,10 @@ namespace {
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
 const std::string kAutoPaper = "controller={type: saturated, model: paper, gains: auto}";
 
-std::string load_error(const std::string& file, const std::vector<Override>& overrides) {
+std::string load_error(const std::string& file, const std::vector<scenario::Override>& overrides) {
   try {
-    load_scenario(file, overrides);
-  } catch (const ScenarioError& e) {
+    scenario::load_scenario(file, overrides);
+  } catch (const scenario::ScenarioError& e) {
     return e.what();
   }
   return "(no error)";
@@ -33,15 +33,16 @@ bool contains(const std::vector<std::string>& lines, const std::string& part) {
 }
 
 TEST(AutoGains, FillWhatTheFileDoesNotGive) {
-  const Scenario a = load_scenario(kConfigs + "paper_simulation.yaml", {{kAutoPaper}});
+  const scenario::Scenario a =
+      scenario::load_scenario(kConfigs + "paper_simulation.yaml", {{kAutoPaper}});
   ASSERT_TRUE(a.controller.starting_gains);
   const control::PassivityGains& design = a.controller.starting_gains->gains;
   EXPECT_EQ(a.controller.gains.alpha, design.alpha);
   EXPECT_EQ(a.controller.gains.r_c, design.r_c);
   // Given keys stay; beta keeps the design's stiffness alpha beta for a given alpha.
-  const Scenario b =
-      load_scenario(kConfigs + "paper_simulation.yaml",
-                    {{kAutoPaper}, {"controller.alpha=[4, 1, 2]"}, {"controller.K_c=[1, 2, 3]"}});
+  const scenario::Scenario b = scenario::load_scenario(
+      kConfigs + "paper_simulation.yaml",
+      {{kAutoPaper}, {"controller.alpha=[4, 1, 2]"}, {"controller.K_c=[1, 2, 3]"}});
   EXPECT_EQ(b.controller.gains.alpha, (Vector(3) << 4, 1, 2).finished());
   EXPECT_EQ(b.controller.gains.k_c, (Vector(3) << 1, 2, 3).finished());
   for (int i = 0; i < 3; ++i) {
@@ -51,8 +52,8 @@ TEST(AutoGains, FillWhatTheFileDoesNotGive) {
   EXPECT_EQ(b.controller.gains.r_c, design.r_c);
   // A bandwidth given: the design's first joint is at it (the paper's M_11 range carries 20 rad/s
   // at 1 kHz).
-  const Scenario c = load_scenario(kConfigs + "paper_simulation.yaml",
-                                   {{kAutoPaper}, {"controller.bandwidth=20"}});
+  const scenario::Scenario c = scenario::load_scenario(kConfigs + "paper_simulation.yaml",
+                                                       {{kAutoPaper}, {"controller.bandwidth=20"}});
   EXPECT_DOUBLE_EQ(c.controller.starting_gains->bandwidth(0), 20.0);
 }
 
@@ -85,8 +86,9 @@ TEST(AutoGains, ErrorsNameTheKey) {
 // measured [5.1e-8, 6.4e-8, 2.7e-6] rad (the paper's gains: [2.3e-6, 1.5e-4, 1.8e-4]); bounds
 // 3x those, so that a design that loses its damping fails long before the 0.05 rad bound.
 TEST(AutoGains, TrackThePaperCircle) {
-  const Scenario s = load_scenario(kConfigs + "paper_simulation.yaml", {{kAutoPaper}});
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s =
+      scenario::load_scenario(kConfigs + "paper_simulation.yaml", {{kAutoPaper}});
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const double bound[] = {1.5e-7, 2e-7, 8e-6};
   for (int i = 0; i < 3; ++i) {
@@ -99,8 +101,8 @@ TEST(AutoGains, TrackThePaperCircle) {
 // from rest) with the URDF's model and designed gains. Max |error| after 10 s measured
 // [9.0e-5, 1.65e-3, 1.79e-3] rad, largest command 0.22 of a limit; bounds 3x the errors.
 TEST(AutoGains, TrackOnThePhysicalArm) {
-  const Scenario s = load_scenario(kConfigs + "bullet_auto_gains.yaml");
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::load_scenario(kConfigs + "bullet_auto_gains.yaml");
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   const double bound[] = {2.7e-4, 5e-3, 5.4e-3};
   for (int i = 0; i < 3; ++i) {
@@ -113,29 +115,32 @@ TEST(AutoGains, TrackOnThePhysicalArm) {
 // damps them; the plant's friction and tanh keep the run bounded), the designed ones do not, and
 // the designed gains are certified everywhere.
 TEST(AutoGains, CheckWarnsOfUndampedLoopsAndNarrowCertificates) {
-  const GainCheck experiment =
-      gain_check(*compile(load_scenario(kConfigs + "bullet_experiment.yaml")), false);
+  const GainCheck experiment = gain_check(
+      *scenario::compile(scenario::load_scenario(kConfigs + "bullet_experiment.yaml")), false);
   ASSERT_EQ(experiment.warnings.size(), 2u);
   EXPECT_NE(experiment.warnings[0].find("joint 1: its loop, linearised at zero error, is unstable"),
             std::string::npos);
   EXPECT_NE(experiment.warnings[1].find("joint 2:"), std::string::npos);
-  const GainCheck designed =
-      gain_check(*compile(load_scenario(kConfigs + "bullet_auto_gains.yaml")), true);
+  const GainCheck designed = gain_check(
+      *scenario::compile(scenario::load_scenario(kConfigs + "bullet_auto_gains.yaml")), true);
   EXPECT_TRUE(designed.warnings.empty());
   EXPECT_TRUE(contains(designed.lines, "proven within 3.142 rad of the trajectory (everywhere)"));
   // alpha on joint 2 raised to where the shoulder yaw's limit holds only close to the circle
   // (3.22 N m: within 0.040 rad; 3.2: 0.065 rad, no warning), then past it (3.25: not even on it).
   const std::string paper = kConfigs + "paper_simulation.yaml";
-  const GainCheck narrow =
-      gain_check(*compile(load_scenario(paper, {{"controller.alpha=[11, 3.22, 6]"}})), true);
+  const GainCheck narrow = gain_check(
+      *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.22, 6]"}})),
+      true);
   EXPECT_TRUE(contains(narrow.warnings, "the torque certificate holds only within"))
       << (narrow.warnings.empty() ? "no warning" : narrow.warnings[0]);
   EXPECT_TRUE(contains(narrow.warnings, "(joint 2)"));
-  const GainCheck wide =
-      gain_check(*compile(load_scenario(paper, {{"controller.alpha=[11, 3.2, 6]"}})), true);
+  const GainCheck wide = gain_check(
+      *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.2, 6]"}})),
+      true);
   EXPECT_TRUE(wide.warnings.empty());
-  const GainCheck broken =
-      gain_check(*compile(load_scenario(paper, {{"controller.alpha=[11, 3.25, 6]"}})), true);
+  const GainCheck broken = gain_check(
+      *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.25, 6]"}})),
+      true);
   EXPECT_TRUE(contains(broken.warnings, "the torque certificate fails even on the trajectory"));
 }
 

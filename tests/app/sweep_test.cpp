@@ -12,8 +12,8 @@
 #include <string>
 
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -58,10 +58,10 @@ TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
   const std::vector<SweepRecord> records = collect_records(spec, {dir.string()});
   ASSERT_EQ(records.size(), 6u);
   for (long i : {0L, 4L}) {
-    std::vector<Override> set;
+    std::vector<scenario::Override> set;
     for (const std::string& o : spec.overrides(i)) set.push_back({o});
-    const Scenario s = load_scenario(spec.base, set);
-    const sim::Result r = run_scenario(s);
+    const scenario::Scenario s = scenario::load_scenario(spec.base, set);
+    const sim::Result r = scenario::run_scenario(s);
     EXPECT_EQ(records[static_cast<std::size_t>(i)].metrics,
               flatten_summary(format_summary_yaml(s, r)));
     EXPECT_EQ(records[static_cast<std::size_t>(i)].status, "completed");
@@ -125,7 +125,7 @@ std::string sweep_error(const std::string& text) {
   std::ofstream(dir / "s.yaml") << text;
   try {
     load_sweep((dir / "s.yaml").string());
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     return what.substr(what.find("s.yaml"));
   }

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pera/app/run_setup.hpp"
+#include "pera/scenario/run_setup.hpp"
 
 namespace pera::app {
 namespace {

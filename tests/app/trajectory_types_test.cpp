@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/scenario_setup.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 const std::string kRepo = PERA_SOURCE_DIR;
 
 std::string error_of(const std::string& yaml, const std::string& source,
-                     const std::vector<Override>& overrides = {}) {
+                     const std::vector<scenario::Override>& overrides = {}) {
   try {
-    parse_scenario(yaml, source, overrides);
-  } catch (const ScenarioError& e) {
+    scenario::parse_scenario(yaml, source, overrides);
+  } catch (const scenario::ScenarioError& e) {
     return e.what();
   }
   return "(no error)";
@@ -46,10 +46,10 @@ TEST(TrajectoryTypes, WaypointsLoadAndOverridesAreBlamed) {
   times: [0.0, 1.0, 1.5]
   q: [[0.0, 0.0, 0.5], [0.2, 0.1, 0.9], [0.1, 0.0, 0.7]]
 )";
-  const Scenario s = parse_scenario(yaml, "w.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(yaml, "w.yaml");
   ASSERT_EQ(s.trajectory.times.size(), 3u);
   EXPECT_EQ(s.trajectory.waypoints[1](2), 0.9);
-  const auto traj = compile(s)->trajectory();
+  const auto traj = scenario::compile(s)->trajectory();
   EXPECT_EQ(traj->sample(1.0).q, s.trajectory.waypoints[1]);
   EXPECT_EQ(traj->sample(5.0).q, s.trajectory.waypoints[2]);  // holds after the last
   EXPECT_EQ(error_of(yaml, "w.yaml", {{"trajectory.times=[0, 1, 0.9]"}}),
@@ -87,7 +87,7 @@ TEST(TrajectoryTypes, CsvColumnsByJointNameInAnyOrder) {
   ASSERT_EQ(c.load("# PERA\r\nelbow_pitch, t, shoulder_pitch,shoulder_yaw\r\n\r\n0.5,0,0,0\r\n"
                    "0.9, 1.5 ,0.2,-0.1\r\n"),
             "(no error)");
-  const Scenario s = parse_scenario(
+  const scenario::Scenario s = scenario::parse_scenario(
       std::string(kPaperHead) + "trajectory: {type: csv, file: w.csv}\n", c.scenario());
   ASSERT_EQ(s.trajectory.times.size(), 2u);
   EXPECT_EQ(s.trajectory.times[1], 1.5);
@@ -176,9 +176,10 @@ TEST(TrajectoryTypes, CartesianCircleOnAnotherArm) {
   tool_frame: flange
   approach_duration: 2.0
 )";
-  const Scenario s = parse_scenario(four_joint_arm(circle), kRepo + "/tests/arm.yaml");
+  const scenario::Scenario s =
+      scenario::parse_scenario(four_joint_arm(circle), kRepo + "/tests/arm.yaml");
   EXPECT_EQ(s.trajectory.posture, s.q0);  // the default posture
-  const sim::Result r = run_scenario(s);
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   // Computed torque with the plant's own model: the error is the torque hold over the 1 ms
   // period. Measured after 4 s [1.0e-6, 1.0e-5, 1.6e-5, 3.6e-5] rad; bound 1e-4 (2.8x).
@@ -209,9 +210,9 @@ TEST(TrajectoryTypes, CartesianWaypointsOnAnotherArm) {
   approach_duration: 1.0
 )";
   // Settled from 1.5 s, while the path still moves (until 3 s).
-  const Scenario s = parse_scenario(four_joint_arm(path), kRepo + "/tests/arm.yaml",
-                                    {{"metrics.settle_time=1.5"}});
-  const sim::Result r = run_scenario(s);
+  const scenario::Scenario s = scenario::parse_scenario(
+      four_joint_arm(path), kRepo + "/tests/arm.yaml", {{"metrics.settle_time=1.5"}});
+  const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   // Measured after 1.5 s [1.3e-5, 3.2e-5, 3.8e-5, 4.8e-5] rad; bound 1.5e-4 (3.1x).
   for (int i = 0; i < 4; ++i) {
@@ -244,8 +245,9 @@ trajectory:
 controller: {type: pd_gravity, model: paper, K_p: [1, 1, 1], K_d: [1, 1, 1]}
 )";
   EXPECT_NE(error_of(yaml, "c.yaml").find("needs trajectory.posture"), std::string::npos);
-  const Scenario s = parse_scenario(yaml, "c.yaml", {{"trajectory.posture=[0, 0, 1.2]"}});
-  const Vector q_d0 = compile(s)->trajectory()->sample(0.0).q;
+  const scenario::Scenario s =
+      scenario::parse_scenario(yaml, "c.yaml", {{"trajectory.posture=[0, 0, 1.2]"}});
+  const Vector q_d0 = scenario::compile(s)->trajectory()->sample(0.0).q;
   EXPECT_LE((s.q0 - q_d0).cwiseAbs().maxCoeff() - 0.01, 1e-15);
   EXPECT_EQ(error_of(yaml, "c.yaml",
                      {{"trajectory.posture=[0, 0, 1.2]"}, {"trajectory.tool_frame=tool0"}}),
@@ -261,8 +263,9 @@ controller: {type: pd_gravity, model: paper, K_p: [1, 1, 1], K_d: [1, 1, 1]}
 TEST(TrajectoryTypes, ExampleConfigsTrackWithinThePapersBand) {
   for (const char* name :
        {"pera_waypoints", "pera_csv", "pera_cartesian_circle", "pera_cartesian_waypoints"}) {
-    const Scenario s = load_scenario(kRepo + "/configs/examples/" + name + ".yaml");
-    const sim::Result r = run_scenario(s);
+    const scenario::Scenario s =
+        scenario::load_scenario(kRepo + "/configs/examples/" + name + ".yaml");
+    const sim::Result r = scenario::run_scenario(s);
     ASSERT_TRUE(r.status.completed) << name << ": " << r.status.message;
     for (int i = 0; i < 3; ++i) {
       EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 0.05) << name << " joint " << i + 1;

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -40,7 +40,8 @@ TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   // tuned.yaml is a scenario that pera runs, giving the tuned nominal errors exactly.
-  const sim::Result r = run_scenario(load_scenario((dir / "tuned.yaml").string()));
+  const sim::Result r =
+      scenario::run_scenario(scenario::load_scenario((dir / "tuned.yaml").string()));
   ASSERT_TRUE(r.status.completed);
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(r.metrics.max_abs_error_after_settle(j), best.errors.front()[j]) << j;
@@ -55,7 +56,7 @@ std::string tune_error(const std::string& text) {
   std::ofstream(dir / "t.yaml") << text;
   try {
     load_tune((dir / "t.yaml").string());
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     return what.substr(what.find("t.yaml"));
   }

@@ -30,7 +30,10 @@ namespace fs = std::filesystem;
 // Each layer builds on those before it only: common <- model (urdf) <- planning <- control <-
 // analysis, and plant on model and urdf. sim (the closed loop) is the one place where a plant
 // meets a controller: it builds on plant, control and planning, never on analysis (it computes
-// no certificate) nor on a scenario (no spec, no YAML). pera_model itself is below its URDF reader
+// no certificate) nor on a scenario (no spec, no YAML). scenario (the spec, its loader, the
+// Setup) builds on sim and analysis; it owns the plain data of which pictures a run asks for,
+// so that the renderer reads it from below and the scenario never includes the renderer.
+// pera_model itself is below its URDF reader
 // (pera_urdf links pera_model), so model/ without model/urdf/ may not include pera/urdf.
 struct LayerRule {
   std::string folder;
@@ -47,6 +50,8 @@ const std::vector<LayerRule>& layer_rules() {
       {"analysis", std::set<std::string>{"common", "model", "planning", "control", "analysis"}},
       {"plant", std::set<std::string>{"common", "model", "urdf", "plant"}},
       {"sim", std::set<std::string>{"common", "model", "planning", "control", "plant", "sim"}},
+      {"scenario", std::set<std::string>{"common", "model", "urdf", "planning", "control",
+                                         "analysis", "plant", "sim", "scenario"}},
       {"app", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},

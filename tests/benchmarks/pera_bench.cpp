@@ -11,9 +11,6 @@
 #include "../model/test_chains.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/run_output.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/control/passivity_controller.hpp"
 #include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/equations_of_motion.hpp"
@@ -21,6 +18,9 @@
 #include "pera/planning/circle_trajectory.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
 namespace {
@@ -29,8 +29,8 @@ using pera::Vector;
 
 const std::string kPaper = std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml";
 
-pera::app::Scenario paper_scenario(std::vector<pera::app::Override> overrides = {}) {
-  return pera::app::load_scenario(kPaper, overrides);
+pera::scenario::Scenario paper_scenario(std::vector<pera::scenario::Override> overrides = {}) {
+  return pera::scenario::load_scenario(kPaper, overrides);
 }
 
 // The feedforward alone (AutoDiff Cholesky, brackets): the costliest part of an update.
@@ -83,11 +83,11 @@ BENCHMARK(BM_FeedforwardSixJointChain)->Arg(0)->Arg(1);
 // One controller update at 1 kHz: x_c integration, trajectory, u_ff, gravity, clamping; with the
 // paper's model (arg 0, paper_simulation) or the URDF's rigid chain (arg 1, bullet_urdf_model).
 void BM_ControllerUpdate(benchmark::State& state) {
-  const pera::app::Scenario s = state.range(0) == 0
-                                    ? paper_scenario()
-                                    : pera::app::load_scenario(std::string(PERA_SOURCE_DIR) +
-                                                               "/configs/bullet_urdf_model.yaml");
-  auto controller = pera::app::compile(s)->make_controller();
+  const pera::scenario::Scenario s =
+      state.range(0) == 0 ? paper_scenario()
+                          : pera::scenario::load_scenario(std::string(PERA_SOURCE_DIR) +
+                                                          "/configs/bullet_urdf_model.yaml");
+  auto controller = pera::scenario::compile(s)->make_controller();
   Vector q(3);
   q << 0.01, 0.02, 1.1;
   long k = 0;
@@ -100,7 +100,7 @@ BENCHMARK(BM_ControllerUpdate)->Arg(0)->Arg(1);
 
 // One 1 ms RK4 step of the paper-model plant (four evaluations of M, C v and gravity).
 void BM_ModelPlantStep(benchmark::State& state) {
-  auto plant = pera::app::compile(paper_scenario())->make_plant();
+  auto plant = pera::scenario::compile(paper_scenario())->make_plant();
   Vector q0(3), u(3);
   q0 << 0.3, 0.2, 1.0;
   u << 0.5, -0.1, 0.2;
@@ -116,16 +116,16 @@ BENCHMARK(BM_ModelPlantStep);
 // (controller + plant + metrics + Lyapunov + row) as seconds with an SI prefix: 1.7u is 1.7 us.
 void measure_closed_loop_ticks(benchmark::State& state, const std::string& file,
                                bool lyapunov = true) {
-  pera::app::Scenario s = pera::app::load_scenario(
+  pera::scenario::Scenario s = pera::scenario::load_scenario(
       file, {{"duration=1"},
              {"metrics.settle_time=0"},
              {std::string("output.lyapunov=") + (lyapunov ? "true" : "false")}});
   s.output.decimation = 1;
-  const auto setup = pera::app::compile(s);
+  const auto setup = pera::scenario::compile(s);
   const auto trajectory = setup->trajectory();
   auto plant = setup->make_plant();
   auto controller = setup->make_controller();
-  const pera::sim::RunSettings settings = pera::app::run_settings(s);
+  const pera::sim::RunSettings settings = pera::scenario::run_settings(s);
   long ticks = 0;
   for (auto _ : state) {
     const auto r = pera::sim::simulate(*plant, *controller, *trajectory, s.q0, s.q_dot0, settings);
@@ -143,7 +143,7 @@ BENCHMARK(BM_ClosedLoopTick)->Unit(benchmark::kMillisecond);
 // Formatting the recorded rows as CSV, per row (31 numbers at 3 joints).
 void BM_CsvFormatting(benchmark::State& state) {
   const pera::sim::Result r =
-      pera::app::run_scenario(paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
+      pera::scenario::run_scenario(paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
   for (auto _ : state) {
     benchmark::DoNotOptimize(pera::app::format_trajectory_csv(r.trajectory));
   }
@@ -154,10 +154,10 @@ void BM_CsvFormatting(benchmark::State& state) {
 BENCHMARK(BM_CsvFormatting)->Unit(benchmark::kMillisecond);
 
 // Whole runs of a scenario, the loop only (not setup or file output), and their real-time factor.
-void measure_whole_runs(benchmark::State& state, const pera::app::Scenario& s) {
+void measure_whole_runs(benchmark::State& state, const pera::scenario::Scenario& s) {
   double wall = 0.0;
   for (auto _ : state) {
-    const auto r = pera::app::run_scenario(s);
+    const auto r = pera::scenario::run_scenario(s);
     wall += r.wall_time_s;
     benchmark::DoNotOptimize(r.metrics.ticks);
   }
@@ -262,7 +262,7 @@ BENCHMARK(BM_BulletClosedLoopTick)
 
 // The whole bullet_paper_model run (30 s simulated, 30001 ticks).
 void BM_BulletPaperModelRun(benchmark::State& state) {
-  measure_whole_runs(state, pera::app::load_scenario(kBulletPaper));
+  measure_whole_runs(state, pera::scenario::load_scenario(kBulletPaper));
 }
 BENCHMARK(BM_BulletPaperModelRun)->Unit(benchmark::kMillisecond);
 
@@ -277,19 +277,19 @@ std::string check_config(const benchmark::State& state) {
 }
 void BM_CheckLoad(benchmark::State& state) {
   const std::string file = check_config(state);
-  for (auto _ : state) benchmark::DoNotOptimize(pera::app::load_scenario(file));
+  for (auto _ : state) benchmark::DoNotOptimize(pera::scenario::load_scenario(file));
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckLoad)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 void BM_CheckReport(benchmark::State& state) {
-  const auto setup = pera::app::load_setup(check_config(state));
+  const auto setup = pera::scenario::load_setup(check_config(state));
   for (auto _ : state) benchmark::DoNotOptimize(pera::app::check_report(*setup));
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckReport)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 void BM_CheckBuilds(benchmark::State& state) {
-  const auto setup = pera::app::load_setup(check_config(state));
-  for (auto _ : state) pera::app::check_builds(*setup);
+  const auto setup = pera::scenario::load_setup(check_config(state));
+  for (auto _ : state) pera::scenario::check_builds(*setup);
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckBuilds)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);

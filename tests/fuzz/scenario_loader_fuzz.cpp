@@ -28,14 +28,14 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace {
 
-using pera::app::Override;
-using pera::app::Scenario;
-using pera::app::ScenarioError;
+using pera::scenario::Override;
+using pera::scenario::Scenario;
+using pera::scenario::ScenarioError;
 
 // Messages: the longest the loader writes is the list of a section's keys with a cut key path and
 // value (64 characters each) and its location; far below this.
@@ -69,7 +69,7 @@ std::shared_ptr<const pera::urdf::RobotDescription> read_urdf(const std::string&
   std::abort();
 }
 
-void check_message(const ScenarioError& e) {
+void check_message(const pera::scenario::ScenarioError& e) {
   const std::string message = e.what();
   if (message.empty() || message.size() > kMaxMessage) {
     finding("an error message is empty or longer than 1024 characters",
@@ -82,7 +82,7 @@ void check_message(const ScenarioError& e) {
   }
 }
 
-void check_consistent(const Scenario& s) {
+void check_consistent(const pera::scenario::Scenario& s) {
   const int n = static_cast<int>(s.q0.size());
   const auto sized = [&](const pera::Vector& v, const char* name) {
     if (v.size() != n) finding("an accepted scenario has a vector of the wrong size", name);
@@ -104,7 +104,7 @@ void check_consistent(const Scenario& s) {
       sized(s.controller.gains.k_i, "controller.K_I");
     }
   }
-  const pera::app::TrajectorySpec& t = s.trajectory;
+  const pera::scenario::TrajectorySpec& t = s.trajectory;
   if (t.type == "hold") sized(t.hold_q, "trajectory.q");
   if (t.type == "cartesian_circle" || t.type == "cartesian_waypoints") {
     sized(t.posture, "trajectory.posture");
@@ -140,7 +140,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  std::vector<Override> overrides;
+  std::vector<pera::scenario::Override> overrides;
   for (std::size_t line = 0; line < text.size();) {
     std::size_t end = text.find('\n', line);
     if (end == std::string::npos) end = text.size();
@@ -160,29 +160,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // Loaded and compiled (the trajectory's inverse kinematics, the gain design): both stages'
   // errors are the user's and must be well formed.
-  std::shared_ptr<const pera::app::Setup> setup;
+  std::shared_ptr<const pera::scenario::Setup> setup;
   try {
-    setup = pera::app::compile(pera::app::parse_spec(text, kSource, overrides, read_urdf));
-  } catch (const ScenarioError& e) {
+    setup =
+        pera::scenario::compile(pera::scenario::parse_spec(text, kSource, overrides, read_urdf));
+  } catch (const pera::scenario::ScenarioError& e) {
     check_message(e);
     return 0;
   }
-  const Scenario& s = setup->scenario();
+  const pera::scenario::Scenario& s = setup->scenario();
   check_consistent(s);
   if (s.plant.type == "model") {
     try {
-      pera::app::check_builds(*setup);
-    } catch (const ScenarioError& e) {
+      pera::scenario::check_builds(*setup);
+    } catch (const pera::scenario::ScenarioError& e) {
       finding("a scenario the loader accepted does not build", e.what());
     }
   }
   try {
-    const Scenario again = pera::app::parse_scenario(s.resolved_yaml, kSource, {}, read_urdf);
+    const pera::scenario::Scenario again =
+        pera::scenario::parse_scenario(s.resolved_yaml, kSource, {}, read_urdf);
     if (again.resolved_yaml != s.resolved_yaml) {
       finding("the scenario as run loads to another scenario",
               s.resolved_yaml + "---- loads as ----\n" + again.resolved_yaml);
     }
-  } catch (const ScenarioError& e) {
+  } catch (const pera::scenario::ScenarioError& e) {
     finding("the scenario as run does not load again",
             s.resolved_yaml + "---- error ----\n" + e.what());
   }

@@ -12,12 +12,12 @@
 #include <optional>
 
 #include "pera/app/picture_choices.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/run_picture.hpp"
 #include "pera/render/run_rendering.hpp"
 #include "pera/render/video_encoder.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/robot_description.hpp"
 #include "pera/urdf/robot_meshes.hpp"
 #include "video_reader.hpp"
@@ -27,13 +27,13 @@ namespace {
 using namespace pera;
 
 struct PaperRun {
-  app::Scenario scenario;
+  scenario::Scenario scenario;
   pera::sim::Result result;
   urdf::RobotDescription robot;
   PaperRun()
-      : scenario(
-            app::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml")),
-        result(app::run_scenario(scenario)),
+      : scenario(scenario::load_scenario(std::string(PERA_SOURCE_DIR) +
+                                         "/configs/paper_simulation.yaml")),
+        result(scenario::run_scenario(scenario)),
         robot(urdf::load_meshes(urdf::RobotDescription::load(app::default_robot_urdf()))) {}
 };
 
@@ -86,12 +86,12 @@ const std::string& paper_video() {
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() / ("pera_render_bench_" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
-    render::SnapshotSpec spec = run.scenario.output.snapshots;
+    scenario::SnapshotSpec spec = run.scenario.output.snapshots;
     render::render_video(
         {dir.string(), "paper_simulation", spec, app::picture_style_for(run.scenario)},
         run.result.trajectory, urdf::RobotDescription::load(app::default_robot_urdf()),
-        render::VideoRequest{});
-    return (dir / render::video_file_name("3d")).string();
+        scenario::VideoRequest{});
+    return (dir / scenario::video_file_name("3d")).string();
   }();
   return path;
 }

@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "pera/app/run_setup.hpp"
 #include "pera/planning/circle_trajectory.hpp"
 #include "pera/render/image.hpp"
 #include "pera/render/scene.hpp"
+#include "pera/scenario/run_setup.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 

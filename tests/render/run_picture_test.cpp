@@ -242,7 +242,7 @@ TEST_F(RunPictureTest, TraceMovesByTheProjectedEndEffectorOffset) {
 TEST_F(RunPictureTest, SameInputSamePngBytes) {
   const sim::RecordedTable table =
       testing::circle_recording(3.0, Eigen::Vector3d(0.01, 0.0, -0.02));
-  app::SnapshotSpec spec;
+  scenario::SnapshotSpec spec;
   std::string first;
   for (int round = 0; round < 2; ++round) {
     RunPicture picture(*robot_, table, kW, kH);
@@ -264,12 +264,12 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
   // L2 (1 - cos A) ~ 4% of r, but symmetrically (y -> -y) and in step with z along a lap, so the
   // least-squares plane of a whole lap is exactly x = const: the normal is x up to round-off.
   EXPECT_GT(std::abs(n.x()), 1.0 - 1e-9);
-  const Camera side = picture.camera("side", app::SnapshotSpec{});
+  const Camera side = picture.camera("side", scenario::SnapshotSpec{});
   EXPECT_EQ(side.projection, Camera::Projection::kOrthographic);
   // The circle lies at x < 0, so the eye looks from further out along -x.
   EXPECT_GT(side.forward().x(), 0.99);
   // Everything the framing keeps is inside both pictures.
-  for (const Camera& c : {side, picture.camera("3d", app::SnapshotSpec{})}) {
+  for (const Camera& c : {side, picture.camera("3d", scenario::SnapshotSpec{})}) {
     for (const auto& p : picture.content()) {
       const Eigen::Vector2d uv = *c.project(p);
       ASSERT_TRUE(uv.x() >= 0 && uv.x() <= kW && uv.y() >= 0 && uv.y() <= kH) << p.transpose();
@@ -282,7 +282,7 @@ TEST_F(RunPictureTest, SideViewLooksAlongTheFittedNormalOfTheCircle) {
 TEST_F(RunPictureTest, SideViewDirectionIsTheGivenOne) {
   const sim::RecordedTable table = testing::circle_recording(10.0, Eigen::Vector3d::Zero());
   RunPicture picture(*robot_, table, kW, kH);
-  app::SnapshotSpec spec;
+  scenario::SnapshotSpec spec;
   spec.camera_side.direction = Eigen::Vector3d(0.0, 2.0, 0.0);
   const Camera side = picture.camera("side", spec);
   EXPECT_LT(side.forward().y(), -1.0 + 1e-12);
@@ -300,10 +300,10 @@ TEST_F(RunPictureTest, SideViewPlaneIgnoresTheApproachPhase) {
   PictureStyle style;
   style.plane_fit_from_s = 3.0;
   RunPicture after_approach(*robot_, table, kW, kH, style);
-  EXPECT_GT(after_approach.camera("side", app::SnapshotSpec{}).forward().x(), 0.99);
+  EXPECT_GT(after_approach.camera("side", scenario::SnapshotSpec{}).forward().x(), 0.99);
   // Fitting the approach as well tilts the view away from the circle's normal.
   RunPicture whole_path(*robot_, table, kW, kH);
-  EXPECT_LT(std::abs(whole_path.camera("side", app::SnapshotSpec{}).forward().x()), 0.99);
+  EXPECT_LT(std::abs(whole_path.camera("side", scenario::SnapshotSpec{}).forward().x()), 0.99);
 }
 
 // Times a recording may hold (rows 1e-320 s apart, a row at 1e300 s) make counts that no

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/render/frame_sequence.hpp"
 #include "pera/render/render_error.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "render_test_support.hpp"
 
 namespace pera::render {
@@ -41,7 +41,7 @@ std::vector<std::string> files_in(const fs::path& dir) {
 }
 
 // The renderer takes plain data: the scenario only gives the settings here.
-RunToDraw run_of(const app::Scenario& s, const fs::path& dir) {
+RunToDraw run_of(const scenario::Scenario& s, const fs::path& dir) {
   return {dir.string(), s.name, s.output.snapshots, PictureStyle{}};
 }
 
@@ -49,11 +49,11 @@ TEST(RunRendering, SnapshotsAsTheScenarioAsks) {
   testing::forget_display();
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_snapshots";
   fs::remove_all(dir);
-  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
-  const RenderTiming t =
-      render_snapshots(run_of(s, dir), table, robot, snapshot_requests(s.output.snapshots, 2.0));
+  const RenderTiming t = render_snapshots(run_of(s, dir), table, robot,
+                                          scenario::snapshot_requests(s.output.snapshots, 2.0));
   EXPECT_EQ(t.pictures, 2);
   EXPECT_EQ(files_in(dir / "snapshots"),
             (std::vector<std::string>{"side_final.png", "side_t0000.500.png"}));
@@ -64,7 +64,7 @@ TEST(RunRendering, FramesAreNumberedAndComplete) {
   testing::forget_display();
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_frames";
   fs::remove_all(dir);
-  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   const RenderTiming t = render_frames(run_of(s, dir), table, robot, 5.0, "3d");
@@ -85,7 +85,7 @@ TEST(RunRendering, AFrameSequenceBeyondTheCeilingIsRefusedBeforeWriting) {
   testing::forget_display();
   const fs::path dir = fs::path(PERA_TEST_OUTPUT_DIR) / "run_rendering_ceiling";
   fs::remove_all(dir);
-  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   // Two rows, 1001 s apart: at 1000 frames a second, 1001001 frames.
   const sim::RecordedTable table =
       testing::circle_recording(1001.0, Eigen::Vector3d::Zero(), 1001.0);
@@ -99,9 +99,10 @@ TEST(RunRendering, AFrameSequenceBeyondTheCeilingIsRefusedBeforeWriting) {
               "a sequence of 1001001 frames: at most 1000000 are drawn at once");
   }
   EXPECT_FALSE(fs::exists(dir / "frames"));
-  EXPECT_EQ(frame_count(0.0, 1001.0, 1000.0), 1001001.0);
-  EXPECT_EQ(frame_count(0.0, 2.0, 5.0), 11.0);  // 0, 0.2, ..., 2.0 (rounding keeps the last)
-  EXPECT_EQ(frame_count(0.0, 1.9999, 5.0), 10.0);
+  EXPECT_EQ(scenario::frame_count(0.0, 1001.0, 1000.0), 1001001.0);
+  EXPECT_EQ(scenario::frame_count(0.0, 2.0, 5.0),
+            11.0);  // 0, 0.2, ..., 2.0 (rounding keeps the last)
+  EXPECT_EQ(scenario::frame_count(0.0, 1.9999, 5.0), 10.0);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // bad views and sizes are errors that name the key), and the schedule of pictures they give.
 #include <gtest/gtest.h>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/render/snapshot_requests.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/snapshot_requests.hpp"
 
 namespace pera::render {
 namespace {
@@ -22,29 +22,29 @@ controller:
   R_c: [0.4, 0.11, 0.5]
 )";
 
-app::Scenario parse(const std::vector<std::string>& sets = {}) {
-  std::vector<app::Override> o;
+scenario::Scenario parse(const std::vector<std::string>& sets = {}) {
+  std::vector<scenario::Override> o;
   for (const auto& s : sets) o.push_back({s});
-  return app::parse_scenario(kBase, "test.yaml", o);
+  return scenario::parse_scenario(kBase, "test.yaml", o);
 }
 
 std::string error_of(const std::vector<std::string>& sets) {
   try {
     parse(sets);
-  } catch (const app::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     return e.key_path() + ": " + e.detail();
   }
   return "no error";
 }
 
 TEST(SnapshotOptions, DefaultIsAFinal3dAndSideSnapshotAndFigures) {
-  const app::Scenario s = parse();
+  const scenario::Scenario s = parse();
   EXPECT_TRUE(s.output.snapshots.final);
   EXPECT_EQ(s.output.snapshots.views, (std::vector<std::string>{"3d", "side"}));
   EXPECT_EQ(s.output.snapshots.width, 1280);
   EXPECT_EQ(s.output.snapshots.height, 720);
   EXPECT_TRUE(s.output.figures);
-  const auto requests = snapshot_requests(s.output.snapshots, 30.0);
+  const auto requests = scenario::snapshot_requests(s.output.snapshots, 30.0);
   ASSERT_EQ(requests.size(), 2u);
   EXPECT_EQ(requests[0].file, "3d_final.png");
   EXPECT_EQ(requests[1].file, "side_final.png");
@@ -52,9 +52,10 @@ TEST(SnapshotOptions, DefaultIsAFinal3dAndSideSnapshotAndFigures) {
 }
 
 TEST(SnapshotOptions, TimesAndEveryGiveOneSnapshotPerTimeAndView) {
-  const app::Scenario s = parse({"output.snapshots.times=[12.5, 5]", "output.snapshots.every=10",
-                                 "output.snapshots.final=false", "output.snapshots.views=[side]"});
-  const auto requests = snapshot_requests(s.output.snapshots, 30.0);
+  const scenario::Scenario s =
+      parse({"output.snapshots.times=[12.5, 5]", "output.snapshots.every=10",
+             "output.snapshots.final=false", "output.snapshots.views=[side]"});
+  const auto requests = scenario::snapshot_requests(s.output.snapshots, 30.0);
   std::vector<std::string> files;
   for (const auto& r : requests) files.push_back(r.file);
   // 0, 5, 10, 12.5, 20, 30: sorted, and 5 s from `times` not repeated by `every`.
@@ -62,11 +63,11 @@ TEST(SnapshotOptions, TimesAndEveryGiveOneSnapshotPerTimeAndView) {
                                              "side_t0010.000.png", "side_t0012.500.png",
                                              "side_t0020.000.png", "side_t0030.000.png"}));
   // A run that stopped at 11 s has no picture after it.
-  EXPECT_EQ(snapshot_requests(s.output.snapshots, 11.0).size(), 3u);
+  EXPECT_EQ(scenario::snapshot_requests(s.output.snapshots, 11.0).size(), 3u);
 }
 
 TEST(SnapshotOptions, CameraKeysAreRead) {
-  const app::Scenario s =
+  const scenario::Scenario s =
       parse({"output.snapshots.camera_3d={azimuth_deg: -150, distance: 2.5, target: [0, 0, -0.4]}",
              "output.snapshots.camera_side.height=1.2", "output.snapshots.width=640",
              "output.figures=false"});
@@ -77,7 +78,7 @@ TEST(SnapshotOptions, CameraKeysAreRead) {
   EXPECT_EQ(*s.output.snapshots.camera_side.height, 1.2);
   EXPECT_FALSE(s.output.snapshots.camera_side.target.has_value());
   EXPECT_FALSE(s.output.snapshots.camera_side.direction.has_value());
-  const app::Scenario d = parse({"output.snapshots.camera_side.direction=[0, -1, 0]"});
+  const scenario::Scenario d = parse({"output.snapshots.camera_side.direction=[0, -1, 0]"});
   EXPECT_EQ(*d.output.snapshots.camera_side.direction, Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(s.output.snapshots.width, 640);
   EXPECT_FALSE(s.output.figures);

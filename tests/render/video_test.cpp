@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/render/frame_sequence.hpp"
 #include "pera/render/render_error.hpp"
 #include "pera/render/run_picture.hpp"
 #include "pera/render/run_rendering.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/robot_meshes.hpp"
 #include "render_test_support.hpp"
 #include "video_reader.hpp"
@@ -156,7 +156,7 @@ output:
   snapshots: {width: 320, height: 180}
 )";
 
-RunToDraw run_of(const app::Scenario& s, const fs::path& dir) {
+RunToDraw run_of(const scenario::Scenario& s, const fs::path& dir) {
   return {dir.string(), s.name, s.output.snapshots, PictureStyle{}};
 }
 
@@ -165,11 +165,11 @@ RunToDraw run_of(const app::Scenario& s, const fs::path& dir) {
 TEST(RunVideo, EveryFrameIsThePictureAtItsTime) {
   testing::forget_display();
   const fs::path dir = scratch("run");
-  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   // 0.05 rad off the circle on the shoulder: the actual trace is visible beside the desired one.
   const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d(0.0, 0.05, 0.0));
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
-  VideoRequest request;
+  scenario::VideoRequest request;
   request.fps = 10.0;
   request.view = "side";
   std::vector<long> progress;
@@ -217,11 +217,11 @@ TEST(RunVideo, EveryFrameIsThePictureAtItsTime) {
 TEST(RunVideo, AStopRequestLeavesNoFile) {
   testing::forget_display();
   const fs::path dir = scratch("stopped");
-  const app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  const scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   const sim::RecordedTable table = testing::circle_recording(2.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
   std::atomic<bool> stop{false};
-  VideoRequest request;
+  scenario::VideoRequest request;
   request.fps = 30.0;
   request.stop = &stop;
   long drawn = 0;
@@ -237,11 +237,11 @@ TEST(RunVideo, AStopRequestLeavesNoFile) {
 TEST(RunVideo, AnOddPictureSizeIsRefused) {
   testing::forget_display();
   const fs::path dir = scratch("odd_run");
-  app::Scenario s = app::parse_scenario(kScenario, "test.yaml");
+  scenario::Scenario s = scenario::parse_scenario(kScenario, "test.yaml");
   s.output.snapshots.width = 321;
   const sim::RecordedTable table = testing::circle_recording(1.0, Eigen::Vector3d::Zero());
   const urdf::RobotDescription robot = urdf::RobotDescription::load(testing::pera_urdf());
-  EXPECT_THROW(render_video(run_of(s, dir), table, robot, VideoRequest{}), RenderError);
+  EXPECT_THROW(render_video(run_of(s, dir), table, robot, scenario::VideoRequest{}), RenderError);
   EXPECT_TRUE(files_in(dir).empty());
 }
 

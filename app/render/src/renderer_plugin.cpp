@@ -30,7 +30,7 @@ RenderOutcome outcome_of(Draw&& draw) {
 
 RenderOutcome plugin_render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                                       const urdf::RobotDescription& robot,
-                                      const std::vector<SnapshotRequest>& requests) {
+                                      const std::vector<scenario::SnapshotRequest>& requests) {
   return outcome_of([&] { return render_snapshots(run, table, robot, requests); });
 }
 
@@ -42,7 +42,7 @@ RenderOutcome plugin_render_frames(const RunToDraw& run, const sim::RecordedTabl
 
 RenderOutcome plugin_render_video(const RunToDraw& run, const sim::RecordedTable& table,
                                   const urdf::RobotDescription& robot,
-                                  const VideoRequest& request) {
+                                  const scenario::VideoRequest& request) {
   return outcome_of([&] { return render_video(run, table, robot, request); });
 }
 

@@ -93,7 +93,7 @@ RunPicture::RunPicture(const urdf::RobotDescription& robot, const sim::RecordedT
   floor_z_ = std::floor((lowest - 0.05) / style_.grid_spacing) * style_.grid_spacing;
 }
 
-Camera RunPicture::camera(const std::string& view, const SnapshotSpec& spec) const {
+Camera RunPicture::camera(const std::string& view, const scenario::SnapshotSpec& spec) const {
   if (view == "3d") return frame_3d_view(spec.camera_3d, content_, spec.width, spec.height);
   if (view == "side") {
     if (spec.camera_side.direction) {

@@ -11,11 +11,11 @@
 #include <thread>
 
 #include "pera/render/frame_queue.hpp"
-#include "pera/render/frame_sequence.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/render_error.hpp"
 #include "pera/render/run_picture.hpp"
 #include "pera/render/video_encoder.hpp"
+#include "pera/scenario/frame_sequence.hpp"
 
 namespace pera::render {
 
@@ -49,10 +49,10 @@ std::string title_for(const RunToDraw& run, const std::string& view) {
 // conversion, and before anything is written, since a recording's times could make it anything
 // (the pera command holds it to a smaller budget first).
 long checked_frame_count(const RunPicture& picture, double fps) {
-  const double count = frame_count(picture.start_time(), picture.end_time(), fps);
-  if (!(count >= 1.0 && count <= static_cast<double>(kMaxFramesCeiling))) {
+  const double count = scenario::frame_count(picture.start_time(), picture.end_time(), fps);
+  if (!(count >= 1.0 && count <= static_cast<double>(scenario::kMaxFramesCeiling))) {
     throw RenderError("a sequence of " + format_count(count) + " frames: at most " +
-                      std::to_string(kMaxFramesCeiling) + " are drawn at once");
+                      std::to_string(scenario::kMaxFramesCeiling) + " are drawn at once");
   }
   return static_cast<long>(count);
 }
@@ -61,7 +61,7 @@ long checked_frame_count(const RunPicture& picture, double fps) {
 
 RenderTiming render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                               const urdf::RobotDescription& robot,
-                              const std::vector<SnapshotRequest>& requests) {
+                              const std::vector<scenario::SnapshotRequest>& requests) {
   const auto start = Clock::now();
   RenderTiming timing;
   if (requests.empty()) return timing;
@@ -70,7 +70,7 @@ RenderTiming render_snapshots(const RunToDraw& run, const sim::RecordedTable& ta
   RunPicture picture(with_meshes, table, run.settings.width, run.settings.height, run.style);
   const std::filesystem::path dir = make_folder(run.run_dir, "snapshots");
   Image image;
-  for (const SnapshotRequest& r : requests) {
+  for (const scenario::SnapshotRequest& r : requests) {
     const auto t0 = Clock::now();
     picture.render(r.time, picture.camera(r.view, run.settings), PictureLayers{},
                    title_for(run, r.view), image);
@@ -140,7 +140,8 @@ RenderTiming render_frames(const RunToDraw& run, const sim::RecordedTable& table
 }
 
 RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
-                          const urdf::RobotDescription& robot, const VideoRequest& request) {
+                          const urdf::RobotDescription& robot,
+                          const scenario::VideoRequest& request) {
   const double fps = request.fps;
   if (!(fps > 0.0 && fps <= 1000.0)) {
     throw std::invalid_argument("frames per second must be in (0, 1000]");
@@ -148,7 +149,7 @@ RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
   if (request.view != "3d" && request.view != "side") {
     throw std::invalid_argument("the view must be 3d or side, not '" + request.view + "'");
   }
-  const std::string odd = video_size_problem(run.settings.width, run.settings.height);
+  const std::string odd = scenario::video_size_problem(run.settings.width, run.settings.height);
   if (!odd.empty()) throw RenderError(odd);
   const auto start = Clock::now();
   const urdf::RobotDescription with_meshes = urdf::load_meshes(robot);
@@ -157,7 +158,7 @@ RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
   const long frames = checked_frame_count(picture, fps);
   const Camera camera = picture.camera(request.view, run.settings);
   const std::string title = title_for(run, request.view);
-  VideoEncoder encoder(std::filesystem::path(run.run_dir) / video_file_name(request.view),
+  VideoEncoder encoder(std::filesystem::path(run.run_dir) / scenario::video_file_name(request.view),
                        run.settings.width, run.settings.height, fps);
 
   // Frame k renders here while the encoder thread converts and encodes frame k - 1 (and x264

@@ -48,8 +48,8 @@ Eigen::Vector3d fit_plane_normal(const std::vector<Eigen::Vector3d>& points,
   return eig.eigenvectors().col(0).normalized();
 }
 
-Camera frame_3d_view(const Camera3dSpec& spec, const std::vector<Eigen::Vector3d>& content,
-                     int width, int height) {
+Camera frame_3d_view(const scenario::Camera3dSpec& spec,
+                     const std::vector<Eigen::Vector3d>& content, int width, int height) {
   Camera c;
   c.projection = Camera::Projection::kPerspective;
   c.width = width;
@@ -84,7 +84,7 @@ Camera frame_3d_view(const Camera3dSpec& spec, const std::vector<Eigen::Vector3d
   return c;
 }
 
-Camera frame_side_view(const CameraSideSpec& spec, const Eigen::Vector3d& normal,
+Camera frame_side_view(const scenario::CameraSideSpec& spec, const Eigen::Vector3d& normal,
                        const std::vector<Eigen::Vector3d>& content, int width, int height) {
   Camera c;
   c.projection = Camera::Projection::kOrthographic;

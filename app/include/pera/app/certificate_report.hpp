@@ -9,30 +9,25 @@
 #include <string>
 
 #include "pera/analysis/torque_certificate.hpp"
-#include "pera/app/scenario.hpp"
-#include "pera/app/setup.hpp"
-#include "pera/sim/certificate_run_summary.hpp"
+#include "pera/scenario/scenario.hpp"
+#include "pera/scenario/setup.hpp"
 
 namespace pera::app {
-
-/// The summary of a run that reached `max_error`: never throws (a certificate that cannot be
-/// computed leaves the radius empty, with the reason in note).
-sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
 
 /// The table `pera check --certificate` prints, and the YAML file it writes. The certificate
 /// must have its bounds. seconds: how long it took, for the table only (the file is
 /// deterministic).
-std::string format_certificate_table(const Setup& setup,
+std::string format_certificate_table(const scenario::Setup& setup,
                                      const analysis::TorqueCertificate& certificate,
                                      double seconds);
-std::string format_certificate_yaml(const Setup& setup,
+std::string format_certificate_yaml(const scenario::Setup& setup,
                                     const analysis::TorqueCertificate& certificate);
 
 /// `pera check SCENARIO --certificate FILE`: computes the certificate, prints the table to
 /// `out`, writes the YAML to `file` (atomically). Returns the exit code: 0, 1 for a scenario
 /// without a certificate or one that cannot be computed (message on `err`), 3 when the file
 /// cannot be written.
-int certificate_command(const Setup& setup, const std::string& file, std::ostream& out,
+int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err);
 
 }  // namespace pera::app

@@ -4,12 +4,12 @@
 
 #include <string>
 
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 
 namespace pera::app {
 
 /// Lines of text, each ending in a newline. Builds the controller once to ask it what its x_c
 /// step costs at the control period.
-std::string check_report(const Setup& setup);
+std::string check_report(const scenario::Setup& setup);
 
 }  // namespace pera::app

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 
 namespace pera::app {
 
@@ -18,7 +18,7 @@ struct GainCheck {
 
 /// The torque certificate is looked at only when `with_certificate` (a fraction of a second to a
 /// second: its radii). Never throws: what cannot be computed is said in a line.
-GainCheck gain_check(const Setup& setup, bool with_certificate);
+GainCheck gain_check(const scenario::Setup& setup, bool with_certificate);
 
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.

@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "pera/app/scenario.hpp"
 #include "pera/render/picture_style.hpp"
 #include "pera/render/run_to_draw.hpp"
+#include "pera/scenario/scenario.hpp"
 #include "pera/urdf/robot_description.hpp"
 
 namespace pera::app {
@@ -19,13 +19,13 @@ std::string default_robot_urdf();
 
 /// The robot a scenario's pictures show, parsed (the renderer loads its meshes): the plant's
 /// URDF robot if it has one, else the PERA.
-std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const Scenario& scenario);
+std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const scenario::Scenario& scenario);
 
 /// The picture style for a scenario: for a circle, dashes that divide its period (40 a lap),
 /// so the laps overlay dash on dash; the side view's plane fitted after the approach phase.
-render::PictureStyle picture_style_for(const Scenario& scenario);
+render::PictureStyle picture_style_for(const scenario::Scenario& scenario);
 
 /// Everything the renderer needs of a scenario besides the table and the robot.
-render::RunToDraw run_to_draw(const Scenario& scenario, const std::string& run_dir);
+render::RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir);
 
 }  // namespace pera::app

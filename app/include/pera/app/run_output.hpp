@@ -10,26 +10,27 @@
 #include <vector>
 
 #include "pera/app/run_folder.hpp"
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario.hpp"
 
 namespace pera::app {
 
 std::string format_trajectory_csv(const sim::RecordedTable& table);
-std::string format_summary_yaml(const Scenario& scenario, const sim::Result& result);
-std::string format_timing_yaml(const Scenario& scenario, const sim::Result& result);
+std::string format_summary_yaml(const scenario::Scenario& scenario, const sim::Result& result);
+std::string format_timing_yaml(const scenario::Scenario& scenario, const sim::Result& result);
 
 /// Writes scenario.yaml, summary.yaml and timing.yaml to temporary files, then takes the
 /// folder's lock and renames them and the trajectory into place: `trajectory` is the streamed
 /// file (finished), or null to format result.trajectory. The lock stays held for the caller's
 /// commit_manifest. Returns the names written. Throws OutputError (the temporaries removed, the
 /// previous files intact).
-std::vector<std::string> commit_run_files(RunFolder& folder, const Scenario& scenario,
+std::vector<std::string> commit_run_files(RunFolder& folder, const scenario::Scenario& scenario,
                                           const sim::Result& result, common::TempFile* trajectory);
 
 /// The whole run folder from an in-memory result (library callers, tests): opens it for a run
 /// (RunFolderError), writes the four files and the manifest, replacing a previous run's files
 /// (OutputError).
-void write_run_folder(const std::string& dir, const Scenario& scenario, const sim::Result& result);
+void write_run_folder(const std::string& dir, const scenario::Scenario& scenario,
+                      const sim::Result& result);
 
 }  // namespace pera::app

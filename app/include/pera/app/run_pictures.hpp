@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario.hpp"
+#include "pera/scenario/scenario.hpp"
 #include "pera/sim/recorded_table.hpp"
 
 namespace pera::app {
@@ -25,7 +25,7 @@ struct RunPicturesReport {
 
 /// `stop`: set by a signal; the video stops at the next frame. `quiet`: no progress bar while
 /// the video is encoded (it goes to stderr otherwise).
-RunPicturesReport make_run_pictures(const std::string& run_dir, const Scenario& scenario,
+RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::Scenario& scenario,
                                     const sim::RecordedTable& table,
                                     const std::atomic<bool>* stop = nullptr, bool quiet = false);
 

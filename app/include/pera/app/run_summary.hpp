@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_setup.hpp"
-#include "pera/app/scenario.hpp"
+#include "pera/scenario/run_setup.hpp"
+#include "pera/scenario/scenario.hpp"
 
 namespace pera::app {
 
@@ -44,7 +44,7 @@ using RunSummary = std::vector<SummaryField>;
 
 /// The summary of a run of `scenario` (its name, the metrics, the status, the contacts, the
 /// certificate).
-RunSummary run_summary(const Scenario& scenario, const sim::Result& result);
+RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& result);
 
 /// summary.yaml's text: deterministic (the same bytes for the same scenario and binary).
 std::string format_summary_yaml(const RunSummary& summary);

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "pera/app/run_summary.hpp"
-#include "pera/app/scenario_loader.hpp"
 #include "pera/app/sweep_spec.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
 
@@ -83,12 +83,13 @@ void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_
 /// are shared: a sweep over gains solves the base's inverse kinematics once) and runs it in
 /// memory: its status and flattened summary (a loader or construction error is a failed record
 /// that says why).
-SweepRecord run_in_memory(const std::string& base, const std::vector<Override>& set,
-                          const std::atomic<bool>* stop = nullptr, const Setup* previous = nullptr);
+SweepRecord run_in_memory(const std::string& base, const std::vector<scenario::Override>& set,
+                          const std::atomic<bool>* stop = nullptr,
+                          const scenario::Setup* previous = nullptr);
 
 /// A scenario file's text for `base` with the overrides applied, its URDF paths absolute (so it
 /// runs from any folder) and the given name, after a comment line.
-std::string standalone_scenario(const std::string& base, std::vector<Override> set,
+std::string standalone_scenario(const std::string& base, std::vector<scenario::Override> set,
                                 const std::string& name, const std::string& comment);
 
 /// The flattened metrics of a summary.yaml text (scenario and status left out).

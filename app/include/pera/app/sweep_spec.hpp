@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 
 namespace pera::app {
 
@@ -49,7 +49,7 @@ struct SweepSpec {
   std::string text;
   /// The base scenario compiled once: each run compiles against it, sharing what its values do
   /// not change (the trajectory and its inverse kinematics, the certificate).
-  std::shared_ptr<const Setup> base_setup;
+  std::shared_ptr<const scenario::Setup> base_setup;
 
   /// Number of runs: the grid's product times samples.
   long runs() const;

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/setup.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/setup.hpp"
 
 namespace pera::app {
 
@@ -38,11 +38,11 @@ struct TuneSpec {
   std::string source, base;
   std::vector<TuneFree> free;
   std::string objective = "max_abs_error_after_settle";
-  std::vector<std::vector<Override>> variations;
+  std::vector<std::vector<scenario::Override>> variations;
   long budget = 100;
   std::uint64_t seed = 1;
   /// The base scenario compiled once; every evaluation's runs compile against it.
-  std::shared_ptr<const Setup> base_setup;
+  std::shared_ptr<const scenario::Setup> base_setup;
 };
 
 /// Reads and checks a tune file (ScenarioError with file:line:col); the base scenario with

@@ -2,7 +2,7 @@
 // call the controller, apply its (clamped) torque over the period. A library call with no
 // global state: a plant, a controller, a trajectory and settings in, a Result out, so that
 // sweeps can run many of them in parallel threads. No scenario and no YAML here: running a
-// compiled scenario is pera/app/run_setup.hpp.
+// compiled scenario is pera/scenario/run_setup.hpp.
 #pragma once
 
 #include <atomic>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "pera/render/scene.hpp"
+#include "pera/scenario/picture_settings.hpp"
 
 namespace pera::render {
 
@@ -19,7 +20,7 @@ struct PictureStyle {
   double dash_on_fraction = 0.6;
   /// Paths are drawn through one recorded row every trace_step_s (plus the row at t): at 1 ms
   /// recording that is every 5th row, still below a pixel between points at 1280x720.
-  double trace_step_s = 0.005;
+  double trace_step_s = scenario::kTraceStep;
   /// The side view's plane is fitted to the desired path from this time on: after an approach
   /// phase, which leaves the circle's plane [s].
   double plane_fit_from_s = 0.0;

@@ -11,8 +11,8 @@
 
 #include "pera/render/render_timing.hpp"
 #include "pera/render/run_to_draw.hpp"
-#include "pera/render/snapshot_requests.hpp"
-#include "pera/render/video_request.hpp"
+#include "pera/scenario/snapshot_requests.hpp"
+#include "pera/scenario/video_request.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
@@ -34,9 +34,9 @@ struct RenderOutcome {
 struct RendererPlugin {
   int version = 0;  ///< kRendererPluginVersion of the module; checked first, at load
   /// render_snapshots of run_rendering.hpp.
-  RenderOutcome (*render_snapshots)(const RunToDraw& run, const sim::RecordedTable& table,
-                                    const urdf::RobotDescription& robot,
-                                    const std::vector<SnapshotRequest>& requests) = nullptr;
+  RenderOutcome (*render_snapshots)(
+      const RunToDraw& run, const sim::RecordedTable& table, const urdf::RobotDescription& robot,
+      const std::vector<scenario::SnapshotRequest>& requests) = nullptr;
   /// render_frames of run_rendering.hpp.
   RenderOutcome (*render_frames)(const RunToDraw& run, const sim::RecordedTable& table,
                                  const urdf::RobotDescription& robot, double fps,
@@ -44,7 +44,7 @@ struct RendererPlugin {
   /// render_video of run_rendering.hpp (since version 2).
   RenderOutcome (*render_video)(const RunToDraw& run, const sim::RecordedTable& table,
                                 const urdf::RobotDescription& robot,
-                                const VideoRequest& request) = nullptr;
+                                const scenario::VideoRequest& request) = nullptr;
 };
 
 extern "C" {

@@ -10,10 +10,10 @@
 #include "pera/render/camera.hpp"
 #include "pera/render/end_effector_paths.hpp"
 #include "pera/render/image.hpp"
-#include "pera/render/picture_settings.hpp"
 #include "pera/render/picture_style.hpp"
 #include "pera/render/scene.hpp"
 #include "pera/render/scene_renderer.hpp"
+#include "pera/scenario/picture_settings.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
@@ -42,7 +42,7 @@ class RunPicture {
   double floor_height() const { return floor_z_; }
 
   /// The camera of a view ("3d" or "side") as the snapshot spec asks, framed on this run.
-  Camera camera(const std::string& view, const SnapshotSpec& spec) const;
+  Camera camera(const std::string& view, const scenario::SnapshotSpec& spec) const;
   /// Everything the default framing keeps in the picture: the paths and the arm at the first
   /// and the last recorded row.
   const std::vector<Eigen::Vector3d>& content() const { return content_; }

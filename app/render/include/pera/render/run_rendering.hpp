@@ -9,8 +9,8 @@
 
 #include "pera/render/render_timing.hpp"
 #include "pera/render/run_to_draw.hpp"
-#include "pera/render/snapshot_requests.hpp"
-#include "pera/render/video_request.hpp"
+#include "pera/scenario/snapshot_requests.hpp"
+#include "pera/scenario/video_request.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/urdf/robot_description.hpp"
 
@@ -21,7 +21,7 @@ namespace pera::render {
 /// DescriptionError or std::runtime_error.
 RenderTiming render_snapshots(const RunToDraw& run, const sim::RecordedTable& table,
                               const urdf::RobotDescription& robot,
-                              const std::vector<SnapshotRequest>& requests);
+                              const std::vector<scenario::SnapshotRequest>& requests);
 
 /// Writes run.run_dir/frames/frame_00000.png ... at `fps` frames a second of simulated time,
 /// from one view. A second thread encodes frame k while frame k+1 renders.
@@ -35,6 +35,7 @@ RenderTiming render_frames(const RunToDraw& run, const sim::RecordedTable& table
 /// RenderInterrupted when request.stop is set (the temporary file removed), VideoError,
 /// RenderError or std::runtime_error.
 RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
-                          const urdf::RobotDescription& robot, const VideoRequest& request);
+                          const urdf::RobotDescription& robot,
+                          const scenario::VideoRequest& request);
 
 }  // namespace pera::render

@@ -5,15 +5,16 @@
 
 #include <string>
 
-#include "pera/render/picture_settings.hpp"
 #include "pera/render/picture_style.hpp"
+#include "pera/scenario/picture_settings.hpp"
 
 namespace pera::render {
 
 struct RunToDraw {
-  std::string run_dir;    ///< pictures go to run_dir/snapshots/ and run_dir/frames/
-  std::string title;      ///< the run's name; each picture's title adds its view
-  SnapshotSpec settings;  ///< size and cameras (the list of snapshots is given separately)
+  std::string run_dir;  ///< pictures go to run_dir/snapshots/ and run_dir/frames/
+  std::string title;    ///< the run's name; each picture's title adds its view
+  scenario::SnapshotSpec
+      settings;  ///< size and cameras (the list of snapshots is given separately)
   PictureStyle style;
 };
 

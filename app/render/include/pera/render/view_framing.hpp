@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "pera/render/camera.hpp"
-#include "pera/render/picture_settings.hpp"
+#include "pera/scenario/picture_settings.hpp"
 
 namespace pera::render {
 
@@ -19,12 +19,12 @@ Eigen::Vector3d fit_plane_normal(const std::vector<Eigen::Vector3d>& points,
 
 /// Perspective camera from the spec's direction; target and distance, when the spec leaves
 /// them open, chosen so that every point of `content` is inside the picture with a margin.
-Camera frame_3d_view(const Camera3dSpec& spec, const std::vector<Eigen::Vector3d>& content,
-                     int width, int height);
+Camera frame_3d_view(const scenario::Camera3dSpec& spec,
+                     const std::vector<Eigen::Vector3d>& content, int width, int height);
 
 /// Orthographic camera looking along `normal` (towards -normal, from the side it points to),
 /// world z up in the picture; centre and height, when open, fitted to `content`.
-Camera frame_side_view(const CameraSideSpec& spec, const Eigen::Vector3d& normal,
+Camera frame_side_view(const scenario::CameraSideSpec& spec, const Eigen::Vector3d& normal,
                        const std::vector<Eigen::Vector3d>& content, int width, int height);
 
 }  // namespace pera::render

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-namespace pera::render {
+namespace pera::scenario {
 
 /// The frame rate `pera render --video` uses without a value and `output.video: true` uses.
 inline constexpr double kDefaultVideoFps = 30.0;
@@ -32,4 +32,4 @@ struct VideoRequest {
   std::function<void(long, long)> progress;
 };
 
-}  // namespace pera::render
+}  // namespace pera::scenario

@@ -8,14 +8,14 @@
 #include <string>
 
 #include "pera/analysis/starting_gains.hpp"
-#include "pera/app/scenario.hpp"
 #include "pera/control/controller.hpp"
 #include "pera/model/robot_model.hpp"
 #include "pera/model/tool_kinematics.hpp"
 #include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
+#include "pera/scenario/scenario.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec);
 
@@ -54,4 +54,4 @@ std::unique_ptr<control::Controller> make_controller(
     const Scenario& scenario, std::shared_ptr<const model::RobotModel> controller_model,
     std::shared_ptr<const planning::Trajectory> trajectory);
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -1,4 +1,4 @@
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -7,15 +7,15 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "pera/app/scenario_loader.hpp"
-#include "pera/app/scenario_setup.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
 #include "pera/planning/approach_trajectory.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 #include "pera/sim/true_velocity_controller.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 BuildCounts& build_counts() {
   static BuildCounts counts;
@@ -286,11 +286,11 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
 }
 
 std::unique_ptr<plant::Plant> Setup::make_plant() const {
-  return app::make_plant(scenario_, plant_model_);
+  return scenario::make_plant(scenario_, plant_model_);
 }
 
 std::unique_ptr<control::Controller> Setup::make_controller() const {
-  return app::make_controller(scenario_, controller_model_, trajectory_);
+  return scenario::make_controller(scenario_, controller_model_, trajectory_);
 }
 
 RunParts Setup::make_parts() const {
@@ -343,4 +343,4 @@ double Setup::certificate_seconds() const {
   return parts_->certificate->full_seconds;
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -1,8 +1,10 @@
-#include "pera/app/run_setup.hpp"
+#include "pera/scenario/run_setup.hpp"
 
-#include "pera/app/certificate_report.hpp"
+#include <exception>
+#include <numbers>
+#include <string>
 
-namespace pera::app {
+namespace pera::scenario {
 
 sim::RunSettings run_settings(const Scenario& scenario) {
   sim::RunSettings settings;
@@ -32,4 +34,23 @@ sim::Result run_scenario(const Setup& setup) {
 
 sim::Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
 
-}  // namespace pera::app
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
+  sim::CertificateRunSummary s;
+  s.max_error = max_error;
+  if (!setup.has_certificate()) {
+    s.note = "the unsaturated law has no torque bound";
+    return s;
+  }
+  try {
+    const auto c = setup.certificate(false);
+    s.tube_radius = c->tube_radius;
+    // A radius of pi: every global bound holds, whatever the error.
+    s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;
+    if (!c->tube_certified) s.note = "not even the trajectory itself keeps every torque bound";
+  } catch (const std::exception& e) {
+    s.note = std::string("the certificate could not be computed: ") + e.what();
+  }
+  return s;
+}
+
+}  // namespace pera::scenario

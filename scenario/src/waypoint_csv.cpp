@@ -1,4 +1,4 @@
-#include "pera/app/waypoint_csv.hpp"
+#include "waypoint_csv.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 namespace {
 
@@ -153,4 +153,4 @@ WaypointTable read_waypoint_csv(const std::string& path, const std::string& file
   return table;
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

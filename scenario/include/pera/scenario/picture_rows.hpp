@@ -1,24 +1,24 @@
 // The rows a run keeps for its snapshots, in bounded memory for any duration. The snapshots draw
 // the arm at given times and trace the end-effector's paths through the whole run, so they need
 // the columns t_s, q{i}, q_d{i} and e{i} of rows spread over the run, not every row: the
-// renderer draws its traces through one row every few milliseconds (PictureStyle::trace_step_s)
-// anyway. PictureRows keeps a row every `spacing` seconds; when it holds kMaxRows of them it
-// drops every other one and doubles the spacing, so a run of any length keeps at most kMaxRows
-// rows plus the pinned ones, which are never dropped: the first kHeadRows (the transient), the
-// last, and for each snapshot time (and video frame) the row the renderer picks for it (the last
-// one at or before that time).
+// renderer draws its traces through one row every few milliseconds
+// (render::PictureStyle::trace_step_s, kTraceStep) anyway. PictureRows keeps a row every `spacing`
+// seconds; when it holds kMaxRows of them it drops every other one and doubles the spacing, so a
+// run of any length keeps at most kMaxRows rows plus the pinned ones, which are never dropped: the
+// first kHeadRows (the transient), the last, and for each snapshot time (and video frame) the row
+// the renderer picks for it (the last one at or before that time).
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario.hpp"
-#include "pera/render/picture_style.hpp"
+#include "pera/scenario/picture_settings.hpp"
+#include "pera/scenario/scenario.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/sim/row_sink.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 class PictureRows final : public sim::RowSink {
  public:
@@ -68,7 +68,7 @@ class PictureRows final : public sim::RowSink {
 
 /// The least time between the rows a run keeps for its snapshots: the spacing of the points the
 /// renderer traces the paths through.
-inline const double kPictureRowSpacing = render::PictureStyle().trace_step_s;
+inline constexpr double kPictureRowSpacing = kTraceStep;
 
 /// The times the scenario's snapshots are drawn at, for a run that completes.
 std::vector<double> snapshot_times(const Scenario& scenario);
@@ -81,4 +81,4 @@ std::vector<double> picture_times(const Scenario& scenario);
 /// The most rows a run of `scenario` keeps for its snapshots.
 double picture_rows_at_most(const Scenario& scenario);
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/scenario.hpp"
-#include "pera/app/setup.hpp"
+#include "pera/scenario/scenario.hpp"
+#include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 class ScenarioError : public std::runtime_error {
  public:
@@ -102,4 +102,4 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
                         const std::vector<Override>& overrides = {},
                         const UrdfReader& read_urdf = {});
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -11,7 +11,7 @@
 
 #include "pera/model/types.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 /// A bad file: where() is "FILE" or "FILE:LINE", what() is "where: message".
 class WaypointCsvError : public std::runtime_error {
@@ -42,4 +42,4 @@ inline constexpr std::size_t kMaxWaypointRows = 1000000;
 WaypointTable read_waypoint_csv(const std::string& path, const std::string& shown_path,
                                 const std::vector<std::string>& joint_names);
 
-}  // namespace pera::app
+}  // namespace pera::scenario

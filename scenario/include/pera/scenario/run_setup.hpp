@@ -2,11 +2,12 @@
 // the loop settings the scenario asks for and the certificate's summary of the run.
 #pragma once
 
-#include "pera/app/scenario.hpp"
-#include "pera/app/setup.hpp"
+#include "pera/scenario/scenario.hpp"
+#include "pera/scenario/setup.hpp"
+#include "pera/sim/certificate_run_summary.hpp"
 #include "pera/sim/runner.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 /// The loop settings a scenario asks for.
 sim::RunSettings run_settings(const Scenario& scenario);
@@ -23,4 +24,8 @@ sim::Result run_scenario(const Setup& setup);
 /// that runs a scenario more than once keeps its Setup).
 sim::Result run_scenario(const Scenario& scenario);
 
-}  // namespace pera::app
+/// The summary of a run that reached `max_error`: never throws (a certificate that cannot be
+/// computed leaves the radius empty, with the reason in note).
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
+
+}  // namespace pera::scenario

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pera/render/picture_settings.hpp"
+#include "pera/scenario/picture_settings.hpp"
 
-namespace pera::render {
+namespace pera::scenario {
 
 struct SnapshotRequest {
   double time = 0.0;  ///< [s]
@@ -47,4 +47,4 @@ inline std::vector<SnapshotRequest> snapshot_requests(const SnapshotSpec& spec, 
   return out;
 }
 
-}  // namespace pera::render
+}  // namespace pera::scenario

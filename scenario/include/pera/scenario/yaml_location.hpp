@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 /// "file:line:col" of the node, or the file alone when the node has no mark.
 inline std::string yaml_location(const std::string& source, const YAML::Node& node) {
@@ -22,4 +22,4 @@ inline std::string yaml_location(const std::string& source, const YAML::Node& no
   throw ScenarioError(yaml_location(source, node), key, message);
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -1,5 +1,6 @@
 // What pictures of a run to make and how to frame them (output.snapshots of a scenario). Owned
-// by the renderer and header-only, so that the scenario can hold them without linking it.
+// by the scenario (plain data, header-only), read by the renderer, which links nothing of the
+// scenario for it.
 #pragma once
 
 #include <Eigen/Core>
@@ -7,7 +8,12 @@
 #include <string>
 #include <vector>
 
-namespace pera::render {
+namespace pera::scenario {
+
+/// The least time between the recorded rows the pictures trace the end-effector's paths through
+/// [s]: PictureStyle::trace_step_s's default, and the spacing of the rows a run keeps for its
+/// snapshots (PictureRows).
+inline constexpr double kTraceStep = 0.005;
 
 /// The perspective view (`3d`): an oblique look at the arm; unset values are framed
 /// automatically from the arm and the paths.
@@ -41,4 +47,4 @@ struct SnapshotSpec {
   CameraSideSpec camera_side;
 };
 
-}  // namespace pera::render
+}  // namespace pera::scenario

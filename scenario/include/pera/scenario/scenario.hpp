@@ -17,11 +17,11 @@
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/sensed_plant.hpp"
-#include "pera/render/picture_settings.hpp"
+#include "pera/scenario/picture_settings.hpp"
 #include "pera/urdf/mass_changes.hpp"
 #include "pera/urdf/robot_description.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 /// Which robot model, with its parameters.
 struct ModelSpec {
@@ -102,9 +102,6 @@ struct ControllerSpec {
 };
 
 // The picture settings are the renderer's (plain data, header-only).
-using Camera3dSpec = render::Camera3dSpec;
-using CameraSideSpec = render::CameraSideSpec;
-using SnapshotSpec = render::SnapshotSpec;
 
 /// What a run writes (output.*): its folder, how often it records, its pictures. The pictures'
 /// settings are the renderer's own type (picture_settings.hpp).
@@ -174,4 +171,4 @@ struct Scenario {
   long periods() const;
 };
 
-}  // namespace pera::app
+}  // namespace pera::scenario

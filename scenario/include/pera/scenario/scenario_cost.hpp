@@ -4,9 +4,9 @@
 // huge ratio is a large number to compare, never an overflowing integer.
 #pragma once
 
-#include "pera/app/scenario.hpp"
+#include "pera/scenario/scenario.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 struct ScenarioCost {
   double ticks = 0.0;                 ///< control ticks: periods + 1
@@ -39,4 +39,4 @@ bool snapshots_asked(const Scenario& s);
 /// Whether a run of the scenario draws anything: snapshots or a video (output.video).
 bool pictures_asked(const Scenario& s);
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace pera::render {
+namespace pera::scenario {
 
 /// The frames `pera render --frames` writes at most unless --max-frames says otherwise:
 /// 100000 frames of about 100 kB and 25-30 ms each (docs/rendering.md, "Cost") are some 10 GB
@@ -23,4 +23,4 @@ inline double frame_count(double start, double end, double fps) {
   return std::floor((end - start) * fps + 1e-9) + 1.0;
 }
 
-}  // namespace pera::render
+}  // namespace pera::scenario

@@ -1,14 +1,14 @@
-#include "pera/app/picture_rows.hpp"
+#include "pera/scenario/picture_rows.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "pera/render/frame_sequence.hpp"
-#include "pera/render/snapshot_requests.hpp"
-#include "pera/render/video_request.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/snapshot_requests.hpp"
+#include "pera/scenario/video_request.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 PictureRows::PictureRows(const std::vector<std::string>& columns, int dof, double spacing,
                          std::vector<double> snapshot_times)
@@ -99,7 +99,7 @@ sim::RecordedTable PictureRows::table() const {
 
 std::vector<double> snapshot_times(const Scenario& scenario) {
   std::vector<double> times;
-  for (const auto& r : render::snapshot_requests(scenario.output.snapshots, scenario.duration)) {
+  for (const auto& r : snapshot_requests(scenario.output.snapshots, scenario.duration)) {
     times.push_back(r.time);
   }
   // One time for all the views drawn at it.
@@ -112,8 +112,8 @@ std::vector<double> picture_times(const Scenario& scenario) {
   if (scenario.output.video) {
     // The frames render_video draws for a run from 0 to its duration: k / fps (the loader
     // bounds their number).
-    const double fps = render::kDefaultVideoFps;
-    const auto frames = static_cast<long>(render::frame_count(0.0, scenario.duration, fps));
+    const double fps = kDefaultVideoFps;
+    const auto frames = static_cast<long>(frame_count(0.0, scenario.duration, fps));
     for (long k = 0; k < frames; ++k) times.push_back(static_cast<double>(k) / fps);
   }
   std::sort(times.begin(), times.end());
@@ -131,4 +131,4 @@ double picture_rows_at_most(const Scenario& s) {
   return std::min(recorded, std::min(spaced, cap) + pins);
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

@@ -1,16 +1,16 @@
-#include "pera/app/scenario_loader.hpp"
+#include "pera/scenario/scenario_loader.hpp"
 
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 
-#include "pera/app/scenario_cost.hpp"
-#include "pera/app/scenario_setup.hpp"
-#include "pera/app/waypoint_csv.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/resource_paths.hpp"
 #include "pera/planning/cartesian_waypoint_trajectory.hpp"
-#include "pera/render/frame_sequence.hpp"
-#include "pera/render/video_request.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/scenario_cost.hpp"
+#include "pera/scenario/scenario_setup.hpp"
+#include "pera/scenario/video_request.hpp"
+#include "waypoint_csv.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -29,7 +29,7 @@
 #include <tuple>
 #include <utility>
 
-namespace pera::app {
+namespace pera::scenario {
 
 ScenarioError::ScenarioError(std::string location, std::string key_path, std::string message)
     : std::runtime_error(location + ": " + (key_path.empty() ? "" : key_path + ": ") + message),
@@ -1145,13 +1145,12 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
       }
     }
     // The same budget as `pera render --frames` and `--video` without --max-frames.
-    const double frames = render::frame_count(0.0, s.duration, render::kDefaultVideoFps);
-    if (!(frames <= static_cast<double>(render::kDefaultMaxFrames))) {
+    const double frames = frame_count(0.0, s.duration, kDefaultVideoFps);
+    if (!(frames <= static_cast<double>(kDefaultMaxFrames))) {
       ctx.fail_at(ctx.blame({"output.video", "duration"}, "output.video"),
                   "a video of " + common::format_number(s.duration) + " s at " +
-                      common::format_number(render::kDefaultVideoFps) + " fps is " +
-                      format_short(frames) + " frames, more than " +
-                      std::to_string(render::kDefaultMaxFrames) +
+                      common::format_number(kDefaultVideoFps) + " fps is " + format_short(frames) +
+                      " frames, more than " + std::to_string(kDefaultMaxFrames) +
                       " (make it afterwards with pera render --video FPS --max-frames N)");
     }
   }
@@ -1685,4 +1684,4 @@ void check_builds(const Setup& setup) {
   }
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

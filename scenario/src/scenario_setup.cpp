@@ -1,6 +1,6 @@
-#include "pera/app/scenario_setup.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 
-#include "pera/app/setup.hpp"
+#include "pera/scenario/setup.hpp"
 #include "pera/sim/true_velocity_controller.hpp"
 
 #include <optional>
@@ -21,7 +21,7 @@
 #include "pera/urdf/urdf_robot_model.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
   ++build_counts().robot_models;
@@ -145,4 +145,4 @@ std::unique_ptr<control::Controller> make_controller(
       scenario.torque_limits, scenario.controller.x_c0, options);
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

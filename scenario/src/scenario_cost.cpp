@@ -1,12 +1,12 @@
-#include "pera/app/scenario_cost.hpp"
+#include "pera/scenario/scenario_cost.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "pera/app/picture_rows.hpp"
-#include "pera/app/run_setup.hpp"
+#include "pera/scenario/picture_rows.hpp"
+#include "pera/scenario/run_setup.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   ScenarioCost c;
@@ -41,4 +41,4 @@ bool pictures_asked(const Scenario& scenario) {
   return snapshots_asked(scenario) || scenario.output.video;
 }
 
-}  // namespace pera::app
+}  // namespace pera::scenario

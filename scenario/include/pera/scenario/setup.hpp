@@ -19,13 +19,13 @@
 
 #include "pera/analysis/starting_gains.hpp"
 #include "pera/analysis/torque_certificate.hpp"
-#include "pera/app/scenario.hpp"
 #include "pera/control/controller.hpp"
 #include "pera/model/robot_model.hpp"
 #include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
+#include "pera/scenario/scenario.hpp"
 
-namespace pera::app {
+namespace pera::scenario {
 
 /// The objects of one run, made from a Setup: its per-run state.
 struct RunParts {
@@ -101,4 +101,4 @@ struct BuildCounts {
 };
 BuildCounts& build_counts();
 
-}  // namespace pera::app
+}  // namespace pera::scenario
