@@ -1,31 +1,24 @@
 # The pera executable and the renderer module it loads live in one folder.
 set(PERA_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
-add_subdirectory(recording)
 add_subdirectory(render)
 
-# pera_app: the scenario (scenario/) with the run folders, the outputs, pera check's report, the sweeps and
+# pera_app: the scenario (scenario/) and its files (io/) with pera check's report, the sweeps and
 # tuning. The pera command is a thin CLI over it, so that tests and benchmarks call the same
 # library.
 add_library(pera_app
-  src/certificate_report.cpp
+  src/certificate_command.cpp
   src/check_report.cpp
   src/gain_check.cpp
-  src/run_figures.cpp
-  src/run_folder.cpp
-  src/run_output.cpp
-  src/run_summary.cpp
   src/sweep.cpp
   src/sweep_command.cpp
   src/sweep_spec.cpp
   src/tune.cpp
-  src/trajectory_csv_writer.cpp
-  src/trajectory_fit.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.
 find_package(NLopt REQUIRED)
-target_link_libraries(pera_app PUBLIC pera_scenario pera_recording pera_render_headers
+target_link_libraries(pera_app PUBLIC pera_io pera_scenario pera_render_headers
   PRIVATE NLopt::nlopt pera_warnings)
 
 # The pictures side of the command: what a scenario's pictures show, `pera render`, and loading

@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "pera/analysis/joint_loop_stability.hpp"
-#include "pera/app/certificate_report.hpp"
+#include "pera/io/certificate_report.hpp"
 
 namespace pera::app {
 namespace {

@@ -10,16 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/certificate_report.hpp"
+#include "pera/app/certificate_command.hpp"
 #include "pera/app/check_report.hpp"
 #include "pera/app/gain_check.hpp"
 #include "pera/app/render_command.hpp"
-#include "pera/app/run_folder.hpp"
-#include "pera/app/run_output.hpp"
 #include "pera/app/run_pictures.hpp"
 #include "pera/app/sweep_command.hpp"
-#include "pera/app/trajectory_csv_writer.hpp"
 #include "pera/app/tune.hpp"
+#include "pera/io/certificate_report.hpp"
+#include "pera/io/run_folder.hpp"
+#include "pera/io/run_output.hpp"
+#include "pera/io/trajectory_csv_writer.hpp"
 #include "pera/scenario/picture_rows.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_cost.hpp"
@@ -243,7 +244,7 @@ void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
 // After the loop: the recording, the summary and the pictures go into the folder, then its
 // manifest; the exit code says how the run ended.
 int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
-                  pera::app::RunFolder& folder, pera::app::TrajectoryCsvWriter& writer,
+                  pera::io::RunFolder& folder, pera::io::TrajectoryCsvWriter& writer,
                   const pera::sim::Result& result,
                   const pera::scenario::PictureRows* picture_rows) {
   const std::string& dir = scenario.output.dir;
@@ -251,7 +252,7 @@ int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
   pera::app::RunPicturesReport pictures;
   bool renamed = false;  // the run's four files replaced the previous ones
   try {
-    files = pera::app::commit_run_files(folder, scenario, result, &writer.finish());
+    files = pera::io::commit_run_files(folder, scenario, result, &writer.finish());
     renamed = true;
     if (!args.quiet) print_summary(scenario, result, dir);
     if (!result.status.interrupted && !g_stop.load()) {
@@ -310,11 +311,11 @@ int run_command(const Args& args) {
   const pera::scenario::Scenario& scenario = setup->scenario();
 
   pera::scenario::RunParts parts;
-  std::optional<pera::app::RunFolder> folder;
-  std::optional<pera::app::TrajectoryCsvWriter> writer;
+  std::optional<pera::io::RunFolder> folder;
+  std::optional<pera::io::TrajectoryCsvWriter> writer;
   try {
     parts = setup->make_parts();
-    folder.emplace(pera::app::RunFolder::open_for_run(scenario.output.dir));
+    folder.emplace(pera::io::RunFolder::open_for_run(scenario.output.dir));
     writer.emplace(pera::common::TempFile(folder->path() / "trajectory.csv"),
                    pera::sim::trajectory_columns(scenario.dof()));
   } catch (const std::exception& e) {

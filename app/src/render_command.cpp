@@ -14,11 +14,11 @@
 
 #include "pera/app/picture_choices.hpp"
 #include "pera/app/renderer_loader.hpp"
-#include "pera/app/run_folder.hpp"
-#include "pera/app/trajectory_csv.hpp"
-#include "pera/app/trajectory_fit.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
+#include "pera/io/run_folder.hpp"
+#include "pera/io/trajectory_csv.hpp"
+#include "pera/io/trajectory_fit.hpp"
 #include "pera/scenario/frame_sequence.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/video_request.hpp"
@@ -187,17 +187,17 @@ int render_command(const std::vector<std::string>& args) {
   // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
   const std::filesystem::path dir(run_dir);
   const std::string csv = (dir / "trajectory.csv").string();
-  std::optional<RunFolder> folder;
+  std::optional<io::RunFolder> folder;
   scenario::Scenario scenario;
   sim::RecordedTable table;
   std::shared_ptr<const urdf::RobotDescription> robot;
   try {
-    folder.emplace(RunFolder::open_existing(run_dir));
+    folder.emplace(io::RunFolder::open_existing(run_dir));
     scenario =
         scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
-    table = read_trajectory_csv(csv);
+    table = io::read_trajectory_csv(csv);
     robot = robot_to_draw(scenario);
-    check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
+    io::check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kBadInput;

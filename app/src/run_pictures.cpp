@@ -10,8 +10,8 @@
 
 #include "pera/app/picture_choices.hpp"
 #include "pera/app/renderer_loader.hpp"
-#include "pera/app/run_figures.hpp"
 #include "pera/common/progress_bar.hpp"
+#include "pera/io/run_figures.hpp"
 
 namespace pera::app {
 
@@ -101,7 +101,7 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
     }
   }
   if (scenario.output.figures && !(stop && stop->load())) {
-    report.lines.push_back(make_run_figures(run_dir).message);
+    report.lines.push_back(io::make_run_figures(run_dir).message);
     // tools/plot_run.py's files, those it wrote now even if it failed later: an older one is
     // left out, so that committing the manifest removes it.
     for (const char* name : {"joints.png", "errors.png", "torques.png"}) {

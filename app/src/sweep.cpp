@@ -15,12 +15,12 @@
 #include <sstream>
 #include <thread>
 
-#include "pera/app/run_figures.hpp"
-#include "pera/app/run_output.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
+#include "pera/io/run_figures.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
@@ -200,7 +200,7 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<scenario::O
       return r;
     }
     r.status = result.status.completed ? "completed" : "failed";
-    r.values = flatten(run_summary(s, result));
+    r.values = io::flatten(io::run_summary(s, result));
     for (const auto& [key, value] : r.values) r.metrics.emplace_back(key, value.cell());
   } catch (const std::exception& e) {
     r.status = "failed";
@@ -445,7 +445,7 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   lines.push_back(std::to_string(records.size()) + " runs, " + std::to_string(passed_count) +
                   " passed (below 0.05 rad after settle, no clamping); worst: run " +
                   std::to_string(w) + " (" + dir_text + "/worst.yaml)");
-  const FiguresOutcome plots = make_sweep_plots(dir_text);
+  const io::FiguresOutcome plots = io::make_sweep_plots(dir_text);
   lines.push_back(plots.message);
   return lines;
 }

@@ -14,13 +14,13 @@
 #include <optional>
 #include <thread>
 
-#include "pera/app/run_figures.hpp"
-#include "pera/app/run_output.hpp"
 #include "pera/app/sweep.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/resource_paths.hpp"
+#include "pera/io/run_figures.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_setup.hpp"
 #include "pera/scenario/yaml_location.hpp"
@@ -71,7 +71,7 @@ std::vector<scenario::Override> gain_overrides(const TuneSpec& spec,
 }
 
 double metric(const SweepRecord& r, const std::string& key, double missing) {
-  return summary_number(r.values, key, missing);
+  return io::summary_number(r.values, key, missing);
 }
 
 bool has_metric(const SweepRecord& r, const std::string& key) {
@@ -509,8 +509,8 @@ void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& di
   const std::shared_ptr<const scenario::Setup> setup =
       scenario::load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
   const sim::Result r = scenario::run_scenario(*setup);
-  write_run_folder(dir.string(), setup->scenario(), r);
-  (void)make_run_figures(dir.string());
+  io::write_run_folder(dir.string(), setup->scenario(), r);
+  (void)io::make_run_figures(dir.string());
 }
 
 }  // namespace
@@ -589,7 +589,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
                               std::to_string(after.index) + "): pera run tuned.yaml"));
   write_run(spec, before, dir / "before");
   write_run(spec, after, dir / "after");
-  (void)run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
+  (void)io::run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
   char line[256];
   std::snprintf(line, sizeof line,
                 "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_output.hpp"
 #include "pera/control/passivity_controller.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/scenario_setup.hpp"
@@ -127,7 +127,7 @@ PyRun run(const PyScenario& ps) {
   }
   PyRun out;
   out.trajectory = columns_of(std::move(result.trajectory));
-  out.summary_yaml = app::format_summary_yaml(s, result);
+  out.summary_yaml = io::format_summary_yaml(s, result);
   out.summary = yaml_to_python(out.summary_yaml).cast<py::dict>();
   out.status = result.status.completed     ? "completed"
                : result.status.interrupted ? "interrupted"
@@ -270,7 +270,6 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
 
 PYBIND11_MODULE(pera, m) {
   using namespace pera::python;
-  namespace app = pera::app;
   m.doc() =
       "The PERA tracking bench: scenarios, runs and the passivity-based controller "
       "(docs/python.md)";

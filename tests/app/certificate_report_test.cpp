@@ -2,7 +2,8 @@
 // YAML file, its numbers against the paper's closed-form gravity torque), the `certificate:`
 // block of a run's summary against the run's own recording, the unsaturated law's null, and the
 // in-process cache.
-#include "pera/app/certificate_report.hpp"
+#include "pera/io/certificate_report.hpp"
+#include "pera/app/certificate_command.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -16,7 +17,7 @@
 #include <numbers>
 #include <string>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
@@ -137,7 +138,7 @@ void expect_summary_matches_recording(const scenario::Scenario& s, const sim::Re
   ASSERT_TRUE(r.certificate->tube_radius.has_value());
   EXPECT_EQ(*r.certificate->tube_radius, scenario::compile(s)->certificate(false)->tube_radius);
   EXPECT_EQ(*r.certificate->stayed_in_tube, largest <= *r.certificate->tube_radius);
-  const std::string summary = format_summary_yaml(s, r);
+  const std::string summary = io::format_summary_yaml(s, r);
   EXPECT_NE(summary.find("certificate:\n  tube_radius_rad: "), std::string::npos) << summary;
   EXPECT_NE(summary.find("  stayed_in_tube: " +
                          std::string(*r.certificate->stayed_in_tube ? "true" : "false")),
@@ -171,7 +172,7 @@ TEST(CertificateSummary, TheUnsaturatedLawHasNullRadius) {
   EXPECT_FALSE(r.certificate->tube_radius.has_value());
   EXPECT_FALSE(r.certificate->stayed_in_tube.has_value());
   EXPECT_GT(r.certificate->max_error, 0.0);
-  const std::string summary = format_summary_yaml(s, r);
+  const std::string summary = io::format_summary_yaml(s, r);
   EXPECT_NE(summary.find("  tube_radius_rad: null\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("  stayed_in_tube: null\n"), std::string::npos) << summary;
   EXPECT_THROW(scenario::compile(s)->certificate(false), std::invalid_argument);

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
@@ -19,7 +19,7 @@ struct Bytes {
 
 Bytes run_bytes(const scenario::Scenario& s) {
   const sim::Result r = scenario::run_scenario(s);
-  return {format_trajectory_csv(r.trajectory), format_summary_yaml(s, r)};
+  return {io::format_trajectory_csv(r.trajectory), io::format_summary_yaml(s, r)};
 }
 
 std::vector<scenario::Scenario> scenarios() {

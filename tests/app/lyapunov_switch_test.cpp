@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
@@ -60,8 +60,8 @@ TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
     EXPECT_FALSE(off.metrics.lyapunov_recorded);
     EXPECT_FALSE(off.metrics.lyapunov_initial.has_value());
 
-    const std::string on_yaml = format_summary_yaml(on_s, on);
-    const std::string off_yaml = format_summary_yaml(off_s, off);
+    const std::string on_yaml = io::format_summary_yaml(on_s, on);
+    const std::string off_yaml = io::format_summary_yaml(off_s, off);
     EXPECT_NE(on_yaml.find("\nlyapunov:\n  initial_J: "), std::string::npos) << on_yaml;
     EXPECT_NE(off_yaml.find("\nlyapunov: null"), std::string::npos) << off_yaml;
     EXPECT_EQ(off_yaml.find("initial_J"), std::string::npos) << off_yaml;

@@ -1,7 +1,7 @@
 // Run folders belong to pera: a foreign folder is refused untouched, a run replaces the previous
 // run's files as a whole, files are written under unique names and never through a symlink, and
 // the streamed trajectory has the bytes of the in-memory one.
-#include "pera/app/run_folder.hpp"
+#include "pera/io/run_folder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <set>
 #include <sstream>
 
-#include "pera/app/run_output.hpp"
-#include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/io/run_output.hpp"
+#include "pera/io/trajectory_csv_writer.hpp"
 
 #include "test_files.hpp"
 
@@ -41,13 +41,14 @@ std::set<std::string> entries(const fs::path& dir) {
 TEST(RunFolder, AForeignFolderIsRefusedAndLeftAsItIs) {
   const fs::path dir = scratch("foreign");
   put(dir / "notes.txt", "mine");
-  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
+  EXPECT_THROW(io::RunFolder::open_for_run(dir.string()), io::RunFolderError);
   EXPECT_EQ(entries(dir), std::set<std::string>{"notes.txt"});  // not even a lock file
   EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
-  EXPECT_THROW(RunFolder::open_for_run(""), RunFolderError);
-  EXPECT_THROW(RunFolder::open_existing(dir.string()), RunFolderError);
+  EXPECT_THROW(io::RunFolder::open_for_run(""), io::RunFolderError);
+  EXPECT_THROW(io::RunFolder::open_existing(dir.string()), io::RunFolderError);
   // A path under a file cannot be a folder.
-  EXPECT_THROW(RunFolder::open_for_run((dir / "notes.txt" / "run").string()), RunFolderError);
+  EXPECT_THROW(io::RunFolder::open_for_run((dir / "notes.txt" / "run").string()),
+               io::RunFolderError);
 }
 
 // pera's own names planted as symlinks to a file outside: the lock file is opened O_NOFOLLOW (the
@@ -56,29 +57,29 @@ TEST(RunFolder, SymlinksAtPerasOwnNamesAreNotFollowed) {
   const fs::path dir = scratch("planted");
   const fs::path victim = dir.parent_path() / "planted_victim.txt";
   put(victim, "precious");
-  RunFolder::open_for_run(dir.string());
-  fs::remove(dir / kLockFile);
-  fs::create_symlink(victim, dir / kLockFile);
-  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
-  fs::remove(dir / kLockFile);
-  fs::rename(dir / kManifestFile, dir / "manifest.bak");
-  fs::create_symlink(dir / "manifest.bak", dir / kManifestFile);
-  EXPECT_THROW(RunFolder::open_for_run(dir.string()), RunFolderError);
+  io::RunFolder::open_for_run(dir.string());
+  fs::remove(dir / io::kLockFile);
+  fs::create_symlink(victim, dir / io::kLockFile);
+  EXPECT_THROW(io::RunFolder::open_for_run(dir.string()), io::RunFolderError);
+  fs::remove(dir / io::kLockFile);
+  fs::rename(dir / io::kManifestFile, dir / "manifest.bak");
+  fs::create_symlink(dir / "manifest.bak", dir / io::kManifestFile);
+  EXPECT_THROW(io::RunFolder::open_for_run(dir.string()), io::RunFolderError);
   EXPECT_EQ(slurp(victim), "precious");
 }
 
 TEST(RunFolder, ANewOrEmptyFolderIsClaimedWithAnEmptyManifest) {
   const fs::path dir = scratch("fresh") / "nested";
-  const RunFolder folder = RunFolder::open_for_run(dir.string());
+  const io::RunFolder folder = io::RunFolder::open_for_run(dir.string());
   EXPECT_TRUE(folder.listed_files().empty());
-  EXPECT_TRUE(fs::is_regular_file(dir / kManifestFile));
+  EXPECT_TRUE(fs::is_regular_file(dir / io::kManifestFile));
   // Claimed: a second run may use it.
-  EXPECT_NO_THROW(RunFolder::open_for_run(dir.string()));
+  EXPECT_NO_THROW(io::RunFolder::open_for_run(dir.string()));
 }
 
 TEST(RunFolder, ACommitReplacesThePreviousFilesAsAWhole) {
   const fs::path dir = scratch("replace");
-  RunFolder folder = RunFolder::open_for_run(dir.string());
+  io::RunFolder folder = io::RunFolder::open_for_run(dir.string());
   for (const char* f : {"a.txt", "snapshots/3d_t0001.000.png", "snapshots/3d_final.png",
                         "frames/frame_00000.png"}) {
     put(dir / f, "old");
@@ -107,11 +108,13 @@ TEST(RunFolder, ACommitReplacesThePreviousFilesAsAWhole) {
 
 TEST(RunFolder, AManifestCannotPointOutsideTheFolder) {
   for (const char* bad : {"  - ../outside.txt", "  - /etc/passwd", "  - a//b", "  - ./a"}) {
-    EXPECT_THROW(parse_manifest(format_manifest({}) + bad + "\n", "m"), RunFolderError) << bad;
+    EXPECT_THROW(io::parse_manifest(io::format_manifest({}) + bad + "\n", "m"), io::RunFolderError)
+        << bad;
   }
-  EXPECT_THROW(parse_manifest("files:\n  - a.txt\n", "m"), RunFolderError);  // no format line
-  EXPECT_THROW(parse_manifest("format: 99\nfiles:\n", "m"), RunFolderError);
-  EXPECT_EQ(parse_manifest(format_manifest({"a", "snapshots/b.png"}), "m"),
+  EXPECT_THROW(io::parse_manifest("files:\n  - a.txt\n", "m"),
+               io::RunFolderError);  // no format line
+  EXPECT_THROW(io::parse_manifest("format: 99\nfiles:\n", "m"), io::RunFolderError);
+  EXPECT_EQ(io::parse_manifest(io::format_manifest({"a", "snapshots/b.png"}), "m"),
             (std::vector<std::string>{"a", "snapshots/b.png"}));
 }
 
@@ -150,7 +153,7 @@ TEST(TrajectoryCsvWriter, StreamsTheBytesOfTheInMemoryTable) {
   fs::create_directories(dir);
   const std::vector<std::string> columns{"t_s", "a", "b", "c"};
   sim::RecordedTable table(columns);
-  TrajectoryCsvWriter writer(common::TempFile(dir / "trajectory.csv"), columns);
+  io::TrajectoryCsvWriter writer(common::TempFile(dir / "trajectory.csv"), columns);
   const double specials[] = {std::nan(""), -0.0, 5e-324, 0.1, 1.0 / 3.0, -123456.789e-12};
   for (int k = 0; k < 40000; ++k) {  // about 1.5 MB: six chunks
     double* row = table.append_row();
@@ -161,7 +164,7 @@ TEST(TrajectoryCsvWriter, StreamsTheBytesOfTheInMemoryTable) {
     EXPECT_TRUE(writer.add_row(row, columns.size()));
   }
   writer.finish().commit();
-  EXPECT_TRUE(slurp(dir / "trajectory.csv") == format_trajectory_csv(table));
+  EXPECT_TRUE(slurp(dir / "trajectory.csv") == io::format_trajectory_csv(table));
 }
 
 }  // namespace

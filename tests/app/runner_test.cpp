@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 
 #include "pera/planning/constant_trajectory.hpp"
 
@@ -239,7 +239,7 @@ TEST(Runner, AStopFlagInterruptsAtTheNextTick) {
   scenario::Scenario scenario;
   scenario.name = "stopped";
   scenario.control_period = 0.01;
-  const std::string summary = format_summary_yaml(scenario, r);
+  const std::string summary = io::format_summary_yaml(scenario, r);
   EXPECT_NE(summary.find("status: interrupted\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("max_abs_after_settle_rad: null\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("rms_after_settle_rad: null\n"), std::string::npos) << summary;

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/io/trajectory_csv_writer.hpp"
 #include "pera/scenario/picture_rows.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
@@ -19,9 +19,9 @@ const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
 // The bytes of trajectory.csv for this result, as the run's writer formats them.
 double csv_bytes(const sim::Result& r) {
   std::string text;
-  append_csv_header(text, r.trajectory.columns());
+  io::append_csv_header(text, r.trajectory.columns());
   for (std::size_t i = 0; i < r.trajectory.rows(); ++i) {
-    append_csv_row(text, r.trajectory.row(i), r.trajectory.cols());
+    io::append_csv_row(text, r.trajectory.row(i), r.trajectory.cols());
   }
   return static_cast<double>(text.size());
 }

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
@@ -63,7 +63,7 @@ TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
     const scenario::Scenario s = scenario::load_scenario(spec.base, set);
     const sim::Result r = scenario::run_scenario(s);
     EXPECT_EQ(records[static_cast<std::size_t>(i)].metrics,
-              flatten_summary(format_summary_yaml(s, r)));
+              flatten_summary(io::format_summary_yaml(s, r)));
     EXPECT_EQ(records[static_cast<std::size_t>(i)].status, "completed");
   }
 }

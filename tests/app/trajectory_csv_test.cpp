@@ -1,6 +1,6 @@
 // Reading trajectory.csv back: what the run wrote comes back exactly, and every way a file can
 // break the format (tests in this file) is one error naming the file and the line.
-#include "pera/app/trajectory_csv.hpp"
+#include "pera/io/trajectory_csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 #include "test_files.hpp"
 
 namespace pera::app {
@@ -18,9 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // The message parse_trajectory_csv throws for `text`, or "no error".
-std::string error_of(const std::string& text, const TrajectoryCsvLimits& limits = {}) {
+std::string error_of(const std::string& text, const io::TrajectoryCsvLimits& limits = {}) {
   try {
-    parse_trajectory_csv(text, "run/trajectory.csv", limits);
+    io::parse_trajectory_csv(text, "run/trajectory.csv", limits);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -37,7 +37,7 @@ TEST(TrajectoryCsv, ReadsBackWhatTheRunWrote) {
   r[0] = 1e-3;
   r[1] = 1.5707963267948966;
   r[2] = 2.5e-300;
-  const sim::RecordedTable back = parse_trajectory_csv(format_trajectory_csv(table), "x");
+  const sim::RecordedTable back = io::parse_trajectory_csv(io::format_trajectory_csv(table), "x");
   ASSERT_EQ(back.columns(), table.columns());
   ASSERT_EQ(back.rows(), 2u);
   EXPECT_EQ(back.at(0, 1), -1.0 / 3.0);  // shortest round-trip text: exact
@@ -91,10 +91,10 @@ TEST(TrajectoryCsv, TimeIncreasesStrictlyRowByRow) {
 }
 
 TEST(TrajectoryCsv, TheTableIsBounded) {
-  TrajectoryCsvLimits limits;
+  io::TrajectoryCsvLimits limits;
   limits.max_values = 6;  // three rows of two columns
   const std::string three = "t_s,q1_rad\n0,0\n1,0\n2,0\n";
-  EXPECT_EQ(parse_trajectory_csv(three, "x", limits).rows(), 3u);
+  EXPECT_EQ(io::parse_trajectory_csv(three, "x", limits).rows(), 3u);
   EXPECT_EQ(error_of(three + "3,0\n", limits),
             "run/trajectory.csv:5: more than 3 rows of 2 columns, the limit of 6 numbers a "
             "trajectory may hold");
@@ -109,12 +109,12 @@ TEST(TrajectoryCsv, AFileIsCheckedBeforeItIsRead) {
   const std::string content = "t_s,q1_rad\n0,0\n0.001,0\n";
   ASSERT_EQ(content.size(), 23u);
   std::ofstream(file) << content;
-  TrajectoryCsvLimits limits;
+  io::TrajectoryCsvLimits limits;
   limits.max_bytes = 23;
-  EXPECT_EQ(read_trajectory_csv(file.string(), limits).rows(), 2u);
+  EXPECT_EQ(io::read_trajectory_csv(file.string(), limits).rows(), 2u);
   limits.max_bytes = 22;
   try {
-    read_trajectory_csv(file.string(), limits);
+    io::read_trajectory_csv(file.string(), limits);
     ADD_FAILURE() << "a file over the limit was read";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -128,7 +128,7 @@ TEST(TrajectoryCsv, AFileIsCheckedBeforeItIsRead) {
   std::ofstream(huge).close();
   fs::resize_file(huge, (std::uintmax_t{1} << 30) + 1);
   try {
-    read_trajectory_csv(huge.string());
+    io::read_trajectory_csv(huge.string());
     ADD_FAILURE() << "a file over the default limit was read";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(": 1073741825 bytes, more than the 1073741824"),
@@ -140,13 +140,13 @@ TEST(TrajectoryCsv, AFileIsCheckedBeforeItIsRead) {
   // refused before any read.
   for (const std::string& not_a_file : {dir.string(), std::string("/dev/zero")}) {
     try {
-      read_trajectory_csv(not_a_file);
+      io::read_trajectory_csv(not_a_file);
       ADD_FAILURE() << not_a_file << " was read";
     } catch (const std::runtime_error& e) {
       EXPECT_EQ(std::string(e.what()), not_a_file + ": not a regular file");
     }
   }
-  EXPECT_THROW(read_trajectory_csv((dir / "none.csv").string()), std::runtime_error);
+  EXPECT_THROW(io::read_trajectory_csv((dir / "none.csv").string()), std::runtime_error);
 }
 
 }  // namespace

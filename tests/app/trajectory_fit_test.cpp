@@ -1,6 +1,6 @@
 // A trajectory against the scenario it is drawn with (what pera render checks before drawing):
 // the joint columns of the robot, and times within the scenario's duration.
-#include "pera/app/trajectory_fit.hpp"
+#include "pera/io/trajectory_fit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,9 +22,9 @@ sim::RecordedTable recording(long rows, double t0 = 0.0) {
   return table;
 }
 
-std::string error_of(const sim::RecordedTable& table, const TrajectoryExpectation& expected) {
+std::string error_of(const sim::RecordedTable& table, const io::TrajectoryExpectation& expected) {
   try {
-    check_trajectory_fits(table, "run/trajectory.csv", expected);
+    io::check_trajectory_fits(table, "run/trajectory.csv", expected);
   } catch (const std::runtime_error& e) {
     return e.what();
   }

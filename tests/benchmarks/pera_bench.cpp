@@ -10,9 +10,9 @@
 
 #include "../model/test_chains.hpp"
 #include "pera/app/check_report.hpp"
-#include "pera/app/run_output.hpp"
 #include "pera/control/passivity_controller.hpp"
 #include "pera/control/port_hamiltonian.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/planning/circle_trajectory.hpp"
@@ -145,7 +145,7 @@ void BM_CsvFormatting(benchmark::State& state) {
   const pera::sim::Result r =
       pera::scenario::run_scenario(paper_scenario({{"duration=1"}, {"metrics.settle_time=0"}}));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(pera::app::format_trajectory_csv(r.trajectory));
+    benchmark::DoNotOptimize(pera::io::format_trajectory_csv(r.trajectory));
   }
   state.counters["s_per_row"] = benchmark::Counter(
       static_cast<double>(r.trajectory.rows()),

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
-#include "pera/app/run_figures.hpp"
+#include "pera/io/run_figures.hpp"
 #include "render_test_support.hpp"
 
 namespace pera::render {
@@ -14,7 +14,7 @@ namespace {
 
 TEST(RunPictures, PaperScenarioGetsFiguresAndSnapshots) {
   testing::forget_display();
-  if (!app::find_matplotlib_python()) {
+  if (!io::find_matplotlib_python()) {
     GTEST_SKIP() << "no python with matplotlib ($PERA_PYTHON, /usr/bin/python3, python3): "
                     "install python3-matplotlib (tools/bootstrap.sh does) to run this test";
   }

@@ -20,8 +20,8 @@
 #include <utility>
 #include <vector>
 
-#include "pera/app/run_summary.hpp"
 #include "pera/app/sweep_spec.hpp"
+#include "pera/io/run_summary.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
 namespace pera::app {
@@ -35,7 +35,7 @@ struct SweepRecord {
   std::vector<std::pair<std::string, std::string>> metrics;  ///< flattened summary, in order
   /// The same, typed (run_summary.hpp), for a run made in this process; empty for a record read
   /// back from its file (the records at rest are text: a sweep resumes and merges from them).
-  std::vector<std::pair<std::string, SummaryValue>> values;
+  std::vector<std::pair<std::string, io::SummaryValue>> values;
 };
 
 struct SweepOptions {

@@ -1,4 +1,4 @@
-#include "pera/app/certificate_report.hpp"
+#include "pera/io/certificate_report.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,17 +9,11 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "pera/common/atomic_file.hpp"
 #include "pera/common/number_text.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 namespace {
-
-// Exit codes of certificate_command (main's).
-constexpr int kOk = 0;
-constexpr int kBadInput = 1;
-constexpr int kOutputError = 3;
 
 std::string yaml_list(const Vector& v) {
   std::string s = "[";
@@ -136,26 +130,4 @@ std::string format_certificate_yaml(const scenario::Setup& setup,
   return s;
 }
 
-int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
-                        std::ostream& err) {
-  const scenario::Scenario& scenario = setup.scenario();
-  std::shared_ptr<const analysis::TorqueCertificate> c;
-  try {
-    c = setup.certificate(true);
-  } catch (const std::exception& e) {
-    err << "pera: " << scenario.source << ": --certificate: " << e.what() << "\n";
-    return kBadInput;
-  }
-  out << format_certificate_table(setup, *c, setup.certificate_seconds());
-  try {
-    common::write_file_atomically(file, format_certificate_yaml(setup, *c));
-  } catch (const std::exception& e) {
-    err << "pera: " << scenario.source << ": the certificate could not be written to " << file
-        << " (" << e.what() << ")\n";
-    return kOutputError;
-  }
-  out << "  certificate written to " << file << "\n";
-  return kOk;
-}
-
-}  // namespace pera::app
+}  // namespace pera::io

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-namespace pera::app {
+namespace pera::io {
 
 /// The plotting script of this source tree.
 std::string plot_script_path();
@@ -31,4 +31,4 @@ FiguresOutcome run_plot_script_for(const std::string& script, const std::string&
 /// The sweep's plots (tools/plot_sweep.py) into <sweep folder>/plots.
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir);
 
-}  // namespace pera::app
+}  // namespace pera::io

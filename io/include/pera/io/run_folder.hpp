@@ -14,7 +14,7 @@
 #include <vector>
 #include "pera/common/atomic_file.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 /// The folder cannot be used (not ours, not creatable, not writable): found before simulating.
 class RunFolderError : public std::runtime_error {
@@ -69,4 +69,4 @@ std::string format_manifest(const std::vector<std::string>& files);
 /// folder (absolute, `..`, empty components).
 std::vector<std::string> parse_manifest(const std::string& text, const std::string& source);
 
-}  // namespace pera::app
+}  // namespace pera::io

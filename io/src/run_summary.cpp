@@ -1,8 +1,8 @@
-#include "pera/app/run_summary.hpp"
+#include "pera/io/run_summary.hpp"
 
 #include "pera/common/number_text.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 std::string SummaryValue::cell() const {
   switch (kind) {
@@ -187,4 +187,4 @@ double summary_number(const std::vector<std::pair<std::string, SummaryValue>>& f
   return missing;
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

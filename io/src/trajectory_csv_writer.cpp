@@ -1,8 +1,8 @@
-#include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/io/trajectory_csv_writer.hpp"
 
 #include <charconv>
 
-namespace pera::app {
+namespace pera::io {
 
 void append_csv_header(std::string& out, const std::vector<std::string>& columns) {
   for (std::size_t c = 0; c < columns.size(); ++c) {
@@ -55,4 +55,4 @@ common::TempFile& TrajectoryCsvWriter::finish() {
   return file_;
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -9,7 +9,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 /// One value: a number, a count, null (a figure that does not exist, e.g. no tick after the
 /// settle time), a truth value, a word (written bare: a status) or a text (written quoted).
@@ -58,4 +58,4 @@ std::vector<std::pair<std::string, SummaryValue>> flatten(const RunSummary& summ
 double summary_number(const std::vector<std::pair<std::string, SummaryValue>>& flat,
                       const std::string& path, double missing);
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -1,4 +1,4 @@
-#include "pera/app/run_folder.hpp"
+#include "pera/io/run_folder.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -14,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-namespace pera::app {
+namespace pera::io {
 
 namespace fs = std::filesystem;
 
@@ -249,4 +249,4 @@ void RunFolder::commit_manifest(const std::vector<std::string>& files,
   sync_directory(dir_);
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -1,14 +1,14 @@
-#include "pera/app/run_output.hpp"
+#include "pera/io/run_output.hpp"
 
 #include "pera/common/number_text.hpp"
 
 #include <filesystem>
 #include <optional>
 
-#include "pera/app/run_summary.hpp"
-#include "pera/app/trajectory_csv_writer.hpp"
+#include "pera/io/run_summary.hpp"
+#include "pera/io/trajectory_csv_writer.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 namespace fs = std::filesystem;
 
@@ -89,4 +89,4 @@ void write_run_folder(const std::string& dir, const scenario::Scenario& scenario
   folder.unlock();
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

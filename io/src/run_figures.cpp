@@ -1,4 +1,4 @@
-#include "pera/app/run_figures.hpp"
+#include "pera/io/run_figures.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -14,7 +14,7 @@
 
 extern char** environ;
 
-namespace pera::app {
+namespace pera::io {
 
 namespace {
 
@@ -87,4 +87,4 @@ FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {
       "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

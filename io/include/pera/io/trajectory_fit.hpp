@@ -8,7 +8,7 @@
 
 #include "pera/sim/recorded_table.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 /// The robot and run a trajectory is to be drawn with.
 struct TrajectoryExpectation {
@@ -24,4 +24,4 @@ struct TrajectoryExpectation {
 void check_trajectory_fits(const sim::RecordedTable& table, const std::string& source,
                            const TrajectoryExpectation& expected);
 
-}  // namespace pera::app
+}  // namespace pera::io

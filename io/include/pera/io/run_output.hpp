@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_folder.hpp"
+#include "pera/io/run_folder.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 std::string format_trajectory_csv(const sim::RecordedTable& table);
 std::string format_summary_yaml(const scenario::Scenario& scenario, const sim::Result& result);
@@ -33,4 +33,4 @@ std::vector<std::string> commit_run_files(RunFolder& folder, const scenario::Sce
 void write_run_folder(const std::string& dir, const scenario::Scenario& scenario,
                       const sim::Result& result);
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -1,4 +1,4 @@
-#include "pera/app/trajectory_fit.hpp"
+#include "pera/io/trajectory_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "pera/common/number_text.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 namespace {
 
@@ -73,4 +73,4 @@ void check_trajectory_fits(const sim::RecordedTable& table, const std::string& s
   }
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -16,7 +16,7 @@
 
 #include "pera/sim/recorded_table.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 /// Bounds on what a reader takes in, so that a run folder cannot make it fill memory.
 struct TrajectoryCsvLimits {
@@ -41,4 +41,4 @@ sim::RecordedTable parse_trajectory_csv(const std::string& text, const std::stri
 sim::RecordedTable read_trajectory_csv(const std::string& path,
                                        const TrajectoryCsvLimits& limits = {});
 
-}  // namespace pera::app
+}  // namespace pera::io

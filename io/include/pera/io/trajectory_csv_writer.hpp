@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/run_folder.hpp"
+#include "pera/io/run_folder.hpp"
 #include "pera/sim/row_sink.hpp"
 
-namespace pera::app {
+namespace pera::io {
 
 /// Appends one CSV row (comma-separated shortest round-trip numbers, then '\n') to `out`.
 void append_csv_row(std::string& out, const double* row, std::size_t cols);
@@ -41,4 +41,4 @@ class TrajectoryCsvWriter final : public sim::RowSink {
   long rows_ = 0;
 };
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -1,4 +1,4 @@
-#include "pera/app/trajectory_csv.hpp"
+#include "pera/io/trajectory_csv.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace pera::app {
+namespace pera::io {
 
 namespace {
 
@@ -146,4 +146,4 @@ sim::RecordedTable read_trajectory_csv(const std::string& path, const Trajectory
   return parse_trajectory_csv(text, path, limits);
 }
 
-}  // namespace pera::app
+}  // namespace pera::io

@@ -1,0 +1,43 @@
+#include "pera/app/certificate_command.hpp"
+
+#include <exception>
+#include <memory>
+#include <ostream>
+
+#include "pera/common/atomic_file.hpp"
+#include "pera/io/certificate_report.hpp"
+
+namespace pera::app {
+
+namespace {
+
+// Exit codes of certificate_command (main's).
+constexpr int kOk = 0;
+constexpr int kBadInput = 1;
+constexpr int kOutputError = 3;
+
+}  // namespace
+
+int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
+                        std::ostream& err) {
+  const scenario::Scenario& scenario = setup.scenario();
+  std::shared_ptr<const analysis::TorqueCertificate> c;
+  try {
+    c = setup.certificate(true);
+  } catch (const std::exception& e) {
+    err << "pera: " << scenario.source << ": --certificate: " << e.what() << "\n";
+    return kBadInput;
+  }
+  out << io::format_certificate_table(setup, *c, setup.certificate_seconds());
+  try {
+    common::write_file_atomically(file, io::format_certificate_yaml(setup, *c));
+  } catch (const std::exception& e) {
+    err << "pera: " << scenario.source << ": the certificate could not be written to " << file
+        << " (" << e.what() << ")\n";
+    return kOutputError;
+  }
+  out << "  certificate written to " << file << "\n";
+  return kOk;
+}
+
+}  // namespace pera::app
