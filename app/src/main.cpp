@@ -14,13 +14,13 @@
 #include "pera/app/check_report.hpp"
 #include "pera/app/gain_check.hpp"
 #include "pera/app/render_command.hpp"
-#include "pera/app/run_pictures.hpp"
 #include "pera/app/sweep_command.hpp"
 #include "pera/app/tune.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
 #include "pera/io/trajectory_csv_writer.hpp"
+#include "pera/render/run_pictures.hpp"
 #include "pera/scenario/picture_rows.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_cost.hpp"
@@ -231,7 +231,7 @@ int check_command(const pera::scenario::Setup& setup,
   return pera::app::certificate_command(setup, *certificate, std::cout, std::cerr);
 }
 
-void print_pictures(const pera::app::RunPicturesReport& pictures, bool quiet) {
+void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet) {
   for (const std::string& line : pictures.lines) {
     if (pictures.failed || pictures.interrupted) {
       std::cerr << "pera: " << line << "\n";
@@ -249,14 +249,14 @@ int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
                   const pera::scenario::PictureRows* picture_rows) {
   const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
-  pera::app::RunPicturesReport pictures;
+  pera::render::RunPicturesReport pictures;
   bool renamed = false;  // the run's four files replaced the previous ones
   try {
     files = pera::io::commit_run_files(folder, scenario, result, &writer.finish());
     renamed = true;
     if (!args.quiet) print_summary(scenario, result, dir);
     if (!result.status.interrupted && !g_stop.load()) {
-      pictures = pera::app::make_run_pictures(
+      pictures = pera::render::make_run_pictures(
           dir, scenario,
           picture_rows != nullptr ? picture_rows->table() : pera::sim::RecordedTable(), &g_stop,
           args.quiet);

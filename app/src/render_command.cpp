@@ -12,13 +12,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "pera/app/picture_choices.hpp"
-#include "pera/app/renderer_loader.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/trajectory_csv.hpp"
 #include "pera/io/trajectory_fit.hpp"
+#include "pera/render/picture_choices.hpp"
+#include "pera/render/renderer_loader.hpp"
 #include "pera/scenario/frame_sequence.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/video_request.hpp"
@@ -196,7 +196,7 @@ int render_command(const std::vector<std::string>& args) {
     scenario =
         scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
     table = io::read_trajectory_csv(csv);
-    robot = robot_to_draw(scenario);
+    robot = render::robot_to_draw(scenario);
     io::check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
@@ -236,8 +236,8 @@ int render_command(const std::vector<std::string>& args) {
   // of the previous set that are not written again are removed.
   try {
     // The renderer is loaded only now, once the arguments and the run folder are known good.
-    const render::RendererPlugin& plugin = renderer();
-    const render::RunToDraw run = run_to_draw(scenario, run_dir);
+    const render::RendererPlugin& plugin = render::renderer();
+    const render::RunToDraw run = render::run_to_draw(scenario, run_dir);
     folder->lock();
     std::vector<std::string> written;
     std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
@@ -313,7 +313,7 @@ int render_command(const std::vector<std::string>& args) {
                   1e3 * t.encode_s / std::max(1, t.pictures));
     }
     return kOk;
-  } catch (const RendererLoadError& e) {
+  } catch (const render::RendererLoadError& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {

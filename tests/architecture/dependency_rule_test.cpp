@@ -33,7 +33,8 @@ namespace fs = std::filesystem;
 // no certificate) nor on a scenario (no spec, no YAML). scenario (the spec, its loader, the
 // Setup) builds on sim and analysis; it owns the plain data of which pictures a run asks for,
 // so that the renderer reads it from below and the scenario never includes the renderer. io (a
-// run's files: the run folder, the CSV and YAML outputs, the figures) builds on the scenario.
+// run's files: the run folder, the CSV and YAML outputs, the figures) builds on the scenario,
+// render (the renderer module and the pictures of a run) on io.
 // pera_model itself is below its URDF reader
 // (pera_urdf links pera_model), so model/ without model/urdf/ may not include pera/urdf.
 struct LayerRule {
@@ -55,6 +56,8 @@ const std::vector<LayerRule>& layer_rules() {
                                          "analysis", "plant", "sim", "scenario"}},
       {"io", std::set<std::string>{"common", "model", "urdf", "planning", "control", "analysis",
                                    "plant", "sim", "scenario", "io"}},
+      {"render", std::set<std::string>{"common", "model", "urdf", "planning", "control", "analysis",
+                                       "plant", "sim", "scenario", "io", "render"}},
       {"app", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},

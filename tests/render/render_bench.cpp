@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "pera/app/picture_choices.hpp"
+#include "pera/render/picture_choices.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/run_picture.hpp"
 #include "pera/render/run_rendering.hpp"
@@ -34,7 +34,7 @@ struct PaperRun {
       : scenario(scenario::load_scenario(std::string(PERA_SOURCE_DIR) +
                                          "/configs/paper_simulation.yaml")),
         result(scenario::run_scenario(scenario)),
-        robot(urdf::load_meshes(urdf::RobotDescription::load(app::default_robot_urdf()))) {}
+        robot(urdf::load_meshes(urdf::RobotDescription::load(render::default_robot_urdf()))) {}
 };
 
 PaperRun& paper_run() {
@@ -46,7 +46,7 @@ void BM_RenderFrame(benchmark::State& state, const char* view) {
   unsetenv("DISPLAY");
   PaperRun& run = paper_run();
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
-                             app::picture_style_for(run.scenario));
+                             render::picture_style_for(run.scenario));
   const render::Camera camera = picture.camera(view, run.scenario.output.snapshots);
   render::Image image;
   picture.render(0.0, camera, {}, "warm-up", image);  // compiles the shaders (~160 ms once)
@@ -64,7 +64,7 @@ void BM_EncodePng(benchmark::State& state) {
   unsetenv("DISPLAY");
   PaperRun& run = paper_run();
   render::RunPicture picture(run.robot, run.result.trajectory, 1280, 720,
-                             app::picture_style_for(run.scenario));
+                             render::picture_style_for(run.scenario));
   render::Image image;
   picture.render(30.0, picture.camera("3d", run.scenario.output.snapshots), {}, "paper_simulation",
                  image);
@@ -88,8 +88,8 @@ const std::string& paper_video() {
     std::filesystem::create_directories(dir);
     scenario::SnapshotSpec spec = run.scenario.output.snapshots;
     render::render_video(
-        {dir.string(), "paper_simulation", spec, app::picture_style_for(run.scenario)},
-        run.result.trajectory, urdf::RobotDescription::load(app::default_robot_urdf()),
+        {dir.string(), "paper_simulation", spec, render::picture_style_for(run.scenario)},
+        run.result.trajectory, urdf::RobotDescription::load(render::default_robot_urdf()),
         scenario::VideoRequest{});
     return (dir / scenario::video_file_name("3d")).string();
   }();

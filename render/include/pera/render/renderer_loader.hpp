@@ -9,7 +9,7 @@
 
 #include "pera/render/renderer_plugin.hpp"
 
-namespace pera::app {
+namespace pera::render {
 
 /// Why the renderer could not be loaded: one line, with dlerror()'s reason.
 class RendererLoadError : public std::runtime_error {
@@ -23,10 +23,10 @@ std::vector<std::string> renderer_plugin_candidates(const std::string& exe_path)
 /// Loads the module from the first candidate that exists (or the last one, to report its
 /// error) and checks its version. The module stays loaded for the life of the process. Throws
 /// RendererLoadError.
-const render::RendererPlugin& load_renderer_plugin(const std::vector<std::string>& candidates);
+const RendererPlugin& load_renderer_plugin(const std::vector<std::string>& candidates);
 
 /// The renderer for this process: loaded once from renderer_plugin_candidates of
 /// /proc/self/exe, then the same table. Throws RendererLoadError (again on every call).
-const render::RendererPlugin& renderer();
+const RendererPlugin& renderer();
 
-}  // namespace pera::app
+}  // namespace pera::render

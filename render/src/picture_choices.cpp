@@ -1,8 +1,8 @@
-#include "pera/app/picture_choices.hpp"
+#include "pera/render/picture_choices.hpp"
 
 #include "pera/common/resource_paths.hpp"
 
-namespace pera::app {
+namespace pera::render {
 
 std::string default_robot_urdf() { return common::assets_dir() + "/pera/pera.urdf"; }
 
@@ -12,15 +12,15 @@ std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const scenario::Scen
       urdf::RobotDescription::load(default_robot_urdf()));
 }
 
-render::PictureStyle picture_style_for(const scenario::Scenario& scenario) {
-  render::PictureStyle style;
+PictureStyle picture_style_for(const scenario::Scenario& scenario) {
+  PictureStyle style;
   if (scenario.trajectory.type == "circle") style.dash_period_s = scenario.trajectory.period / 40.0;
   style.plane_fit_from_s = scenario.trajectory.approach_duration;
   return style;
 }
 
-render::RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir) {
+RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir) {
   return {run_dir, scenario.name, scenario.output.snapshots, picture_style_for(scenario)};
 }
 
-}  // namespace pera::app
+}  // namespace pera::render

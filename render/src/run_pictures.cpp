@@ -1,4 +1,4 @@
-#include "pera/app/run_pictures.hpp"
+#include "pera/render/run_pictures.hpp"
 
 #include <sys/stat.h>
 #include <time.h>
@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <optional>
 
-#include "pera/app/picture_choices.hpp"
-#include "pera/app/renderer_loader.hpp"
 #include "pera/common/progress_bar.hpp"
 #include "pera/io/run_figures.hpp"
+#include "pera/render/picture_choices.hpp"
+#include "pera/render/renderer_loader.hpp"
 
-namespace pera::app {
+namespace pera::render {
 
 namespace {
 
@@ -45,8 +45,8 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
     const auto requests = scenario::snapshot_requests(scenario.output.snapshots, end);
     if (!requests.empty()) {
       try {
-        const render::RenderOutcome out = renderer().render_snapshots(
-            run_to_draw(scenario, run_dir), table, *robot_to_draw(scenario), requests);
+        const RenderOutcome out = renderer().render_snapshots(run_to_draw(scenario, run_dir), table,
+                                                              *robot_to_draw(scenario), requests);
         if (!out.error.empty()) {
           report.lines.push_back("no snapshots: " + out.error);
           report.failed = true;
@@ -80,8 +80,8 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
         if (!progress) progress.emplace("video", "frames", total, 0, quiet);
         progress->update(done);
       };
-      const render::RenderOutcome out = renderer().render_video(
-          run_to_draw(scenario, run_dir), table, *robot_to_draw(scenario), request);
+      const RenderOutcome out = renderer().render_video(run_to_draw(scenario, run_dir), table,
+                                                        *robot_to_draw(scenario), request);
       if (out.interrupted) {
         report.lines.push_back("no video: interrupted");
         report.interrupted = true;
@@ -112,4 +112,4 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
   return report;
 }
 
-}  // namespace pera::app
+}  // namespace pera::render

@@ -1,4 +1,4 @@
-#include "pera/app/renderer_loader.hpp"
+#include "pera/render/renderer_loader.hpp"
 
 #include <dlfcn.h>
 
@@ -7,15 +7,15 @@
 #include <mutex>
 #include <system_error>
 
-namespace pera::app {
+namespace pera::render {
 
 std::vector<std::string> renderer_plugin_candidates(const std::string& exe_path) {
   const std::filesystem::path dir = std::filesystem::path(exe_path).parent_path();
-  return {(dir / render::kRendererPluginFile).string(),
-          (dir / ".." / "lib" / "pera" / render::kRendererPluginFile).lexically_normal().string()};
+  return {(dir / kRendererPluginFile).string(),
+          (dir / ".." / "lib" / "pera" / kRendererPluginFile).lexically_normal().string()};
 }
 
-const render::RendererPlugin& load_renderer_plugin(const std::vector<std::string>& candidates) {
+const RendererPlugin& load_renderer_plugin(const std::vector<std::string>& candidates) {
   if (candidates.empty()) throw RendererLoadError("cannot load the renderer: nowhere to look");
   std::string path;
   for (const std::string& c : candidates) {
@@ -37,25 +37,25 @@ const render::RendererPlugin& load_renderer_plugin(const std::vector<std::string
     throw RendererLoadError("cannot load the renderer: " + std::string(why ? why : path));
   }
   dlerror();
-  void* entry = dlsym(module, render::kRendererPluginEntry);
+  void* entry = dlsym(module, kRendererPluginEntry);
   if (!entry) {
     const char* why = dlerror();
     throw RendererLoadError("cannot load the renderer: " + std::string(why ? why : path));
   }
-  const render::RendererPlugin* plugin =
-      reinterpret_cast<render::RendererPluginEntry*>(reinterpret_cast<std::uintptr_t>(entry))();
-  if (!plugin || plugin->version != render::kRendererPluginVersion) {
+  const RendererPlugin* plugin =
+      reinterpret_cast<RendererPluginEntry*>(reinterpret_cast<std::uintptr_t>(entry))();
+  if (!plugin || plugin->version != kRendererPluginVersion) {
     throw RendererLoadError("cannot load the renderer: " + path + " has plugin version " +
                             std::to_string(plugin ? plugin->version : 0) + ", this pera needs " +
-                            std::to_string(render::kRendererPluginVersion) +
+                            std::to_string(kRendererPluginVersion) +
                             " (rebuild or reinstall it with this pera)");
   }
   return *plugin;
 }
 
-const render::RendererPlugin& renderer() {
+const RendererPlugin& renderer() {
   static std::mutex mutex;
-  static const render::RendererPlugin* loaded = nullptr;
+  static const RendererPlugin* loaded = nullptr;
   std::lock_guard lock(mutex);
   if (!loaded) {
     std::error_code ec;
@@ -66,4 +66,4 @@ const render::RendererPlugin& renderer() {
   return *loaded;
 }
 
-}  // namespace pera::app
+}  // namespace pera::render

@@ -12,7 +12,7 @@
 #include "pera/scenario/scenario.hpp"
 #include "pera/sim/recorded_table.hpp"
 
-namespace pera::app {
+namespace pera::render {
 
 struct RunPicturesReport {
   std::vector<std::string> lines;  ///< what was written, or why not
@@ -29,4 +29,4 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
                                     const sim::RecordedTable& table,
                                     const std::atomic<bool>* stop = nullptr, bool quiet = false);
 
-}  // namespace pera::app
+}  // namespace pera::render

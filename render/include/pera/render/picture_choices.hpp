@@ -10,7 +10,7 @@
 #include "pera/scenario/scenario.hpp"
 #include "pera/urdf/robot_description.hpp"
 
-namespace pera::app {
+namespace pera::render {
 
 /// The URDF the pictures show when the plant is not a URDF robot: the PERA's
 /// (assets/pera/pera.urdf of this source tree), whose kinematics are the paper model's
@@ -23,9 +23,9 @@ std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const scenario::Scen
 
 /// The picture style for a scenario: for a circle, dashes that divide its period (40 a lap),
 /// so the laps overlay dash on dash; the side view's plane fitted after the approach phase.
-render::PictureStyle picture_style_for(const scenario::Scenario& scenario);
+PictureStyle picture_style_for(const scenario::Scenario& scenario);
 
 /// Everything the renderer needs of a scenario besides the table and the robot.
-render::RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir);
+RunToDraw run_to_draw(const scenario::Scenario& scenario, const std::string& run_dir);
 
-}  // namespace pera::app
+}  // namespace pera::render

@@ -6,6 +6,10 @@
 #                          renderer reads.)
 #   pera_render            the renderer (static, position-independent): on the URDF meshes
 #                          and a recorded table only, no pera_app, no Bullet. Tests link it.
+#   pera_pictures          the pictures side of the command: what a scenario's pictures show
+#                          (picture_choices), the pictures of a run (run_pictures) and loading
+#                          the renderer module (dlopen) when pictures are asked for. It does
+#                          not link the renderer.
 #   pera_render_plugin     pera_render as a module (pera_render.so) that the pera command
 #                          dlopens when a run asks for pictures: a run that draws nothing does
 #                          not pay for linking OSMesa and LLVM. Built next to the pera
@@ -68,3 +72,11 @@ set_target_properties(pera_render_plugin PROPERTIES
   PREFIX "" OUTPUT_NAME pera_render
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PERA_EXE_DIR})
+
+add_library(pera_pictures
+  src/picture_choices.cpp
+  src/renderer_loader.cpp
+  src/run_pictures.cpp
+)
+target_link_libraries(pera_pictures PUBLIC pera_io pera_scenario pera_render_headers
+  PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
