@@ -5,16 +5,11 @@ add_library(pera_app
   src/certificate_command.cpp
   src/check_report.cpp
   src/gain_check.cpp
-  src/sweep.cpp
   src/sweep_command.cpp
-  src/sweep_spec.cpp
-  src/tune.cpp
+  src/tune_command.cpp
 )
 target_include_directories(pera_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.
-find_package(NLopt REQUIRED)
-target_link_libraries(pera_app PUBLIC pera_io pera_scenario
-  PRIVATE NLopt::nlopt pera_warnings)
+target_link_libraries(pera_app PUBLIC pera_studies pera_io pera_scenario PRIVATE pera_warnings)
 
 # `pera render` is part of the command only.
 add_executable(pera src/main.cpp src/render_command.cpp)

@@ -23,7 +23,7 @@ target_link_options(pera_python PRIVATE -Wl,--exclude-libs,ALL)
 # The static libraries the module links go into a shared object: position-independent code.
 # The model, controller, urdf and plant components and pera_recorded_table have it already
 # (cmake/pera_install.cmake, sim/).
-set_target_properties(pera_sim pera_scenario pera_io pera_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(pera_sim pera_scenario pera_io pera_studies pera_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Installed next to the command's data: PYTHONPATH=<prefix>/lib/python3/dist-packages (the
 # folder Debian's python3 reads for /usr). The module finds <prefix>/share/pera from its own

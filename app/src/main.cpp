@@ -15,7 +15,7 @@
 #include "pera/app/gain_check.hpp"
 #include "pera/app/render_command.hpp"
 #include "pera/app/sweep_command.hpp"
-#include "pera/app/tune.hpp"
+#include "pera/app/tune_command.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
@@ -25,6 +25,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_cost.hpp"
 #include "pera/scenario/scenario_loader.hpp"
+#include "pera/studies/tune.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <iostream>
 #include <optional>
 
-#include "pera/app/sweep.hpp"
 #include "pera/scenario/scenario_loader.hpp"
+#include "pera/studies/sweep.hpp"
 
 namespace pera::app {
 namespace {
@@ -72,16 +72,17 @@ int merge_command(const std::vector<std::string>& args) {
     std::cerr << "pera: sweep merge: needs shard folders and --out DIR (see pera sweep --help)\n";
     return kBadInput;
   }
-  SweepSpec spec;
+  studies::SweepSpec spec;
   try {
-    spec = load_sweep(sweep_file_of(shards.front()));
-    merge_records(spec, shards, *out);
+    spec = studies::load_sweep(studies::sweep_file_of(shards.front()));
+    studies::merge_records(spec, shards, *out);
   } catch (const std::exception& e) {
     std::cerr << "pera: sweep merge: " << e.what() << "\n";
     return kBadInput;
   }
   try {
-    for (const std::string& line : write_sweep_outputs(spec, collect_records(spec, {*out}), *out)) {
+    for (const std::string& line :
+         studies::write_sweep_outputs(spec, studies::collect_records(spec, {*out}), *out)) {
       std::cout << line << "\n";
     }
   } catch (const std::exception& e) {
@@ -99,7 +100,7 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   std::string file;
   std::optional<std::string> out;
-  SweepOptions options;
+  studies::SweepOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -144,9 +145,9 @@ int sweep_command(const std::vector<std::string>& args) {
     std::cerr << "pera: sweep: --out needs a folder, not an empty string\n";
     return kBadInput;
   }
-  SweepSpec spec;
+  studies::SweepSpec spec;
   try {
-    spec = load_sweep(file);
+    spec = studies::load_sweep(file);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
@@ -159,10 +160,10 @@ int sweep_command(const std::vector<std::string>& args) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   options.stop = &g_stop;
-  SweepProgress progress;
+  studies::SweepProgress progress;
   try {
-    progress = run_sweep(spec, dir, options);
-  } catch (const SweepError& e) {
+    progress = studies::run_sweep(spec, dir, options);
+  } catch (const studies::SweepError& e) {
     std::cerr << "pera: sweep: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
@@ -183,7 +184,8 @@ int sweep_command(const std::vector<std::string>& args) {
     return kOk;
   }
   try {
-    const auto lines = write_sweep_outputs(spec, collect_records(spec, {dir}), dir);
+    const auto lines =
+        studies::write_sweep_outputs(spec, studies::collect_records(spec, {dir}), dir);
     if (!options.quiet) {
       const long ran = progress.done - progress.resumed;
       char line[160];

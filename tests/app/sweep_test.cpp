@@ -1,7 +1,7 @@
 // pera sweep: a run's row equals what `pera run --set` gives for its parameters; the outputs do
 // not depend on threads, shards or resuming; random draws depend on (seed, run) only; bad sweep
 // files say where.
-#include "pera/app/sweep.hpp"
+#include "pera/studies/sweep.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -32,7 +32,7 @@ int pera(const std::string& args) {
 }
 
 TEST(Sweep, RunsAreTheGridTimesTheSamples) {
-  const SweepSpec spec = load_sweep(kSweep);
+  const studies::SweepSpec spec = studies::load_sweep(kSweep);
   EXPECT_EQ(spec.runs(), 6);
   // Run i is grid point i / samples: the first three runs have the first alpha.
   EXPECT_EQ(spec.values(2)[0], "[11, 1.7, 6]");
@@ -43,19 +43,19 @@ TEST(Sweep, RunsAreTheGridTimesTheSamples) {
     EXPECT_LE(i3, 0.04);
   }
   // A draw depends on (seed, run) only: the same in a copy of the spec, different across runs.
-  EXPECT_EQ(load_sweep(kSweep).values(4), spec.values(4));
+  EXPECT_EQ(studies::load_sweep(kSweep).values(4), spec.values(4));
   EXPECT_NE(spec.values(4)[1], spec.values(5)[1]);
 }
 
 // A sweep row holds exactly the metrics of the summary.yaml of `pera run --set` with the run's
 // values: the same scenario, run the same way.
 TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
-  const SweepSpec spec = load_sweep(kSweep);
+  const studies::SweepSpec spec = studies::load_sweep(kSweep);
   const fs::path dir = scratch("sweep", "row");
-  SweepOptions options;
+  studies::SweepOptions options;
   options.quiet = true;
-  run_sweep(spec, dir.string(), options);
-  const std::vector<SweepRecord> records = collect_records(spec, {dir.string()});
+  studies::run_sweep(spec, dir.string(), options);
+  const std::vector<studies::SweepRecord> records = studies::collect_records(spec, {dir.string()});
   ASSERT_EQ(records.size(), 6u);
   for (long i : {0L, 4L}) {
     std::vector<scenario::Override> set;
@@ -63,7 +63,7 @@ TEST(Sweep, ARowEqualsTheSingleRunWithItsOverrides) {
     const scenario::Scenario s = scenario::load_scenario(spec.base, set);
     const sim::Result r = scenario::run_scenario(s);
     EXPECT_EQ(records[static_cast<std::size_t>(i)].metrics,
-              flatten_summary(io::format_summary_yaml(s, r)));
+              studies::flatten_summary(io::format_summary_yaml(s, r)));
     EXPECT_EQ(records[static_cast<std::size_t>(i)].status, "completed");
   }
 }
@@ -111,9 +111,10 @@ TEST(Sweep, AFolderOfSomethingElseIsRefused) {
   const fs::path dir = scratch("sweep", "foreign");
   fs::create_directories(dir);
   std::ofstream(dir / "thesis.tex") << "mine";
-  SweepOptions options;
+  studies::SweepOptions options;
   options.quiet = true;
-  EXPECT_THROW(run_sweep(load_sweep(kSweep), dir.string(), options), SweepError);
+  EXPECT_THROW(studies::run_sweep(studies::load_sweep(kSweep), dir.string(), options),
+               studies::SweepError);
   EXPECT_EQ(slurp(dir / "thesis.tex"), "mine");
 }
 
@@ -124,7 +125,7 @@ std::string sweep_error(const std::string& text) {
                 dir / "short_paper.yaml");
   std::ofstream(dir / "s.yaml") << text;
   try {
-    load_sweep((dir / "s.yaml").string());
+    studies::load_sweep((dir / "s.yaml").string());
   } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     return what.substr(what.find("s.yaml"));

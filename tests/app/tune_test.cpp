@@ -1,6 +1,6 @@
 // pera tune: it lowers the worst case of the objective from the base gains with every
 // constraint held, its tuned.yaml runs and reproduces the tuned evaluation, bad files say where.
-#include "pera/app/tune.hpp"
+#include "pera/studies/tune.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,13 +19,13 @@ namespace fs = std::filesystem;
 const std::string kTune = std::string(PERA_SOURCE_DIR) + "/tests/tunes/short_paper_tune.yaml";
 
 TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
-  const TuneSpec spec = load_tune(kTune);
-  const TuneOutcome o = run_tune(spec, 2, true);
+  const studies::TuneSpec spec = studies::load_tune(kTune);
+  const studies::TuneOutcome o = studies::run_tune(spec, 2, true);
   ASSERT_EQ(o.history.size(), 30u);
   // The first evaluation is the base gains, as written.
   EXPECT_EQ(o.history.front().gains[0], (std::vector<double>{40.0, 30.0, 30.0}));
   ASSERT_GE(o.best, 0);
-  const TuneEvaluation& best = o.history[static_cast<std::size_t>(o.best)];
+  const studies::TuneEvaluation& best = o.history[static_cast<std::size_t>(o.best)];
   EXPECT_TRUE(best.feasible);
   EXPECT_LE(best.clamp_margin, 0.0);
   EXPECT_LE(best.certificate_margin, 0.0);
@@ -34,7 +34,7 @@ TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
   EXPECT_LT(best.objective, 0.5 * o.history.front().objective);
 
   const fs::path dir = testing::scratch("tune", "short");
-  write_tune_outputs(spec, o, dir.string());
+  studies::write_tune_outputs(spec, o, dir.string());
   for (const char* f :
        {"tuned.yaml", "history.csv", "summary.yaml", "before/summary.yaml", "after/summary.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -55,7 +55,7 @@ std::string tune_error(const std::string& text) {
                 dir / "short_paper.yaml");
   std::ofstream(dir / "t.yaml") << text;
   try {
-    load_tune((dir / "t.yaml").string());
+    studies::load_tune((dir / "t.yaml").string());
   } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     return what.substr(what.find("t.yaml"));

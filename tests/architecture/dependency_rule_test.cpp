@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 // Setup) builds on sim and analysis; it owns the plain data of which pictures a run asks for,
 // so that the renderer reads it from below and the scenario never includes the renderer. io (a
 // run's files: the run folder, the CSV and YAML outputs, the figures) builds on the scenario,
-// render (the renderer module and the pictures of a run) on io.
+// render (the renderer module and the pictures of a run) and studies (sweeps, tuning) on io,
+// neither on the other.
 // pera_model itself is below its URDF reader
 // (pera_urdf links pera_model), so model/ without model/urdf/ may not include pera/urdf.
 struct LayerRule {
@@ -58,6 +59,8 @@ const std::vector<LayerRule>& layer_rules() {
                                    "plant", "sim", "scenario", "io"}},
       {"render", std::set<std::string>{"common", "model", "urdf", "planning", "control", "analysis",
                                        "plant", "sim", "scenario", "io", "render"}},
+      {"studies", std::set<std::string>{"common", "model", "urdf", "planning", "control",
+                                        "analysis", "plant", "sim", "scenario", "io", "studies"}},
       {"app", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},

@@ -1,4 +1,4 @@
-#include "pera/app/sweep.hpp"
+#include "pera/studies/sweep.hpp"
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -24,7 +24,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::studies {
 namespace {
 
 namespace fs = std::filesystem;
@@ -450,4 +450,4 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   return lines;
 }
 
-}  // namespace pera::app
+}  // namespace pera::studies

@@ -1,4 +1,4 @@
-#include "pera/app/sweep_spec.hpp"
+#include "pera/studies/sweep_spec.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,7 +10,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/yaml_location.hpp"
 
-namespace pera::app {
+namespace pera::studies {
 namespace {
 
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
@@ -278,4 +278,4 @@ SweepSpec load_sweep(const std::string& path) {
   return spec;
 }
 
-}  // namespace pera::app
+}  // namespace pera::studies

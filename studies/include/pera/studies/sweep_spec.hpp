@@ -25,7 +25,7 @@
 
 #include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::studies {
 
 struct SweepParameter {
   enum class Kind { kValues, kUniform, kLogUniform, kNormal };
@@ -66,4 +66,4 @@ SweepSpec load_sweep(const std::string& path);
 /// The most runs a sweep may have (a sweep of 1e6 runs of the 30 s paper scenario takes hours).
 inline constexpr double kMaxSweepRuns = 1e7;
 
-}  // namespace pera::app
+}  // namespace pera::studies

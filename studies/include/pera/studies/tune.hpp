@@ -27,7 +27,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::studies {
 
 struct TuneFree {
   std::string key;
@@ -79,7 +79,4 @@ TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet);
 std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& outcome,
                                             const std::string& dir);
 
-/// `pera tune` (its arguments after "tune"); returns the exit code.
-int tune_command(const std::vector<std::string>& args);
-
-}  // namespace pera::app
+}  // namespace pera::studies

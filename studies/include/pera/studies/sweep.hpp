@@ -20,11 +20,11 @@
 #include <utility>
 #include <vector>
 
-#include "pera/app/sweep_spec.hpp"
 #include "pera/io/run_summary.hpp"
 #include "pera/scenario/scenario_loader.hpp"
+#include "pera/studies/sweep_spec.hpp"
 
-namespace pera::app {
+namespace pera::studies {
 
 /// The 0.05 rad bound of the paper's experiment, which a run must stay below to pass.
 inline constexpr double kSweepErrorBound = 0.05;
@@ -100,4 +100,4 @@ class SweepError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace pera::app
+}  // namespace pera::studies
