@@ -79,7 +79,7 @@ find_package(yaml-cpp REQUIRED)
 # The layers, each on those before it only (tests/architecture/dependency_rule_test.cpp):
 # common <- model (urdf) <- planning <- control <- analysis; plant builds on model, never on
 # planning, control or analysis; sim on plant, control and planning; scenario on sim and
-# analysis; io on scenario; render and studies on io; app and python on everything.
+# analysis; io on scenario; render and studies on io; cli and python on everything.
 add_subdirectory(common ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(model ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(planning ${PERA_EXCLUDE_FROM_ALL})
@@ -89,11 +89,12 @@ add_subdirectory(plant ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(sim ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(scenario ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(io ${PERA_EXCLUDE_FROM_ALL})
-# The pera executable and the renderer module it loads live in one folder (app's build folder).
+# The pera executable and the renderer module it loads live in one folder: build/app/, where
+# the scripts and the docs look for it.
 set(PERA_EXE_DIR ${PROJECT_BINARY_DIR}/app)
 add_subdirectory(render ${PERA_EXCLUDE_FROM_ALL})
 add_subdirectory(studies ${PERA_EXCLUDE_FROM_ALL})
-add_subdirectory(app ${PERA_EXCLUDE_FROM_ALL})
+add_subdirectory(cli ${PERA_EXCLUDE_FROM_ALL})
 if(PERA_FUZZ)
   add_subdirectory(tests/fuzz)
   return()  # a fuzz build has no install rules and no test suites

@@ -1,4 +1,4 @@
-# The Python module `pera` (docs/python.md): a pybind11 extension over pera_app, for the system
+# The Python module `pera` (docs/python.md): a pybind11 extension over pera_io (and the scenario), for the system
 # Python 3 (the top-level CMakeLists.txt points FindPython3 at /usr/bin/python3). The target is
 # pera_python (`pera` is the command's); the file is pera.cpython-3XX-<arch>.so.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
@@ -15,7 +15,7 @@ pybind11_add_module(pera_python NO_EXTRAS
 set_target_properties(pera_python PROPERTIES OUTPUT_NAME pera
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(pera_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pera_python PRIVATE pera_app pera_warnings)
+target_link_libraries(pera_python PRIVATE pera_io pera_warnings)
 # The static libraries' symbols stay inside the module (hidden): calls between them bind
 # directly instead of through the PLT, and they cannot clash with another module's.
 target_link_options(pera_python PRIVATE -Wl,--exclude-libs,ALL)
@@ -23,11 +23,11 @@ target_link_options(pera_python PRIVATE -Wl,--exclude-libs,ALL)
 # The static libraries the module links go into a shared object: position-independent code.
 # The model, controller, urdf and plant components and pera_recorded_table have it already
 # (cmake/pera_install.cmake, sim/).
-set_target_properties(pera_sim pera_scenario pera_io pera_studies pera_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(pera_sim pera_scenario pera_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Installed next to the command's data: PYTHONPATH=<prefix>/lib/python3/dist-packages (the
 # folder Debian's python3 reads for /usr). The module finds <prefix>/share/pera from its own
-# location (app/src/resource_paths.cpp).
+# location (common/src/resource_paths.cpp).
 set(PERA_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where the Python module is installed, relative to the prefix")
 install(TARGETS pera_python LIBRARY DESTINATION ${PERA_PYTHON_INSTALL_DIR})

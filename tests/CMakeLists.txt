@@ -8,7 +8,7 @@ set(PERA_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests
 
 function(pera_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pera_app pera_urdf_meshes GTest::gtest GTest::gtest_main
+  target_link_libraries(${name} PRIVATE pera_cli pera_urdf_meshes GTest::gtest GTest::gtest_main
                         pera_warnings)
   target_compile_definitions(${name} PRIVATE
     PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -93,7 +93,7 @@ pera_test(app_tests
 if(PERA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(pera_bench benchmarks/pera_bench.cpp)
-  target_link_libraries(pera_bench PRIVATE pera_app benchmark::benchmark pera_warnings)
+  target_link_libraries(pera_bench PRIVATE pera_cli benchmark::benchmark pera_warnings)
   target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # MuJoCo as a speed yardstick (docs/benchmarks.md): optional, nothing else needs it. Found by
   # header and library, not by its CMake package: Debian's 2.2.2 package names an include
@@ -112,7 +112,7 @@ if(PERA_BUILD_BENCHMARKS)
   # Worst-case and tail latency of one controller update: a plain program (percentiles of
   # individually timed calls, which Google Benchmark's averages do not give).
   add_executable(controller_latency benchmarks/controller_latency.cpp)
-  target_link_libraries(controller_latency PRIVATE pera_app pera_warnings)
+  target_link_libraries(controller_latency PRIVATE pera_cli pera_warnings)
   target_compile_definitions(controller_latency PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -3,7 +3,7 @@
 // block of a run's summary against the run's own recording, the unsaturated law's null, and the
 // in-process cache.
 #include "pera/io/certificate_report.hpp"
-#include "pera/app/certificate_command.hpp"
+#include "pera/cli/certificate_command.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

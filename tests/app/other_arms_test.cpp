@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pera/app/gain_check.hpp"
+#include "pera/cli/gain_check.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/mass_changes.hpp"
@@ -24,7 +24,7 @@ void expect_holds(const std::string& config, int dof) {
   const scenario::Scenario s = scenario::load_scenario(kArms + config);
   ASSERT_EQ(s.dof(), dof);
   EXPECT_EQ(urdf::tip_link(*s.plant.model.description), "tool0");
-  EXPECT_TRUE(gain_check(*scenario::compile(s), false).warnings.empty());
+  EXPECT_TRUE(cli::gain_check(*scenario::compile(s), false).warnings.empty());
   const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {
@@ -47,7 +47,7 @@ TEST(OtherArms, SixJointArmHoldsAPose) { expect_holds("arm6_hold.yaml", 6); }
 void expect_tracks(const std::string& config, int dof, double regression_bound) {
   const scenario::Scenario s = scenario::load_scenario(kArms + config);
   ASSERT_EQ(s.dof(), dof);
-  EXPECT_TRUE(gain_check(*scenario::compile(s), false).warnings.empty()) << config;
+  EXPECT_TRUE(cli::gain_check(*scenario::compile(s), false).warnings.empty()) << config;
   const sim::Result r = scenario::run_scenario(s);
   ASSERT_TRUE(r.status.completed) << r.status.message;
   for (int i = 0; i < dof; ++i) {

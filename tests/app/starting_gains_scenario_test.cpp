@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pera/app/gain_check.hpp"
+#include "pera/cli/gain_check.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
@@ -115,30 +115,30 @@ TEST(AutoGains, TrackOnThePhysicalArm) {
 // damps them; the plant's friction and tanh keep the run bounded), the designed ones do not, and
 // the designed gains are certified everywhere.
 TEST(AutoGains, CheckWarnsOfUndampedLoopsAndNarrowCertificates) {
-  const GainCheck experiment = gain_check(
+  const cli::GainCheck experiment = cli::gain_check(
       *scenario::compile(scenario::load_scenario(kConfigs + "bullet_experiment.yaml")), false);
   ASSERT_EQ(experiment.warnings.size(), 2u);
   EXPECT_NE(experiment.warnings[0].find("joint 1: its loop, linearised at zero error, is unstable"),
             std::string::npos);
   EXPECT_NE(experiment.warnings[1].find("joint 2:"), std::string::npos);
-  const GainCheck designed = gain_check(
+  const cli::GainCheck designed = cli::gain_check(
       *scenario::compile(scenario::load_scenario(kConfigs + "bullet_auto_gains.yaml")), true);
   EXPECT_TRUE(designed.warnings.empty());
   EXPECT_TRUE(contains(designed.lines, "proven within 3.142 rad of the trajectory (everywhere)"));
   // alpha on joint 2 raised to where the shoulder yaw's limit holds only close to the circle
   // (3.22 N m: within 0.040 rad; 3.2: 0.065 rad, no warning), then past it (3.25: not even on it).
   const std::string paper = kConfigs + "paper_simulation.yaml";
-  const GainCheck narrow = gain_check(
+  const cli::GainCheck narrow = cli::gain_check(
       *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.22, 6]"}})),
       true);
   EXPECT_TRUE(contains(narrow.warnings, "the torque certificate holds only within"))
       << (narrow.warnings.empty() ? "no warning" : narrow.warnings[0]);
   EXPECT_TRUE(contains(narrow.warnings, "(joint 2)"));
-  const GainCheck wide = gain_check(
+  const cli::GainCheck wide = cli::gain_check(
       *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.2, 6]"}})),
       true);
   EXPECT_TRUE(wide.warnings.empty());
-  const GainCheck broken = gain_check(
+  const cli::GainCheck broken = cli::gain_check(
       *scenario::compile(scenario::load_scenario(paper, {{"controller.alpha=[11, 3.25, 6]"}})),
       true);
   EXPECT_TRUE(contains(broken.warnings, "the torque certificate fails even on the trajectory"));

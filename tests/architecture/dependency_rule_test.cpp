@@ -61,7 +61,7 @@ const std::vector<LayerRule>& layer_rules() {
                                        "plant", "sim", "scenario", "io", "render"}},
       {"studies", std::set<std::string>{"common", "model", "urdf", "planning", "control",
                                         "analysis", "plant", "sim", "scenario", "io", "studies"}},
-      {"app", std::nullopt},
+      {"cli", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},
   };
@@ -197,7 +197,7 @@ TEST(DependencyRule, TheCheckerFlagsAnIncludeOfAHigherLayer) {
       {"plant", "#include <pera/planning/trajectory.hpp>", true},
       {"plant", "#include \"pera/analysis/joint_region.hpp\"", true},
       {"plant", "#include \"pera/urdf/robot_meshes.hpp\"", false},
-      {"app", "#include \"pera/analysis/torque_certificate.hpp\"", false},
+      {"cli", "#include \"pera/analysis/torque_certificate.hpp\"", false},
   };
   for (const Case& c : cases) {
     const std::string text = "#include <vector>\n" + c.line + "\nint x;\n";

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../model/test_chains.hpp"
-#include "pera/app/check_report.hpp"
+#include "pera/cli/check_report.hpp"
 #include "pera/control/passivity_controller.hpp"
 #include "pera/control/port_hamiltonian.hpp"
 #include "pera/io/run_output.hpp"
@@ -283,7 +283,7 @@ void BM_CheckLoad(benchmark::State& state) {
 BENCHMARK(BM_CheckLoad)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 void BM_CheckReport(benchmark::State& state) {
   const auto setup = pera::scenario::load_setup(check_config(state));
-  for (auto _ : state) benchmark::DoNotOptimize(pera::app::check_report(*setup));
+  for (auto _ : state) benchmark::DoNotOptimize(pera::cli::check_report(*setup));
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckReport)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);

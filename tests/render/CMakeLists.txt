@@ -18,7 +18,7 @@ add_executable(render_tests
   video_cli_test.cpp
   video_test.cpp
 )
-target_link_libraries(render_tests PRIVATE pera_render pera_app PNG::PNG PkgConfig::FFMPEG GTest::gtest
+target_link_libraries(render_tests PRIVATE pera_render pera_cli PNG::PNG PkgConfig::FFMPEG GTest::gtest
                       GTest::gtest_main pera_warnings)
 target_compile_definitions(render_tests PRIVATE
   PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

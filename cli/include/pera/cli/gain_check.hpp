@@ -9,7 +9,7 @@
 
 #include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 
 struct GainCheck {
   std::vector<std::string> lines;     ///< what the report prints, without indentation
@@ -24,4 +24,4 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate);
 /// holds runs to, so that a run that meets it stays where the limits are proven.
 inline constexpr double kCertificateWarningRadius = 0.05;
 
-}  // namespace pera::app
+}  // namespace pera::cli

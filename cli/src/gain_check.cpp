@@ -1,4 +1,4 @@
-#include "pera/app/gain_check.hpp"
+#include "pera/cli/gain_check.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include "pera/analysis/joint_loop_stability.hpp"
 #include "pera/io/certificate_report.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 namespace {
 
 std::string num(double x, const char* format = "%.4g") {
@@ -138,4 +138,4 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate) {
   return out;
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

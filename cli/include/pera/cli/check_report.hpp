@@ -6,10 +6,10 @@
 
 #include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 
 /// Lines of text, each ending in a newline. Builds the controller once to ask it what its x_c
 /// step costs at the control period.
 std::string check_report(const scenario::Setup& setup);
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-namespace pera::app {
+namespace pera::cli {
 
 /// Runs the command on its arguments (those after `render`); returns the process exit code
 /// (0 success, 1 bad arguments or run folder, or no renderer to load; 3 pictures could not be
 /// written).
 int render_command(const std::vector<std::string>& args);
 
-}  // namespace pera::app
+}  // namespace pera::cli

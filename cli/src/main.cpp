@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "pera/app/certificate_command.hpp"
-#include "pera/app/check_report.hpp"
-#include "pera/app/gain_check.hpp"
-#include "pera/app/render_command.hpp"
-#include "pera/app/sweep_command.hpp"
-#include "pera/app/tune_command.hpp"
+#include "exit_codes.hpp"
+#include "pera/cli/certificate_command.hpp"
+#include "pera/cli/check_report.hpp"
+#include "pera/cli/gain_check.hpp"
+#include "pera/cli/render_command.hpp"
+#include "pera/cli/sweep_command.hpp"
+#include "pera/cli/tune_command.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
@@ -26,15 +27,21 @@
 #include "pera/scenario/scenario_cost.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/tune.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
-// Exit codes, stated in the help text.
-constexpr int kOk = 0;
-constexpr int kBadInput = 1;
-constexpr int kRunFailed = 2;
-constexpr int kOutputError = 3;
-constexpr int kSignalBase = 128;  // 130 for SIGINT, 143 for SIGTERM, as shells report them
+// Exit codes (stated in the help text) and the stop signals: the command's one table and one
+// handler (exit_codes.hpp, stop_signal.hpp).
+using pera::cli::g_signal;
+using pera::cli::g_stop;
+using pera::cli::install_stop_handlers;
+using pera::cli::kBadInput;
+using pera::cli::kOk;
+using pera::cli::kOutputError;
+using pera::cli::kRunFailed;
+using pera::cli::kSignalBase;
+using pera::cli::signal_name;
 
 const char* const kMainHelp =
     R"(pera: a simulation bench for the PERA arm and passivity-based tracking controllers
@@ -183,30 +190,6 @@ void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r
   std::printf("  outputs:                 %s/\n", dir.c_str());
 }
 
-// The stop flag a signal sets and the runner reads: a lock-free atomic, so that storing it
-// is async-signal-safe. The library has no global: main owns the flag and passes it in.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true, std::memory_order_relaxed);
-}
-
-// SA_RESETHAND: the first signal asks the run to stop and keep its recording; a second one has
-// the default effect (ends pera at once), for a user who does not want to wait.
-void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART | SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
-
 int check_command(const pera::scenario::Setup& setup,
                   const std::optional<std::string>& certificate) {
   try {
@@ -224,12 +207,12 @@ int check_command(const pera::scenario::Setup& setup,
       // certificate_command reports it below.
     }
   }
-  std::cout << pera::app::check_report(setup);
-  const pera::app::GainCheck gains = pera::app::gain_check(setup, /*with_certificate=*/true);
+  std::cout << pera::cli::check_report(setup);
+  const pera::cli::GainCheck gains = pera::cli::gain_check(setup, /*with_certificate=*/true);
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
   for (const std::string& w : gains.warnings) std::cerr << "pera: warning: " << w << "\n";
   if (!certificate) return kOk;
-  return pera::app::certificate_command(setup, *certificate, std::cout, std::cerr);
+  return pera::cli::certificate_command(setup, *certificate, std::cout, std::cerr);
 }
 
 void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet) {
@@ -352,13 +335,13 @@ int run_command(const Args& args) {
 
 int dispatch(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "render") {
-    return pera::app::render_command(std::vector<std::string>(argv + 2, argv + argc));
+    return pera::cli::render_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   if (argc > 1 && std::string(argv[1]) == "tune") {
-    return pera::app::tune_command(std::vector<std::string>(argv + 2, argv + argc));
+    return pera::cli::tune_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   if (argc > 1 && std::string(argv[1]) == "sweep") {
-    return pera::app::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
+    return pera::cli::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   Args args;
   std::string usage_error;

@@ -1,4 +1,4 @@
-#include "pera/app/sweep_command.hpp"
+#include "pera/cli/sweep_command.hpp"
 
 #include <atomic>
 #include <charconv>
@@ -8,13 +8,13 @@
 #include <iostream>
 #include <optional>
 
+#include "exit_codes.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/sweep.hpp"
+#include "stop_signal.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 namespace {
-
-constexpr int kOk = 0, kBadInput = 1, kOutputError = 3, kSignalBase = 128;
 
 constexpr const char* kHelp =
     R"(pera sweep: run a scenario over a grid or random draws of its parameters
@@ -41,14 +41,6 @@ that passed, the worst run), worst.yaml (a scenario that reruns the worst run) a
 Exit codes: 0 done, 1 bad sweep file or folder, 3 outputs not written, 130/143 interrupted (the
 runs done are kept: rerun to resume).
 )";
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
-}
 
 bool parse_count(const std::string& s, long& out) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
@@ -153,12 +145,7 @@ int sweep_command(const std::vector<std::string>& args) {
     return kBadInput;
   }
   const std::string dir = out ? *out : "sweeps/" + std::filesystem::path(file).stem().string();
-  struct sigaction sa = {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART | SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  install_stop_handlers();
   options.stop = &g_stop;
   studies::SweepProgress progress;
   try {
@@ -204,4 +191,4 @@ int sweep_command(const std::vector<std::string>& args) {
   return kOk;
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -1,22 +1,14 @@
-#include "pera/app/certificate_command.hpp"
+#include "pera/cli/certificate_command.hpp"
 
 #include <exception>
 #include <memory>
 #include <ostream>
 
+#include "exit_codes.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/io/certificate_report.hpp"
 
-namespace pera::app {
-
-namespace {
-
-// Exit codes of certificate_command (main's).
-constexpr int kOk = 0;
-constexpr int kBadInput = 1;
-constexpr int kOutputError = 3;
-
-}  // namespace
+namespace pera::cli {
 
 int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err) {
@@ -40,4 +32,4 @@ int certificate_command(const scenario::Setup& setup, const std::string& file, s
   return kOk;
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -1,4 +1,4 @@
-#include "pera/app/render_command.hpp"
+#include "pera/cli/render_command.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "exit_codes.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
 #include "pera/io/run_folder.hpp"
@@ -22,14 +23,11 @@
 #include "pera/scenario/frame_sequence.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/video_request.hpp"
+#include "stop_signal.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 
 namespace {
-
-constexpr int kOk = 0;
-constexpr int kBadInput = 1;
-constexpr int kOutputError = 3;
 
 const char* const kHelp = R"(pera render RUN_DIR [options]
 
@@ -67,27 +65,8 @@ Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could n
 (the temporary files removed); 130/143 a video stopped by SIGINT/SIGTERM (nothing written).
 )";
 
-constexpr int kSignalBase = 128;  // 130 for SIGINT, 143 for SIGTERM, as shells report them
-
 // A video takes tens of seconds: SIGINT or SIGTERM stop it at the next frame, and the encoder
-// removes its temporary file. SA_RESETHAND: a second signal ends pera at once.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_render_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true, std::memory_order_relaxed);
-}
-
-void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_render_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART | SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
+// removes its temporary file (stop_signal.hpp).
 
 template <class Number>
 std::optional<Number> parse_number(const std::string& s) {
@@ -323,4 +302,4 @@ int render_command(const std::vector<std::string>& args) {
   }
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

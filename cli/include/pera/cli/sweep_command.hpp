@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-namespace pera::app {
+namespace pera::cli {
 
 /// The command's arguments after "sweep"; returns the exit code.
 int sweep_command(const std::vector<std::string>& args);
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -1,4 +1,4 @@
-#include "pera/app/tune_command.hpp"
+#include "pera/cli/tune_command.hpp"
 
 #include <cstdlib>
 #include <exception>
@@ -8,10 +8,11 @@
 #include <system_error>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/tune.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 
 namespace fs = std::filesystem;
 
@@ -29,48 +30,48 @@ int tune_command(const std::vector<std::string>& args) {
                    "(NLopt COBYLA, multistart). Writes DIR/tuned.yaml,\nhistory.csv, "
                    "summary.yaml, history.png, and before/ and after/ run folders. See the "
                    "README's\n\"Tuning\" section.\n";
-      return 0;
+      return kOk;
     } else if (args[i] == "--out" && i + 1 < args.size()) {
       out = args[++i];
     } else if (args[i] == "--threads" && i + 1 < args.size()) {
       threads = std::atoi(args[++i].c_str());
       if (threads < 1 || threads > 1024) {
         std::cerr << "pera: tune: --threads needs a number in 1..1024\n";
-        return 1;
+        return kBadInput;
       }
     } else if (args[i] == "--quiet") {
       quiet = true;
     } else if (args[i].rfind("--", 0) == 0 || !file.empty()) {
       std::cerr << "pera: tune: unexpected argument '" << args[i] << "' (see pera tune --help)\n";
-      return 1;
+      return kBadInput;
     } else {
       file = args[i];
     }
   }
   if (file.empty() || out.empty()) {
     std::cerr << "pera: tune: needs TUNE.yaml and --out DIR (see pera tune --help)\n";
-    return 1;
+    return kBadInput;
   }
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !fs::exists(fs::path(out) / "history.csv")) {
     std::cerr << "pera: tune: " << out << " is not empty and not a tune folder\n";
-    return 1;
+    return kBadInput;
   }
   studies::TuneSpec spec;
   try {
     spec = studies::load_tune(file);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
-    return 1;
+    return kBadInput;
   }
   const studies::TuneOutcome o = studies::run_tune(spec, threads, quiet);
   try {
     for (const std::string& l : studies::write_tune_outputs(spec, o, out)) std::cout << l << "\n";
   } catch (const std::exception& e) {
     std::cerr << "pera: tune: the outputs could not be written: " << e.what() << "\n";
-    return 3;
+    return kOutputError;
   }
-  return o.best >= 0 ? 0 : 2;
+  return o.best >= 0 ? kOk : kRunFailed;
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -7,7 +7,7 @@
 
 #include "pera/scenario/setup.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 
 /// `pera check SCENARIO --certificate FILE`: computes the certificate, prints the table to
 /// `out`, writes the YAML to `file` (atomically). Returns the exit code: 0, 1 for a scenario
@@ -16,4 +16,4 @@ namespace pera::app {
 int certificate_command(const scenario::Setup& setup, const std::string& file, std::ostream& out,
                         std::ostream& err);
 
-}  // namespace pera::app
+}  // namespace pera::cli

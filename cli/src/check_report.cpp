@@ -1,4 +1,4 @@
-#include "pera/app/check_report.hpp"
+#include "pera/cli/check_report.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "pera/control/passivity_controller.hpp"
 #include "pera/scenario/scenario_cost.hpp"
 
-namespace pera::app {
+namespace pera::cli {
 namespace {
 
 std::string count(double x) {
@@ -66,4 +66,4 @@ std::string check_report(const scenario::Setup& setup) {
   return out.str();
 }
 
-}  // namespace pera::app
+}  // namespace pera::cli

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-namespace pera::app {
+namespace pera::cli {
 
 /// `pera tune` (its arguments after "tune"); returns the exit code.
 int tune_command(const std::vector<std::string>& args);
-}  // namespace pera::app
+}  // namespace pera::cli

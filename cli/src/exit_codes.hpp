@@ -1,0 +1,13 @@
+// The exit codes of the pera command, the one table of them (the help texts state them).
+#pragma once
+
+namespace pera::cli {
+
+inline constexpr int kOk = 0;
+inline constexpr int kBadInput = 1;   ///< invalid arguments, scenario or run folder
+inline constexpr int kRunFailed = 2;  ///< the run (or the tuning) did not complete
+inline constexpr int kOutputError = 3;
+/// 130 for SIGINT, 143 for SIGTERM, as shells report them.
+inline constexpr int kSignalBase = 128;
+
+}  // namespace pera::cli
