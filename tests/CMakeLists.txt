@@ -10,6 +10,7 @@ function(pera_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE pera_cli pera_urdf_meshes GTest::gtest GTest::gtest_main
                         pera_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
@@ -63,31 +64,42 @@ pera_test(plant_tests
   plant/joint_stops_test.cpp
   plant/sensed_plant_test.cpp
 )
-pera_test(app_tests
-  app/certificate_report_test.cpp
-  app/cli_test.cpp
-  app/cli_outputs_test.cpp
-  app/cli_render_test.cpp
-  app/determinism_test.cpp
-  app/compile_once_test.cpp
-  app/golden_outputs_test.cpp
-  app/lyapunov_switch_test.cpp
-  app/other_arms_test.cpp
-  app/paper_regression_test.cpp
-  app/picture_rows_test.cpp
-  app/run_folder_test.cpp
-  app/runner_test.cpp
-  app/readme_keys_test.cpp
-  app/scenario_cost_test.cpp
-  app/scenario_loader_test.cpp
-  app/starting_gains_scenario_test.cpp
-  app/sweep_test.cpp
-  app/tune_test.cpp
-  app/trajectory_csv_test.cpp
-  app/trajectory_fit_test.cpp
-  app/trajectory_types_test.cpp
-  app/bullet_regression_test.cpp
-  app/bullet_scenario_test.cpp
+# The layers above plant (tests/<layer>/: sim, scenario with the regression runs, io with the
+# golden outputs, studies, cli with the command's own tests); tests/support/test_files.hpp is
+# their shared helper.
+pera_test(sim_tests
+  sim/determinism_test.cpp
+  sim/runner_test.cpp
+)
+pera_test(scenario_tests
+  scenario/bullet_regression_test.cpp
+  scenario/bullet_scenario_test.cpp
+  scenario/compile_once_test.cpp
+  scenario/lyapunov_switch_test.cpp
+  scenario/other_arms_test.cpp
+  scenario/paper_regression_test.cpp
+  scenario/picture_rows_test.cpp
+  scenario/readme_keys_test.cpp
+  scenario/scenario_cost_test.cpp
+  scenario/scenario_loader_test.cpp
+  scenario/starting_gains_scenario_test.cpp
+  scenario/trajectory_types_test.cpp
+)
+pera_test(io_tests
+  io/certificate_report_test.cpp
+  io/golden_outputs_test.cpp
+  io/run_folder_test.cpp
+  io/trajectory_csv_test.cpp
+  io/trajectory_fit_test.cpp
+)
+pera_test(studies_tests
+  studies/sweep_test.cpp
+  studies/tune_test.cpp
+)
+pera_test(cli_tests
+  cli/cli_outputs_test.cpp
+  cli/cli_render_test.cpp
+  cli/cli_test.cpp
 )
 
 if(PERA_BUILD_BENCHMARKS)

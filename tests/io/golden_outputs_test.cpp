@@ -4,7 +4,7 @@
 // at the last commit before the restructure, tests/golden/output_hashes.txt. A change that alters
 // outputs on purpose records them again and says why in its commit:
 //
-//   PERA_RECORD_OUTPUT_HASHES=1 build/tests/app_tests --gtest_filter='GoldenOutputs.*'
+//   PERA_RECORD_OUTPUT_HASHES=1 build/tests/io_tests --gtest_filter='GoldenOutputs.*'
 //
 // The pera binary is run as a user runs it, pictures off (they are not hashed and take seconds).
 // Left out: configs/studies/tune_*.yaml (a tune is 160 evaluations, minutes; tune_test covers it).
@@ -115,7 +115,7 @@ TEST(GoldenOutputs, EveryCommittedConfigGivesTheRecordedBytes) {
     for (const std::string& c : configs) all[type][c] = output_hashes(c);
     std::ofstream out(kHashes);
     out << "# build type, config, output file, FNV-1a 64 of its bytes "
-           "(tests/app/golden_outputs_test.cpp)\n";
+           "(tests/io/golden_outputs_test.cpp)\n";
     for (const auto& [t, by_config] : all) {
       for (const auto& [c, files] : by_config) {
         for (const auto& [f, h] : files) out << t << " " << c << " " << f << " " << h << "\n";
