@@ -14,9 +14,6 @@
 #include "pera/cli/certificate_command.hpp"
 #include "pera/cli/check_report.hpp"
 #include "pera/cli/gain_check.hpp"
-#include "pera/cli/render_command.hpp"
-#include "pera/cli/sweep_command.hpp"
-#include "pera/cli/tune_command.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
@@ -27,7 +24,10 @@
 #include "pera/scenario/scenario_cost.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/tune.hpp"
+#include "render_command.hpp"
 #include "stop_signal.hpp"
+#include "sweep_command.hpp"
+#include "tune_command.hpp"
 
 namespace {
 

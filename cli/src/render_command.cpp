@@ -1,4 +1,4 @@
-#include "pera/cli/render_command.hpp"
+#include "render_command.hpp"
 
 #include <algorithm>
 #include <atomic>

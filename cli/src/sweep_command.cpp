@@ -1,4 +1,4 @@
-#include "pera/cli/sweep_command.hpp"
+#include "sweep_command.hpp"
 
 #include <atomic>
 #include <charconv>

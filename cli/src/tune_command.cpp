@@ -1,4 +1,4 @@
-#include "pera/cli/tune_command.hpp"
+#include "tune_command.hpp"
 
 #include <cstdlib>
 #include <exception>
