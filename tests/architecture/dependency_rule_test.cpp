@@ -28,8 +28,16 @@ namespace fs = std::filesystem;
 // (plant); and the plant and the control law never include each other, so that the controller
 // runs on the real arm unchanged and the simulated arm knows nothing of the law it is driven by.
 // Each layer builds on those before it only: common <- model (urdf) <- planning <- control <-
-// analysis, and plant on model and urdf. pera_model itself is below its URDF reader (pera_urdf
-// links pera_model), so model/ without model/urdf/ may not include pera/urdf.
+// analysis, and plant on model and urdf. sim (the closed loop) is the one place where a plant
+// meets a controller: it builds on plant, control and planning, never on analysis (it computes
+// no certificate) nor on a scenario (no spec, no YAML). scenario (the spec, its loader, the
+// Setup) builds on sim and analysis; it owns the plain data of which pictures a run asks for,
+// so that the renderer reads it from below and the scenario never includes the renderer. io (a
+// run's files: the run folder, the CSV and YAML outputs, the figures) builds on the scenario,
+// render (the renderer module and the pictures of a run) and studies (sweeps, tuning) on io,
+// neither on the other.
+// pera_model itself is below its URDF reader
+// (pera_urdf links pera_model), so model/ without model/urdf/ may not include pera/urdf.
 struct LayerRule {
   std::string folder;
   std::optional<std::set<std::string>> allowed;
@@ -37,14 +45,23 @@ struct LayerRule {
 
 const std::vector<LayerRule>& layer_rules() {
   static const std::vector<LayerRule> rules = {
-      {"common", std::set<std::string>{}},
+      {"common", std::set<std::string>{"common"}},
       {"model", std::set<std::string>{"common", "model"}},
       {"model/urdf", std::set<std::string>{"common", "model", "urdf"}},
       {"planning", std::set<std::string>{"common", "model", "planning"}},
       {"control", std::set<std::string>{"common", "model", "planning", "control"}},
       {"analysis", std::set<std::string>{"common", "model", "planning", "control", "analysis"}},
       {"plant", std::set<std::string>{"common", "model", "urdf", "plant"}},
-      {"app", std::nullopt},
+      {"sim", std::set<std::string>{"common", "model", "planning", "control", "plant", "sim"}},
+      {"scenario", std::set<std::string>{"common", "model", "urdf", "planning", "control",
+                                         "analysis", "plant", "sim", "scenario"}},
+      {"io", std::set<std::string>{"common", "model", "urdf", "planning", "control", "analysis",
+                                   "plant", "sim", "scenario", "io"}},
+      {"render", std::set<std::string>{"common", "model", "urdf", "planning", "control", "analysis",
+                                       "plant", "sim", "scenario", "io", "render"}},
+      {"studies", std::set<std::string>{"common", "model", "urdf", "planning", "control",
+                                        "analysis", "plant", "sim", "scenario", "io", "studies"}},
+      {"cli", std::nullopt},
       {"python", std::nullopt},
       {"tests", std::nullopt},
   };
@@ -180,7 +197,7 @@ TEST(DependencyRule, TheCheckerFlagsAnIncludeOfAHigherLayer) {
       {"plant", "#include <pera/planning/trajectory.hpp>", true},
       {"plant", "#include \"pera/analysis/joint_region.hpp\"", true},
       {"plant", "#include \"pera/urdf/robot_meshes.hpp\"", false},
-      {"app", "#include \"pera/analysis/torque_certificate.hpp\"", false},
+      {"cli", "#include \"pera/analysis/torque_certificate.hpp\"", false},
   };
   for (const Case& c : cases) {
     const std::string text = "#include <vector>\n" + c.line + "\nint x;\n";

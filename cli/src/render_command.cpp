@@ -1,0 +1,305 @@
+#include "render_command.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "exit_codes.hpp"
+#include "pera/common/number_text.hpp"
+#include "pera/common/progress_bar.hpp"
+#include "pera/io/run_folder.hpp"
+#include "pera/io/trajectory_csv.hpp"
+#include "pera/io/trajectory_fit.hpp"
+#include "pera/render/picture_choices.hpp"
+#include "pera/render/renderer_loader.hpp"
+#include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/scenario_loader.hpp"
+#include "pera/scenario/video_request.hpp"
+#include "stop_signal.hpp"
+
+namespace pera::cli {
+
+namespace {
+
+const char* const kHelp = R"(pera render RUN_DIR [options]
+
+Renders pictures of a finished run from RUN_DIR/trajectory.csv and RUN_DIR/scenario.yaml,
+without simulating again. Off-screen (OSMesa): no display or GPU needed.
+
+Without options it writes the snapshots the scenario's output.snapshots asks for (default: a
+final 3d and side view with the whole trace) to RUN_DIR/snapshots/, replacing the snapshots
+there; --frames replaces the frame sequence; --video replaces the view's video; --at adds one
+snapshot. RUN_DIR must be a pera run folder (it has a .pera-run manifest, which lists the new
+pictures).
+
+Options:
+  --view 3d|side   only this view (3d: perspective, oblique; side: orthographic along the
+                   normal of the desired circle's plane)
+  --at T           one snapshot at time T [s] (the last recorded row at or before T)
+  --frames FPS     a frame sequence RUN_DIR/frames/frame_00000.png ... at FPS frames per
+                   simulated second, from one view (default 3d)
+  --video [FPS]    an MP4 video (H.264, yuv420p) RUN_DIR/video_<view>.mp4 at FPS frames per
+                   simulated second (default 30), from one view (default 3d), the size of the
+                   snapshots (even width and height); encoded while the frames render, no PNG
+                   written; a progress bar on a terminal, plain lines otherwise. Ctrl-C stops
+                   it and leaves no video (exit 130)
+  --max-frames N   with --frames or --video: allow up to N frames
+                   (default 100000, at most 1000000); a sequence of more is refused before
+                   anything is drawn
+  -h, --help       this text
+
+RUN_DIR/trajectory.csv is checked before drawing: at most 1 GiB, a t_s column in strictly
+increasing time within the scenario's duration, finite numbers (H_J may be nan), distinct
+column names, and q{i}_rad, q_d{i}_rad, e{i}_rad for each of the robot's joints and no other
+q{i}_rad; an error names the file and line.
+
+Exit codes: 0 success; 1 invalid arguments or run folder; 3 the pictures could not be written
+(the temporary files removed); 130/143 a video stopped by SIGINT/SIGTERM (nothing written).
+)";
+
+// A video takes tens of seconds: SIGINT or SIGTERM stop it at the next frame, and the encoder
+// removes its temporary file (stop_signal.hpp).
+
+template <class Number>
+std::optional<Number> parse_number(const std::string& s) {
+  Number v{};
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& args) {
+  std::string run_dir, view;
+  std::optional<double> at, fps, video_fps;
+  std::optional<long> max_frames;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* name) -> std::optional<std::string> {
+      if (i + 1 >= args.size()) {
+        std::cerr << "pera: render: " << name << " needs a value\n";
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << kHelp;
+      return kOk;
+    } else if (a == "--view") {
+      const auto v = value("--view");
+      if (!v) return kBadInput;
+      if (*v != "3d" && *v != "side") {
+        std::cerr << "pera: render: --view must be 3d or side, not '" << *v << "'\n";
+        return kBadInput;
+      }
+      view = *v;
+    } else if (a == "--at" || a == "--frames") {
+      const auto v = value(a.c_str());
+      if (!v) return kBadInput;
+      const std::optional<double> x = parse_number<double>(*v);
+      if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
+        std::cerr << "pera: render: " << a << " expects "
+                  << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
+                  << ", not '" << *v << "'\n";
+        return kBadInput;
+      }
+      (a == "--at" ? at : fps) = *x;
+    } else if (a == "--video") {
+      // The rate is optional: a number after --video is it (a run folder is not a number).
+      video_fps = scenario::kDefaultVideoFps;
+      if (i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') {
+        const std::optional<double> x = parse_number<double>(args[i + 1]);
+        if (x) {
+          ++i;
+          if (!(*x > 0.0 && *x <= 1000.0)) {
+            std::cerr << "pera: render: --video expects frames per second in (0, 1000], not '"
+                      << args[i] << "'\n";
+            return kBadInput;
+          }
+          video_fps = *x;
+        }
+      }
+    } else if (a == "--max-frames") {
+      const auto v = value("--max-frames");
+      if (!v) return kBadInput;
+      const std::optional<long> n = parse_number<long>(*v);
+      if (!n || *n < 1 || *n > scenario::kMaxFramesCeiling) {
+        std::cerr << "pera: render: --max-frames expects a whole number in 1.."
+                  << scenario::kMaxFramesCeiling << ", not '" << *v << "'\n";
+        return kBadInput;
+      }
+      max_frames = *n;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "pera: render: unknown option '" << a << "' (see pera render --help)\n";
+      return kBadInput;
+    } else if (run_dir.empty()) {
+      run_dir = a;
+    } else {
+      std::cerr << "pera: render: more than one run folder given\n";
+      return kBadInput;
+    }
+  }
+  if (run_dir.empty()) {
+    std::cerr << "pera: render: no run folder given (see pera render --help)\n";
+    return kBadInput;
+  }
+  if ((at ? 1 : 0) + (fps ? 1 : 0) + (video_fps ? 1 : 0) > 1) {
+    std::cerr << "pera: render: --at, --frames and --video exclude each other\n";
+    return kBadInput;
+  }
+  if (max_frames && !fps && !video_fps) {
+    std::cerr << "pera: render: --max-frames goes with --frames or --video\n";
+    return kBadInput;
+  }
+  const std::string chosen_view = view.empty() ? "3d" : view;
+
+  // Everything that can be wrong with the run folder or the request is found here, before the
+  // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
+  const std::filesystem::path dir(run_dir);
+  const std::string csv = (dir / "trajectory.csv").string();
+  std::optional<io::RunFolder> folder;
+  scenario::Scenario scenario;
+  sim::RecordedTable table;
+  std::shared_ptr<const urdf::RobotDescription> robot;
+  try {
+    folder.emplace(io::RunFolder::open_existing(run_dir));
+    scenario =
+        scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
+    table = io::read_trajectory_csv(csv);
+    robot = render::robot_to_draw(scenario);
+    io::check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
+  } catch (const std::exception& e) {
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kBadInput;
+  }
+  const std::size_t time_col = table.column_index("t_s");
+  const double start = table.at(0, time_col), end = table.at(table.rows() - 1, time_col);
+  if (video_fps) {
+    const scenario::SnapshotSpec& size = scenario.output.snapshots;
+    const std::string odd = scenario::video_size_problem(size.width, size.height);
+    if (!odd.empty()) {
+      std::cerr << "pera: render: --video: " << odd << " (output.snapshots.width and height of "
+                << (dir / "scenario.yaml").string() << ")\n";
+      return kBadInput;
+    }
+  }
+  if (fps || video_fps) {
+    const double rate = fps ? *fps : *video_fps;
+    const char* const option = fps ? "--frames " : "--video ";
+    const long limit = max_frames.value_or(scenario::kDefaultMaxFrames);
+    const double frames = scenario::frame_count(start, end, rate);
+    if (!(frames <= static_cast<double>(limit))) {
+      std::cerr << "pera: render: " << option << common::format_number(rate) << " over "
+                << common::format_number(start) << ".." << common::format_number(end) << " s is "
+                << common::format_number(frames) << " frames, more than the " << limit << " allowed"
+                << (frames <= static_cast<double>(scenario::kMaxFramesCeiling)
+                        ? " (raise the limit on purpose with --max-frames " +
+                              common::format_number(frames) + ")"
+                        : " (at most " + std::to_string(scenario::kMaxFramesCeiling) +
+                              " with --max-frames: ask for fewer frames a second)")
+                << "\n";
+      return kBadInput;
+    }
+  }
+  // Under the folder's lock, so that a run into the same folder does not interleave with it.
+  // Each mode replaces its own earlier pictures: the manifest lists the new ones and the files
+  // of the previous set that are not written again are removed.
+  try {
+    // The renderer is loaded only now, once the arguments and the run folder are known good.
+    const render::RendererPlugin& plugin = render::renderer();
+    const render::RunToDraw run = render::run_to_draw(scenario, run_dir);
+    folder->lock();
+    std::vector<std::string> written;
+    std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
+    render::RenderTiming t;
+    if (video_fps) {
+      scenario::VideoRequest request;
+      request.fps = *video_fps;
+      request.view = chosen_view;
+      install_stop_handlers();
+      request.stop = &g_stop;
+      std::optional<common::ProgressBar> bar;
+      request.progress = [&](long done, long total) {
+        if (!bar) bar.emplace("video", "frames", total, 0, false);
+        bar->update(done);
+      };
+      const render::RenderOutcome out = plugin.render_video(run, table, *robot, request);
+      if (out.interrupted) {
+        folder->unlock();
+        const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+        std::cerr << "pera: render: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+                  << ": the video was stopped; nothing was written\n";
+        return kSignalBase + sig;
+      }
+      if (!out.error.empty()) throw std::runtime_error(out.error);
+      t = out.timing;
+      written.push_back(scenario::video_file_name(chosen_view));
+    } else if (fps) {
+      const render::RenderOutcome out = plugin.render_frames(run, table, *robot, *fps, chosen_view);
+      if (!out.error.empty()) throw std::runtime_error(out.error);
+      t = out.timing;
+      for (int k = 0; k < t.pictures; ++k) {
+        char name[40];
+        std::snprintf(name, sizeof name, "frames/frame_%05d.png", k);
+        written.emplace_back(name);
+      }
+      replaced_prefix = "frames/";
+    } else {
+      scenario::SnapshotSpec spec = scenario.output.snapshots;
+      if (!view.empty()) spec.views = {view};
+      if (at) {
+        spec.times = {std::min(*at, end)};
+        spec.every = 0.0;
+        spec.final = false;
+      } else {
+        replaced_prefix = "snapshots/";
+      }
+      const auto requests = scenario::snapshot_requests(spec, end);
+      const render::RenderOutcome out = plugin.render_snapshots(run, table, *robot, requests);
+      if (!out.error.empty()) throw std::runtime_error(out.error);
+      t = out.timing;
+      for (const scenario::SnapshotRequest& r : requests) written.push_back("snapshots/" + r.file);
+    }
+    folder->commit_manifest(written, [&](const std::string& f) {
+      return !replaced_prefix.empty() && f.rfind(replaced_prefix, 0) == 0;
+    });
+    folder->unlock();
+    if (video_fps) {
+      const std::string file = (dir / scenario::video_file_name(chosen_view)).string();
+      std::printf(
+          "%d frames in %s in %.1f s (render %.1f ms, encode %.1f ms a frame, encoding on a "
+          "second thread)\n",
+          t.pictures, file.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+          1e3 * t.encode_s / t.pictures);
+    } else if (fps) {
+      std::printf(
+          "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
+          "encoding on a second thread)\n",
+          t.pictures, run_dir.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+          1e3 * t.encode_s / t.pictures);
+    } else {
+      std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n",
+                  t.pictures, run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
+                  1e3 * t.encode_s / std::max(1, t.pictures));
+    }
+    return kOk;
+  } catch (const render::RendererLoadError& e) {
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    folder->unlock();
+    std::cerr << "pera: render: " << e.what() << "\n";
+    return kOutputError;
+  }
+}
+
+}  // namespace pera::cli

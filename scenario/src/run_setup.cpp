@@ -1,0 +1,56 @@
+#include "pera/scenario/run_setup.hpp"
+
+#include <exception>
+#include <numbers>
+#include <string>
+
+namespace pera::scenario {
+
+sim::RunSettings run_settings(const Scenario& scenario) {
+  sim::RunSettings settings;
+  settings.control_period = scenario.control_period;
+  settings.periods = scenario.periods();
+  settings.settle_time = scenario.settle_time;
+  settings.decimation = scenario.output.decimation;
+  settings.torque_limits = scenario.torque_limits;
+  settings.lyapunov = scenario.output.lyapunov;
+  return settings;
+}
+
+sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings) {
+  const Scenario& scenario = setup.scenario();
+  sim::Result r = sim::simulate(*parts.plant, *parts.controller, *setup.trajectory(), scenario.q0,
+                                scenario.q_dot0, settings);
+  r.scenario_name = scenario.name;
+  r.limit_contacts = parts.plant->limit_contacts();
+  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error);
+  return r;
+}
+
+sim::Result run_scenario(const Setup& setup) {
+  RunParts parts = setup.make_parts();
+  return run_scenario(setup, parts, run_settings(setup.scenario()));
+}
+
+sim::Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
+
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
+  sim::CertificateRunSummary s;
+  s.max_error = max_error;
+  if (!setup.has_certificate()) {
+    s.note = "the unsaturated law has no torque bound";
+    return s;
+  }
+  try {
+    const auto c = setup.certificate(false);
+    s.tube_radius = c->tube_radius;
+    // A radius of pi: every global bound holds, whatever the error.
+    s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;
+    if (!c->tube_certified) s.note = "not even the trajectory itself keeps every torque bound";
+  } catch (const std::exception& e) {
+    s.note = std::string("the certificate could not be computed: ") + e.what();
+  }
+  return s;
+}
+
+}  // namespace pera::scenario

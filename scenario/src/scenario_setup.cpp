@@ -1,0 +1,148 @@
+#include "pera/scenario/scenario_setup.hpp"
+
+#include "pera/scenario/setup.hpp"
+#include "pera/sim/true_velocity_controller.hpp"
+
+#include <optional>
+
+#include "pera/control/passivity_controller.hpp"
+#include "pera/model/equations_of_motion.hpp"
+#include "pera/model/paper_model.hpp"
+#include "pera/planning/approach_trajectory.hpp"
+#include "pera/planning/cartesian_circle_trajectory.hpp"
+#include "pera/planning/cartesian_waypoint_trajectory.hpp"
+#include "pera/planning/circle_trajectory.hpp"
+#include "pera/planning/constant_trajectory.hpp"
+#include "pera/planning/waypoint_trajectory.hpp"
+#include "pera/plant/bullet_plant.hpp"
+#include "pera/plant/joint_stops.hpp"
+#include "pera/plant/model_plant.hpp"
+#include "pera/plant/sensed_plant.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
+#include "pera/urdf/urdf_tool_kinematics.hpp"
+
+namespace pera::scenario {
+
+std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
+  ++build_counts().robot_models;
+  if (spec.type == "urdf") return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
+  return std::make_shared<model::PaperModel>(spec.paper);
+}
+
+std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpec& spec,
+                                                                  const std::string& tool_frame) {
+  if (spec.type == "urdf") return urdf::make_urdf_tool_kinematics(*spec.description, tool_frame);
+  return std::make_shared<model::PaperToolKinematics>(spec.paper.L1, spec.paper.L2);
+}
+
+double forearm_length(const ModelSpec& spec) {
+  if (spec.type != "urdf") return spec.paper.L2;
+  const urdf::RobotDescription& d = *spec.description;
+  const urdf::ChainBody last = d.chain_bodies().back();
+  const auto poses = d.link_poses(Vector::Zero(d.dof()));
+  const Eigen::Isometry3d& joint = poses[static_cast<std::size_t>(last.links.front())];
+  double length = 0.0;
+  for (int l : last.links) {
+    length = std::max(
+        length, (poses[static_cast<std::size_t>(l)].translation() - joint.translation()).norm());
+  }
+  return length;
+}
+
+std::shared_ptr<const planning::Trajectory> make_target_trajectory(
+    const TrajectorySpec& spec, const ModelSpec& controller_model) {
+  ++build_counts().target_trajectories;
+  if (spec.type == "cartesian_waypoints" || spec.type == "cartesian_circle") {
+    ++build_counts().inverse_kinematics;
+  }
+  if (spec.type == "hold") return std::make_shared<planning::ConstantTrajectory>(spec.hold_q);
+  if (spec.type == "waypoints" || spec.type == "csv") {
+    return planning::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
+  }
+  if (spec.type == "cartesian_waypoints") {
+    return planning::make_cartesian_waypoint_trajectory(
+        spec.times, spec.points, *make_tool_kinematics(controller_model, spec.tool_frame),
+        spec.posture);
+  }
+  if (spec.type == "cartesian_circle") {
+    planning::CartesianCircle c;
+    c.center = spec.center;
+    c.normal = spec.normal;
+    c.radius = spec.radius;
+    c.period = spec.period;
+    c.start_angle = spec.start_angle;
+    return planning::make_cartesian_circle_trajectory(
+        c, *make_tool_kinematics(controller_model, spec.tool_frame), spec.posture);
+  }
+  return std::make_shared<planning::CircleTrajectory>(spec.radius, spec.period,
+                                                      forearm_length(controller_model));
+}
+
+analysis::StartingGains design_starting_gains(const Scenario& s,
+                                              const model::RobotModel& controller_model,
+                                              const planning::Trajectory& trajectory) {
+  ++build_counts().gain_designs;
+  analysis::StartingGainsRequest r;
+  r.torque_limits = s.torque_limits;
+  r.period = s.control_period;
+  r.duration = s.duration;
+  r.bandwidth = s.controller.bandwidth;
+  return analysis::starting_gains(controller_model, trajectory, r);
+}
+
+std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
+                                         std::shared_ptr<const model::RobotModel> plant_model) {
+  const PlantSpec& spec = scenario.plant;
+  std::unique_ptr<plant::Plant> p;
+  if (spec.type == "bullet") {
+    plant::BulletPlantOptions o;
+    o.physics_step = spec.bullet.physics_step;
+    o.integrator = spec.bullet.integrator;
+    o.collision_shapes = spec.bullet.collision_shapes;
+    o.gravity = Eigen::Vector3d(0.0, 0.0, -spec.model.paper.g);
+    // The actuators clamp to the scenario's limits, which the loader keeps within the URDF's.
+    o.effort_limits = scenario.torque_limits;
+    o.friction = spec.friction;
+    o.joint_limits = spec.joint_limits;
+    p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
+  } else {
+    auto dynamics = std::make_shared<model::EquationsOfMotion>(std::move(plant_model));
+    // A URDF robot's stops, designed for the largest RK4 step (stable at any smaller one).
+    std::optional<plant::JointStops> stops;
+    if (spec.model.type == "urdf" && spec.joint_limits) {
+      stops = plant::JointStops::from_description(*spec.model.description, spec.substep);
+    }
+    p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep, std::move(stops));
+  }
+  if (spec.sensors.active()) p = std::make_unique<plant::SensedPlant>(std::move(p), spec.sensors);
+  return p;
+}
+
+std::unique_ptr<control::Controller> make_controller(
+    const Scenario& scenario, std::shared_ptr<const model::RobotModel> controller_model,
+    std::shared_ptr<const planning::Trajectory> trajectory) {
+  // The loop's period is the nominal one: a tick that comes late is reported in its status.
+  const ControllerSpec& c = scenario.controller;
+  if (c.type == "pd_gravity" || c.type == "computed_torque") {
+    std::unique_ptr<control::StateFeedbackController> law;
+    if (c.type == "pd_gravity") {
+      law = std::make_unique<control::PdGravityController>(
+          std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
+    } else {
+      law = std::make_unique<control::ComputedTorqueController>(
+          std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
+    }
+    return std::make_unique<sim::TrueVelocityController>(std::move(law));
+  }
+  if (c.type == "pd_gravity_filtered") {
+    return std::make_unique<control::FilteredPdGravityController>(
+        std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
+  }
+  control::PassivityOptions options;
+  options.nominal_period = scenario.control_period;
+  return std::make_unique<control::PassivityController>(
+      std::move(controller_model), std::move(trajectory), scenario.controller.gains,
+      scenario.torque_limits, scenario.controller.x_c0, options);
+}
+
+}  // namespace pera::scenario
