@@ -1,8 +1,8 @@
 // An MP4 file of H.264 video through FFmpeg's libraries (libavcodec, libavformat, libswscale),
 // encoded frame by frame as the frames are rendered: RGBA8 pictures in, converted to yuv420p
 // (BT.709, limited range) and encoded with libx264 (preset veryfast), muxed into MP4. The file
-// is written under a temporary name next to its target (common::TempFile: exclusive, never through a
-// symlink) and renamed onto it by finish(); an encoder destroyed before finish() removes it.
+// is written under a temporary name next to its target (common::TempFile: exclusive, never through
+// a symlink) and renamed onto it by finish(); an encoder destroyed before finish() removes it.
 #pragma once
 
 #include <filesystem>
