@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -87,16 +87,45 @@ const LayerRule* rule_for(const std::string& relative) {
   return best;
 }
 
+// The layer a line includes from, "" for a line that includes no pera/<layer>/ header: the
+// line read as `\s*#\s*include\s*[<"]pera/<layer>/` by hand (std::regex draws a false
+// -Wmaybe-uninitialized from GCC 12 in the sanitizer build, where warnings are errors).
+std::string included_layer(const std::string& line) {
+  std::size_t i = 0;
+  auto blanks = [&] {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  };
+  auto word = [&](const char* w) {
+    const std::size_t n = std::char_traits<char>::length(w);
+    if (line.compare(i, n, w) != 0) return false;
+    i += n;
+    return true;
+  };
+  blanks();
+  if (!word("#")) return "";
+  blanks();
+  if (!word("include")) return "";
+  blanks();
+  if (i >= line.size() || (line[i] != '"' && line[i] != '<')) return "";
+  ++i;
+  if (!word("pera/")) return "";
+  const std::size_t start = i;
+  while (i < line.size() && (std::isalnum(static_cast<unsigned char>(line[i])) || line[i] == '_')) {
+    ++i;
+  }
+  if (i == start || i >= line.size() || line[i] != '/') return "";
+  return line.substr(start, i - start);
+}
+
 // The include lines of `text` that `rule` does not allow, as "line N: <the line>".
 std::vector<std::string> violations(const LayerRule& rule, const std::string& text) {
   std::vector<std::string> found;
   if (!rule.allowed) return found;
-  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]pera/([A-Za-z0-9_]+)/)");
   std::istringstream in(text);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    std::smatch m;
-    if (std::regex_search(line, m, kInclude) && rule.allowed->count(m[1].str()) == 0) {
+    const std::string layer = included_layer(line);
+    if (!layer.empty() && rule.allowed->count(layer) == 0) {
       found.push_back("line " + std::to_string(number) + ": " + line);
     }
   }
