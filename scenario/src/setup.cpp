@@ -146,8 +146,11 @@ std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
   throw ScenarioError(s.source, path, message);
 }
 
-std::shared_ptr<const model::RobotModel> model_of(const Scenario& s, const Setup* previous,
-                                                  bool controller, std::string& key) {
+// The robot model of the controller or the plant; `previous`'s (with its key as compiled) when
+// the new one's key equals it.
+std::shared_ptr<const model::RobotModel> model_of(
+    const Scenario& s, bool controller, const std::shared_ptr<const model::RobotModel>& previous,
+    const std::string& previous_key, std::string& key) {
   const ModelSpec& spec = controller ? s.controller.model : s.plant.model;
   std::shared_ptr<const model::RobotModel> m;
   try {
@@ -156,9 +159,7 @@ std::shared_ptr<const model::RobotModel> model_of(const Scenario& s, const Setup
     fail_at(s, controller ? "controller" : "plant", std::string("its robot model: ") + e.what());
   }
   key = model_key(*m);
-  if (previous == nullptr) return m;
-  const auto& reuse = controller ? previous->controller_model() : previous->plant_model();
-  return reuse && model_key(*reuse) == key ? reuse : m;
+  return previous && previous_key == key ? previous : m;
 }
 
 // initial_state.q_offset_from_desired: the start is the offset from the target's first sample,
@@ -238,10 +239,15 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   auto parts = std::make_shared<Setup::Parts>();
   const Setup::Parts* before = previous ? previous->parts_.get() : nullptr;
 
+  // The previous models are compared by the keys they were compiled with (not made again).
+  static const std::string kNone;
   setup->controller_model_ =
-      model_of(s, previous, /*controller=*/true, parts->controller_model_key);
+      model_of(s, /*controller=*/true, previous ? previous->controller_model_ : nullptr,
+               before ? before->controller_model_key : kNone, parts->controller_model_key);
   if (s.plant.type == "model") {
-    setup->plant_model_ = model_of(s, previous, /*controller=*/false, parts->plant_model_key);
+    setup->plant_model_ =
+        model_of(s, /*controller=*/false, previous ? previous->plant_model_ : nullptr,
+                 before ? before->plant_model_key : kNone, parts->plant_model_key);
   }
 
   // The target: its inverse kinematics (Cartesian types) solved here, once.
