@@ -144,7 +144,8 @@ class PyController {
     trajectory_ = ps.setup->trajectory();
     controller_ = ps.setup->make_controller();
     if (dynamic_cast<sim::TrueVelocityController*>(controller_.get()) != nullptr) {
-      throw py::value_error(s.source + ": controller.type " + s.controller.type +
+      throw py::value_error(s.source + ": controller.type " +
+                            std::string(scenario::word_of(s.controller.law)) +
                             " reads the true joint velocity, which only a simulation has; a "
                             "controller on its own takes joint angles only");
     }
@@ -196,7 +197,7 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
                                   const py::object& x_c0, const py::object& control_period,
                                   double gravity) {
   scenario::ModelSpec model;
-  model.type = "urdf";
+  model.kind = scenario::ModelKind::kUrdf;
   model.urdf = urdf;
   model.paper.g = gravity;
   try {
@@ -218,13 +219,13 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
   }
   if (type == "hold") {
     if (!trajectory.contains("q")) throw py::value_error("trajectory: a hold needs q");
-    spec.type = "hold";
+    spec.kind = scenario::TrajectoryKind::kHold;
     spec.hold_q = to_vector(trajectory["q"], "trajectory.q");
   } else if (type == "circle") {
     if (!trajectory.contains("radius") || !trajectory.contains("period")) {
       throw py::value_error("trajectory: a circle needs radius and period");
     }
-    spec.type = "circle";
+    spec.kind = scenario::TrajectoryKind::kCircle;
     spec.radius = trajectory["radius"].cast<double>();
     spec.period = trajectory["period"].cast<double>();
   } else {
@@ -300,9 +301,14 @@ PYBIND11_MODULE(pera, m) {
           "torque_limits", [](const PyScenario& s) { return to_numpy(s.scenario->torque_limits); })
       .def_property_readonly("q0", [](const PyScenario& s) { return to_numpy(s.scenario->q0); })
       .def_property_readonly("plant_type",
-                             [](const PyScenario& s) { return s.scenario->plant.type; })
-      .def_property_readonly("controller_type",
-                             [](const PyScenario& s) { return s.scenario->controller.type; })
+                             [](const PyScenario& s) {
+                               return std::string(pera::scenario::word_of(s.scenario->plant.kind));
+                             })
+      .def_property_readonly(
+          "controller_type",
+          [](const PyScenario& s) {
+            return std::string(pera::scenario::word_of(s.scenario->controller.law));
+          })
       .def_property_readonly(
           "columns",
           [](const PyScenario& s) { return pera::sim::trajectory_columns(s.scenario->dof()); },

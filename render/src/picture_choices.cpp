@@ -14,7 +14,8 @@ std::shared_ptr<const urdf::RobotDescription> robot_to_draw(const scenario::Scen
 
 PictureStyle picture_style_for(const scenario::Scenario& scenario) {
   PictureStyle style;
-  if (scenario.trajectory.type == "circle") style.dash_period_s = scenario.trajectory.period / 40.0;
+  if (scenario.trajectory.kind == scenario::TrajectoryKind::kCircle)
+    style.dash_period_s = scenario.trajectory.period / 40.0;
   style.plane_fit_from_s = scenario.trajectory.approach_duration;
   return style;
 }

@@ -7,6 +7,7 @@
 #include "pera/common/resource_paths.hpp"
 #include "pera/planning/cartesian_waypoint_trajectory.hpp"
 #include "pera/scenario/frame_sequence.hpp"
+#include "pera/scenario/kinds.hpp"
 #include "pera/scenario/scenario_cost.hpp"
 #include "pera/scenario/scenario_setup.hpp"
 #include "pera/scenario/video_request.hpp"
@@ -296,6 +297,19 @@ std::string read_word(const YAML::Node& node, const std::string& path, const Con
   ctx.fail(path, node, "unknown value '" + shown(s) + "' (expected one of: " + list + ")");
 }
 
+// A kind's word (kinds.hpp), one of `allowed` (default: all of the kind's words).
+template <class Kind>
+Kind read_kind(const YAML::Node& node, const std::string& path, const Context& ctx,
+               std::vector<Kind> allowed = {}) {
+  std::vector<std::string> words;
+  for (const auto& [kind, word] : KindWords<Kind>::table) {
+    if (allowed.empty() || std::find(allowed.begin(), allowed.end(), kind) != allowed.end()) {
+      words.emplace_back(word);
+    }
+  }
+  return *kind_of<Kind>(read_word(node, path, ctx, words));
+}
+
 enum class Sign { kAny, kPositive, kNonNegative };
 
 // A list of numbers of any length: its length is checked against the robot's joints in the
@@ -578,11 +592,11 @@ void read_paper_parameters(MapReader& section, const Context& ctx, model::PaperM
 
 // The robot model keys of the plant or controller section: model, urdf, parameters.
 void read_model(MapReader& section, const Context& ctx, ModelSpec& spec, std::string& urdf,
-                const std::vector<std::string>& choices, bool required) {
+                const std::vector<ModelKind>& choices, bool required) {
   if (required || section.has("model")) {
-    spec.type = read_word(section.at("model"), section.path("model"), ctx, choices);
+    spec.kind = read_kind<ModelKind>(section.at("model"), section.path("model"), ctx, choices);
   }
-  if (spec.type == "urdf") {
+  if (spec.kind == ModelKind::kUrdf) {
     section.forbid("parameters",
                    "belongs to model 'paper' (a URDF model's parameters are the file)");
     if (section.has("urdf")) {
@@ -665,11 +679,11 @@ urdf::Payload read_payload(const YAML::Node& node, const Context& ctx) {
 void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
   PlantSpec& spec = d.s.plant;
   MapReader p(node, "plant", ctx);
-  spec.type = read_word(p.at("type"), "plant.type", ctx, {"model", "bullet"});
-  if (spec.type == "bullet") {
+  spec.kind = read_kind<PlantKind>(p.at("type"), "plant.type", ctx);
+  if (spec.kind == PlantKind::kBullet) {
     // Bullet simulates the physical arm: a URDF robot, never the paper's analytic model.
-    spec.model.type = "urdf";
-    read_model(p, ctx, spec.model, d.plant_urdf, {"urdf"}, /*required=*/false);
+    spec.model.kind = ModelKind::kUrdf;
+    read_model(p, ctx, spec.model, d.plant_urdf, {ModelKind::kUrdf}, /*required=*/false);
     p.forbid("substep", "belongs to plant type 'model' (the Bullet plant has physics_step)");
     if (p.has("physics_step")) {
       spec.bullet.physics_step = read_positive(p.node()["physics_step"], "plant.physics_step", ctx);
@@ -686,7 +700,7 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
     }
     if (p.has("friction")) spec.friction = read_friction(p.node()["friction"], ctx);
   } else {
-    read_model(p, ctx, spec.model, d.plant_urdf, {"paper", "urdf"}, /*required=*/true);
+    read_model(p, ctx, spec.model, d.plant_urdf, {}, /*required=*/true);
     if (p.has("substep")) spec.substep = read_positive(p.node()["substep"], "plant.substep", ctx);
     for (const char* key : {"physics_step", "integrator", "collision_shapes", "friction"}) {
       p.forbid(key, "belongs to plant type 'bullet'");
@@ -708,11 +722,9 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
 void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
   ControllerSpec& spec = d.s.controller;
   MapReader c(node, "controller", ctx);
-  const std::string type = read_word(
-      c.at("type"), "controller.type", ctx,
-      {"saturated", "unsaturated", "pd_gravity", "pd_gravity_filtered", "computed_torque"});
-  spec.type = type;
-  read_model(c, ctx, spec.model, d.controller_urdf, {"paper", "urdf"}, /*required=*/true);
+  const LawKind law = read_kind<LawKind>(c.at("type"), "controller.type", ctx);
+  spec.law = law;
+  read_model(c, ctx, spec.model, d.controller_urdf, {}, /*required=*/true);
   control::PassivityGains& g = spec.gains;
   if (spec.is_baseline()) {
     // The baselines: PD gains (for computed torque, the outer loop's omega^2 and 2 zeta omega).
@@ -720,7 +732,7 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
     for (const char* k : {"alpha", "beta", "K_I", "K_c", "R_c", "x_c0"}) c.forbid(k, why);
     spec.baseline.k_p = read_numbers(c.at("K_p"), "controller.K_p", ctx, Sign::kPositive);
     spec.baseline.k_d = read_numbers(c.at("K_d"), "controller.K_d", ctx, Sign::kNonNegative);
-    if (type == "pd_gravity_filtered") {
+    if (law == LawKind::kPdGravityFiltered) {
       spec.baseline.velocity_cutoff =
           read_positive(c.at("velocity_cutoff"), "controller.velocity_cutoff", ctx);
     } else {
@@ -730,7 +742,7 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
     return;
   }
   // gains: auto fills in what the file does not give (controller/starting_gains.hpp).
-  if (type != "saturated") {
+  if (law != LawKind::kSaturated) {
     c.forbid("gains", "'auto' designs the saturated law's gains (controller type 'saturated')");
     c.forbid("bandwidth", "belongs to controller.gains: auto");
   } else if (c.has("gains")) {
@@ -747,7 +759,7 @@ void read_controller(const YAML::Node& node, const Context& ctx, Draft& d) {
     if (spec.auto_gains && !c.has(key)) return Vector();
     return read_numbers(c.at(key), path, ctx, Sign::kPositive);
   };
-  if (type == "saturated") {
+  if (law == LawKind::kSaturated) {
     g.shaping = control::PotentialShaping::kSaturated;
     g.alpha = gain("alpha");
     g.beta = gain("beta");
@@ -787,11 +799,10 @@ std::vector<Vector> read_vector_list(const YAML::Node& node, const std::string& 
 void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   TrajectorySpec& spec = d.s.trajectory;
   MapReader t(node, "trajectory", ctx);
-  spec.type =
-      read_word(t.at("type"), "trajectory.type", ctx,
-                {"circle", "hold", "waypoints", "csv", "cartesian_circle", "cartesian_waypoints"});
-  const std::string& type = spec.type;
-  const bool circle = type == "circle" || type == "cartesian_circle";
+  spec.kind = read_kind<TrajectoryKind>(t.at("type"), "trajectory.type", ctx);
+  using K = TrajectoryKind;
+  const K type = spec.kind;
+  const bool circle = type == K::kCircle || type == K::kCartesianCircle;
   if (circle) {
     spec.radius = read_positive(t.at("radius"), "trajectory.radius", ctx);
     spec.period = read_positive(t.at("period"), "trajectory.period", ctx);
@@ -800,9 +811,9 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
       t.forbid(k, "belongs to trajectory types 'circle' and 'cartesian_circle'");
     }
   }
-  if (type == "hold") {
+  if (type == K::kHold) {
     spec.hold_q = read_numbers(t.at("q"), "trajectory.q", ctx);
-  } else if (type == "waypoints") {
+  } else if (type == K::kWaypoints) {
     spec.waypoints = read_vector_list(t.at("q"), "trajectory.q", ctx);
     if (t.has("velocities")) {
       spec.velocities = read_vector_list(t.node()["velocities"], "trajectory.velocities", ctx);
@@ -810,7 +821,7 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   } else {
     t.forbid("q", "belongs to trajectory types 'hold' and 'waypoints'");
   }
-  if (type == "waypoints" || type == "cartesian_waypoints") {
+  if (type == K::kWaypoints || type == K::kCartesianWaypoints) {
     const YAML::Node times = t.at("times");
     ctx.record("trajectory.times", times);
     if (!times.IsSequence() || times.size() < 2) {
@@ -833,8 +844,8 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   } else {
     t.forbid("times", "belongs to trajectory types 'waypoints' and 'cartesian_waypoints'");
   }
-  if (type != "waypoints") t.forbid("velocities", "belongs to trajectory type 'waypoints'");
-  if (type == "cartesian_waypoints") {
+  if (type != K::kWaypoints) t.forbid("velocities", "belongs to trajectory type 'waypoints'");
+  if (type == K::kCartesianWaypoints) {
     const YAML::Node points = t.at("points");
     ctx.record("trajectory.points", points);
     if (!points.IsSequence() || points.size() == 0) {
@@ -848,7 +859,7 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   } else {
     t.forbid("points", "belongs to trajectory type 'cartesian_waypoints'");
   }
-  if (type == "csv") {
+  if (type == K::kCsv) {
     const YAML::Node f = t.at("file");
     ctx.record("trajectory.file", f);
     if (!f.IsScalar() || f.Scalar().empty()) ctx.fail("trajectory.file", f, "expected a file path");
@@ -856,7 +867,7 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   } else {
     t.forbid("file", "belongs to trajectory type 'csv'");
   }
-  if (type == "cartesian_circle") {
+  if (type == K::kCartesianCircle) {
     spec.center = read_point(t.at("center"), "trajectory.center", ctx);
     spec.normal = read_point(t.at("normal"), "trajectory.normal", ctx);
     if (!(spec.normal.norm() > 1e-9)) {
@@ -871,7 +882,7 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
       t.forbid(k, "belongs to trajectory type 'cartesian_circle'");
     }
   }
-  if (type == "cartesian_circle" || type == "cartesian_waypoints") {
+  if (type == K::kCartesianCircle || type == K::kCartesianWaypoints) {
     if (t.has("tool_frame")) {
       const YAML::Node f = t.node()["tool_frame"];
       ctx.record("trajectory.tool_frame", f);
@@ -995,7 +1006,7 @@ using DescriptionCache =
 
 void resolve_model(ModelSpec& spec, const std::string& written, const std::string& key,
                    const Context& ctx, const UrdfReader& read_urdf, DescriptionCache& cache) {
-  if (spec.type != "urdf") return;
+  if (spec.kind != ModelKind::kUrdf) return;
   const std::string not_found = "URDF file '" + shown(written) +
                                 "' not found (looked next to the scenario, in its parent folders "
                                 "and in the working directory)";
@@ -1034,7 +1045,7 @@ void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
 // Stage 3, validate: every check that involves more than one value, on the final values
 // (defaults included), so that what passes here starts in `pera run`.
 
-int model_dof(const ModelSpec& m) { return m.type == "urdf" ? m.description->dof() : 3; }
+int model_dof(const ModelSpec& m) { return m.kind == ModelKind::kUrdf ? m.description->dof() : 3; }
 
 std::string joint_name(const urdf::RobotDescription& d, int i) {
   return d.joints()[static_cast<std::size_t>(d.moving_joints()[static_cast<std::size_t>(i)])].name;
@@ -1066,7 +1077,7 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
     ctx.fail_at("duration",
                 "must be a whole number of control periods (" + format_short(ticks) + " here)");
   }
-  if (s.plant.type == "bullet") {
+  if (s.plant.kind == PlantKind::kBullet) {
     const double h = s.plant.bullet.physics_step;
     const double steps = s.control_period / h;
     if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
@@ -1190,14 +1201,15 @@ void validate_sizes(const Scenario& s, const Context& ctx, int n) {
     if (ctx.written(path)) require_size(ctx, path, *v, n);
   }
   // trajectory.q is one configuration for hold, one per time for waypoints (validate_waypoints).
-  if (s.trajectory.type == "hold") require_size(ctx, "trajectory.q", s.trajectory.hold_q, n);
+  if (s.trajectory.kind == TrajectoryKind::kHold)
+    require_size(ctx, "trajectory.q", s.trajectory.hold_q, n);
 }
 
 // The joint names of the robot: the plant's URDF (the arm that moves), else the controller's,
 // else the PERA's (the paper's model is the PERA: its joints are named as in pera.urdf).
 std::vector<std::string> robot_joint_names(const Scenario& s, int n) {
   for (const ModelSpec* m : {&s.plant.model, &s.controller.model}) {
-    if (m->type != "urdf") continue;
+    if (m->kind != ModelKind::kUrdf) continue;
     std::vector<std::string> names;
     for (int i = 0; i < n; ++i) names.push_back(joint_name(*m->description, i));
     return names;
@@ -1216,7 +1228,7 @@ std::string joined(const std::vector<std::string>& words) {
 void check_within_limits(const Scenario& s, const Context& ctx, const std::string& path,
                          const Vector& q, const std::string& what) {
   const ModelSpec& robot = s.plant.model;
-  if (robot.type != "urdf") return;
+  if (robot.kind != ModelKind::kUrdf) return;
   const Vector lower = robot.description->lower_limits();
   const Vector upper = robot.description->upper_limits();
   for (Eigen::Index i = 0; i < q.size(); ++i) {
@@ -1232,7 +1244,8 @@ void check_within_limits(const Scenario& s, const Context& ctx, const std::strin
 
 void validate_waypoints(const Scenario& s, const Context& ctx, int n) {
   const TrajectorySpec& t = s.trajectory;
-  if (t.type == "csv") return;  // checked row by row as the file was read (waypoint_csv.hpp)
+  if (t.kind == TrajectoryKind::kCsv)
+    return;  // checked row by row as the file was read (waypoint_csv.hpp)
   if (t.waypoints.size() != t.times.size()) {
     ctx.fail_at("trajectory.q", "expected one joint vector per time (" +
                                     std::to_string(t.times.size()) + "), got " +
@@ -1274,7 +1287,7 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
     throw ScenarioError(e.where(), "", e.message());
   }
   const ModelSpec& robot = d.s.plant.model;
-  if (robot.type == "urdf") {
+  if (robot.kind == ModelKind::kUrdf) {
     const Vector lower = robot.description->lower_limits();
     const Vector upper = robot.description->upper_limits();
     for (std::size_t r = 0; r < table.q.size(); ++r) {
@@ -1297,33 +1310,35 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
 void validate_trajectory(Draft& d, const Context& ctx, int n) {
   Scenario& s = d.s;
   TrajectorySpec& t = s.trajectory;
-  if (t.type == "csv") read_trajectory_file(d, ctx, n);
-  if (t.type == "waypoints" || t.type == "csv") validate_waypoints(s, ctx, n);
-  if (t.type == "cartesian_waypoints" && t.points.size() != t.times.size()) {
+  if (t.kind == TrajectoryKind::kCsv) read_trajectory_file(d, ctx, n);
+  if (t.kind == TrajectoryKind::kWaypoints || t.kind == TrajectoryKind::kCsv)
+    validate_waypoints(s, ctx, n);
+  if (t.kind == TrajectoryKind::kCartesianWaypoints && t.points.size() != t.times.size()) {
     ctx.fail_at("trajectory.points", "expected one point per time (" +
                                          std::to_string(t.times.size()) + "), got " +
                                          std::to_string(t.points.size()));
   }
-  if (t.type == "cartesian_circle" || t.type == "cartesian_waypoints") {
+  if (t.kind == TrajectoryKind::kCartesianCircle || t.kind == TrajectoryKind::kCartesianWaypoints) {
     if (ctx.written("trajectory.posture")) {
       require_size(ctx, "trajectory.posture", t.posture, n);
     } else if (d.q) {
       t.posture = *d.q;
     } else {
       ctx.fail_at("trajectory",
-                  t.type +
+                  std::string(word_of(t.kind)) +
                       " with initial_state.q_offset_from_desired needs "
                       "trajectory.posture (the joint angles inverse kinematics starts from)");
     }
     const ModelSpec& m = s.controller.model;
     if (!t.tool_frame.empty() &&
-        (m.type != "urdf" || m.description->link_index(t.tool_frame) < 0)) {
-      ctx.fail_at("trajectory.tool_frame",
-                  "'" + shown(t.tool_frame) + "' is not a link of the controller's robot" +
-                      (m.type == "urdf" ? "" : " (the paper's model has only its tip: omit it)"));
+        (m.kind != ModelKind::kUrdf || m.description->link_index(t.tool_frame) < 0)) {
+      ctx.fail_at(
+          "trajectory.tool_frame",
+          "'" + shown(t.tool_frame) + "' is not a link of the controller's robot" +
+              (m.kind == ModelKind::kUrdf ? "" : " (the paper's model has only its tip: omit it)"));
     }
     // The path's samples, counted before inverse kinematics solves them.
-    if (t.type == "cartesian_waypoints" && !t.times.empty()) {
+    if (t.kind == TrajectoryKind::kCartesianWaypoints && !t.times.empty()) {
       const double samples = std::ceil(t.times.back() / planning::kCartesianPathStep);
       if (!(samples <= s.budget.max_path_samples)) {
         ctx.fail_at(ctx.blame({"trajectory.times", "budget.max_path_samples"}, "trajectory.times"),
@@ -1339,7 +1354,7 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
     }
     return;  // the path's inverse kinematics is solved by compile()
   }
-  if (t.type != "circle") return;
+  if (t.kind != TrajectoryKind::kCircle) return;
   const std::vector<std::string> names = robot_joint_names(s, n);
   if (names != std::vector<std::string>(kPeraJointNames.begin(), kPeraJointNames.end())) {
     ctx.fail_at("trajectory.type",
@@ -1385,7 +1400,7 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
   if (!ctx.written("controller.x_c0")) s.controller.x_c0 = Vector::Zero(n);
   // The physical robot's joint range: the plant's URDF (it is the arm that moves).
   const ModelSpec& robot = s.plant.model;
-  if (robot.type != "urdf") return;
+  if (robot.kind != ModelKind::kUrdf) return;
   const Vector lower = robot.description->lower_limits();
   const Vector upper = robot.description->upper_limits();
   const std::string key = "initial_state.q";
@@ -1398,7 +1413,7 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
                       "]");
     }
   }
-  if (s.trajectory.type == "hold")
+  if (s.trajectory.kind == TrajectoryKind::kHold)
     check_within_limits(s, ctx, "trajectory.q", s.trajectory.hold_q, "holds");
 }
 
@@ -1406,8 +1421,9 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
 // physical one); a scenario may lower them, never raise them. The paper's model has none of its
 // own: the PERA's motors by default.
 void validate_torque_limits(Scenario& s, const Context& ctx, int n) {
-  const ModelSpec& limited = s.plant.model.type == "urdf" ? s.plant.model : s.controller.model;
-  const bool from_urdf = limited.type == "urdf";
+  const ModelSpec& limited =
+      s.plant.model.kind == ModelKind::kUrdf ? s.plant.model : s.controller.model;
+  const bool from_urdf = limited.kind == ModelKind::kUrdf;
   const Vector urdf_limits = from_urdf ? limited.description->effort_limits() : Vector();
   if (!ctx.written("torque_limits")) {
     s.torque_limits = from_urdf ? urdf_limits : pera_motor_limits();
@@ -1437,7 +1453,7 @@ void apply_mass_changes(Scenario& s, const Context& ctx) {
   if (changes.empty()) return;
   ModelSpec& robot = s.plant.model;
   const char* key = changes.payload ? "plant.payload" : "plant.mass_scale";
-  if (robot.type != "urdf") {
+  if (robot.kind != ModelKind::kUrdf) {
     ctx.fail_at(key,
                 "needs a URDF plant (the paper's analytic model's masses are plant.parameters)");
   }
@@ -1468,10 +1484,11 @@ void validate_stage(Draft& d, const Context& ctx) {
   validate_initial_state(d, ctx, n);
   validate_torque_limits(s, ctx, n);
   apply_mass_changes(s, ctx);
-  if (s.plant.model.type != "urdf" && s.plant.joint_limits && d.plant_joint_limits_written) {
+  if (s.plant.model.kind != ModelKind::kUrdf && s.plant.joint_limits &&
+      d.plant_joint_limits_written) {
     ctx.fail_at("plant.joint_limits", "the paper's analytic model has no joint limits");
   }
-  if (s.plant.model.type != "urdf") s.plant.joint_limits = false;
+  if (s.plant.model.kind != ModelKind::kUrdf) s.plant.joint_limits = false;
   if (!ctx.written("output.dir")) s.output.dir = "runs/" + s.name;
 }
 

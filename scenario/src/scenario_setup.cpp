@@ -25,18 +25,20 @@ namespace pera::scenario {
 
 std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec) {
   ++build_counts().robot_models;
-  if (spec.type == "urdf") return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
+  if (spec.kind == ModelKind::kUrdf)
+    return urdf::make_urdf_robot_model(*spec.description, spec.paper.g);
   return std::make_shared<model::PaperModel>(spec.paper);
 }
 
 std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpec& spec,
                                                                   const std::string& tool_frame) {
-  if (spec.type == "urdf") return urdf::make_urdf_tool_kinematics(*spec.description, tool_frame);
+  if (spec.kind == ModelKind::kUrdf)
+    return urdf::make_urdf_tool_kinematics(*spec.description, tool_frame);
   return std::make_shared<model::PaperToolKinematics>(spec.paper.L1, spec.paper.L2);
 }
 
 double forearm_length(const ModelSpec& spec) {
-  if (spec.type != "urdf") return spec.paper.L2;
+  if (spec.kind != ModelKind::kUrdf) return spec.paper.L2;
   const urdf::RobotDescription& d = *spec.description;
   const urdf::ChainBody last = d.chain_bodies().back();
   const auto poses = d.link_poses(Vector::Zero(d.dof()));
@@ -52,19 +54,21 @@ double forearm_length(const ModelSpec& spec) {
 std::shared_ptr<const planning::Trajectory> make_target_trajectory(
     const TrajectorySpec& spec, const ModelSpec& controller_model) {
   ++build_counts().target_trajectories;
-  if (spec.type == "cartesian_waypoints" || spec.type == "cartesian_circle") {
+  if (spec.kind == TrajectoryKind::kCartesianWaypoints ||
+      spec.kind == TrajectoryKind::kCartesianCircle) {
     ++build_counts().inverse_kinematics;
   }
-  if (spec.type == "hold") return std::make_shared<planning::ConstantTrajectory>(spec.hold_q);
-  if (spec.type == "waypoints" || spec.type == "csv") {
+  if (spec.kind == TrajectoryKind::kHold)
+    return std::make_shared<planning::ConstantTrajectory>(spec.hold_q);
+  if (spec.kind == TrajectoryKind::kWaypoints || spec.kind == TrajectoryKind::kCsv) {
     return planning::make_waypoint_trajectory(spec.times, spec.waypoints, spec.velocities);
   }
-  if (spec.type == "cartesian_waypoints") {
+  if (spec.kind == TrajectoryKind::kCartesianWaypoints) {
     return planning::make_cartesian_waypoint_trajectory(
         spec.times, spec.points, *make_tool_kinematics(controller_model, spec.tool_frame),
         spec.posture);
   }
-  if (spec.type == "cartesian_circle") {
+  if (spec.kind == TrajectoryKind::kCartesianCircle) {
     planning::CartesianCircle c;
     c.center = spec.center;
     c.normal = spec.normal;
@@ -94,7 +98,7 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
                                          std::shared_ptr<const model::RobotModel> plant_model) {
   const PlantSpec& spec = scenario.plant;
   std::unique_ptr<plant::Plant> p;
-  if (spec.type == "bullet") {
+  if (spec.kind == PlantKind::kBullet) {
     plant::BulletPlantOptions o;
     o.physics_step = spec.bullet.physics_step;
     o.integrator = spec.bullet.integrator;
@@ -109,7 +113,7 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
     auto dynamics = std::make_shared<model::EquationsOfMotion>(std::move(plant_model));
     // A URDF robot's stops, designed for the largest RK4 step (stable at any smaller one).
     std::optional<plant::JointStops> stops;
-    if (spec.model.type == "urdf" && spec.joint_limits) {
+    if (spec.model.kind == ModelKind::kUrdf && spec.joint_limits) {
       stops = plant::JointStops::from_description(*spec.model.description, spec.substep);
     }
     p = std::make_unique<plant::ModelPlant>(std::move(dynamics), spec.substep, std::move(stops));
@@ -123,9 +127,9 @@ std::unique_ptr<control::Controller> make_controller(
     std::shared_ptr<const planning::Trajectory> trajectory) {
   // The loop's period is the nominal one: a tick that comes late is reported in its status.
   const ControllerSpec& c = scenario.controller;
-  if (c.type == "pd_gravity" || c.type == "computed_torque") {
+  if (c.law == LawKind::kPdGravity || c.law == LawKind::kComputedTorque) {
     std::unique_ptr<control::StateFeedbackController> law;
-    if (c.type == "pd_gravity") {
+    if (c.law == LawKind::kPdGravity) {
       law = std::make_unique<control::PdGravityController>(
           std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
     } else {
@@ -134,7 +138,7 @@ std::unique_ptr<control::Controller> make_controller(
     }
     return std::make_unique<sim::TrueVelocityController>(std::move(law));
   }
-  if (c.type == "pd_gravity_filtered") {
+  if (c.law == LawKind::kPdGravityFiltered) {
     return std::make_unique<control::FilteredPdGravityController>(
         std::move(controller_model), std::move(trajectory), c.baseline, scenario.torque_limits);
   }

@@ -102,18 +102,19 @@ std::string model_key(const model::RobotModel& m) {
 // come from the URDF, whose link poses are part of the model key only through the bodies: the
 // frame's name and the description's source are added for the Cartesian types.
 std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
-  std::string key = t.type;
-  if (t.type == "hold") {
+  std::string key = word_of(t.kind);
+  if (t.kind == TrajectoryKind::kHold) {
     key += exact(t.hold_q);
-  } else if (t.type == "waypoints" || t.type == "csv") {
+  } else if (t.kind == TrajectoryKind::kWaypoints || t.kind == TrajectoryKind::kCsv) {
     for (std::size_t i = 0; i < t.times.size(); ++i) {
       key += exact(t.times[i]) + exact(t.waypoints[i]);
     }
     if (t.velocities) {
       for (const Vector& v : *t.velocities) key += exact(v);
     }
-  } else if (t.type == "cartesian_waypoints" || t.type == "cartesian_circle") {
-    if (t.type == "cartesian_waypoints") {
+  } else if (t.kind == TrajectoryKind::kCartesianWaypoints ||
+             t.kind == TrajectoryKind::kCartesianCircle) {
+    if (t.kind == TrajectoryKind::kCartesianWaypoints) {
       for (std::size_t i = 0; i < t.times.size(); ++i) {
         key += exact(t.times[i]) + exact_matrix(t.points[i]);
       }
@@ -126,7 +127,7 @@ std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
     key += exact(t.posture);
     // Frames on the last body (a tool0 on a fixed joint) are not bodies of the chain model; the
     // tool frame is found by name, so its link's index is part of what the path depends on.
-    if (model.type == "urdf") {
+    if (model.kind == ModelKind::kUrdf) {
       key += " tool ";
       key += std::to_string(model.description->link_index(t.tool_frame));
       for (const Eigen::Isometry3d& pose :
@@ -168,7 +169,7 @@ void resolve_offset_start(Scenario& s, const planning::Trajectory& target) {
   if (!s.q_offset) return;
   s.q0 = *s.q_offset + target.sample(0.0).q;
   const ModelSpec& robot = s.plant.model;
-  if (robot.type != "urdf") return;
+  if (robot.kind != ModelKind::kUrdf) return;
   const Vector lower = robot.description->lower_limits();
   const Vector upper = robot.description->upper_limits();
   for (int i = 0; i < s.q0.size(); ++i) {
@@ -244,7 +245,7 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   setup->controller_model_ =
       model_of(s, /*controller=*/true, previous ? previous->controller_model_ : nullptr,
                before ? before->controller_model_key : kNone, parts->controller_model_key);
-  if (s.plant.type == "model") {
+  if (s.plant.kind == PlantKind::kModel) {
     setup->plant_model_ =
         model_of(s, /*controller=*/false, previous ? previous->plant_model_ : nullptr,
                  before ? before->plant_model_key : kNone, parts->plant_model_key);

@@ -212,13 +212,13 @@ SweepRecord run_in_memory(const std::string& base, const std::vector<scenario::O
 std::string standalone_scenario(const std::string& base, std::vector<scenario::Override> set,
                                 const std::string& name, const std::string& comment) {
   const scenario::Scenario first = scenario::load_spec(base, set);
-  if (first.plant.model.type == "urdf") {
+  if (first.plant.model.kind == scenario::ModelKind::kUrdf) {
     set.push_back({"plant.urdf=" + fs::absolute(first.plant.model.urdf).string()});
   }
-  if (first.controller.model.type == "urdf") {
+  if (first.controller.model.kind == scenario::ModelKind::kUrdf) {
     set.push_back({"controller.urdf=" + fs::absolute(first.controller.model.urdf).string()});
   }
-  if (first.trajectory.type == "csv") {
+  if (first.trajectory.kind == scenario::TrajectoryKind::kCsv) {
     set.push_back({"trajectory.file=" + fs::absolute(first.trajectory.file).string()});
   }
   set.push_back({"name=" + name});

@@ -355,7 +355,7 @@ std::optional<std::vector<double>> design_start(const scenario::Setup& setup, co
                                                 const std::vector<double>& lo,
                                                 const std::vector<double>& hi) {
   const scenario::Scenario& base = setup.scenario();
-  if (base.controller.type != "saturated") return std::nullopt;
+  if (base.controller.law != scenario::LawKind::kSaturated) return std::nullopt;
   analysis::StartingGains design;
   try {
     design = scenario::design_starting_gains(base, *setup.controller_model(), *setup.trajectory());

@@ -34,8 +34,10 @@
 namespace {
 
 using pera::scenario::Override;
+using pera::scenario::PlantKind;
 using pera::scenario::Scenario;
 using pera::scenario::ScenarioError;
+using pera::scenario::TrajectoryKind;
 
 // Messages: the longest the loader writes is the list of a section's keys with a cut key path and
 // value (64 characters each) and its location; far below this.
@@ -105,14 +107,14 @@ void check_consistent(const pera::scenario::Scenario& s) {
     }
   }
   const pera::scenario::TrajectorySpec& t = s.trajectory;
-  if (t.type == "hold") sized(t.hold_q, "trajectory.q");
-  if (t.type == "cartesian_circle" || t.type == "cartesian_waypoints") {
+  if (t.kind == TrajectoryKind::kHold) sized(t.hold_q, "trajectory.q");
+  if (t.kind == TrajectoryKind::kCartesianCircle || t.kind == TrajectoryKind::kCartesianWaypoints) {
     sized(t.posture, "trajectory.posture");
   }
-  if (t.type == "cartesian_waypoints" && t.points.size() != t.times.size()) {
+  if (t.kind == TrajectoryKind::kCartesianWaypoints && t.points.size() != t.times.size()) {
     finding("an accepted scenario has points that are not one per time", s.resolved_yaml);
   }
-  if (t.type == "waypoints") {
+  if (t.kind == TrajectoryKind::kWaypoints) {
     if (t.waypoints.size() != t.times.size() || t.times.size() < 2) {
       finding("an accepted scenario has waypoints that are not one per time", s.resolved_yaml);
     }
@@ -170,7 +172,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const pera::scenario::Scenario& s = setup->scenario();
   check_consistent(s);
-  if (s.plant.type == "model") {
+  if (s.plant.kind == PlantKind::kModel) {
     try {
       pera::scenario::check_builds(*setup);
     } catch (const pera::scenario::ScenarioError& e) {

@@ -63,8 +63,8 @@ void expect_tracks_the_circle(const sim::Result& r, const char* label,
 // [0.006, 0.025, 0.035] rad: 2.5x, 2.2x, 2.4x.
 TEST(BulletRegression, PaperModelControllerTracksTheCircle) {
   const scenario::Scenario s = scenario::load_scenario(kConfigs + "bullet_paper_model.yaml");
-  ASSERT_EQ(s.plant.type, "bullet");
-  ASSERT_EQ(s.controller.model.type, "paper");
+  ASSERT_EQ(s.plant.kind, scenario::PlantKind::kBullet);
+  ASSERT_EQ(s.controller.model.kind, scenario::ModelKind::kPaper);
   expect_tracks_the_circle(scenario::run_scenario(s), "bullet_paper_model", {0.006, 0.025, 0.035});
 }
 
@@ -75,7 +75,7 @@ TEST(BulletRegression, PaperModelControllerTracksTheCircle) {
 // joints 1 and 2 stay far below the mismatched figures, so a model mix-up fails them.
 TEST(BulletRegression, UrdfModelControllerTracksTheCircle) {
   const scenario::Scenario s = scenario::load_scenario(kConfigs + "bullet_urdf_model.yaml");
-  ASSERT_EQ(s.controller.model.type, "urdf");
+  ASSERT_EQ(s.controller.model.kind, scenario::ModelKind::kUrdf);
   expect_tracks_the_circle(scenario::run_scenario(s), "bullet_urdf_model", {6e-4, 4e-4, 0.035});
 }
 

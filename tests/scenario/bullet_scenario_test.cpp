@@ -89,7 +89,7 @@ TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
   const scenario::Scenario s =
       scenario::load_scenario(std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
                               {{"plant.model=urdf"}, {"duration=1"}, {"metrics.settle_time=0"}});
-  EXPECT_EQ(s.plant.model.type, "urdf");
+  EXPECT_EQ(s.plant.model.kind, scenario::ModelKind::kUrdf);
   EXPECT_NE(dynamic_cast<plant::ModelPlant*>(scenario::compile(s)->make_plant().get()), nullptr);
   const sim::Result r = scenario::run_scenario(s);
   EXPECT_TRUE(r.status.completed) << r.status.message;

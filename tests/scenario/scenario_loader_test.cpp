@@ -275,7 +275,7 @@ TEST(ScenarioLoader, BaselineControllers) {
   const std::string pd =
       "controller={type: pd_gravity, model: paper, K_p: [1, 2, 3], K_d: [0.1, 0.2, 0.3]}";
   const scenario::Scenario s = scenario::load_scenario(kPaper, {{pd}});
-  EXPECT_EQ(s.controller.type, "pd_gravity");
+  EXPECT_EQ(s.controller.law, scenario::LawKind::kPdGravity);
   EXPECT_EQ(s.controller.baseline.k_p(2), 3.0);
   EXPECT_TRUE(s.controller.is_baseline());
   EXPECT_NE(load_error(kPaper, {{"controller={type: pd_gravity, model: paper, K_p: [1, 2, 3], "

@@ -17,6 +17,7 @@
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/sensed_plant.hpp"
+#include "pera/scenario/kinds.hpp"
 #include "pera/scenario/picture_settings.hpp"
 #include "pera/urdf/mass_changes.hpp"
 #include "pera/urdf/robot_description.hpp"
@@ -25,14 +26,13 @@ namespace pera::scenario {
 
 /// Which robot model, with its parameters.
 struct ModelSpec {
-  /// "paper": the paper's analytic model; "urdf": the rigid-body model of a URDF robot
-  std::string type = "paper";
-  model::PaperModelParameters paper;  ///< "paper"; g is also the URDF model's gravity
-  std::string urdf;                   ///< "urdf": the file, resolved
-  std::shared_ptr<const urdf::RobotDescription> description;  ///< "urdf": the file, loaded
+  ModelKind kind = ModelKind::kPaper;
+  model::PaperModelParameters paper;  ///< kPaper; g is also the URDF model's gravity
+  std::string urdf;                   ///< kUrdf: the file, resolved
+  std::shared_ptr<const urdf::RobotDescription> description;  ///< kUrdf: the file, loaded
 };
 
-/// The Bullet plant's settings (plant type "bullet").
+/// The Bullet plant's settings (plant type bullet).
 struct BulletSpec {
   double physics_step = 1e-3;  ///< [s]; a whole number of them per control period
   plant::BulletIntegrator integrator = plant::BulletIntegrator::kRk4;
@@ -40,12 +40,11 @@ struct BulletSpec {
 };
 
 struct PlantSpec {
-  /// "model": integrate a robot model with RK4; "bullet": the Bullet multibody of a URDF robot
-  std::string type = "model";
+  PlantKind kind = PlantKind::kModel;
   ModelSpec model;
   double substep = 1e-3;  ///< largest RK4 step [s]; a control period takes ceil(period / substep)
   BulletSpec bullet;
-  plant::JointFriction friction;  ///< "bullet" only; off by default
+  plant::JointFriction friction;  ///< kBullet only; off by default
   plant::SensorOptions sensors;   ///< encoder effects on the measured angles; off by default
   /// URDF plants: enforce the URDF's joint position limits (a stiff, damped stop)
   bool joint_limits = true;
@@ -55,9 +54,7 @@ struct PlantSpec {
 };
 
 struct TrajectorySpec {
-  /// "circle" (the PERA's) | "hold" | "waypoints" | "csv" | "cartesian_circle" |
-  /// "cartesian_waypoints" (docs/trajectories.md)
-  std::string type = "circle";
+  TrajectoryKind kind = TrajectoryKind::kCircle;
   double radius = 0.2;   ///< circle, cartesian_circle: radius [m]
   double period = 10.0;  ///< circle, cartesian_circle: period [s]
   Vector hold_q;         ///< "hold": the configuration to hold [rad]
@@ -83,9 +80,7 @@ struct TrajectorySpec {
 };
 
 struct ControllerSpec {
-  /// "saturated" | "unsaturated" (the paper's laws) | "pd_gravity" | "pd_gravity_filtered" |
-  /// "computed_torque" (the baselines, baseline_controllers.hpp)
-  std::string type = "saturated";
+  LawKind law = LawKind::kSaturated;
   ModelSpec model;
   control::PassivityGains gains;  ///< the paper's laws
   Vector x_c0;
@@ -96,9 +91,7 @@ struct ControllerSpec {
   double bandwidth = 0.0;  ///< [rad/s]
   std::optional<analysis::StartingGains> starting_gains;
 
-  bool is_baseline() const {
-    return type == "pd_gravity" || type == "pd_gravity_filtered" || type == "computed_torque";
-  }
+  bool is_baseline() const { return scenario::is_baseline(law); }
 };
 
 // The picture settings are the renderer's (plain data, header-only).

@@ -1,0 +1,123 @@
+// The kinds a scenario chooses between (plant.type, plant.model and controller.model,
+// trajectory.type, controller.type), as enums, with the one table per kind of the words a
+// scenario file writes for them. The loader reads a word through the table, messages and outputs
+// write it back through it, so that the code compares enums and a word is spelt in one place.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace pera::scenario {
+
+/// plant.type: what integrates the arm's motion.
+enum class PlantKind {
+  kModel,   ///< "model": a robot model's equations of motion, integrated with RK4
+  kBullet,  ///< "bullet": the Bullet multibody of a URDF robot
+};
+
+/// plant.model, controller.model: which robot model.
+enum class ModelKind {
+  kPaper,  ///< "paper": the paper's analytic PERA model
+  kUrdf,   ///< "urdf": the rigid-body model of a URDF robot
+};
+
+/// trajectory.type: the desired motion (docs/trajectories.md).
+enum class TrajectoryKind {
+  kCircle,              ///< "circle": the PERA's joint-space circle
+  kHold,                ///< "hold": one configuration
+  kWaypoints,           ///< "waypoints": joint positions at times, a cubic spline
+  kCsv,                 ///< "csv": waypoints read from a file
+  kCartesianCircle,     ///< "cartesian_circle": a circle of the tool frame, any arm
+  kCartesianWaypoints,  ///< "cartesian_waypoints": tool-frame points at times
+};
+
+/// controller.type: the control law.
+enum class LawKind {
+  kSaturated,          ///< "saturated": the paper's Proposition 3 (tanh-bounded torques)
+  kUnsaturated,        ///< "unsaturated": the paper's Proposition 1
+  kPdGravity,          ///< "pd_gravity": PD plus gravity compensation (a baseline)
+  kPdGravityFiltered,  ///< "pd_gravity_filtered": the same on filtered velocity (a baseline)
+  kComputedTorque,     ///< "computed_torque": inverse dynamics plus PD (a baseline)
+};
+
+/// The words of a kind, in the order messages list them: KindWords<Kind>::table.
+template <class Kind>
+struct KindWords;
+
+template <>
+struct KindWords<PlantKind> {
+  static constexpr std::array<std::pair<PlantKind, const char*>, 2> table{
+      {{PlantKind::kModel, "model"}, {PlantKind::kBullet, "bullet"}}};
+};
+
+template <>
+struct KindWords<ModelKind> {
+  static constexpr std::array<std::pair<ModelKind, const char*>, 2> table{
+      {{ModelKind::kPaper, "paper"}, {ModelKind::kUrdf, "urdf"}}};
+};
+
+template <>
+struct KindWords<TrajectoryKind> {
+  static constexpr std::array<std::pair<TrajectoryKind, const char*>, 6> table{
+      {{TrajectoryKind::kCircle, "circle"},
+       {TrajectoryKind::kHold, "hold"},
+       {TrajectoryKind::kWaypoints, "waypoints"},
+       {TrajectoryKind::kCsv, "csv"},
+       {TrajectoryKind::kCartesianCircle, "cartesian_circle"},
+       {TrajectoryKind::kCartesianWaypoints, "cartesian_waypoints"}}};
+};
+
+template <>
+struct KindWords<LawKind> {
+  static constexpr std::array<std::pair<LawKind, const char*>, 5> table{
+      {{LawKind::kSaturated, "saturated"},
+       {LawKind::kUnsaturated, "unsaturated"},
+       {LawKind::kPdGravity, "pd_gravity"},
+       {LawKind::kPdGravityFiltered, "pd_gravity_filtered"},
+       {LawKind::kComputedTorque, "computed_torque"}}};
+};
+
+/// The word a scenario file writes for `kind`.
+template <class Kind>
+constexpr const char* word_of(Kind kind) {
+  for (const auto& [k, word] : KindWords<Kind>::table) {
+    if (k == kind) return word;
+  }
+  return "?";  // unreachable for a valid enum value
+}
+
+/// The kind a word names, if it names one.
+template <class Kind>
+constexpr std::optional<Kind> kind_of(std::string_view word) {
+  for (const auto& [k, w] : KindWords<Kind>::table) {
+    if (word == w) return k;
+  }
+  return std::nullopt;
+}
+
+/// The words of a kind joined with ", " (for messages and the key listing).
+template <class Kind>
+std::string kind_words() {
+  std::string out;
+  for (const auto& entry : KindWords<Kind>::table) {
+    if (!out.empty()) out += ", ";
+    out += entry.second;
+  }
+  return out;
+}
+
+/// The baselines (baseline_controllers.hpp), as against the paper's two laws.
+constexpr bool is_baseline(LawKind law) {
+  return law == LawKind::kPdGravity || law == LawKind::kPdGravityFiltered ||
+         law == LawKind::kComputedTorque;
+}
+
+/// The Cartesian trajectories, whose joint path inverse kinematics solves.
+constexpr bool is_cartesian(TrajectoryKind kind) {
+  return kind == TrajectoryKind::kCartesianCircle || kind == TrajectoryKind::kCartesianWaypoints;
+}
+
+}  // namespace pera::scenario
