@@ -19,6 +19,12 @@ add_library(pera_scenario
   src/run_setup.cpp
   src/scenario_cost.cpp
   src/scenario_loader.cpp
+  src/scenario_schema.cpp
+  src/yaml_reading.cpp
+  src/plant_controller_readers.cpp
+  src/trajectory_reader.cpp
+  src/output_reader.cpp
+  src/spec_validation.cpp
   src/scenario_setup.cpp
   src/setup.cpp
   src/waypoint_csv.cpp

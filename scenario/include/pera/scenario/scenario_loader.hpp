@@ -1,7 +1,8 @@
 // Reading a scenario from YAML, with overrides from the command line, and validating every key,
 // in stages:
-//   parse     YAML to the spec (scenario.hpp), each value checked on its own, each key's
-//             file:line:col (or --set) remembered; defaults are the spec's initialisers
+//   parse     YAML to the spec (scenario.hpp), each value checked on its own against its key's
+//             entry in the schema (scenario_schema.hpp), each key's file:line:col (or --set)
+//             remembered; defaults are the spec's initialisers
 //   resolve   the files it names: URDFs found and parsed (the plant and controller share one)
 //   validate  every check between values, on the final values, defaults included (physics step
 //             against control period, vector lengths against the robot, initial state against
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "pera/scenario/scenario.hpp"
+#include "pera/scenario/scenario_schema.hpp"
 #include "pera/scenario/setup.hpp"
 
 namespace pera::scenario {
@@ -67,16 +69,6 @@ std::shared_ptr<const Setup> load_setup(const std::string& path,
 /// The scenario as compiled (load_setup(...)->scenario()), for callers that want the resolved
 /// values alone: the Setup's trajectory is built and dropped, so a command keeps the Setup.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
-
-/// A scenario key and its default as text ("" where it has none: required, or computed from
-/// other values). The table is the loader's list of keys: the readers accept no other (outside
-/// output.snapshots, whose keys are the renderer's, and the paper model's parameters), and a test
-/// holds the README's key table to it. Defaults come from the spec's initialisers.
-struct ScenarioKey {
-  std::string path;
-  std::string default_value;
-};
-const std::vector<ScenarioKey>& scenario_keys();
 
 /// Constructs a plant and a controller from the Setup, as a run would. Throws ScenarioError
 /// (naming the scenario file) for what a constructor rejects.
