@@ -14,6 +14,7 @@
 #include "pera/cli/certificate_command.hpp"
 #include "pera/cli/check_report.hpp"
 #include "pera/cli/gain_check.hpp"
+#include "pera/cli/key_listing.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
@@ -49,6 +50,7 @@ const char* const kMainHelp =
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
   pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
+  pera check --keys [KEY]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS | --video [FPS]] [--max-frames N]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
@@ -63,7 +65,8 @@ Commands:
           trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
-          into FILE; docs/torque_certificate.md)
+          into FILE; docs/torque_certificate.md); with --keys, the scenario keys (or those
+          under KEY, e.g. controller): type, range, unit, default and meaning
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
   tune    optimise gains under the limits (no clamping, the torque certificate holding)
 
@@ -108,6 +111,7 @@ struct Args {
   std::optional<std::string> out_dir;
   std::vector<pera::scenario::Override> overrides;
   std::optional<std::string> certificate;  ///< check: write the torque certificate here
+  bool keys = false;                       ///< check --keys: list the scenario keys
   bool quiet = false;
   bool help = false;
 };
@@ -146,6 +150,9 @@ std::string parse_args(int argc, char** argv, Args& a) {
       if (a.command != "check") return "--certificate is an option of pera check";
       a.certificate = s == "--certificate" ? value("--certificate") : s.substr(14);
       if (a.certificate->empty()) return "--certificate needs a file, not an empty string";
+    } else if (s == "--keys") {
+      if (a.command != "check") return "--keys is an option of pera check";
+      a.keys = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -155,6 +162,13 @@ std::string parse_args(int argc, char** argv, Args& a) {
     } else {
       return "more than one scenario file given ('" + a.scenario + "', '" + s + "')";
     }
+  }
+  if (a.keys) {
+    // The scenario argument, if any, is the key to list under.
+    if (!a.overrides.empty() || a.certificate || a.out_dir) {
+      return "--keys lists the scenario keys: it takes a key, not a scenario's options";
+    }
+    return {};
   }
   if (!a.help && a.scenario.empty()) return "no scenario file given (see pera run --help)";
   return {};
@@ -350,6 +364,16 @@ int dispatch(int argc, char** argv) {
   }
   if (args.help) {
     std::cout << (args.command == "run" ? kRunHelp : kMainHelp);
+    return kOk;
+  }
+  if (args.keys) {
+    const std::string listing = pera::cli::scenario_key_listing(args.scenario);
+    if (listing.empty()) {
+      std::cerr << "pera: no scenario key '" << args.scenario
+                << "' (pera check --keys lists them all)\n";
+      return kBadInput;
+    }
+    std::cout << listing;
     return kOk;
   }
   return run_command(args);

@@ -529,12 +529,17 @@ std::string range_text(const ScenarioKey& key) {
       out = ">= 0";
       break;
     case ValueRange::Kind::kClosed: {
-      const bool whole = key.type == ValueType::kWholeNumber;
-      out += whole ? "" : "[";
+      if (key.type == ValueType::kWholeNumber) {  // all digits: "1..1000000", not 1e+06
+        out += std::to_string(static_cast<long long>(r.low));
+        out += "..";
+        out += std::to_string(static_cast<long long>(r.high));
+        break;
+      }
+      out += "[";
       out += common::format_number(r.low);
-      out += whole ? ".." : ", ";
+      out += ", ";
       out += common::format_number(r.high);
-      out += whole ? "" : "]";
+      out += "]";
       break;
     }
   }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "pera/scenario/scenario_schema.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -126,6 +128,39 @@ TEST(Cli, CheckPrintsTheCostOfTheRun) {
     EXPECT_NE(o.out.find(line), std::string::npos) << line << "\n" << o.out;
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+// pera check --keys is the schema as a user reads it: every key once, a key's type, range, unit
+// and default on its line, its help below; a prefix narrows it; an unknown key is exit 1.
+TEST(Cli, CheckKeysListsTheSchema) {
+  const Outcome all = run_pera("check --keys", "keys_all");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  std::size_t blocks = 0;
+  for (std::size_t at = all.out.find("\n    "); at != std::string::npos;
+       at = all.out.find("\n    ", at + 1)) {
+    ++blocks;
+  }
+  EXPECT_EQ(blocks, pera::scenario::scenario_keys().size());
+  for (const pera::scenario::ScenarioKey& k : pera::scenario::scenario_keys()) {
+    EXPECT_NE(all.out.find(k.path + "  ("), std::string::npos) << k.path;
+    EXPECT_NE(all.out.find("\n    " + k.help + "\n"), std::string::npos) << k.path;
+  }
+  const Outcome alpha = run_pera("check --keys controller.alpha", "keys_alpha");
+  ASSERT_EQ(alpha.exit_code, 0) << alpha.err;
+  EXPECT_EQ(alpha.out.substr(0, alpha.out.find('\n')),
+            "controller.alpha  (numbers, one per joint, > 0 [N m])  default: required, unless "
+            "`gains: auto`");
+  const Outcome sensors = run_pera("check --keys plant.sensors", "keys_sensors");
+  ASSERT_EQ(sensors.exit_code, 0) << sensors.err;
+  EXPECT_NE(sensors.out.find("plant.sensors.delay_ticks  (whole number, 0..1000)  default: 0\n"),
+            std::string::npos)
+      << sensors.out;
+  EXPECT_EQ(sensors.out.find("plant.substep"), std::string::npos) << "outside the prefix";
+  const Outcome unknown = run_pera("check --keys controller.alph", "keys_unknown");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_EQ(unknown.err,
+            "pera: no scenario key 'controller.alph' (pera check --keys lists them all)\n");
+  EXPECT_EQ(run_pera("run --keys", "keys_run").exit_code, 1);
 }
 
 // A numerically hopeless set-up: enormous gains, no torque limit to speak of, and one RK4 step of
