@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "pera/common/number_text.hpp"
 #include "pera/control/passivity_controller.hpp"
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
@@ -49,6 +50,24 @@ double forearm_length(const ModelSpec& spec) {
         length, (poses[static_cast<std::size_t>(l)].translation() - joint.translation()).norm());
   }
   return length;
+}
+
+std::optional<JointLimitViolation> joint_limit_violation(const ModelSpec& robot, const Vector& q) {
+  if (robot.kind != ModelKind::kUrdf) return std::nullopt;
+  const urdf::RobotDescription& d = *robot.description;
+  const Vector lower = d.lower_limits();
+  const Vector upper = d.upper_limits();
+  for (int i = 0; i < q.size(); ++i) {
+    if (q(i) >= lower(i) && q(i) <= upper(i)) continue;
+    std::string text = "joint '";
+    text +=
+        d.joints()[static_cast<std::size_t>(d.moving_joints()[static_cast<std::size_t>(i)])].name;
+    text += "' at " + common::format_number(q(i));
+    text += " rad, outside its URDF limits [" + common::format_number(lower(i));
+    text += ", " + common::format_number(upper(i)) + "]";
+    return JointLimitViolation{i, std::move(text)};
+  }
+  return std::nullopt;
 }
 
 std::shared_ptr<const planning::Trajectory> make_target_trajectory(

@@ -168,21 +168,9 @@ std::shared_ptr<const model::RobotModel> model_of(
 void resolve_offset_start(Scenario& s, const planning::Trajectory& target) {
   if (!s.q_offset) return;
   s.q0 = *s.q_offset + target.sample(0.0).q;
-  const ModelSpec& robot = s.plant.model;
-  if (robot.kind != ModelKind::kUrdf) return;
-  const Vector lower = robot.description->lower_limits();
-  const Vector upper = robot.description->upper_limits();
-  for (int i = 0; i < s.q0.size(); ++i) {
-    if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
-      const std::string joint =
-          robot.description
-              ->joints()[static_cast<std::size_t>(robot.description->moving_joints()[i])]
-              .name;
-      fail_at(s, "initial_state.q_offset_from_desired[" + std::to_string(i) + "]",
-              "starts joint '" + joint + "' at " + common::format_number(s.q0(i)) +
-                  " rad, outside its URDF limits [" + common::format_number(lower(i)) + ", " +
-                  common::format_number(upper(i)) + "]");
-    }
+  if (const auto v = joint_limit_violation(s.plant.model, s.q0)) {
+    fail_at(s, "initial_state.q_offset_from_desired[" + std::to_string(v->joint) + "]",
+            "starts " + v->text);
   }
 }
 
@@ -234,6 +222,58 @@ std::shared_ptr<Setup::Parts::Certificate> shared_certificate(const std::string&
 
 }  // namespace
 
+namespace {
+
+// The target: its inverse kinematics (Cartesian types) solved here, once; the previous one when
+// its key is the same.
+std::shared_ptr<const planning::Trajectory> target_of(const Scenario& s, const Setup* previous,
+                                                      const Setup::Parts* before,
+                                                      const std::string& key) {
+  if (before && previous->target() && before->target_key == key) return previous->target();
+  try {
+    return make_target_trajectory(s.trajectory, s.controller.model);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail_at(s, "trajectory", e.what());
+  }
+}
+
+// The run's trajectory: the target, after the approach from q0 at rest when asked for.
+std::shared_ptr<const planning::Trajectory> trajectory_of(
+    const Scenario& s, const std::shared_ptr<const planning::Trajectory>& target,
+    const Setup* previous, const Setup::Parts* before, const std::string& key) {
+  if (before && before->trajectory_key == key) return previous->trajectory();
+  if (!(s.trajectory.approach_duration > 0.0)) return target;
+  try {
+    return std::make_shared<planning::ApproachTrajectory>(s.q0, target,
+                                                          s.trajectory.approach_duration);
+  } catch (const std::exception& e) {
+    fail_at(s, "trajectory.approach_duration", e.what());
+  }
+}
+
+// gains: auto, designed along the run's trajectory (or the previous design, same inputs).
+void compile_auto_gains(Scenario& s, const Setup& setup, const Setup::Parts* before,
+                        Setup::Parts& parts) {
+  const ControllerSpec& c = s.controller;
+  parts.design_key = parts.trajectory_key + " limits " + exact(s.torque_limits) + " period " +
+                     exact(s.control_period) + " duration " + exact(s.duration) + " bandwidth " +
+                     exact(c.bandwidth);
+  if (before && before->design && before->design_key == parts.design_key) {
+    parts.design = before->design;
+  } else {
+    try {
+      parts.design = design_starting_gains(s, *setup.controller_model(), *setup.trajectory());
+    } catch (const std::exception& e) {
+      fail_at(s, "controller.gains", e.what());
+    }
+  }
+  resolve_auto_gains(s, *parts.design);
+}
+
+}  // namespace
+
 std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous) {
   auto setup = std::make_shared<Setup>(spec);
   Scenario& s = setup->scenario_;
@@ -251,56 +291,19 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
                  before ? before->plant_model_key : kNone, parts->plant_model_key);
   }
 
-  // The target: its inverse kinematics (Cartesian types) solved here, once.
   parts->target_key =
       parts->controller_model_key + " target " + target_key(s.trajectory, s.controller.model);
-  if (before && previous->target_ && before->target_key == parts->target_key) {
-    setup->target_ = previous->target_;
-  } else {
-    try {
-      setup->target_ = make_target_trajectory(s.trajectory, s.controller.model);
-    } catch (const ScenarioError&) {
-      throw;
-    } catch (const std::exception& e) {
-      fail_at(s, "trajectory", e.what());
-    }
-  }
+  setup->target_ = target_of(s, previous, before, parts->target_key);
   resolve_offset_start(s, *setup->target_);
 
-  // The approach from q0 at rest, when asked for.
   parts->trajectory_key = parts->target_key + " start ";
   if (s.trajectory.approach_duration > 0.0) {
     parts->trajectory_key += exact(s.trajectory.approach_duration) + exact(s.q0);
   }
-  if (before && before->trajectory_key == parts->trajectory_key) {
-    setup->trajectory_ = previous->trajectory_;
-  } else if (s.trajectory.approach_duration > 0.0) {
-    try {
-      setup->trajectory_ = std::make_shared<planning::ApproachTrajectory>(
-          s.q0, setup->target_, s.trajectory.approach_duration);
-    } catch (const std::exception& e) {
-      fail_at(s, "trajectory.approach_duration", e.what());
-    }
-  } else {
-    setup->trajectory_ = setup->target_;
-  }
+  setup->trajectory_ = trajectory_of(s, setup->target_, previous, before, parts->trajectory_key);
 
-  ControllerSpec& c = s.controller;
-  if (c.auto_gains) {
-    parts->design_key = parts->trajectory_key + " limits " + exact(s.torque_limits) + " period " +
-                        exact(s.control_period) + " duration " + exact(s.duration) + " bandwidth " +
-                        exact(c.bandwidth);
-    if (before && before->design && before->design_key == parts->design_key) {
-      parts->design = before->design;
-    } else {
-      try {
-        parts->design = design_starting_gains(s, *setup->controller_model_, *setup->trajectory_);
-      } catch (const std::exception& e) {
-        fail_at(s, "controller.gains", e.what());
-      }
-    }
-    resolve_auto_gains(s, *parts->design);
-  }
+  const ControllerSpec& c = s.controller;
+  if (c.auto_gains) compile_auto_gains(s, *setup, before, *parts);
 
   // As before the Setup existed (the outputs are held to their bytes): a baseline keeps the
   // default shaping, so it is asked for a certificate, which fails on its empty alpha.

@@ -229,18 +229,8 @@ std::string joined(const std::vector<std::string>& words) {
 // robot: it is the arm that moves).
 void check_within_limits(const Scenario& s, const Context& ctx, const std::string& path,
                          const Vector& q, const std::string& what) {
-  const ModelSpec& robot = s.plant.model;
-  if (robot.kind != ModelKind::kUrdf) return;
-  const Vector lower = robot.description->lower_limits();
-  const Vector upper = robot.description->upper_limits();
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    if (!(q(i) >= lower(i) && q(i) <= upper(i))) {
-      ctx.fail_at(path + "[" + std::to_string(i) + "]",
-                  what + " joint '" + joint_name(*robot.description, static_cast<int>(i)) +
-                      "' at " + common::format_number(q(i)) + " rad, outside its URDF limits [" +
-                      common::format_number(lower(i)) + ", " + common::format_number(upper(i)) +
-                      "]");
-    }
+  if (const auto v = joint_limit_violation(s.plant.model, q)) {
+    ctx.fail_at(path + "[" + std::to_string(v->joint) + "]", what + " " + v->text);
   }
 }
 
@@ -288,21 +278,9 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
   } catch (const WaypointCsvError& e) {
     throw ScenarioError(e.where(), "", e.message());
   }
-  const ModelSpec& robot = d.s.plant.model;
-  if (robot.kind == ModelKind::kUrdf) {
-    const Vector lower = robot.description->lower_limits();
-    const Vector upper = robot.description->upper_limits();
-    for (std::size_t r = 0; r < table.q.size(); ++r) {
-      for (int i = 0; i < n; ++i) {
-        const double q = table.q[r](i);
-        if (!(q >= lower(i) && q <= upper(i))) {
-          throw ScenarioError(t.file + ":" + std::to_string(table.lines[r]), "",
-                              "puts joint '" + joint_name(*robot.description, i) + "' at " +
-                                  common::format_number(q) + " rad, outside its URDF limits [" +
-                                  common::format_number(lower(i)) + ", " +
-                                  common::format_number(upper(i)) + "]");
-        }
-      }
+  for (std::size_t r = 0; r < table.q.size(); ++r) {
+    if (const auto v = joint_limit_violation(d.s.plant.model, table.q[r])) {
+      throw ScenarioError(t.file + ":" + std::to_string(table.lines[r]), "", "puts " + v->text);
     }
   }
   t.times = std::move(table.times);
@@ -400,21 +378,9 @@ void validate_initial_state(Draft& d, const Context& ctx, int n) {
                 "must be zero with trajectory.approach_duration (the approach starts at rest)");
   }
   if (!ctx.written("controller.x_c0")) s.controller.x_c0 = Vector::Zero(n);
-  // The physical robot's joint range: the plant's URDF (it is the arm that moves).
-  const ModelSpec& robot = s.plant.model;
-  if (robot.kind != ModelKind::kUrdf) return;
-  const Vector lower = robot.description->lower_limits();
-  const Vector upper = robot.description->upper_limits();
-  const std::string key = "initial_state.q";
-  for (int i = 0; d.q && i < n; ++i) {
-    if (!(s.q0(i) >= lower(i) && s.q0(i) <= upper(i))) {
-      ctx.fail_at(key + "[" + std::to_string(i) + "]",
-                  "starts joint '" + joint_name(*robot.description, i) + "' at " +
-                      common::format_number(s.q0(i)) + " rad, outside its URDF limits [" +
-                      common::format_number(lower(i)) + ", " + common::format_number(upper(i)) +
-                      "]");
-    }
-  }
+  // The physical robot's joint range: the plant's URDF (it is the arm that moves). An offset
+  // start is checked by compile(), which knows the target's first sample.
+  if (d.q) check_within_limits(s, ctx, "initial_state.q", s.q0, "starts");
   if (s.trajectory.kind == TrajectoryKind::kHold)
     check_within_limits(s, ctx, "trajectory.q", s.trajectory.hold_q, "holds");
 }

@@ -47,6 +47,10 @@ Child start_pera(const fs::path& dir, const std::vector<std::string>& args,
   static int counter = 0;
   const fs::path streams =
       dir.parent_path() / (dir.filename().string() + "_streams" + std::to_string(++counter));
+  // Emptied first: the names repeat from one test process to the next, and a caller that polls
+  // the child's stderr (the signal test) must not read a previous run's lines before the child
+  // has truncated the file (it would signal a pera that has not yet installed its handler).
+  fs::remove_all(streams);
   fs::create_directories(streams);
   std::vector<std::string> argv{PERA_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -81,7 +85,11 @@ Ended wait_for(const Child& c) {
   int status = 0;
   while (waitpid(c.pid, &status, 0) < 0) {
   }
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(c.err)};
+  // Ended by a signal: -1, and which one said with the streams (a crash at exit is not an exit
+  // code).
+  std::string err = slurp(c.err);
+  if (WIFSIGNALED(status)) err += "[killed by signal " + std::to_string(WTERMSIG(status)) + "]\n";
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
 }
 
 Ended run_pera(const fs::path& dir, const std::vector<std::string>& args,

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "pera/analysis/starting_gains.hpp"
@@ -32,6 +33,15 @@ std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpe
 /// a URDF the distance from the last joint to the farthest frame riding on the last body (the
 /// PERA's tool0); 0 if the URDF has no such frame.
 double forearm_length(const ModelSpec& spec);
+
+/// The first joint of `q` outside the plant's URDF position limits (the physical arm's range),
+/// with the words of its error: "joint 'elbow' at 2.5 rad, outside its URDF limits [-2, 2]".
+/// Nothing for the paper's model (no limits) or when every joint is within.
+struct JointLimitViolation {
+  int joint = 0;
+  std::string text;
+};
+std::optional<JointLimitViolation> joint_limit_violation(const ModelSpec& robot, const Vector& q);
 
 /// The trajectory to track, without the approach phase (the circle, the path, the held
 /// configuration). Counted in build_counts() (setup.hpp).
