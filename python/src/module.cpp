@@ -265,26 +265,8 @@ PyController controller_from_urdf(const std::string& urdf, const py::dict& traje
   return PyController(std::move(target), std::move(controller));
 }
 
-}  // namespace
-
-}  // namespace pera::python
-
-PYBIND11_MODULE(pera, m) {
-  using namespace pera::python;
-  m.doc() =
-      "The PERA tracking bench: scenarios, runs and the passivity-based controller "
-      "(docs/python.md)";
-
-  // The loader's one-line messages (file:line:col or the --set override, the key path, what was
-  // expected) become ValueError.
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const pera::scenario::ScenarioError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
-
+// The module's classes and functions, one binding function each (PYBIND11_MODULE calls them).
+void bind_scenario(py::module_& m) {
   py::class_<PyScenario>(m, "Scenario", "A validated scenario (pera.load_scenario)")
       .def_property_readonly("name", [](const PyScenario& s) { return s.scenario->name; })
       .def_property_readonly("source", [](const PyScenario& s) { return s.scenario->source; })
@@ -323,7 +305,9 @@ PYBIND11_MODULE(pera, m) {
   m.def("load_scenario", &load, py::arg("path"), py::arg("overrides") = py::none(),
         "Loads and validates a scenario file; overrides: {'key.path': value}, applied in order "
         "as `pera run --set` would. ValueError with the loader's message for a bad scenario.");
+}
 
+void bind_run(py::module_& m) {
   py::class_<PyRun>(m, "Run", "What pera.run returns")
       .def_readonly("trajectory", &PyRun::trajectory,
                     "dict: trajectory.csv's column name -> numpy array of the recorded rows")
@@ -336,7 +320,9 @@ PYBIND11_MODULE(pera, m) {
   m.def("run", &run, py::arg("scenario"),
         "Runs the scenario in memory, the GIL released (threads run in parallel). Writes no "
         "file. Ctrl-C in the main thread stops the run and raises KeyboardInterrupt.");
+}
 
+void bind_controller(py::module_& m) {
   py::class_<PyController>(m, "Controller",
                            "The scenario's control law on its own: update(t, q) -> (torque, "
                            "status) for a user's own plant or robot")
@@ -377,4 +363,29 @@ PYBIND11_MODULE(pera, m) {
           "the last tick's status is a (latched) fault")
       .def("desired", &PyController::desired, py::arg("t"),
            "the trajectory at t: {'q', 'q_dot', 'q_ddot'}");
+}
+
+}  // namespace
+
+}  // namespace pera::python
+
+PYBIND11_MODULE(pera, m) {
+  using namespace pera::python;
+  m.doc() =
+      "The PERA tracking bench: scenarios, runs and the passivity-based controller "
+      "(docs/python.md)";
+
+  // The loader's one-line messages (file:line:col or the --set override, the key path, what was
+  // expected) become ValueError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const pera::scenario::ScenarioError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  bind_scenario(m);
+  bind_run(m);
+  bind_controller(m);
 }
