@@ -10,7 +10,7 @@ pybind11_add_module(pera_python NO_EXTRAS
   src/module.cpp
   src/signal_poll.cpp
   src/python_overrides.cpp
-  src/yaml_to_python.cpp
+  src/summary_to_python.cpp
 )
 set_target_properties(pera_python PROPERTIES OUTPUT_NAME pera
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

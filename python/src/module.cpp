@@ -23,7 +23,7 @@
 #include "pera/urdf/robot_description.hpp"
 #include "python_overrides.hpp"
 #include "signal_poll.hpp"
-#include "yaml_to_python.hpp"
+#include "summary_to_python.hpp"
 
 namespace py = pybind11;
 
@@ -90,7 +90,7 @@ struct PyScenario {
 /// What pera.run returns.
 struct PyRun {
   py::dict trajectory;  ///< column name -> numpy array, trajectory.csv's columns in its order
-  py::dict summary;     ///< summary.yaml as Python objects
+  py::dict summary;     ///< summary.yaml as Python objects, from the typed summary
   std::string summary_yaml;
   std::string status;  ///< completed | failed | interrupted
   double wall_time_s = 0.0;
@@ -127,8 +127,9 @@ PyRun run(const PyScenario& ps) {
   }
   PyRun out;
   out.trajectory = columns_of(std::move(result.trajectory));
-  out.summary_yaml = io::format_summary_yaml(s, result);
-  out.summary = yaml_to_python(out.summary_yaml).cast<py::dict>();
+  const io::RunSummary summary = io::run_summary(s, result);
+  out.summary_yaml = io::format_summary_yaml(summary);
+  out.summary = summary_to_python(summary);
   out.status = result.status.completed     ? "completed"
                : result.status.interrupted ? "interrupted"
                                            : "failed";

@@ -93,6 +93,10 @@ def test_run_equals_pera_run(tmp_path, name):
     assert run.summary_yaml == summary_text
     assert run.summary == yaml.load(summary_text, Loader=SummaryLoader)
     assert run.summary["ticks"] == len(run.trajectory["t_s"])
+    # Typed, not parsed: a count is an int, a measured number a float even when it is whole.
+    assert type(run.summary["ticks"]) is int
+    assert all(type(x) is float for x in run.summary["tracking_error"]["max_abs_after_settle_rad"])
+    assert list(run.summary) == list(yaml.load(summary_text, Loader=SummaryLoader))
 
 
 def assert_same_runs(a, b):
