@@ -154,7 +154,8 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
     if (path == spec.urdf) spec.description = description;
   }
   if (spec.description) return;
-  if (!std::filesystem::is_regular_file(spec.urdf)) ctx.fail_at(key, not_found);
+  std::error_code ec;
+  if (!std::filesystem::exists(spec.urdf, ec)) ctx.fail_at(key, not_found);
   try {
     spec.description =
         std::make_shared<const urdf::RobotDescription>(urdf::RobotDescription::load(spec.urdf));
@@ -271,6 +272,9 @@ Scenario load_spec(const std::string& path, const std::vector<Override>& overrid
   // Bounded: a scenario is a few kB; reading stops past the limit instead of filling memory.
   std::string text;
   const common::BoundedRead read = common::read_bounded_file(path, kMaxScenarioBytes, text);
+  if (read == common::BoundedRead::kNotRegular) {  // became one since the check above
+    throw ScenarioError(path, "", "is not a regular file");
+  }
   if (read == common::BoundedRead::kCannotOpen) {
     throw ScenarioError(path, "", "cannot open the scenario file");
   }

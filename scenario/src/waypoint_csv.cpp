@@ -48,6 +48,9 @@ WaypointTable read_waypoint_csv(const std::string& path, const std::string& file
   const common::BoundedRead read = common::read_bounded_file(path, kMaxWaypointCsvBytes, text);
   if (read == common::BoundedRead::kCannotOpen)
     throw WaypointCsvError(file, "cannot open the file");
+  if (read == common::BoundedRead::kNotRegular) {
+    throw WaypointCsvError(file, "is not a regular file (a folder, a FIFO or a device)");
+  }
   if (read == common::BoundedRead::kTooLarge) {
     throw WaypointCsvError(file, "larger than " + std::to_string(kMaxWaypointCsvBytes >> 20) +
                                      " MB: not a waypoint file");

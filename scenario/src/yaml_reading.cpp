@@ -180,11 +180,13 @@ std::string resolve_input_path(const std::string& written, const Context& ctx) {
   std::error_code ec;
   for (fs::path dir = fs::absolute(fs::path(ctx.source), ec).parent_path(); !dir.empty();
        dir = dir.parent_path()) {
-    if (fs::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal().string();
+    // Any file that is there, regular or not: the reader refuses what it cannot read, naming
+    // the file that was meant (a FIFO next to the scenario is that FIFO, not "not found").
+    if (fs::exists(dir / p, ec)) return (dir / p).lexically_normal().string();
     if (dir == dir.parent_path()) break;
   }
-  if (!fs::is_regular_file(p, ec)) {
-    if (const fs::path data = fs::path(common::data_dir()) / p; fs::is_regular_file(data, ec)) {
+  if (!fs::exists(p, ec)) {
+    if (const fs::path data = fs::path(common::data_dir()) / p; fs::exists(data, ec)) {
       return data.lexically_normal().string();
     }
   }

@@ -2,6 +2,7 @@
 // and checked value by value with their file:line or key path, cartesian_circle works on a robot
 // that is not the PERA, and the example configs track within the paper's 0.05 rad.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,24 @@ TEST(TrajectoryTypes, BadCsvFilesNameTheirLine) {
   EXPECT_EQ(c.load(""), file +
                             ": empty (expected a header: t (or t_s), shoulder_pitch, "
                             "shoulder_yaw, elbow_pitch)");
+}
+
+// A trajectory.file that is not a regular file is refused, not read: a FIFO without a writer
+// would block the loader for ever (it is opened without waiting, then found not regular), a
+// folder has nothing to read. The test finishing at all is the bound on its time.
+TEST(TrajectoryTypes, ACsvThatIsNotARegularFileIsRefusedAtOnce) {
+  const CsvCase c("not_regular");
+  const std::string head = std::string(kPaperHead) + "trajectory: {type: csv, file: ";
+  const fs::path fifo = c.dir / "fifo.csv";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(
+      error_of(head + "fifo.csv}\n", c.scenario()),
+      fifo.lexically_normal().string() + ": is not a regular file (a folder, a FIFO or a device)");
+  fs::create_directories(c.dir / "folder.csv");
+  EXPECT_EQ(error_of(head + "folder.csv}\n", c.scenario()),
+            (c.dir / "folder.csv").lexically_normal().string() +
+                ": is not a regular file (a folder, a FIFO or a device)");
 }
 
 TEST(TrajectoryTypes, CsvRowsOutsideTheUrdfLimitsNameTheLine) {
