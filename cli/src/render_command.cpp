@@ -76,126 +76,176 @@ std::optional<Number> parse_number(const std::string& s) {
   return v;
 }
 
-}  // namespace
-
-int render_command(const std::vector<std::string>& args) {
+// What the command line asks for. An empty view: the scenario's views (3d for a sequence).
+struct RenderArgs {
   std::string run_dir, view;
   std::optional<double> at, fps, video_fps;
   std::optional<long> max_frames;
+};
+
+// The value after the option args[i], moving i onto it; nullopt (said on stderr) at the end.
+std::optional<std::string> option_value(const std::vector<std::string>& args, std::size_t& i,
+                                        const char* name) {
+  if (i + 1 >= args.size()) {
+    std::cerr << "pera: render: " << name << " needs a value\n";
+    return std::nullopt;
+  }
+  return args[++i];
+}
+
+// Each read_* below reads the option at args[i] into r and leaves i on the last argument it
+// took; false: the option is wrong, said on stderr.
+bool read_view(const std::vector<std::string>& args, std::size_t& i, RenderArgs& r) {
+  const auto v = option_value(args, i, "--view");
+  if (!v) return false;
+  if (*v != "3d" && *v != "side") {
+    std::cerr << "pera: render: --view must be 3d or side, not '" << *v << "'\n";
+    return false;
+  }
+  r.view = *v;
+  return true;
+}
+
+// --at T or --frames FPS: both a number, checked against their own range.
+bool read_at_or_frames(const std::vector<std::string>& args, std::size_t& i, RenderArgs& r) {
+  const std::string& a = args[i];
+  const auto v = option_value(args, i, a.c_str());
+  if (!v) return false;
+  const std::optional<double> x = parse_number<double>(*v);
+  if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
+    std::cerr << "pera: render: " << a << " expects "
+              << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
+              << ", not '" << *v << "'\n";
+    return false;
+  }
+  (a == "--at" ? r.at : r.fps) = *x;
+  return true;
+}
+
+bool read_video(const std::vector<std::string>& args, std::size_t& i, RenderArgs& r) {
+  // The rate is optional: a number after --video is it (a run folder is not a number).
+  r.video_fps = scenario::kDefaultVideoFps;
+  if (i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') {
+    const std::optional<double> x = parse_number<double>(args[i + 1]);
+    if (x) {
+      ++i;
+      if (!(*x > 0.0 && *x <= 1000.0)) {
+        std::cerr << "pera: render: --video expects frames per second in (0, 1000], not '"
+                  << args[i] << "'\n";
+        return false;
+      }
+      r.video_fps = *x;
+    }
+  }
+  return true;
+}
+
+bool read_max_frames(const std::vector<std::string>& args, std::size_t& i, RenderArgs& r) {
+  const auto v = option_value(args, i, "--max-frames");
+  if (!v) return false;
+  const std::optional<long> n = parse_number<long>(*v);
+  if (!n || *n < 1 || *n > scenario::kMaxFramesCeiling) {
+    std::cerr << "pera: render: --max-frames expects a whole number in 1.."
+              << scenario::kMaxFramesCeiling << ", not '" << *v << "'\n";
+    return false;
+  }
+  r.max_frames = *n;
+  return true;
+}
+
+// The options that only make sense together, or apart; the exit code when they do not.
+std::optional<int> check_option_mix(const RenderArgs& r) {
+  if (r.run_dir.empty()) {
+    std::cerr << "pera: render: no run folder given (see pera render --help)\n";
+    return kBadInput;
+  }
+  if ((r.at ? 1 : 0) + (r.fps ? 1 : 0) + (r.video_fps ? 1 : 0) > 1) {
+    std::cerr << "pera: render: --at, --frames and --video exclude each other\n";
+    return kBadInput;
+  }
+  if (r.max_frames && !r.fps && !r.video_fps) {
+    std::cerr << "pera: render: --max-frames goes with --frames or --video\n";
+    return kBadInput;
+  }
+  return std::nullopt;
+}
+
+// The arguments into r; an exit code when the command ends here (--help, or an error said on
+// stderr), nullopt when it goes on.
+std::optional<int> parse_args(const std::vector<std::string>& args, RenderArgs& r) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](const char* name) -> std::optional<std::string> {
-      if (i + 1 >= args.size()) {
-        std::cerr << "pera: render: " << name << " needs a value\n";
-        return std::nullopt;
-      }
-      return args[++i];
-    };
+    bool ok = true;
     if (a == "-h" || a == "--help") {
       std::cout << kHelp;
       return kOk;
     } else if (a == "--view") {
-      const auto v = value("--view");
-      if (!v) return kBadInput;
-      if (*v != "3d" && *v != "side") {
-        std::cerr << "pera: render: --view must be 3d or side, not '" << *v << "'\n";
-        return kBadInput;
-      }
-      view = *v;
+      ok = read_view(args, i, r);
     } else if (a == "--at" || a == "--frames") {
-      const auto v = value(a.c_str());
-      if (!v) return kBadInput;
-      const std::optional<double> x = parse_number<double>(*v);
-      if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
-        std::cerr << "pera: render: " << a << " expects "
-                  << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
-                  << ", not '" << *v << "'\n";
-        return kBadInput;
-      }
-      (a == "--at" ? at : fps) = *x;
+      ok = read_at_or_frames(args, i, r);
     } else if (a == "--video") {
-      // The rate is optional: a number after --video is it (a run folder is not a number).
-      video_fps = scenario::kDefaultVideoFps;
-      if (i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') {
-        const std::optional<double> x = parse_number<double>(args[i + 1]);
-        if (x) {
-          ++i;
-          if (!(*x > 0.0 && *x <= 1000.0)) {
-            std::cerr << "pera: render: --video expects frames per second in (0, 1000], not '"
-                      << args[i] << "'\n";
-            return kBadInput;
-          }
-          video_fps = *x;
-        }
-      }
+      ok = read_video(args, i, r);
     } else if (a == "--max-frames") {
-      const auto v = value("--max-frames");
-      if (!v) return kBadInput;
-      const std::optional<long> n = parse_number<long>(*v);
-      if (!n || *n < 1 || *n > scenario::kMaxFramesCeiling) {
-        std::cerr << "pera: render: --max-frames expects a whole number in 1.."
-                  << scenario::kMaxFramesCeiling << ", not '" << *v << "'\n";
-        return kBadInput;
-      }
-      max_frames = *n;
+      ok = read_max_frames(args, i, r);
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "pera: render: unknown option '" << a << "' (see pera render --help)\n";
       return kBadInput;
-    } else if (run_dir.empty()) {
-      run_dir = a;
+    } else if (r.run_dir.empty()) {
+      r.run_dir = a;
     } else {
       std::cerr << "pera: render: more than one run folder given\n";
       return kBadInput;
     }
+    if (!ok) return kBadInput;
   }
-  if (run_dir.empty()) {
-    std::cerr << "pera: render: no run folder given (see pera render --help)\n";
-    return kBadInput;
-  }
-  if ((at ? 1 : 0) + (fps ? 1 : 0) + (video_fps ? 1 : 0) > 1) {
-    std::cerr << "pera: render: --at, --frames and --video exclude each other\n";
-    return kBadInput;
-  }
-  if (max_frames && !fps && !video_fps) {
-    std::cerr << "pera: render: --max-frames goes with --frames or --video\n";
-    return kBadInput;
-  }
-  const std::string chosen_view = view.empty() ? "3d" : view;
+  return check_option_mix(r);
+}
 
-  // Everything that can be wrong with the run folder or the request is found here, before the
-  // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
-  const std::filesystem::path dir(run_dir);
-  const std::string csv = (dir / "trajectory.csv").string();
+// A finished run as the pictures need it: its folder, scenario (nothing built), recorded table
+// and robot.
+struct RecordedRun {
   std::optional<io::RunFolder> folder;
   scenario::Scenario scenario;
   sim::RecordedTable table;
   std::shared_ptr<const urdf::RobotDescription> robot;
+};
+
+// Reads and checks the run folder into run; false (said on stderr) when it is not usable.
+bool read_run(const std::string& run_dir, RecordedRun& run) {
+  const std::filesystem::path dir(run_dir);
+  const std::string csv = (dir / "trajectory.csv").string();
   try {
-    folder.emplace(io::RunFolder::open_existing(run_dir));
-    scenario =
+    run.folder.emplace(io::RunFolder::open_existing(run_dir));
+    run.scenario =
         scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
-    table = io::read_trajectory_csv(csv);
-    robot = render::robot_to_draw(scenario);
-    io::check_trajectory_fits(table, csv, {robot->dof(), robot->name(), scenario.duration});
+    run.table = io::read_trajectory_csv(csv);
+    run.robot = render::robot_to_draw(run.scenario);
+    io::check_trajectory_fits(run.table, csv,
+                              {run.robot->dof(), run.robot->name(), run.scenario.duration});
   } catch (const std::exception& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
-    return kBadInput;
+    return false;
   }
-  const std::size_t time_col = table.column_index("t_s");
-  const double start = table.at(0, time_col), end = table.at(table.rows() - 1, time_col);
-  if (video_fps) {
+  return true;
+}
+
+// A video's size must suit the encoder, and a sequence must stay within its frame limit; false
+// (said on stderr) when the request does not fit the run from start to end [s].
+bool request_fits(const RenderArgs& r, const scenario::Scenario& scenario,
+                  const std::filesystem::path& dir, double start, double end) {
+  if (r.video_fps) {
     const scenario::SnapshotSpec& size = scenario.output.snapshots;
     const std::string odd = scenario::video_size_problem(size.width, size.height);
     if (!odd.empty()) {
       std::cerr << "pera: render: --video: " << odd << " (output.snapshots.width and height of "
                 << (dir / "scenario.yaml").string() << ")\n";
-      return kBadInput;
+      return false;
     }
   }
-  if (fps || video_fps) {
-    const double rate = fps ? *fps : *video_fps;
-    const char* const option = fps ? "--frames " : "--video ";
-    const long limit = max_frames.value_or(scenario::kDefaultMaxFrames);
+  if (r.fps || r.video_fps) {
+    const double rate = r.fps ? *r.fps : *r.video_fps;
+    const char* const option = r.fps ? "--frames " : "--video ";
+    const long limit = r.max_frames.value_or(scenario::kDefaultMaxFrames);
     const double frames = scenario::frame_count(start, end, rate);
     if (!(frames <= static_cast<double>(limit))) {
       std::cerr << "pera: render: " << option << common::format_number(rate) << " over "
@@ -207,8 +257,118 @@ int render_command(const std::vector<std::string>& args) {
                         : " (at most " + std::to_string(scenario::kMaxFramesCeiling) +
                               " with --max-frames: ask for fewer frames a second)")
                 << "\n";
-      return kBadInput;
+      return false;
     }
+  }
+  return true;
+}
+
+// What one mode drew: the files it wrote (relative to the run folder), the prefix of the earlier
+// files it replaces, and how long it took.
+struct Pictures {
+  std::vector<std::string> written;
+  std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
+  render::RenderTiming timing;
+};
+
+// The draw_* below throw what the renderer reports, for the caller to say.
+render::RenderTiming timing_of(const render::RenderOutcome& out) {
+  if (!out.error.empty()) throw std::runtime_error(out.error);
+  return out.timing;
+}
+
+// nullopt: stopped by SIGINT or SIGTERM, nothing written.
+std::optional<Pictures> draw_video(const render::RendererPlugin& plugin,
+                                   const render::RunToDraw& to_draw, const RecordedRun& run,
+                                   double fps, const std::string& view) {
+  scenario::VideoRequest request;
+  request.fps = fps;
+  request.view = view;
+  install_stop_handlers();
+  request.stop = &g_stop;
+  std::optional<common::ProgressBar> bar;
+  request.progress = [&](long done, long total) {
+    if (!bar) bar.emplace("video", "frames", total, 0, false);
+    bar->update(done);
+  };
+  const render::RenderOutcome out = plugin.render_video(to_draw, run.table, *run.robot, request);
+  if (out.interrupted) return std::nullopt;
+  Pictures p;
+  p.timing = timing_of(out);
+  p.written.push_back(scenario::video_file_name(view));
+  return p;
+}
+
+Pictures draw_frames(const render::RendererPlugin& plugin, const render::RunToDraw& to_draw,
+                     const RecordedRun& run, double fps, const std::string& view) {
+  Pictures p;
+  p.timing = timing_of(plugin.render_frames(to_draw, run.table, *run.robot, fps, view));
+  for (int k = 0; k < p.timing.pictures; ++k) {
+    char name[40];
+    std::snprintf(name, sizeof name, "frames/frame_%05d.png", k);
+    p.written.emplace_back(name);
+  }
+  p.replaced_prefix = "frames/";
+  return p;
+}
+
+// The scenario's snapshots (of one view with --view), or with --at one snapshot at that time.
+Pictures draw_snapshots(const render::RendererPlugin& plugin, const render::RunToDraw& to_draw,
+                        const RecordedRun& run, const RenderArgs& r, double end) {
+  Pictures p;
+  scenario::SnapshotSpec spec = run.scenario.output.snapshots;
+  if (!r.view.empty()) spec.views = {r.view};
+  if (r.at) {
+    spec.times = {std::min(*r.at, end)};
+    spec.every = 0.0;
+    spec.final = false;
+  } else {
+    p.replaced_prefix = "snapshots/";
+  }
+  const auto requests = scenario::snapshot_requests(spec, end);
+  p.timing = timing_of(plugin.render_snapshots(to_draw, run.table, *run.robot, requests));
+  for (const scenario::SnapshotRequest& q : requests) p.written.push_back("snapshots/" + q.file);
+  return p;
+}
+
+void print_timing(const RenderArgs& r, const std::string& view, const render::RenderTiming& t) {
+  if (r.video_fps) {
+    const std::string file =
+        (std::filesystem::path(r.run_dir) / scenario::video_file_name(view)).string();
+    std::printf(
+        "%d frames in %s in %.1f s (render %.1f ms, encode %.1f ms a frame, encoding on a "
+        "second thread)\n",
+        t.pictures, file.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+        1e3 * t.encode_s / t.pictures);
+  } else if (r.fps) {
+    std::printf(
+        "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
+        "encoding on a second thread)\n",
+        t.pictures, r.run_dir.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
+        1e3 * t.encode_s / t.pictures);
+  } else {
+    std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n", t.pictures,
+                r.run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
+                1e3 * t.encode_s / std::max(1, t.pictures));
+  }
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& args) {
+  RenderArgs r;
+  if (const std::optional<int> done = parse_args(args, r)) return *done;
+  const std::string chosen_view = r.view.empty() ? "3d" : r.view;
+
+  // Everything that can be wrong with the run folder or the request is found here, before the
+  // renderer is loaded: exit 1, nothing drawn. What fails after this is the drawing or writing.
+  RecordedRun run;
+  if (!read_run(r.run_dir, run)) return kBadInput;
+  const std::size_t time_col = run.table.column_index("t_s");
+  const double start = run.table.at(0, time_col);
+  const double end = run.table.at(run.table.rows() - 1, time_col);
+  if (!request_fits(r, run.scenario, std::filesystem::path(r.run_dir), start, end)) {
+    return kBadInput;
   }
   // Under the folder's lock, so that a run into the same folder does not interleave with it.
   // Each mode replaces its own earlier pictures: the manifest lists the new ones and the files
@@ -216,87 +376,35 @@ int render_command(const std::vector<std::string>& args) {
   try {
     // The renderer is loaded only now, once the arguments and the run folder are known good.
     const render::RendererPlugin& plugin = render::renderer();
-    const render::RunToDraw run = render::run_to_draw(scenario, run_dir);
-    folder->lock();
-    std::vector<std::string> written;
-    std::string replaced_prefix;  // empty: nothing replaced (--at adds one picture)
-    render::RenderTiming t;
-    if (video_fps) {
-      scenario::VideoRequest request;
-      request.fps = *video_fps;
-      request.view = chosen_view;
-      install_stop_handlers();
-      request.stop = &g_stop;
-      std::optional<common::ProgressBar> bar;
-      request.progress = [&](long done, long total) {
-        if (!bar) bar.emplace("video", "frames", total, 0, false);
-        bar->update(done);
-      };
-      const render::RenderOutcome out = plugin.render_video(run, table, *robot, request);
-      if (out.interrupted) {
-        folder->unlock();
+    const render::RunToDraw to_draw = render::run_to_draw(run.scenario, r.run_dir);
+    run.folder->lock();
+    std::optional<Pictures> drawn;
+    if (r.video_fps) {
+      drawn = draw_video(plugin, to_draw, run, *r.video_fps, chosen_view);
+      if (!drawn) {
+        run.folder->unlock();
         const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
         std::cerr << "pera: render: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
                   << ": the video was stopped; nothing was written\n";
         return kSignalBase + sig;
       }
-      if (!out.error.empty()) throw std::runtime_error(out.error);
-      t = out.timing;
-      written.push_back(scenario::video_file_name(chosen_view));
-    } else if (fps) {
-      const render::RenderOutcome out = plugin.render_frames(run, table, *robot, *fps, chosen_view);
-      if (!out.error.empty()) throw std::runtime_error(out.error);
-      t = out.timing;
-      for (int k = 0; k < t.pictures; ++k) {
-        char name[40];
-        std::snprintf(name, sizeof name, "frames/frame_%05d.png", k);
-        written.emplace_back(name);
-      }
-      replaced_prefix = "frames/";
+    } else if (r.fps) {
+      drawn = draw_frames(plugin, to_draw, run, *r.fps, chosen_view);
     } else {
-      scenario::SnapshotSpec spec = scenario.output.snapshots;
-      if (!view.empty()) spec.views = {view};
-      if (at) {
-        spec.times = {std::min(*at, end)};
-        spec.every = 0.0;
-        spec.final = false;
-      } else {
-        replaced_prefix = "snapshots/";
-      }
-      const auto requests = scenario::snapshot_requests(spec, end);
-      const render::RenderOutcome out = plugin.render_snapshots(run, table, *robot, requests);
-      if (!out.error.empty()) throw std::runtime_error(out.error);
-      t = out.timing;
-      for (const scenario::SnapshotRequest& r : requests) written.push_back("snapshots/" + r.file);
+      drawn = draw_snapshots(plugin, to_draw, run, r, end);
     }
-    folder->commit_manifest(written, [&](const std::string& f) {
-      return !replaced_prefix.empty() && f.rfind(replaced_prefix, 0) == 0;
+    const std::string& replaced = drawn->replaced_prefix;
+    run.folder->commit_manifest(drawn->written, [&](const std::string& f) {
+      return !replaced.empty() && f.rfind(replaced, 0) == 0;
     });
-    folder->unlock();
-    if (video_fps) {
-      const std::string file = (dir / scenario::video_file_name(chosen_view)).string();
-      std::printf(
-          "%d frames in %s in %.1f s (render %.1f ms, encode %.1f ms a frame, encoding on a "
-          "second thread)\n",
-          t.pictures, file.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
-          1e3 * t.encode_s / t.pictures);
-    } else if (fps) {
-      std::printf(
-          "%d frames in %s/frames/ in %.1f s (render %.1f ms, encode %.1f ms a frame, "
-          "encoding on a second thread)\n",
-          t.pictures, run_dir.c_str(), t.wall_s, 1e3 * t.render_s / t.pictures,
-          1e3 * t.encode_s / t.pictures);
-    } else {
-      std::printf("%d snapshots in %s/snapshots/ (render %.1f ms, encode %.1f ms each)\n",
-                  t.pictures, run_dir.c_str(), 1e3 * t.render_s / std::max(1, t.pictures),
-                  1e3 * t.encode_s / std::max(1, t.pictures));
-    }
+    run.folder->unlock();
+    print_timing(r, chosen_view, drawn->timing);
     return kOk;
   } catch (const render::RendererLoadError& e) {
     std::cerr << "pera: render: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
-    folder->unlock();
+    run.folder->unlock();
     std::cerr << "pera: render: " << e.what() << "\n";
     return kOutputError;
   }
