@@ -84,15 +84,24 @@ int merge_command(const std::vector<std::string>& args) {
   return kOk;
 }
 
-}  // namespace
-
-int sweep_command(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "merge") {
-    return merge_command(std::vector<std::string>(args.begin() + 1, args.end()));
-  }
+// What the command line asks for (a sweep, not a merge).
+struct SweepArgs {
   std::string file;
   std::optional<std::string> out;
   studies::SweepOptions options;
+};
+
+// --shard K/N into options; false when it is not that.
+bool parse_shard(const std::string& v, studies::SweepOptions& options) {
+  const auto slash = v.find('/');
+  return slash != std::string::npos && parse_count(v.substr(0, slash), options.shard) &&
+         parse_count(v.substr(slash + 1), options.shards) && options.shards >= 1 &&
+         options.shard >= 0 && options.shard < options.shards;
+}
+
+// The arguments into s; an exit code when the command ends here (--help, or an error said on
+// stderr), nullopt when it goes on.
+std::optional<int> parse_args(const std::vector<std::string>& args, SweepArgs& s) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -100,51 +109,85 @@ int sweep_command(const std::vector<std::string>& args) {
       std::cout << kHelp;
       return kOk;
     } else if (a == "--quiet") {
-      options.quiet = true;
+      s.options.quiet = true;
     } else if (a == "--out" && has_value) {
-      out = args[++i];
+      s.out = args[++i];
     } else if (a == "--threads" && has_value) {
       long n = 0;
       if (!parse_count(args[++i], n) || n < 1 || n > 1024) {
         std::cerr << "pera: sweep: --threads needs a number in 1..1024\n";
         return kBadInput;
       }
-      options.threads = static_cast<int>(n);
+      s.options.threads = static_cast<int>(n);
     } else if (a == "--shard" && has_value) {
       const std::string v = args[++i];
-      const auto slash = v.find('/');
-      if (slash == std::string::npos || !parse_count(v.substr(0, slash), options.shard) ||
-          !parse_count(v.substr(slash + 1), options.shards) || options.shards < 1 ||
-          options.shard < 0 || options.shard >= options.shards) {
+      if (!parse_shard(v, s.options)) {
         std::cerr << "pera: sweep: --shard needs K/N with 0 <= K < N (not '" << v << "')\n";
         return kBadInput;
       }
     } else if (a.rfind("--", 0) == 0) {
       std::cerr << "pera: sweep: unknown option '" << a << "' (see pera sweep --help)\n";
       return kBadInput;
-    } else if (file.empty()) {
-      file = a;
+    } else if (s.file.empty()) {
+      s.file = a;
     } else {
-      std::cerr << "pera: sweep: one sweep file only (got '" << file << "' and '" << a << "')\n";
+      std::cerr << "pera: sweep: one sweep file only (got '" << s.file << "' and '" << a << "')\n";
       return kBadInput;
     }
   }
-  if (file.empty()) {
+  if (s.file.empty()) {
     std::cerr << "pera: sweep: no sweep file given (see pera sweep --help)\n";
     return kBadInput;
   }
-  if (out && out->empty()) {
+  if (s.out && s.out->empty()) {
     std::cerr << "pera: sweep: --out needs a folder, not an empty string\n";
     return kBadInput;
   }
+  return std::nullopt;
+}
+
+// runs.csv, summary.yaml, worst.yaml and plots/ of a whole (unsharded) sweep, and what to say.
+int write_outputs(const studies::SweepSpec& spec, const studies::SweepProgress& progress,
+                  const std::string& dir, const studies::SweepOptions& options) {
+  try {
+    const auto lines =
+        studies::write_sweep_outputs(spec, studies::collect_records(spec, {dir}), dir);
+    if (!options.quiet) {
+      const long ran = progress.done - progress.resumed;
+      char line[160];
+      std::snprintf(line, sizeof line, "%ld runs in %.2f s (%.1f runs/s on %d threads)", ran,
+                    progress.wall_s, progress.wall_s > 0 ? ran / progress.wall_s : 0.0,
+                    progress.threads);
+      std::cout << line;
+      if (progress.resumed > 0) std::cout << "; " << progress.resumed << " found from before";
+      std::cout << "\n";
+      for (const std::string& l : lines) std::cout << l << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "pera: sweep: the outputs could not be written: " << e.what() << "\n";
+    return kOutputError;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int sweep_command(const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "merge") {
+    return merge_command(std::vector<std::string>(args.begin() + 1, args.end()));
+  }
+  SweepArgs s;
+  if (const std::optional<int> done = parse_args(args, s)) return *done;
+  studies::SweepOptions& options = s.options;
   studies::SweepSpec spec;
   try {
-    spec = studies::load_sweep(file);
+    spec = studies::load_sweep(s.file);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "pera: " << e.what() << "\n";
     return kBadInput;
   }
-  const std::string dir = out ? *out : "sweeps/" + std::filesystem::path(file).stem().string();
+  const std::string dir =
+      s.out ? *s.out : "sweeps/" + std::filesystem::path(s.file).stem().string();
   install_stop_handlers();
   options.stop = &g_stop;
   studies::SweepProgress progress;
@@ -170,25 +213,7 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     return kOk;
   }
-  try {
-    const auto lines =
-        studies::write_sweep_outputs(spec, studies::collect_records(spec, {dir}), dir);
-    if (!options.quiet) {
-      const long ran = progress.done - progress.resumed;
-      char line[160];
-      std::snprintf(line, sizeof line, "%ld runs in %.2f s (%.1f runs/s on %d threads)", ran,
-                    progress.wall_s, progress.wall_s > 0 ? ran / progress.wall_s : 0.0,
-                    progress.threads);
-      std::cout << line;
-      if (progress.resumed > 0) std::cout << "; " << progress.resumed << " found from before";
-      std::cout << "\n";
-      for (const std::string& l : lines) std::cout << l << "\n";
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "pera: sweep: the outputs could not be written: " << e.what() << "\n";
-    return kOutputError;
-  }
-  return kOk;
+  return write_outputs(spec, progress, dir, options);
 }
 
 }  // namespace pera::cli
