@@ -152,22 +152,23 @@ std::vector<std::string> SweepSpec::overrides(long i) const {
   return out;
 }
 
-SweepSpec load_sweep(const std::string& path) {
-  SweepSpec spec;
-  spec.source = path;
+namespace {
+
+// The sweep file's text into text and its YAML, a mapping of the known keys.
+YAML::Node read_root(const std::string& path, std::string& text) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw scenario::ScenarioError(path, "", "is a folder, not a sweep file");
   }
   const common::BoundedRead read =
-      common::read_bounded_file(path, scenario::kMaxScenarioBytes, spec.text);
+      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
   if (read == common::BoundedRead::kCannotOpen)
     throw scenario::ScenarioError(path, "", "cannot open the sweep file");
   if (read == common::BoundedRead::kTooLarge)
     throw scenario::ScenarioError(path, "", "larger than 1 MB");
   YAML::Node root;
   try {
-    root = YAML::Load(spec.text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw scenario::ScenarioError(
         path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
@@ -181,6 +182,11 @@ SweepSpec load_sweep(const std::string& path) {
       fail(path, kv.first, k, "unknown key (expected one of: base, seed, samples, parameters)");
     }
   }
+  return root;
+}
+
+// base (its path made relative to the sweep file's folder), seed and samples.
+void read_base_seed_samples(const std::string& path, const YAML::Node& root, SweepSpec& spec) {
   if (!root["base"] || !root["base"].IsScalar()) {
     fail(path, root, "base", "missing: the base scenario's path (relative to the sweep file)");
   }
@@ -202,6 +208,49 @@ SweepSpec load_sweep(const std::string& path) {
     }
     spec.samples = static_cast<long>(n);
   }
+}
+
+// One entry of parameters (at: its key path in messages): its key and exactly one of values,
+// uniform, log_uniform, normal. runs is multiplied by a grid's size; random is set by a draw.
+SweepParameter read_parameter(const std::string& path, const YAML::Node& p, const std::string& at,
+                              double& runs, bool& random) {
+  if (!p.IsMap() || !p["key"] || !p["key"].IsScalar()) {
+    fail(path, p, at, "expected a mapping with a key (a scenario key path) and its values");
+  }
+  SweepParameter param;
+  param.key = p["key"].Scalar();
+  int kinds = 0;
+  for (const auto& kv : p) {
+    const std::string k = kv.first.Scalar();
+    if (k == "key") continue;
+    ++kinds;
+    if (k == "values") {
+      param.kind = SweepParameter::Kind::kValues;
+      if (!kv.second.IsSequence() || kv.second.size() == 0) {
+        fail(path, kv.second, at + ".values", "expected a non-empty list of values");
+      }
+      for (const auto& v : kv.second) param.values.push_back(flow_text(v));
+      runs *= static_cast<double>(param.values.size());
+    } else if (k == "uniform" || k == "log_uniform" || k == "normal") {
+      param.kind = k == "uniform"       ? SweepParameter::Kind::kUniform
+                   : k == "log_uniform" ? SweepParameter::Kind::kLogUniform
+                                        : SweepParameter::Kind::kNormal;
+      read_pair(path, kv.second, at + "." + k, param);
+      random = true;
+    } else {
+      fail(path, kv.first, at + "." + k,
+           "unknown key (expected key and one of: values, uniform, log_uniform, normal)");
+    }
+  }
+  if (kinds != 1) {
+    fail(path, p, at, "needs exactly one of: values, uniform, log_uniform, normal");
+  }
+  return param;
+}
+
+// The parameters, each key once, and the sweep's size: samples > 1 needs a draw to vary, and
+// the runs (the grid's product times samples) stay within kMaxSweepRuns.
+void read_parameters(const std::string& path, const YAML::Node& root, SweepSpec& spec) {
   const YAML::Node params = root["parameters"];
   if (!params || !params.IsSequence() || params.size() == 0) {
     fail(path, params ? params : root, "parameters", "expected a list of parameters");
@@ -211,37 +260,7 @@ SweepSpec load_sweep(const std::string& path) {
   for (std::size_t i = 0; i < params.size(); ++i) {
     const YAML::Node p = params[i];
     const std::string at = "parameters[" + std::to_string(i) + "]";
-    if (!p.IsMap() || !p["key"] || !p["key"].IsScalar()) {
-      fail(path, p, at, "expected a mapping with a key (a scenario key path) and its values");
-    }
-    SweepParameter param;
-    param.key = p["key"].Scalar();
-    int kinds = 0;
-    for (const auto& kv : p) {
-      const std::string k = kv.first.Scalar();
-      if (k == "key") continue;
-      ++kinds;
-      if (k == "values") {
-        param.kind = SweepParameter::Kind::kValues;
-        if (!kv.second.IsSequence() || kv.second.size() == 0) {
-          fail(path, kv.second, at + ".values", "expected a non-empty list of values");
-        }
-        for (const auto& v : kv.second) param.values.push_back(flow_text(v));
-        runs *= static_cast<double>(param.values.size());
-      } else if (k == "uniform" || k == "log_uniform" || k == "normal") {
-        param.kind = k == "uniform"       ? SweepParameter::Kind::kUniform
-                     : k == "log_uniform" ? SweepParameter::Kind::kLogUniform
-                                          : SweepParameter::Kind::kNormal;
-        read_pair(path, kv.second, at + "." + k, param);
-        random = true;
-      } else {
-        fail(path, kv.first, at + "." + k,
-             "unknown key (expected key and one of: values, uniform, log_uniform, normal)");
-      }
-    }
-    if (kinds != 1) {
-      fail(path, p, at, "needs exactly one of: values, uniform, log_uniform, normal");
-    }
+    SweepParameter param = read_parameter(path, p, at, runs, random);
     for (const SweepParameter& other : spec.parameters) {
       if (other.key == param.key) fail(path, p["key"], at + ".key", "'" + param.key + "' twice");
     }
@@ -254,13 +273,17 @@ SweepSpec load_sweep(const std::string& path) {
     fail(path, params, "parameters",
          "the sweep would have " + common::format_number(runs) + " runs, more than 1e7");
   }
-  // Every grid value, and a first random draw, validated as --set would: a typo in a key or a
-  // value is found now, not after hours of runs.
+}
+
+// Every grid value, and a first random draw, validated as --set would: a typo in a key or a
+// value is found now, not after hours of runs.
+void check_against_base(const std::string& path, const YAML::Node& root, SweepSpec& spec) {
   try {
     spec.base_setup = scenario::load_setup(spec.base);
   } catch (const scenario::ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
+  const YAML::Node params = root["parameters"];
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const SweepParameter& p = spec.parameters[k];
     const std::vector<std::string> texts = p.kind == SweepParameter::Kind::kValues
@@ -275,6 +298,17 @@ SweepSpec load_sweep(const std::string& path) {
       }
     }
   }
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::string& path) {
+  SweepSpec spec;
+  spec.source = path;
+  const YAML::Node root = read_root(path, spec.text);
+  read_base_seed_samples(path, root, spec);
+  read_parameters(path, root, spec);
+  check_against_base(path, root, spec);
   return spec;
 }
 
