@@ -6,6 +6,7 @@ add_library(pera_studies
   src/sweep.cpp
   src/sweep_spec.cpp
   src/tune.cpp
+  src/tune_spec.cpp
 )
 target_include_directories(pera_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # NLopt: the derivative-free constrained optimiser (COBYLA) of pera tune.

@@ -14,15 +14,14 @@
 #include <optional>
 #include <thread>
 
+#include "gain_override.hpp"
 #include "pera/common/atomic_file.hpp"
-#include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/resource_paths.hpp"
 #include "pera/io/run_figures.hpp"
 #include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_setup.hpp"
-#include "pera/scenario/yaml_location.hpp"
 #include "pera/studies/sweep.hpp"
 
 namespace pera::studies {
@@ -33,39 +32,11 @@ namespace fs = std::filesystem;
 // What an evaluation scores when a run fails: worse than any error a run that completes has.
 constexpr double kFailedObjective = 1e3;
 
-[[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
-                       const std::string& message) {
-  scenario::fail_at_node(source, node, key, message);
-}
-
-std::vector<double> numbers(const std::string& source, const YAML::Node& node,
-                            const std::string& key) {
-  if (!node.IsSequence() || node.size() == 0) fail(source, node, key, "expected a list of numbers");
-  std::vector<double> out;
-  for (const auto& v : node) {
-    double x = 0.0;
-    try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(source, v, key, "expected a number");
-    }
-    if (!(x > 0.0) || !std::isfinite(x)) fail(source, v, key, "must be positive and finite");
-    out.push_back(x);
-  }
-  return out;
-}
-
-std::string list_text(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + common::format_number(v[i]);
-  return s + "]";
-}
-
 std::vector<scenario::Override> gain_overrides(const TuneSpec& spec,
                                                const std::vector<std::vector<double>>& gains) {
   std::vector<scenario::Override> set;
   for (std::size_t k = 0; k < spec.free.size(); ++k) {
-    set.push_back({spec.free[k].key + "=" + list_text(gains[k])});
+    set.push_back(gain_override(spec.free[k].key, gains[k]));
   }
   return set;
 }
@@ -231,121 +202,6 @@ double certificate_fn(const std::vector<double>& x, std::vector<double>&, void* 
   const TuneEvaluation& e = at(*static_cast<Callback*>(data), x);
   return e.failed_run ? 1.0 : e.certificate_margin;
 }
-
-}  // namespace
-
-TuneSpec load_tune(const std::string& path) {
-  TuneSpec spec;
-  spec.source = path;
-  std::string text;
-  const common::BoundedRead read =
-      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
-  if (read != common::BoundedRead::kOk) {
-    throw scenario::ScenarioError(
-        path, "",
-        read == common::BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw scenario::ScenarioError(
-        path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
-        "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw scenario::ScenarioError(path, "", "expected a mapping (base, free, ...)");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k != "base" && k != "free" && k != "objective" && k != "variations" && k != "budget" &&
-        k != "seed") {
-      fail(path, kv.first, k,
-           "unknown key (expected one of: base, free, objective, variations, budget, seed)");
-    }
-  }
-  if (!root["base"] || !root["base"].IsScalar()) fail(path, root, "base", "missing");
-  const fs::path base(root["base"].Scalar());
-  spec.base =
-      (base.is_absolute() ? base : fs::path(path).parent_path() / base).lexically_normal().string();
-  try {
-    spec.base_setup = scenario::load_setup(spec.base);
-  } catch (const scenario::ScenarioError& e) {
-    fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
-  }
-  const YAML::Node free = root["free"];
-  if (!free || !free.IsMap() || free.size() == 0) {
-    fail(path, free ? free : root, "free", "expected a mapping of gain key paths to {min, max}");
-  }
-  for (const auto& kv : free) {
-    TuneFree f;
-    f.key = kv.first.Scalar();
-    const std::string at = "free." + f.key;
-    if (!kv.second.IsMap() || !kv.second["min"] || !kv.second["max"] || kv.second.size() != 2) {
-      fail(path, kv.second, at, "expected {min: [...], max: [...]}");
-    }
-    f.min = numbers(path, kv.second["min"], at + ".min");
-    f.max = numbers(path, kv.second["max"], at + ".max");
-    if (f.min.size() != f.max.size()) fail(path, kv.second, at, "min and max of different lengths");
-    for (std::size_t i = 0; i < f.min.size(); ++i) {
-      if (!(f.min[i] <= f.max[i])) fail(path, kv.second, at, "needs min <= max");
-    }
-    for (const auto& bound : {f.min, f.max}) {
-      try {
-        (void)scenario::load_setup(spec.base, {{f.key + "=" + list_text(bound)}},
-                                   spec.base_setup.get());
-      } catch (const scenario::ScenarioError& e) {
-        fail(path, kv.first, at, e.what());
-      }
-    }
-    spec.free.push_back(std::move(f));
-  }
-  if (root["objective"]) {
-    spec.objective = root["objective"].Scalar();
-    if (spec.objective != "max_abs_error_after_settle" &&
-        spec.objective != "rms_error_after_settle") {
-      fail(path, root["objective"], "objective",
-           "expected max_abs_error_after_settle or rms_error_after_settle");
-    }
-  }
-  if (const YAML::Node v = root["variations"]) {
-    if (!v.IsSequence()) fail(path, v, "variations", "expected a list of override mappings");
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string at = "variations[" + std::to_string(i) + "]";
-      if (!v[i].IsMap() || v[i].size() == 0) fail(path, v[i], at, "expected {key.path: value}");
-      std::vector<scenario::Override> set;
-      for (const auto& kv : v[i]) {
-        YAML::Emitter out;
-        out.SetMapFormat(YAML::Flow);
-        out.SetSeqFormat(YAML::Flow);
-        out << kv.second;
-        set.push_back({kv.first.Scalar() + "=" + out.c_str()});
-      }
-      try {
-        (void)scenario::load_setup(spec.base, set, spec.base_setup.get());
-      } catch (const scenario::ScenarioError& e) {
-        fail(path, v[i], at, e.what());
-      }
-      spec.variations.push_back(std::move(set));
-    }
-  }
-  if (root["budget"]) {
-    const double b = root["budget"].as<double>(0.0);
-    if (!(b >= 1.0 && b <= 1e5 && b == std::floor(b))) {
-      fail(path, root["budget"], "budget", "must be a whole number of evaluations in 1..1e5");
-    }
-    spec.budget = static_cast<long>(b);
-  }
-  if (root["seed"]) {
-    const double s = root["seed"].as<double>(-1.0);
-    if (!(s >= 0.0 && s <= 9e15 && s == std::floor(s))) {
-      fail(path, root["seed"], "seed", "must be a whole number in [0, 9e15]");
-    }
-    spec.seed = static_cast<std::uint64_t>(s);
-  }
-  return spec;
-}
-
-namespace {
 
 // The second start: the saturated law's designed gains (controller/starting_gains.hpp) for the
 // free ones, the base's stiffness alpha beta kept by the design's where alpha is not free. None
