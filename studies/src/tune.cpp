@@ -86,8 +86,8 @@ std::vector<std::vector<double>> unpack(const Problem& p, const double* x) {
   return gains;
 }
 
-// Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
-TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+// The nominal scenario and every variation with these gains, run in parallel; nominal first.
+std::vector<SweepRecord> run_all(const Problem& p, const std::vector<std::vector<double>>& gains) {
   const TuneSpec& spec = *p.spec;
   std::vector<std::vector<scenario::Override>> runs;
   runs.push_back(gain_overrides(spec, gains));
@@ -107,50 +107,48 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
   const int n = std::max(1, std::min<int>(p.threads, static_cast<int>(runs.size())));
   for (int t = 0; t < n; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  return records;
+}
 
-  TuneEvaluation e;
-  e.index = static_cast<long>(p.outcome->history.size());
-  e.start = p.start;
-  e.gains = gains;
-  e.objective = 0.0;
-  e.clamp_margin = -1.0;
-  e.certificate_margin = -std::numeric_limits<double>::infinity();
-  for (const SweepRecord& r : records) {
-    std::vector<double> err;
-    double clamps = 0.0, score = 0.0, sum_sq = 0.0;
-    for (int j = 0; j < p.dof; ++j) {
-      std::string jj = "[";  // built in place: "[" + to_string trips GCC 12's false -Wrestrict
-      jj += std::to_string(j);
-      jj += ']';
-      const double m = metric(r, "tracking_error.max_abs_after_settle_rad" + jj, kFailedObjective);
-      const double rms = metric(r, "tracking_error.rms_after_settle_rad" + jj, kFailedObjective);
-      err.push_back(m);
-      score = std::max(score, m);
-      sum_sq += rms * rms;
-      clamps += metric(r, "torque.clamp_count" + jj, 1.0);
-      e.clamp_margin =
-          std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
-    }
-    if (spec.objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
-    if (r.status != "completed" || !std::isfinite(score)) {
-      e.failed_run = true;
-      score = kFailedObjective;
-    }
-    // The certificate: the run's largest measured error against the certified tube. A law
-    // without one has no certificate keys (nothing to hold); a null radius is not certified.
-    if (has_metric(r, "certificate.tube_radius_rad")) {
-      const double tube = metric(r, "certificate.tube_radius_rad", NAN);
-      const double max_error = metric(r, "certificate.max_error_rad", NAN);
-      e.certificate_margin =
-          std::max(e.certificate_margin,
-                   std::isfinite(tube) && std::isfinite(max_error) ? max_error - tube : 1.0);
-    }
-    e.objective = std::max(e.objective, score);
-    e.errors.push_back(err);
-    e.clamps.push_back(clamps);
+// One run's part of the evaluation: its errors and clamps, and the worst case so far of the
+// objective and the constraints.
+void score_run(const Problem& p, const SweepRecord& r, TuneEvaluation& e) {
+  std::vector<double> err;
+  double clamps = 0.0, score = 0.0, sum_sq = 0.0;
+  for (int j = 0; j < p.dof; ++j) {
+    std::string jj = "[";  // built in place: "[" + to_string trips GCC 12's false -Wrestrict
+    jj += std::to_string(j);
+    jj += ']';
+    const double m = metric(r, "tracking_error.max_abs_after_settle_rad" + jj, kFailedObjective);
+    const double rms = metric(r, "tracking_error.rms_after_settle_rad" + jj, kFailedObjective);
+    err.push_back(m);
+    score = std::max(score, m);
+    sum_sq += rms * rms;
+    clamps += metric(r, "torque.clamp_count" + jj, 1.0);
+    e.clamp_margin =
+        std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
   }
-  if (!std::isfinite(e.certificate_margin)) e.certificate_margin = -1.0;  // no certificate keys
-  e.feasible = !e.failed_run && e.clamp_margin <= 0.0 && e.certificate_margin <= 0.0;
+  if (p.spec->objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
+  if (r.status != "completed" || !std::isfinite(score)) {
+    e.failed_run = true;
+    score = kFailedObjective;
+  }
+  // The certificate: the run's largest measured error against the certified tube. A law
+  // without one has no certificate keys (nothing to hold); a null radius is not certified.
+  if (has_metric(r, "certificate.tube_radius_rad")) {
+    const double tube = metric(r, "certificate.tube_radius_rad", NAN);
+    const double max_error = metric(r, "certificate.max_error_rad", NAN);
+    e.certificate_margin =
+        std::max(e.certificate_margin,
+                 std::isfinite(tube) && std::isfinite(max_error) ? max_error - tube : 1.0);
+  }
+  e.objective = std::max(e.objective, score);
+  e.errors.push_back(err);
+  e.clamps.push_back(clamps);
+}
+
+// Into the history (the best feasible one kept), with a progress line unless quiet.
+void record(Problem& p, const TuneEvaluation& e) {
   TuneOutcome& o = *p.outcome;
   o.history.push_back(e);
   if (e.feasible &&
@@ -161,13 +159,29 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
     std::fprintf(
         stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n", e.index + 1,
-        spec.budget, p.start, spec.objective.c_str(), e.objective,
+        p.spec->budget, p.start, p.spec->objective.c_str(), e.objective,
         e.feasible ? "" : " (infeasible)",
         o.best < 0
             ? "none yet"
             : common::format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
         s);
   }
+}
+
+// Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
+TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+  const std::vector<SweepRecord> records = run_all(p, gains);
+  TuneEvaluation e;
+  e.index = static_cast<long>(p.outcome->history.size());
+  e.start = p.start;
+  e.gains = gains;
+  e.objective = 0.0;
+  e.clamp_margin = -1.0;
+  e.certificate_margin = -std::numeric_limits<double>::infinity();
+  for (const SweepRecord& r : records) score_run(p, r, e);
+  if (!std::isfinite(e.certificate_margin)) e.certificate_margin = -1.0;  // no certificate keys
+  e.feasible = !e.failed_run && e.clamp_margin <= 0.0 && e.certificate_margin <= 0.0;
+  record(p, e);
   return e;
 }
 
@@ -369,13 +383,8 @@ void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& di
   (void)io::make_run_figures(dir.string());
 }
 
-}  // namespace
-
-std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
-                                            const std::string& dir_text) {
-  const fs::path dir(dir_text);
-  fs::create_directories(dir);
-  std::vector<std::string> lines;
+// history.csv: a row an evaluation, its gains last (one column per free entry).
+std::string history_csv(const TuneSpec& spec, const TuneOutcome& o) {
   std::string csv =
       "evaluation,start,objective,feasible,max_command_to_limit,certificate_margin_rad";
   for (const TuneFree& f : spec.free) {
@@ -400,7 +409,12 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     }
     csv += "\n";
   }
-  common::write_file_atomically((dir / "history.csv").string(), csv);
+  return csv;
+}
+
+// summary.yaml: the base gains (before) against the best feasible evaluation (after, null when
+// there is none).
+std::string summary_yaml(const TuneSpec& spec, const TuneOutcome& o) {
   const TuneEvaluation& before = o.history.front();
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -424,11 +438,35 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     out << YAML::Null;
   }
   out << YAML::EndMap;
-  common::write_file_atomically(
-      (dir / "summary.yaml").string(),
-      "# pera tune summary: before = the base gains, after = the best feasible "
-      "evaluation\n" +
-          std::string(out.c_str()) + "\n");
+  return "# pera tune summary: before = the base gains, after = the best feasible "
+         "evaluation\n" +
+         std::string(out.c_str()) + "\n";
+}
+
+// The line that says what the tuning gained, nominal and worst case.
+std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
+                      const TuneEvaluation& after) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
+                "worst case",
+                o.history.size(), o.wall_s,
+                common::format_number(max_of(before.errors.front())).c_str(),
+                common::format_number(max_of(after.errors.front())).c_str(),
+                common::format_number(max_of(worst_case(before))).c_str(),
+                common::format_number(max_of(worst_case(after))).c_str());
+  return line;
+}
+
+}  // namespace
+
+std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
+                                            const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  fs::create_directories(dir);
+  std::vector<std::string> lines;
+  common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
+  common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
   if (o.best < 0) {
     lines.push_back(
         "no evaluation met the constraints (no clamping, certificate, no failed run): "
@@ -436,6 +474,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
         (dir / "history.csv").string());
     return lines;
   }
+  const TuneEvaluation& before = o.history.front();
   const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
   common::write_file_atomically(
       (dir / "tuned.yaml").string(),
@@ -446,16 +485,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   write_run(spec, before, dir / "before");
   write_run(spec, after, dir / "after");
   (void)io::run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
-                "worst case",
-                o.history.size(), o.wall_s,
-                common::format_number(max_of(before.errors.front())).c_str(),
-                common::format_number(max_of(after.errors.front())).c_str(),
-                common::format_number(max_of(worst_case(before))).c_str(),
-                common::format_number(max_of(worst_case(after))).c_str());
-  lines.emplace_back(line);
+  lines.push_back(gain_line(o, before, after));
   lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +
                   "; before/ and after/ runs, " + "history.csv, summary.yaml");
   return lines;
