@@ -36,6 +36,7 @@ add_library(pera_urdf
   urdf/src/mass_changes.cpp
   urdf/src/robot_description.cpp
   urdf/src/urdf_robot_model.cpp
+  urdf/src/urdf_text_checks.cpp
   urdf/src/urdf_tool_kinematics.cpp
 )
 add_library(pera::urdf ALIAS pera_urdf)
