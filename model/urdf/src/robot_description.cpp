@@ -288,6 +288,123 @@ const char* joint_type_name(int type) {
   }
 }
 
+// A link's inertial and geometry (its parent joint is the caller's to add).
+Link make_link(const std::string& source, const ::urdf::Link& ul) {
+  Link link;
+  link.name = ul.name;
+  if (ul.inertial) link.inertial = make_inertial(source, ul.name, *ul.inertial);
+  for (const auto& v : ul.visual_array) {
+    Geometry g = make_geometry(source, ul.name, v->geometry.get(), v->origin);
+    if (v->material) {
+      const ::urdf::Color& c = v->material->color;
+      g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+    }
+    link.visuals.push_back(std::move(g));
+  }
+  for (const auto& c : ul.collision_array) {
+    link.collisions.push_back(make_geometry(source, ul.name, c->geometry.get(), c->origin));
+  }
+  return link;
+}
+
+JointType joint_type(const std::string& source, const ::urdf::Joint& uj) {
+  switch (uj.type) {
+    case ::urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case ::urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case ::urdf::Joint::FIXED:
+      return JointType::kFixed;
+    default:
+      fail(source,
+           "joint '" + uj.name + "': type " + joint_type_name(uj.type) +
+               " is not supported (revolute, continuous and fixed are" +
+               (uj.type == ::urdf::Joint::FLOATING ? "; the arm needs a fixed base)" : ")"));
+  }
+}
+
+// A moving joint's axis, limits and dynamics; a joint without <limit> has no effort or velocity
+// bound.
+void read_motion(const std::string& source, const ::urdf::Joint& uj, Joint& j) {
+  const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+  if (!(axis.norm() > 0.0)) fail(source, "joint '" + uj.name + "': axis is zero");
+  j.axis = axis.normalized();
+  j.effort_limit = std::numeric_limits<double>::infinity();
+  j.velocity_limit = std::numeric_limits<double>::infinity();
+  if (uj.limits) {
+    j.effort_limit = uj.limits->effort;
+    j.velocity_limit = uj.limits->velocity;
+    if (j.type == JointType::kRevolute) {
+      j.lower = uj.limits->lower;
+      j.upper = uj.limits->upper;
+      if (!(j.lower <= j.upper)) {
+        fail(source, "joint '" + uj.name + "': lower limit " + number(j.lower) +
+                         " is not below the upper limit " + number(j.upper));
+      }
+    }
+  }
+  if (!(j.effort_limit > 0.0)) {
+    fail(source, "joint '" + uj.name + "': effort limit must be positive (not " +
+                     number(j.effort_limit) + ")");
+  }
+  if (uj.dynamics) {
+    j.damping = uj.dynamics->damping;
+    j.friction = uj.dynamics->friction;
+    if (!(j.damping >= 0.0 && j.friction >= 0.0) || !std::isfinite(j.damping) ||
+        !std::isfinite(j.friction)) {
+      fail(source, "joint '" + uj.name +
+                       "': dynamics damping and friction must be finite and not negative");
+    }
+  }
+}
+
+Joint make_joint(const std::string& source, const ::urdf::Joint& uj, int parent_link,
+                 int child_link) {
+  Joint j;
+  j.name = uj.name;
+  j.parent_link = parent_link;
+  j.child_link = child_link;
+  j.origin = to_isometry(uj.parent_to_joint_origin_transform);
+  j.type = joint_type(source, uj);
+  if (uj.mimic) fail(source, "joint '" + uj.name + "': mimic joints are not supported");
+  if (j.type != JointType::kFixed) read_motion(source, uj, j);
+  return j;
+}
+
+// The moving joints must form one serial chain from the root: each one's nearest moving
+// ancestor is the one before it. Fixed joints may branch (tool frames, sensors). Numbers the
+// moving joints (dof_index) and returns them in q order.
+std::vector<int> number_moving_joints(const std::string& source, const std::vector<Link>& links,
+                                      std::vector<Joint>& joints) {
+  auto moving_ancestor = [&](int link) {
+    for (int j = links[static_cast<std::size_t>(link)].parent_joint; j >= 0;
+         j = links[static_cast<std::size_t>(joints[static_cast<std::size_t>(j)].parent_link)]
+                 .parent_joint) {
+      if (joints[static_cast<std::size_t>(j)].type != JointType::kFixed) return j;
+    }
+    return -1;
+  };
+  std::vector<int> moving;
+  int previous = -1;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    Joint& joint = joints[j];
+    if (joint.type == JointType::kFixed) continue;
+    if (moving_ancestor(joint.parent_link) != previous) {
+      fail(source, "joint '" + joint.name +
+                       "': the moving joints do not form a single serial chain from the root");
+    }
+    previous = static_cast<int>(j);
+    joint.dof_index = static_cast<int>(moving.size());
+    moving.push_back(static_cast<int>(j));
+    const Link& child = links[static_cast<std::size_t>(joint.child_link)];
+    if (!child.inertial) {
+      fail(source, "link '" + child.name + "' is moved by joint '" + joint.name +
+                       "' but has no <inertial>");
+    }
+  }
+  return moving;
+}
+
 }  // namespace
 
 RobotDescription RobotDescription::load(const std::string& urdf_path, const Limits& limits) {
@@ -314,115 +431,18 @@ RobotDescription RobotDescription::load(const std::string& urdf_path, const Limi
     if (!index_of.emplace(ul->name, static_cast<int>(d.links_.size())).second) {
       fail(source, "link '" + ul->name + "' is reached twice: the links do not form a tree");
     }
-    Link link;
-    link.name = ul->name;
-    if (ul->inertial) link.inertial = make_inertial(source, ul->name, *ul->inertial);
-    for (const auto& v : ul->visual_array) {
-      Geometry g = make_geometry(source, ul->name, v->geometry.get(), v->origin);
-      if (v->material) {
-        const ::urdf::Color& c = v->material->color;
-        g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
-      }
-      link.visuals.push_back(std::move(g));
-    }
-    for (const auto& c : ul->collision_array) {
-      link.collisions.push_back(make_geometry(source, ul->name, c->geometry.get(), c->origin));
-    }
-    const int link_index = static_cast<int>(d.links_.size());
+    d.links_.push_back(make_link(source, *ul));
     if (ul->parent_joint) {
-      const ::urdf::Joint& uj = *ul->parent_joint;
-      Joint j;
-      j.name = uj.name;
-      j.parent_link = index_of.at(uj.parent_link_name);
-      j.child_link = link_index;
-      j.origin = to_isometry(uj.parent_to_joint_origin_transform);
-      switch (uj.type) {
-        case ::urdf::Joint::REVOLUTE:
-          j.type = JointType::kRevolute;
-          break;
-        case ::urdf::Joint::CONTINUOUS:
-          j.type = JointType::kContinuous;
-          break;
-        case ::urdf::Joint::FIXED:
-          j.type = JointType::kFixed;
-          break;
-        default:
-          fail(source,
-               "joint '" + uj.name + "': type " + joint_type_name(uj.type) +
-                   " is not supported (revolute, continuous and fixed are" +
-                   (uj.type == ::urdf::Joint::FLOATING ? "; the arm needs a fixed base)" : ")"));
-      }
-      if (uj.mimic) fail(source, "joint '" + uj.name + "': mimic joints are not supported");
-      if (j.type != JointType::kFixed) {
-        const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
-        if (!(axis.norm() > 0.0)) fail(source, "joint '" + uj.name + "': axis is zero");
-        j.axis = axis.normalized();
-        j.effort_limit = std::numeric_limits<double>::infinity();
-        j.velocity_limit = std::numeric_limits<double>::infinity();
-        if (uj.limits) {
-          j.effort_limit = uj.limits->effort;
-          j.velocity_limit = uj.limits->velocity;
-          if (j.type == JointType::kRevolute) {
-            j.lower = uj.limits->lower;
-            j.upper = uj.limits->upper;
-            if (!(j.lower <= j.upper)) {
-              fail(source, "joint '" + uj.name + "': lower limit " + number(j.lower) +
-                               " is not below the upper limit " + number(j.upper));
-            }
-          }
-        }
-        if (!(j.effort_limit > 0.0)) {
-          fail(source, "joint '" + uj.name + "': effort limit must be positive (not " +
-                           number(j.effort_limit) + ")");
-        }
-        if (uj.dynamics) {
-          j.damping = uj.dynamics->damping;
-          j.friction = uj.dynamics->friction;
-          if (!(j.damping >= 0.0 && j.friction >= 0.0) || !std::isfinite(j.damping) ||
-              !std::isfinite(j.friction)) {
-            fail(source, "joint '" + uj.name +
-                             "': dynamics damping and friction must be finite and not negative");
-          }
-        }
-      }
-      d.links_.push_back(std::move(link));
-      d.links_.back().parent_joint = static_cast<int>(d.joints_.size());
-      d.joints_.push_back(std::move(j));
-    } else {
-      d.links_.push_back(std::move(link));
+      const int child = static_cast<int>(d.links_.size()) - 1;
+      d.joints_.push_back(make_joint(source, *ul->parent_joint,
+                                     index_of.at(ul->parent_joint->parent_link_name), child));
+      d.links_.back().parent_joint = static_cast<int>(d.joints_.size()) - 1;
     }
     for (auto it = ul->child_links.rbegin(); it != ul->child_links.rend(); ++it) {
       stack.push_back(*it);
     }
   }
-
-  // The moving joints must form one serial chain from the root: each one's nearest moving
-  // ancestor is the one before it. Fixed joints may branch (tool frames, sensors).
-  auto moving_ancestor = [&d](int link) {
-    for (int j = d.links_[static_cast<std::size_t>(link)].parent_joint; j >= 0;
-         j = d.links_[static_cast<std::size_t>(d.joints_[static_cast<std::size_t>(j)].parent_link)]
-                 .parent_joint) {
-      if (d.joints_[static_cast<std::size_t>(j)].type != JointType::kFixed) return j;
-    }
-    return -1;
-  };
-  int previous = -1;
-  for (std::size_t j = 0; j < d.joints_.size(); ++j) {
-    Joint& joint = d.joints_[j];
-    if (joint.type == JointType::kFixed) continue;
-    if (moving_ancestor(joint.parent_link) != previous) {
-      fail(source, "joint '" + joint.name +
-                       "': the moving joints do not form a single serial chain from the root");
-    }
-    previous = static_cast<int>(j);
-    joint.dof_index = static_cast<int>(d.moving_joints_.size());
-    d.moving_joints_.push_back(static_cast<int>(j));
-    const Link& child = d.links_[static_cast<std::size_t>(joint.child_link)];
-    if (!child.inertial) {
-      fail(source, "link '" + child.name + "' is moved by joint '" + joint.name +
-                       "' but has no <inertial>");
-    }
-  }
+  d.moving_joints_ = number_moving_joints(source, d.links_, d.joints_);
   if (d.moving_joints_.empty()) fail(source, "the robot has no moving joints");
   if (d.dof() > kMaxDof) {
     fail(source, "the robot has " + std::to_string(d.dof()) + " moving joints, at most " +
