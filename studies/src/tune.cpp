@@ -14,15 +14,14 @@
 #include <optional>
 #include <thread>
 
+#include "gain_override.hpp"
 #include "pera/common/atomic_file.hpp"
-#include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/resource_paths.hpp"
 #include "pera/io/run_figures.hpp"
 #include "pera/io/run_output.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_setup.hpp"
-#include "pera/scenario/yaml_location.hpp"
 #include "pera/studies/sweep.hpp"
 
 namespace pera::studies {
@@ -33,39 +32,11 @@ namespace fs = std::filesystem;
 // What an evaluation scores when a run fails: worse than any error a run that completes has.
 constexpr double kFailedObjective = 1e3;
 
-[[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
-                       const std::string& message) {
-  scenario::fail_at_node(source, node, key, message);
-}
-
-std::vector<double> numbers(const std::string& source, const YAML::Node& node,
-                            const std::string& key) {
-  if (!node.IsSequence() || node.size() == 0) fail(source, node, key, "expected a list of numbers");
-  std::vector<double> out;
-  for (const auto& v : node) {
-    double x = 0.0;
-    try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(source, v, key, "expected a number");
-    }
-    if (!(x > 0.0) || !std::isfinite(x)) fail(source, v, key, "must be positive and finite");
-    out.push_back(x);
-  }
-  return out;
-}
-
-std::string list_text(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + common::format_number(v[i]);
-  return s + "]";
-}
-
 std::vector<scenario::Override> gain_overrides(const TuneSpec& spec,
                                                const std::vector<std::vector<double>>& gains) {
   std::vector<scenario::Override> set;
   for (std::size_t k = 0; k < spec.free.size(); ++k) {
-    set.push_back({spec.free[k].key + "=" + list_text(gains[k])});
+    set.push_back(gain_override(spec.free[k].key, gains[k]));
   }
   return set;
 }
@@ -115,8 +86,8 @@ std::vector<std::vector<double>> unpack(const Problem& p, const double* x) {
   return gains;
 }
 
-// Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
-TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+// The nominal scenario and every variation with these gains, run in parallel; nominal first.
+std::vector<SweepRecord> run_all(const Problem& p, const std::vector<std::vector<double>>& gains) {
   const TuneSpec& spec = *p.spec;
   std::vector<std::vector<scenario::Override>> runs;
   runs.push_back(gain_overrides(spec, gains));
@@ -136,50 +107,48 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
   const int n = std::max(1, std::min<int>(p.threads, static_cast<int>(runs.size())));
   for (int t = 0; t < n; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  return records;
+}
 
-  TuneEvaluation e;
-  e.index = static_cast<long>(p.outcome->history.size());
-  e.start = p.start;
-  e.gains = gains;
-  e.objective = 0.0;
-  e.clamp_margin = -1.0;
-  e.certificate_margin = -std::numeric_limits<double>::infinity();
-  for (const SweepRecord& r : records) {
-    std::vector<double> err;
-    double clamps = 0.0, score = 0.0, sum_sq = 0.0;
-    for (int j = 0; j < p.dof; ++j) {
-      std::string jj = "[";  // built in place: "[" + to_string trips GCC 12's false -Wrestrict
-      jj += std::to_string(j);
-      jj += ']';
-      const double m = metric(r, "tracking_error.max_abs_after_settle_rad" + jj, kFailedObjective);
-      const double rms = metric(r, "tracking_error.rms_after_settle_rad" + jj, kFailedObjective);
-      err.push_back(m);
-      score = std::max(score, m);
-      sum_sq += rms * rms;
-      clamps += metric(r, "torque.clamp_count" + jj, 1.0);
-      e.clamp_margin =
-          std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
-    }
-    if (spec.objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
-    if (r.status != "completed" || !std::isfinite(score)) {
-      e.failed_run = true;
-      score = kFailedObjective;
-    }
-    // The certificate: the run's largest measured error against the certified tube. A law
-    // without one has no certificate keys (nothing to hold); a null radius is not certified.
-    if (has_metric(r, "certificate.tube_radius_rad")) {
-      const double tube = metric(r, "certificate.tube_radius_rad", NAN);
-      const double max_error = metric(r, "certificate.max_error_rad", NAN);
-      e.certificate_margin =
-          std::max(e.certificate_margin,
-                   std::isfinite(tube) && std::isfinite(max_error) ? max_error - tube : 1.0);
-    }
-    e.objective = std::max(e.objective, score);
-    e.errors.push_back(err);
-    e.clamps.push_back(clamps);
+// One run's part of the evaluation: its errors and clamps, and the worst case so far of the
+// objective and the constraints.
+void score_run(const Problem& p, const SweepRecord& r, TuneEvaluation& e) {
+  std::vector<double> err;
+  double clamps = 0.0, score = 0.0, sum_sq = 0.0;
+  for (int j = 0; j < p.dof; ++j) {
+    std::string jj = "[";  // built in place: "[" + to_string trips GCC 12's false -Wrestrict
+    jj += std::to_string(j);
+    jj += ']';
+    const double m = metric(r, "tracking_error.max_abs_after_settle_rad" + jj, kFailedObjective);
+    const double rms = metric(r, "tracking_error.rms_after_settle_rad" + jj, kFailedObjective);
+    err.push_back(m);
+    score = std::max(score, m);
+    sum_sq += rms * rms;
+    clamps += metric(r, "torque.clamp_count" + jj, 1.0);
+    e.clamp_margin =
+        std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
   }
-  if (!std::isfinite(e.certificate_margin)) e.certificate_margin = -1.0;  // no certificate keys
-  e.feasible = !e.failed_run && e.clamp_margin <= 0.0 && e.certificate_margin <= 0.0;
+  if (p.spec->objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
+  if (r.status != "completed" || !std::isfinite(score)) {
+    e.failed_run = true;
+    score = kFailedObjective;
+  }
+  // The certificate: the run's largest measured error against the certified tube. A law
+  // without one has no certificate keys (nothing to hold); a null radius is not certified.
+  if (has_metric(r, "certificate.tube_radius_rad")) {
+    const double tube = metric(r, "certificate.tube_radius_rad", NAN);
+    const double max_error = metric(r, "certificate.max_error_rad", NAN);
+    e.certificate_margin =
+        std::max(e.certificate_margin,
+                 std::isfinite(tube) && std::isfinite(max_error) ? max_error - tube : 1.0);
+  }
+  e.objective = std::max(e.objective, score);
+  e.errors.push_back(err);
+  e.clamps.push_back(clamps);
+}
+
+// Into the history (the best feasible one kept), with a progress line unless quiet.
+void record(Problem& p, const TuneEvaluation& e) {
   TuneOutcome& o = *p.outcome;
   o.history.push_back(e);
   if (e.feasible &&
@@ -190,13 +159,29 @@ TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gain
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
     std::fprintf(
         stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n", e.index + 1,
-        spec.budget, p.start, spec.objective.c_str(), e.objective,
+        p.spec->budget, p.start, p.spec->objective.c_str(), e.objective,
         e.feasible ? "" : " (infeasible)",
         o.best < 0
             ? "none yet"
             : common::format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
         s);
   }
+}
+
+// Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
+TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+  const std::vector<SweepRecord> records = run_all(p, gains);
+  TuneEvaluation e;
+  e.index = static_cast<long>(p.outcome->history.size());
+  e.start = p.start;
+  e.gains = gains;
+  e.objective = 0.0;
+  e.clamp_margin = -1.0;
+  e.certificate_margin = -std::numeric_limits<double>::infinity();
+  for (const SweepRecord& r : records) score_run(p, r, e);
+  if (!std::isfinite(e.certificate_margin)) e.certificate_margin = -1.0;  // no certificate keys
+  e.feasible = !e.failed_run && e.clamp_margin <= 0.0 && e.certificate_margin <= 0.0;
+  record(p, e);
   return e;
 }
 
@@ -231,121 +216,6 @@ double certificate_fn(const std::vector<double>& x, std::vector<double>&, void* 
   const TuneEvaluation& e = at(*static_cast<Callback*>(data), x);
   return e.failed_run ? 1.0 : e.certificate_margin;
 }
-
-}  // namespace
-
-TuneSpec load_tune(const std::string& path) {
-  TuneSpec spec;
-  spec.source = path;
-  std::string text;
-  const common::BoundedRead read =
-      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
-  if (read != common::BoundedRead::kOk) {
-    throw scenario::ScenarioError(
-        path, "",
-        read == common::BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw scenario::ScenarioError(
-        path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
-        "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw scenario::ScenarioError(path, "", "expected a mapping (base, free, ...)");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k != "base" && k != "free" && k != "objective" && k != "variations" && k != "budget" &&
-        k != "seed") {
-      fail(path, kv.first, k,
-           "unknown key (expected one of: base, free, objective, variations, budget, seed)");
-    }
-  }
-  if (!root["base"] || !root["base"].IsScalar()) fail(path, root, "base", "missing");
-  const fs::path base(root["base"].Scalar());
-  spec.base =
-      (base.is_absolute() ? base : fs::path(path).parent_path() / base).lexically_normal().string();
-  try {
-    spec.base_setup = scenario::load_setup(spec.base);
-  } catch (const scenario::ScenarioError& e) {
-    fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
-  }
-  const YAML::Node free = root["free"];
-  if (!free || !free.IsMap() || free.size() == 0) {
-    fail(path, free ? free : root, "free", "expected a mapping of gain key paths to {min, max}");
-  }
-  for (const auto& kv : free) {
-    TuneFree f;
-    f.key = kv.first.Scalar();
-    const std::string at = "free." + f.key;
-    if (!kv.second.IsMap() || !kv.second["min"] || !kv.second["max"] || kv.second.size() != 2) {
-      fail(path, kv.second, at, "expected {min: [...], max: [...]}");
-    }
-    f.min = numbers(path, kv.second["min"], at + ".min");
-    f.max = numbers(path, kv.second["max"], at + ".max");
-    if (f.min.size() != f.max.size()) fail(path, kv.second, at, "min and max of different lengths");
-    for (std::size_t i = 0; i < f.min.size(); ++i) {
-      if (!(f.min[i] <= f.max[i])) fail(path, kv.second, at, "needs min <= max");
-    }
-    for (const auto& bound : {f.min, f.max}) {
-      try {
-        (void)scenario::load_setup(spec.base, {{f.key + "=" + list_text(bound)}},
-                                   spec.base_setup.get());
-      } catch (const scenario::ScenarioError& e) {
-        fail(path, kv.first, at, e.what());
-      }
-    }
-    spec.free.push_back(std::move(f));
-  }
-  if (root["objective"]) {
-    spec.objective = root["objective"].Scalar();
-    if (spec.objective != "max_abs_error_after_settle" &&
-        spec.objective != "rms_error_after_settle") {
-      fail(path, root["objective"], "objective",
-           "expected max_abs_error_after_settle or rms_error_after_settle");
-    }
-  }
-  if (const YAML::Node v = root["variations"]) {
-    if (!v.IsSequence()) fail(path, v, "variations", "expected a list of override mappings");
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string at = "variations[" + std::to_string(i) + "]";
-      if (!v[i].IsMap() || v[i].size() == 0) fail(path, v[i], at, "expected {key.path: value}");
-      std::vector<scenario::Override> set;
-      for (const auto& kv : v[i]) {
-        YAML::Emitter out;
-        out.SetMapFormat(YAML::Flow);
-        out.SetSeqFormat(YAML::Flow);
-        out << kv.second;
-        set.push_back({kv.first.Scalar() + "=" + out.c_str()});
-      }
-      try {
-        (void)scenario::load_setup(spec.base, set, spec.base_setup.get());
-      } catch (const scenario::ScenarioError& e) {
-        fail(path, v[i], at, e.what());
-      }
-      spec.variations.push_back(std::move(set));
-    }
-  }
-  if (root["budget"]) {
-    const double b = root["budget"].as<double>(0.0);
-    if (!(b >= 1.0 && b <= 1e5 && b == std::floor(b))) {
-      fail(path, root["budget"], "budget", "must be a whole number of evaluations in 1..1e5");
-    }
-    spec.budget = static_cast<long>(b);
-  }
-  if (root["seed"]) {
-    const double s = root["seed"].as<double>(-1.0);
-    if (!(s >= 0.0 && s <= 9e15 && s == std::floor(s))) {
-      fail(path, root["seed"], "seed", "must be a whole number in [0, 9e15]");
-    }
-    spec.seed = static_cast<std::uint64_t>(s);
-  }
-  return spec;
-}
-
-namespace {
 
 // The second start: the saturated law's designed gains (controller/starting_gains.hpp) for the
 // free ones, the base's stiffness alpha beta kept by the design's where alpha is not free. None
@@ -513,13 +383,8 @@ void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& di
   (void)io::make_run_figures(dir.string());
 }
 
-}  // namespace
-
-std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
-                                            const std::string& dir_text) {
-  const fs::path dir(dir_text);
-  fs::create_directories(dir);
-  std::vector<std::string> lines;
+// history.csv: a row an evaluation, its gains last (one column per free entry).
+std::string history_csv(const TuneSpec& spec, const TuneOutcome& o) {
   std::string csv =
       "evaluation,start,objective,feasible,max_command_to_limit,certificate_margin_rad";
   for (const TuneFree& f : spec.free) {
@@ -544,7 +409,12 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     }
     csv += "\n";
   }
-  common::write_file_atomically((dir / "history.csv").string(), csv);
+  return csv;
+}
+
+// summary.yaml: the base gains (before) against the best feasible evaluation (after, null when
+// there is none).
+std::string summary_yaml(const TuneSpec& spec, const TuneOutcome& o) {
   const TuneEvaluation& before = o.history.front();
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -568,11 +438,35 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     out << YAML::Null;
   }
   out << YAML::EndMap;
-  common::write_file_atomically(
-      (dir / "summary.yaml").string(),
-      "# pera tune summary: before = the base gains, after = the best feasible "
-      "evaluation\n" +
-          std::string(out.c_str()) + "\n");
+  return "# pera tune summary: before = the base gains, after = the best feasible "
+         "evaluation\n" +
+         std::string(out.c_str()) + "\n";
+}
+
+// The line that says what the tuning gained, nominal and worst case.
+std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
+                      const TuneEvaluation& after) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
+                "worst case",
+                o.history.size(), o.wall_s,
+                common::format_number(max_of(before.errors.front())).c_str(),
+                common::format_number(max_of(after.errors.front())).c_str(),
+                common::format_number(max_of(worst_case(before))).c_str(),
+                common::format_number(max_of(worst_case(after))).c_str());
+  return line;
+}
+
+}  // namespace
+
+std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
+                                            const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  fs::create_directories(dir);
+  std::vector<std::string> lines;
+  common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
+  common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
   if (o.best < 0) {
     lines.push_back(
         "no evaluation met the constraints (no clamping, certificate, no failed run): "
@@ -580,6 +474,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
         (dir / "history.csv").string());
     return lines;
   }
+  const TuneEvaluation& before = o.history.front();
   const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
   common::write_file_atomically(
       (dir / "tuned.yaml").string(),
@@ -590,16 +485,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   write_run(spec, before, dir / "before");
   write_run(spec, after, dir / "after");
   (void)io::run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
-                "worst case",
-                o.history.size(), o.wall_s,
-                common::format_number(max_of(before.errors.front())).c_str(),
-                common::format_number(max_of(after.errors.front())).c_str(),
-                common::format_number(max_of(worst_case(before))).c_str(),
-                common::format_number(max_of(worst_case(after))).c_str());
-  lines.emplace_back(line);
+  lines.push_back(gain_line(o, before, after));
   lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +
                   "; before/ and after/ runs, " + "history.csv, summary.yaml");
   return lines;
