@@ -162,6 +162,8 @@ YAML::Node read_root(const std::string& path, std::string& text) {
   }
   const common::BoundedRead read =
       common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
+  if (read == common::BoundedRead::kNotRegular)
+    throw scenario::ScenarioError(path, "", "is not a regular file");
   if (read == common::BoundedRead::kCannotOpen)
     throw scenario::ScenarioError(path, "", "cannot open the sweep file");
   if (read == common::BoundedRead::kTooLarge)

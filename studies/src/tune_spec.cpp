@@ -45,9 +45,11 @@ YAML::Node read_root(const std::string& path) {
   const common::BoundedRead read =
       common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
   if (read != common::BoundedRead::kOk) {
-    throw scenario::ScenarioError(
-        path, "",
-        read == common::BoundedRead::kTooLarge ? "larger than 1 MB" : "cannot open the tune file");
+    throw scenario::ScenarioError(path, "",
+                                  read == common::BoundedRead::kTooLarge ? "larger than 1 MB"
+                                  : read == common::BoundedRead::kNotRegular
+                                      ? "is not a regular file"
+                                      : "cannot open the tune file");
   }
   YAML::Node root;
   try {

@@ -2,8 +2,10 @@
 // not depend on threads, shards or resuming; random draws depend on (seed, run) only; bad sweep
 // files say where.
 #include "pera/studies/sweep.hpp"
+#include "pera/studies/tune.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -153,6 +155,29 @@ TEST(Sweep, BadSweepFilesSayWhere) {
   EXPECT_EQ(sweep_error("base: nothing.yaml\nparameters:\n  - key: duration\n    values: [1]\n")
                 .rfind("s.yaml:1:7: base: the base scenario: ", 0),
             0u);
+}
+
+// A sweep or tune file that is a FIFO (or a folder) is refused at once, not read: the reader
+// opens without waiting for a writer and finds it is not a regular file. The test finishing at
+// all is the bound on its time.
+TEST(Sweep, SweepAndTuneFilesThatAreNotRegularFilesAreRefusedAtOnce) {
+  const fs::path dir = scratch("sweep", "not_regular");
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  auto error_of = [](auto load, const fs::path& p) {
+    try {
+      load(p.string());
+    } catch (const scenario::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const auto sweep = [](const std::string& p) { studies::load_sweep(p); };
+  const auto tune = [](const std::string& p) { studies::load_tune(p); };
+  EXPECT_EQ(error_of(sweep, fifo), fifo.string() + ": is not a regular file");
+  EXPECT_EQ(error_of(tune, fifo), fifo.string() + ": is not a regular file");
+  EXPECT_EQ(error_of(tune, dir), dir.string() + ": is not a regular file");
 }
 
 }  // namespace

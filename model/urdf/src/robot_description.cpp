@@ -52,6 +52,7 @@ std::string read_bounded(const std::string& source, std::size_t max_bytes) {
   std::string text;
   const common::BoundedRead read = common::read_bounded_file(source, max_bytes, text);
   if (read == common::BoundedRead::kCannotOpen) fail(source, "cannot open the URDF file");
+  if (read == common::BoundedRead::kNotRegular) fail(source, "is not a regular file");
   if (read == common::BoundedRead::kTooLarge) {
     fail(source, "larger than " + std::to_string(max_bytes >> 20) +
                      " MB (RobotDescription::Limits::max_file_bytes)");
