@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/cli/certificate_command.hpp"
 #include "pera/cli/check_report.hpp"
@@ -42,6 +43,7 @@ using pera::cli::kOk;
 using pera::cli::kOutputError;
 using pera::cli::kRunFailed;
 using pera::cli::kSignalBase;
+using pera::cli::print_error;
 using pera::cli::signal_name;
 
 const char* const kMainHelp =
@@ -209,7 +211,7 @@ int check_command(const pera::scenario::Setup& setup,
   try {
     pera::scenario::check_builds(setup);
   } catch (const pera::scenario::ScenarioError& e) {
-    std::cerr << "pera: " << e.what() << "\n";
+    print_error(e.what());
     return kBadInput;
   }
   // With --certificate, the gain check reads the certificate with bounds, whose table follows:
@@ -218,7 +220,7 @@ int check_command(const pera::scenario::Setup& setup,
   const pera::cli::GainCheck gains = pera::cli::gain_check(
       setup, /*with_certificate=*/true, /*certificate_bounds=*/certificate.has_value());
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
-  for (const std::string& w : gains.warnings) std::cerr << "pera: warning: " << w << "\n";
+  for (const std::string& w : gains.warnings) print_error("warning: ", w);
   if (!certificate) return kOk;
   return pera::cli::certificate_command(setup, *certificate, std::cout, std::cerr);
 }
@@ -226,7 +228,7 @@ int check_command(const pera::scenario::Setup& setup,
 void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet) {
   for (const std::string& line : pictures.lines) {
     if (pictures.failed || pictures.interrupted) {
-      std::cerr << "pera: " << line << "\n";
+      print_error(line);
     } else if (!quiet) {
       std::cout << "  " << line << "\n";
     }
@@ -258,30 +260,29 @@ int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
     folder.commit_manifest(files, [](const std::string&) { return true; });
   } catch (const std::exception& e) {
     folder.unlock();
-    std::cerr << "pera: " << scenario.name << ": the outputs could not be written to " << dir
-              << "/ (" << e.what() << "); "
-              << (renamed ? "the run's files are there, its pictures or manifest incomplete"
-                          : "the previous outputs there are intact")
-              << "\n";
+    print_error(scenario.name, ": the outputs could not be written to ", dir, "/ (", e.what(),
+                "); ",
+                (renamed ? "the run's files are there, its pictures or manifest incomplete"
+                         : "the previous outputs there are intact"));
     return kOutputError;
   }
   folder.unlock();
 
   const pera::sim::RunStatus& st = result.status;
   if (g_signal != 0) {
-    std::cerr << "pera: " << scenario.name << ": " << signal_name(g_signal);
     if (st.interrupted) {
-      std::cerr << ": run stopped at t = " << (st.failure_time ? *st.failure_time : 0.0)
-                << " s (the recording up to then is in " << dir << "/)\n";
+      print_error(scenario.name, ": ", signal_name(g_signal),
+                  ": run stopped at t = ", (st.failure_time ? *st.failure_time : 0.0),
+                  " s (the recording up to then is in ", dir, "/)");
     } else {
-      std::cerr << " after the run: its outputs are in " << dir << "/\n";
+      print_error(scenario.name, ": ", signal_name(g_signal), " after the run: its outputs are in ",
+                  dir, "/");
     }
     return kSignalBase + g_signal;
   }
   if (!st.completed) {
-    std::cerr << "pera: " << scenario.name
-              << ": run stopped at t = " << (st.failure_time ? *st.failure_time : 0.0)
-              << " s: " << st.message << " (the recording up to then is in " << dir << "/)\n";
+    print_error(scenario.name, ": run stopped at t = ", (st.failure_time ? *st.failure_time : 0.0),
+                " s: ", st.message, " (the recording up to then is in ", dir, "/)");
     return kRunFailed;
   }
   // A run that failed says so above with its own exit code; pictures are extra.
@@ -296,7 +297,7 @@ int run_command(const Args& args) {
     if (args.out_dir) spec.output.dir = *args.out_dir;
     setup = pera::scenario::compile(spec);
   } catch (const pera::scenario::ScenarioError& e) {
-    std::cerr << "pera: " << e.what() << "\n";
+    print_error(e.what());
     return kBadInput;
   }
   if (args.command == "check") return check_command(*setup, args.certificate);
@@ -311,7 +312,7 @@ int run_command(const Args& args) {
     writer.emplace(pera::common::TempFile(folder->path() / "trajectory.csv"),
                    pera::sim::trajectory_columns(scenario.dof()));
   } catch (const std::exception& e) {
-    std::cerr << "pera: " << scenario.source << ": cannot run: " << e.what() << "\n";
+    print_error(scenario.source, ": cannot run: ", e.what());
     return kBadInput;
   }
 
@@ -359,7 +360,7 @@ int dispatch(int argc, char** argv) {
     usage_error = e.what();
   }
   if (!usage_error.empty()) {
-    std::cerr << "pera: " << usage_error << "\n";
+    print_error(usage_error);
     return kBadInput;
   }
   if (args.help) {
@@ -369,8 +370,7 @@ int dispatch(int argc, char** argv) {
   if (args.keys) {
     const std::string listing = pera::cli::scenario_key_listing(args.scenario);
     if (listing.empty()) {
-      std::cerr << "pera: no scenario key '" << args.scenario
-                << "' (pera check --keys lists them all)\n";
+      print_error("no scenario key '", args.scenario, "' (pera check --keys lists them all)");
       return kBadInput;
     }
     std::cout << listing;
@@ -402,11 +402,11 @@ int main(int argc, char** argv) {
   try {
     return dispatch(argc, argv);
   } catch (const std::bad_alloc&) {
-    std::cerr << "pera: out of memory\n";
+    print_error("out of memory");
   } catch (const std::exception& e) {
-    std::cerr << "pera: " << e.what() << "\n";
+    print_error(e.what());
   } catch (...) {
-    std::cerr << "pera: an unknown error\n";
+    print_error("an unknown error");
   }
   return kBadInput;
 }

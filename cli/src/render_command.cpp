@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
@@ -87,7 +88,7 @@ struct RenderArgs {
 std::optional<std::string> option_value(const std::vector<std::string>& args, std::size_t& i,
                                         const char* name) {
   if (i + 1 >= args.size()) {
-    std::cerr << "pera: render: " << name << " needs a value\n";
+    print_error("render: ", name, " needs a value");
     return std::nullopt;
   }
   return args[++i];
@@ -99,7 +100,7 @@ bool read_view(const std::vector<std::string>& args, std::size_t& i, RenderArgs&
   const auto v = option_value(args, i, "--view");
   if (!v) return false;
   if (*v != "3d" && *v != "side") {
-    std::cerr << "pera: render: --view must be 3d or side, not '" << *v << "'\n";
+    print_error("render: --view must be 3d or side, not '", *v, "'");
     return false;
   }
   r.view = *v;
@@ -113,9 +114,9 @@ bool read_at_or_frames(const std::vector<std::string>& args, std::size_t& i, Ren
   if (!v) return false;
   const std::optional<double> x = parse_number<double>(*v);
   if (!x || !(*x >= 0.0) || (a == "--frames" && !(*x > 0.0 && *x <= 1000.0))) {
-    std::cerr << "pera: render: " << a << " expects "
-              << (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]")
-              << ", not '" << *v << "'\n";
+    print_error("render: ", a, " expects ",
+                (a == "--at" ? "a time >= 0 in seconds" : "frames per second in (0, 1000]"),
+                ", not '", *v, "'");
     return false;
   }
   (a == "--at" ? r.at : r.fps) = *x;
@@ -130,8 +131,7 @@ bool read_video(const std::vector<std::string>& args, std::size_t& i, RenderArgs
     if (x) {
       ++i;
       if (!(*x > 0.0 && *x <= 1000.0)) {
-        std::cerr << "pera: render: --video expects frames per second in (0, 1000], not '"
-                  << args[i] << "'\n";
+        print_error("render: --video expects frames per second in (0, 1000], not '", args[i], "'");
         return false;
       }
       r.video_fps = *x;
@@ -145,8 +145,8 @@ bool read_max_frames(const std::vector<std::string>& args, std::size_t& i, Rende
   if (!v) return false;
   const std::optional<long> n = parse_number<long>(*v);
   if (!n || *n < 1 || *n > scenario::kMaxFramesCeiling) {
-    std::cerr << "pera: render: --max-frames expects a whole number in 1.."
-              << scenario::kMaxFramesCeiling << ", not '" << *v << "'\n";
+    print_error("render: --max-frames expects a whole number in 1..", scenario::kMaxFramesCeiling,
+                ", not '", *v, "'");
     return false;
   }
   r.max_frames = *n;
@@ -156,15 +156,15 @@ bool read_max_frames(const std::vector<std::string>& args, std::size_t& i, Rende
 // The options that only make sense together, or apart; the exit code when they do not.
 std::optional<int> check_option_mix(const RenderArgs& r) {
   if (r.run_dir.empty()) {
-    std::cerr << "pera: render: no run folder given (see pera render --help)\n";
+    print_error("render: no run folder given (see pera render --help)");
     return kBadInput;
   }
   if ((r.at ? 1 : 0) + (r.fps ? 1 : 0) + (r.video_fps ? 1 : 0) > 1) {
-    std::cerr << "pera: render: --at, --frames and --video exclude each other\n";
+    print_error("render: --at, --frames and --video exclude each other");
     return kBadInput;
   }
   if (r.max_frames && !r.fps && !r.video_fps) {
-    std::cerr << "pera: render: --max-frames goes with --frames or --video\n";
+    print_error("render: --max-frames goes with --frames or --video");
     return kBadInput;
   }
   return std::nullopt;
@@ -188,12 +188,12 @@ std::optional<int> parse_args(const std::vector<std::string>& args, RenderArgs& 
     } else if (a == "--max-frames") {
       ok = read_max_frames(args, i, r);
     } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "pera: render: unknown option '" << a << "' (see pera render --help)\n";
+      print_error("render: unknown option '", a, "' (see pera render --help)");
       return kBadInput;
     } else if (r.run_dir.empty()) {
       r.run_dir = a;
     } else {
-      std::cerr << "pera: render: more than one run folder given\n";
+      print_error("render: more than one run folder given");
       return kBadInput;
     }
     if (!ok) return kBadInput;
@@ -223,7 +223,7 @@ bool read_run(const std::string& run_dir, RecordedRun& run) {
     io::check_trajectory_fits(run.table, csv,
                               {run.robot->dof(), run.robot->name(), run.scenario.duration});
   } catch (const std::exception& e) {
-    std::cerr << "pera: render: " << e.what() << "\n";
+    print_error("render: ", e.what());
     return false;
   }
   return true;
@@ -237,8 +237,8 @@ bool request_fits(const RenderArgs& r, const scenario::Scenario& scenario,
     const scenario::SnapshotSpec& size = scenario.output.snapshots;
     const std::string odd = scenario::video_size_problem(size.width, size.height);
     if (!odd.empty()) {
-      std::cerr << "pera: render: --video: " << odd << " (output.snapshots.width and height of "
-                << (dir / "scenario.yaml").string() << ")\n";
+      print_error("render: --video: ", odd, " (output.snapshots.width and height of ",
+                  (dir / "scenario.yaml").string(), ")");
       return false;
     }
   }
@@ -248,15 +248,14 @@ bool request_fits(const RenderArgs& r, const scenario::Scenario& scenario,
     const long limit = r.max_frames.value_or(scenario::kDefaultMaxFrames);
     const double frames = scenario::frame_count(start, end, rate);
     if (!(frames <= static_cast<double>(limit))) {
-      std::cerr << "pera: render: " << option << common::format_number(rate) << " over "
-                << common::format_number(start) << ".." << common::format_number(end) << " s is "
-                << common::format_number(frames) << " frames, more than the " << limit << " allowed"
-                << (frames <= static_cast<double>(scenario::kMaxFramesCeiling)
-                        ? " (raise the limit on purpose with --max-frames " +
-                              common::format_number(frames) + ")"
-                        : " (at most " + std::to_string(scenario::kMaxFramesCeiling) +
-                              " with --max-frames: ask for fewer frames a second)")
-                << "\n";
+      print_error("render: ", option, common::format_number(rate), " over ",
+                  common::format_number(start), "..", common::format_number(end), " s is ",
+                  common::format_number(frames), " frames, more than the ", limit, " allowed",
+                  (frames <= static_cast<double>(scenario::kMaxFramesCeiling)
+                       ? " (raise the limit on purpose with --max-frames " +
+                             common::format_number(frames) + ")"
+                       : " (at most " + std::to_string(scenario::kMaxFramesCeiling) +
+                             " with --max-frames: ask for fewer frames a second)"));
       return false;
     }
   }
@@ -384,8 +383,8 @@ int render_command(const std::vector<std::string>& args) {
       if (!drawn) {
         run.folder->unlock();
         const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
-        std::cerr << "pera: render: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-                  << ": the video was stopped; nothing was written\n";
+        print_error("render: ", (sig == SIGINT ? "SIGINT" : "SIGTERM"),
+                    ": the video was stopped; nothing was written");
         return kSignalBase + sig;
       }
     } else if (r.fps) {
@@ -401,11 +400,11 @@ int render_command(const std::vector<std::string>& args) {
     print_timing(r, chosen_view, drawn->timing);
     return kOk;
   } catch (const render::RendererLoadError& e) {
-    std::cerr << "pera: render: " << e.what() << "\n";
+    print_error("render: ", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
     run.folder->unlock();
-    std::cerr << "pera: render: " << e.what() << "\n";
+    print_error("render: ", e.what());
     return kOutputError;
   }
 }

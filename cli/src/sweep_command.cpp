@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/sweep.hpp"
@@ -54,14 +55,14 @@ int merge_command(const std::vector<std::string>& args) {
     if (args[i] == "--out" && i + 1 < args.size()) {
       out = args[++i];
     } else if (args[i].rfind("--", 0) == 0) {
-      std::cerr << "pera: sweep merge: unknown option '" << args[i] << "'\n";
+      print_error("sweep merge: unknown option '", args[i], "'");
       return kBadInput;
     } else {
       shards.push_back(args[i]);
     }
   }
   if (shards.empty() || !out || out->empty()) {
-    std::cerr << "pera: sweep merge: needs shard folders and --out DIR (see pera sweep --help)\n";
+    print_error("sweep merge: needs shard folders and --out DIR (see pera sweep --help)");
     return kBadInput;
   }
   studies::SweepSpec spec;
@@ -69,7 +70,7 @@ int merge_command(const std::vector<std::string>& args) {
     spec = studies::load_sweep(studies::sweep_file_of(shards.front()));
     studies::merge_records(spec, shards, *out);
   } catch (const std::exception& e) {
-    std::cerr << "pera: sweep merge: " << e.what() << "\n";
+    print_error("sweep merge: ", e.what());
     return kBadInput;
   }
   try {
@@ -78,7 +79,7 @@ int merge_command(const std::vector<std::string>& args) {
       std::cout << line << "\n";
     }
   } catch (const std::exception& e) {
-    std::cerr << "pera: sweep merge: the outputs could not be written: " << e.what() << "\n";
+    print_error("sweep merge: the outputs could not be written: ", e.what());
     return kOutputError;
   }
   return kOk;
@@ -115,32 +116,32 @@ std::optional<int> parse_args(const std::vector<std::string>& args, SweepArgs& s
     } else if (a == "--threads" && has_value) {
       long n = 0;
       if (!parse_count(args[++i], n) || n < 1 || n > 1024) {
-        std::cerr << "pera: sweep: --threads needs a number in 1..1024\n";
+        print_error("sweep: --threads needs a number in 1..1024");
         return kBadInput;
       }
       s.options.threads = static_cast<int>(n);
     } else if (a == "--shard" && has_value) {
       const std::string v = args[++i];
       if (!parse_shard(v, s.options)) {
-        std::cerr << "pera: sweep: --shard needs K/N with 0 <= K < N (not '" << v << "')\n";
+        print_error("sweep: --shard needs K/N with 0 <= K < N (not '", v, "')");
         return kBadInput;
       }
     } else if (a.rfind("--", 0) == 0) {
-      std::cerr << "pera: sweep: unknown option '" << a << "' (see pera sweep --help)\n";
+      print_error("sweep: unknown option '", a, "' (see pera sweep --help)");
       return kBadInput;
     } else if (s.file.empty()) {
       s.file = a;
     } else {
-      std::cerr << "pera: sweep: one sweep file only (got '" << s.file << "' and '" << a << "')\n";
+      print_error("sweep: one sweep file only (got '", s.file, "' and '", a, "')");
       return kBadInput;
     }
   }
   if (s.file.empty()) {
-    std::cerr << "pera: sweep: no sweep file given (see pera sweep --help)\n";
+    print_error("sweep: no sweep file given (see pera sweep --help)");
     return kBadInput;
   }
   if (s.out && s.out->empty()) {
-    std::cerr << "pera: sweep: --out needs a folder, not an empty string\n";
+    print_error("sweep: --out needs a folder, not an empty string");
     return kBadInput;
   }
   return std::nullopt;
@@ -164,7 +165,7 @@ int write_outputs(const studies::SweepSpec& spec, const studies::SweepProgress& 
       for (const std::string& l : lines) std::cout << l << "\n";
     }
   } catch (const std::exception& e) {
-    std::cerr << "pera: sweep: the outputs could not be written: " << e.what() << "\n";
+    print_error("sweep: the outputs could not be written: ", e.what());
     return kOutputError;
   }
   return kOk;
@@ -183,7 +184,7 @@ int sweep_command(const std::vector<std::string>& args) {
   try {
     spec = studies::load_sweep(s.file);
   } catch (const scenario::ScenarioError& e) {
-    std::cerr << "pera: " << e.what() << "\n";
+    print_error(e.what());
     return kBadInput;
   }
   const std::string dir =
@@ -194,15 +195,15 @@ int sweep_command(const std::vector<std::string>& args) {
   try {
     progress = studies::run_sweep(spec, dir, options);
   } catch (const studies::SweepError& e) {
-    std::cerr << "pera: sweep: " << e.what() << "\n";
+    print_error("sweep: ", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "pera: sweep: " << e.what() << "\n";
+    print_error("sweep: ", e.what());
     return kOutputError;
   }
   if (progress.interrupted || g_signal != 0) {
-    std::cerr << "pera: sweep: interrupted; " << progress.done << " runs are recorded in " << dir
-              << "/ (rerun the same command to resume)\n";
+    print_error("sweep: interrupted; ", progress.done, " runs are recorded in ", dir,
+                "/ (rerun the same command to resume)");
     return kSignalBase + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT);
   }
   if (options.shards > 1) {

@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/tune.hpp"
@@ -36,39 +37,39 @@ int tune_command(const std::vector<std::string>& args) {
     } else if (args[i] == "--threads" && i + 1 < args.size()) {
       threads = std::atoi(args[++i].c_str());
       if (threads < 1 || threads > 1024) {
-        std::cerr << "pera: tune: --threads needs a number in 1..1024\n";
+        print_error("tune: --threads needs a number in 1..1024");
         return kBadInput;
       }
     } else if (args[i] == "--quiet") {
       quiet = true;
     } else if (args[i].rfind("--", 0) == 0 || !file.empty()) {
-      std::cerr << "pera: tune: unexpected argument '" << args[i] << "' (see pera tune --help)\n";
+      print_error("tune: unexpected argument '", args[i], "' (see pera tune --help)");
       return kBadInput;
     } else {
       file = args[i];
     }
   }
   if (file.empty() || out.empty()) {
-    std::cerr << "pera: tune: needs TUNE.yaml and --out DIR (see pera tune --help)\n";
+    print_error("tune: needs TUNE.yaml and --out DIR (see pera tune --help)");
     return kBadInput;
   }
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !fs::exists(fs::path(out) / "history.csv")) {
-    std::cerr << "pera: tune: " << out << " is not empty and not a tune folder\n";
+    print_error("tune: ", out, " is not empty and not a tune folder");
     return kBadInput;
   }
   studies::TuneSpec spec;
   try {
     spec = studies::load_tune(file);
   } catch (const scenario::ScenarioError& e) {
-    std::cerr << "pera: " << e.what() << "\n";
+    print_error(e.what());
     return kBadInput;
   }
   const studies::TuneOutcome o = studies::run_tune(spec, threads, quiet);
   try {
     for (const std::string& l : studies::write_tune_outputs(spec, o, out)) std::cout << l << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "pera: tune: the outputs could not be written: " << e.what() << "\n";
+    print_error("tune: the outputs could not be written: ", e.what());
     return kOutputError;
   }
   return o.best >= 0 ? kOk : kRunFailed;

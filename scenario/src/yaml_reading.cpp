@@ -1,6 +1,7 @@
 #include "yaml_reading.hpp"
 
 #include "pera/common/number_text.hpp"
+#include "pera/common/printable_text.hpp"
 #include "pera/common/resource_paths.hpp"
 
 #include <charconv>
@@ -17,24 +18,7 @@ std::string format_short(double x) {
   return buf;
 }
 
-std::string shown(const std::string& text) {
-  constexpr std::size_t kMax = 64;
-  std::string out;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (out.size() >= kMax) return out + "...";
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '\\') {
-      out += "\\\\";
-    } else if (c < 0x20 || c >= 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
+std::string shown(const std::string& text) { return common::printable(text); }
 
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;

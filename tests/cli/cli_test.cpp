@@ -163,6 +163,36 @@ TEST(Cli, CheckKeysListsTheSchema) {
   EXPECT_EQ(run_pera("run --keys", "keys_run").exit_code, 1);
 }
 
+// What an error echoes is the user's text (a command name, a file name, an option's value) and
+// may hold a line break or an escape sequence: every error is still one printable line, the
+// control characters written as \xNN (print_error, cli/src/error_line.hpp).
+TEST(Cli, EveryErrorIsOnePrintableLine) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"'ru\nn'",
+       "pera: unknown command 'ru\\x0an' (expected run, check or render; see pera "
+       "--help)\n"},
+      {"run 'a\nb\x1b[2J.yaml'", "pera: a\\x0ab\\x1b[2J.yaml: cannot open the scenario file\n"},
+      {"sweep x.yaml --shard '1\n/2'",
+       "pera: sweep: --shard needs K/N with 0 <= K < N (not "
+       "'1\\x0a/2')\n"},
+      {"render 'no\rsuch'", ""},
+      {"tune 't\t.yaml' --out 'o\n'", ""},
+  };
+  int i = 0;
+  for (const auto& [args, expected] : cases) {
+    const Outcome o = run_pera(args, "one_line_" + std::to_string(i++));
+    EXPECT_NE(o.exit_code, 0) << args;
+    ASSERT_FALSE(o.err.empty()) << args;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << args << ": " << o.err;
+    for (const char c : o.err.substr(0, o.err.size() - 1)) {
+      EXPECT_TRUE(c >= 0x20 && c != 0x7f) << args << ": a control character in " << o.err;
+    }
+    if (!expected.empty()) {
+      EXPECT_EQ(o.err, expected) << args;
+    }
+  }
+}
+
 // A numerically hopeless set-up: enormous gains, no torque limit to speak of, and one RK4 step of
 // 50 ms per period. It must stop with exit code 2, say when, and keep what it recorded.
 TEST(Cli, DivergenceStopsTheRunAndKeepsTheRecording) {
