@@ -46,6 +46,12 @@ add_library(pera_render STATIC
   src/view_framing.cpp
 )
 target_include_directories(pera_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The renderer's own headers (GL, shaders, the glyph atlas, the scene renderer, the encoder):
+# render/internal, for its sources, its module and its white-box tests only
+# (pera_render_internal); what the command includes is render/include.
+add_library(pera_render_internal INTERFACE)
+target_include_directories(pera_render_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(pera_render PRIVATE pera_render_internal)
 # osmesa is PUBLIC: its header is part of offscreen_context.hpp.
 target_link_libraries(pera_render
   PUBLIC pera_picture_settings pera_recorded_table pera_urdf_meshes PkgConfig::OSMESA Threads::Threads
@@ -64,7 +70,7 @@ foreach(lib pera_model pera_urdf pera_urdf_meshes)
 endforeach()
 
 add_library(pera_render_plugin MODULE src/renderer_plugin.cpp)
-target_link_libraries(pera_render_plugin PRIVATE pera_render pera_warnings)
+target_link_libraries(pera_render_plugin PRIVATE pera_render pera_render_internal pera_warnings)
 # One exported symbol (the entry point): the static libraries' symbols stay inside, which keeps
 # the module's dynamic symbol table, and its load time, small.
 target_link_options(pera_render_plugin PRIVATE -Wl,--exclude-libs,ALL)

@@ -18,7 +18,7 @@ add_executable(render_tests
   video_cli_test.cpp
   video_test.cpp
 )
-target_link_libraries(render_tests PRIVATE pera_render pera_cli PNG::PNG PkgConfig::FFMPEG GTest::gtest
+target_link_libraries(render_tests PRIVATE pera_render pera_render_internal pera_cli PNG::PNG PkgConfig::FFMPEG GTest::gtest
                       GTest::gtest_main pera_warnings)
 target_compile_definitions(render_tests PRIVATE
   PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -34,7 +34,7 @@ gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 if(PERA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE pera_render pera_pictures PkgConfig::FFMPEG
+  target_link_libraries(render_bench PRIVATE pera_render pera_render_internal pera_pictures PkgConfig::FFMPEG
                         benchmark::benchmark pera_warnings)
   target_compile_definitions(render_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
