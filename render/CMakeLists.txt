@@ -5,7 +5,7 @@
 #   (pera_picture_settings, scenario/: which pictures a scenario asks for, plain data that the
 #                          renderer reads.)
 #   pera_render            the renderer (static, position-independent): on the URDF meshes
-#                          and a recorded table only, no pera_app, no Bullet. Tests link it.
+#                          and a recorded table only, no scenario, no Bullet. Tests link it.
 #   pera_pictures          the pictures side of the command: what a scenario's pictures show
 #                          (picture_choices), the pictures of a run (run_pictures) and loading
 #                          the renderer module (dlopen) when pictures are asked for. It does

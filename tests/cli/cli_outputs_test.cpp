@@ -30,9 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  return pera::app::testing::scratch("cli_outputs", name);
+  return pera::tests::testing::scratch("cli_outputs", name);
 }
-using pera::app::testing::slurp;
+using pera::tests::testing::slurp;
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 

@@ -21,7 +21,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using pera::app::testing::slurp;
+using pera::tests::testing::slurp;
 
 struct Outcome {
   int exit_code;
@@ -29,7 +29,7 @@ struct Outcome {
 };
 
 fs::path scratch(const std::string& name) {
-  return pera::app::testing::scratch("cli_render", name);
+  return pera::tests::testing::scratch("cli_render", name);
 }
 
 // The pera command with `args`, its streams in files named by this process and a counter (ctest

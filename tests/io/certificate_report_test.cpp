@@ -22,7 +22,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -216,4 +216,4 @@ TEST(CertificateCache, IsKeyedOnWhatTheCertificateDependsOn) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

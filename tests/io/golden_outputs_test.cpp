@@ -23,7 +23,7 @@
 
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -137,4 +137,4 @@ TEST(GoldenOutputs, EveryCommittedConfigGivesTheRecordedBytes) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -17,7 +17,7 @@
 
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -168,4 +168,4 @@ TEST(TrajectoryCsvWriter, StreamsTheBytesOfTheInMemoryTable) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -12,7 +12,7 @@
 #include "pera/io/run_output.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -150,4 +150,4 @@ TEST(TrajectoryCsv, AFileIsCheckedBeforeItIsRead) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

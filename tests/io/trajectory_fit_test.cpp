@@ -8,7 +8,7 @@
 
 #include "pera/scenario/run_setup.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 // `rows` rows of the columns the runner writes for 3 joints, every 1 ms from `t0`.
@@ -70,4 +70,4 @@ TEST(TrajectoryFit, TimesAreWithinTheScenariosDuration) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

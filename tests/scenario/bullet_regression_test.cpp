@@ -13,7 +13,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
@@ -159,4 +159,4 @@ TEST(BulletRegression, ExperimentGainsRelyOnJointFriction) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

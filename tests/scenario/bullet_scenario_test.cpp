@@ -11,7 +11,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/scenario_setup.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kBulletPaper = std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml";
@@ -100,9 +100,9 @@ TEST(BulletScenario, ModelPlantOnTheUrdfModel) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 // plant.joint_limits reaches both URDF plants (on by default) and the summary reports the
@@ -136,4 +136,4 @@ TEST(BulletScenario, JointLimitsReachThePlants) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

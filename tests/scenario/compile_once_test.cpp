@@ -16,7 +16,7 @@
 #include "pera/scenario/setup.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -143,4 +143,4 @@ TEST(CompileOnce, ARecompileSharesOnlyWhatItsInputsLeaveEqual) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

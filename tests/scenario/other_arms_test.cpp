@@ -11,7 +11,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/urdf/mass_changes.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kArms = std::string(PERA_SOURCE_DIR) + "/configs/arms/";
@@ -73,4 +73,4 @@ TEST(OtherArms, SixJointArmDrawsACircle) { expect_tracks("arm6_circle.yaml", 6, 
 TEST(OtherArms, SixJointArmFollowsJointWaypoints) { expect_tracks("arm6_waypoints.yaml", 6, 4e-4); }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -13,7 +13,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
@@ -120,4 +120,4 @@ TEST(PaperRegression, UnsaturatedLawFromAnOffsetStart) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -12,7 +12,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 constexpr int kDof = 3;
@@ -136,4 +136,4 @@ output: {video: true, snapshots: {final: true, times: [0.0123]}}
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

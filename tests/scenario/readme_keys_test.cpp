@@ -14,7 +14,7 @@
 
 #include "pera/scenario/scenario_schema.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 struct ReadmeRow {
@@ -139,4 +139,4 @@ TEST(ReadmeKeys, EveryDocumentedKeyIsTheLoaders) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -11,7 +11,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
@@ -75,4 +75,4 @@ TEST(ScenarioCost, PlantStepsPerTick) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -18,7 +18,7 @@
 
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -551,4 +551,4 @@ TEST(ScenarioLoader, AUrdfReaderIsAskedForEveryUrdfAndNothingIsOpened) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -10,7 +10,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 const std::string kConfigs = std::string(PERA_SOURCE_DIR) + "/configs/";
@@ -145,4 +145,4 @@ TEST(AutoGains, CheckWarnsOfUndampedLoopsAndNarrowCertificates) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

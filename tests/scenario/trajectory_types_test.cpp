@@ -13,7 +13,7 @@
 #include "pera/scenario/scenario_setup.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -294,4 +294,4 @@ TEST(TrajectoryTypes, ExampleConfigsTrackWithinThePapersBand) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

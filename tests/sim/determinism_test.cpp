@@ -10,7 +10,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 struct Bytes {
@@ -57,4 +57,4 @@ TEST(Determinism, ParallelThreadsGiveTheSameBytesAsSequentialRuns) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

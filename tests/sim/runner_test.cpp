@@ -15,7 +15,7 @@
 
 #include "pera/planning/constant_trajectory.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 // A plant that records what it was given and whose state is q = t (every joint), v = 1, until
@@ -298,4 +298,4 @@ TEST(Runner, ColumnsCarryUnits) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

@@ -18,7 +18,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -181,4 +181,4 @@ TEST(Sweep, SweepAndTuneFilesThatAreNotRegularFilesAreRefusedAtOnce) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

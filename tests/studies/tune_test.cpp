@@ -12,7 +12,7 @@
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
 
-namespace pera::app {
+namespace pera::tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -85,4 +85,4 @@ TEST(Tune, BadTuneFilesSayWhere) {
 }
 
 }  // namespace
-}  // namespace pera::app
+}  // namespace pera::tests

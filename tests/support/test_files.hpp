@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace pera::app::testing {
+namespace pera::tests::testing {
 
 /// PERA_TEST_OUTPUT_DIR/<suite>/<name>, removed if it exists (its parent created): each test
 /// starts from nothing.
@@ -25,4 +25,4 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-}  // namespace pera::app::testing
+}  // namespace pera::tests::testing
