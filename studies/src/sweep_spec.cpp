@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/yaml_location.hpp"
+#include "study_file.hpp"
 
 namespace pera::studies {
 namespace {
@@ -156,35 +156,8 @@ namespace {
 
 // The sweep file's text into text and its YAML, a mapping of the known keys.
 YAML::Node read_root(const std::string& path, std::string& text) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw scenario::ScenarioError(path, "", "is a folder, not a sweep file");
-  }
-  const common::BoundedRead read =
-      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
-  if (read == common::BoundedRead::kNotRegular)
-    throw scenario::ScenarioError(path, "", "is not a regular file");
-  if (read == common::BoundedRead::kCannotOpen)
-    throw scenario::ScenarioError(path, "", "cannot open the sweep file");
-  if (read == common::BoundedRead::kTooLarge)
-    throw scenario::ScenarioError(path, "", "larger than 1 MB");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw scenario::ScenarioError(
-        path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
-        "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw scenario::ScenarioError(path, "", "expected a mapping (base, parameters, ...)");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k != "base" && k != "seed" && k != "samples" && k != "parameters") {
-      fail(path, kv.first, k, "unknown key (expected one of: base, seed, samples, parameters)");
-    }
-  }
-  return root;
+  return read_study_file(path, "sweep", "base, parameters",
+                         {"base", "seed", "samples", "parameters"}, text);
 }
 
 // base (its path made relative to the sweep file's folder), seed and samples.

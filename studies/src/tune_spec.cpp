@@ -8,9 +8,9 @@
 #include <filesystem>
 
 #include "gain_override.hpp"
-#include "pera/common/bounded_file.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/yaml_location.hpp"
+#include "study_file.hpp"
 
 namespace pera::studies {
 namespace {
@@ -42,34 +42,8 @@ std::vector<double> numbers(const std::string& source, const YAML::Node& node,
 // The tune file's YAML: a mapping of the known keys.
 YAML::Node read_root(const std::string& path) {
   std::string text;
-  const common::BoundedRead read =
-      common::read_bounded_file(path, scenario::kMaxScenarioBytes, text);
-  if (read != common::BoundedRead::kOk) {
-    throw scenario::ScenarioError(path, "",
-                                  read == common::BoundedRead::kTooLarge ? "larger than 1 MB"
-                                  : read == common::BoundedRead::kNotRegular
-                                      ? "is not a regular file"
-                                      : "cannot open the tune file");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw scenario::ScenarioError(
-        path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
-        "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw scenario::ScenarioError(path, "", "expected a mapping (base, free, ...)");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k != "base" && k != "free" && k != "objective" && k != "variations" && k != "budget" &&
-        k != "seed") {
-      fail(path, kv.first, k,
-           "unknown key (expected one of: base, free, objective, variations, budget, seed)");
-    }
-  }
-  return root;
+  return read_study_file(path, "tune", "base, free",
+                         {"base", "free", "objective", "variations", "budget", "seed"}, text);
 }
 
 // base: its path relative to the tune file's folder, compiled once for every later check.

@@ -177,7 +177,7 @@ TEST(Sweep, SweepAndTuneFilesThatAreNotRegularFilesAreRefusedAtOnce) {
   const auto tune = [](const std::string& p) { studies::load_tune(p); };
   EXPECT_EQ(error_of(sweep, fifo), fifo.string() + ": is not a regular file");
   EXPECT_EQ(error_of(tune, fifo), fifo.string() + ": is not a regular file");
-  EXPECT_EQ(error_of(tune, dir), dir.string() + ": is not a regular file");
+  EXPECT_EQ(error_of(tune, dir), dir.string() + ": is a folder, not a tune file");
 }
 
 }  // namespace
