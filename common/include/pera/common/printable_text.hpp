@@ -11,15 +11,23 @@
 
 namespace pera::common {
 
+namespace detail {
+
+inline void append_hex_escape(std::string& out, unsigned char c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "\\x%02x", c);
+  out += buf;
+}
+
+}  // namespace detail
+
 inline std::string without_control_characters(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
     if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
+      detail::append_hex_escape(out, c);
     } else {
       out += ch;
     }
@@ -36,9 +44,7 @@ inline std::string printable(std::string_view text, std::size_t max_chars = 64) 
     if (c == '\\') {
       out += "\\\\";
     } else if (c < 0x20 || c >= 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
+      detail::append_hex_escape(out, c);
     } else {
       out += ch;
     }
