@@ -15,7 +15,8 @@ namespace pera::python {
 /// round-trip; .inf, -.inf, .nan), str -> a double-quoted scalar (never read as a list or a
 /// mapping; the loader, through yaml-cpp, still reads "25" where it wants a number), list /
 /// tuple / numpy array -> [a, b], dict -> {key: value}; numpy scalars
-/// as their Python values. Throws pybind11::type_error for anything else.
+/// as their Python values. Throws pybind11::type_error for anything else, and
+/// pybind11::value_error for a value nested more than 32 levels deep (a list that holds itself).
 std::string yaml_flow(const pybind11::handle& value);
 
 /// The overrides of a dict, in its order. Throws pybind11::type_error for a key that is not a

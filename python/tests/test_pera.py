@@ -167,6 +167,30 @@ def test_override_errors_are_the_loaders_one_line_messages():
         pera.load_scenario(config("paper_simulation"), {1: 2})
 
 
+def test_override_values_that_hold_themselves_or_nest_deep_raise_value_error():
+    # A list that contains itself, and one nested 2e5 deep, recursed until the interpreter's
+    # stack ran out (SIGSEGV); the converter stops at 32 levels.
+    itself = []
+    itself.append(itself)
+    deep = [1.0]
+    for _ in range(200000):
+        deep = [deep]
+    deep_dict = {}
+    node = deep_dict
+    for _ in range(100):
+        node["a"] = {}
+        node = node["a"]
+    for value in (itself, deep, deep_dict):
+        with pytest.raises(ValueError, match="nested more than 32 levels deep"):
+            pera.load_scenario(config("paper_simulation"), {"controller.alpha": value})
+    # 32 levels are still read (and refused by the loader for what they are, not by depth).
+    ok = [1.0]
+    for _ in range(31):
+        ok = [ok]
+    with pytest.raises(ValueError, match="controller.alpha"):
+        pera.load_scenario(config("paper_simulation"), {"controller.alpha": ok})
+
+
 def test_controller_from_a_scenario_reproduces_the_runs_torques():
     s = pera.load_scenario(config("paper_simulation"), {"duration": 2, "metrics.settle_time": 1,
                                                         "torque_limits": [18.77, 3.32, 5.0]})
