@@ -130,8 +130,9 @@ bool read_video(const std::vector<std::string>& args, std::size_t& i, RenderArgs
     const std::optional<double> x = parse_number<double>(args[i + 1]);
     if (x) {
       ++i;
-      if (!(*x > 0.0 && *x <= 1000.0)) {
-        print_error("render: --video expects frames per second in (0, 1000], not '", args[i], "'");
+      if (!(*x >= scenario::kMinVideoFps && *x <= scenario::kMaxVideoFps)) {
+        print_error("render: --video expects frames per second in [0.01, 1000], not '", args[i],
+                    "'");
         return false;
       }
       r.video_fps = *x;

@@ -143,8 +143,8 @@ RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
                           const urdf::RobotDescription& robot,
                           const scenario::VideoRequest& request) {
   const double fps = request.fps;
-  if (!(fps > 0.0 && fps <= 1000.0)) {
-    throw std::invalid_argument("frames per second must be in (0, 1000]");
+  if (!(fps >= scenario::kMinVideoFps && fps <= scenario::kMaxVideoFps)) {
+    throw std::invalid_argument("frames per second must be in [0.01, 1000]");
   }
   if (request.view != "3d" && request.view != "side") {
     throw std::invalid_argument("the view must be 3d or side, not '" + request.view + "'");

@@ -13,6 +13,7 @@ extern "C" {
 #include <optional>
 
 #include "pera/common/atomic_file.hpp"
+#include "pera/scenario/video_request.hpp"
 
 namespace pera::render {
 
@@ -129,8 +130,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& target, int width, int h
     throw VideoError(
         std::string("video: the frame size must be even and positive (yuv420p), not ") + size);
   }
-  if (!(fps > 0.0 && fps <= 1000.0))
-    throw VideoError("video: frames per second must be in (0, 1000]");
+  if (!(fps >= scenario::kMinVideoFps && fps <= scenario::kMaxVideoFps))
+    throw VideoError("video: frames per second must be in [0.01, 1000]");
   s.width = width;
   s.height = height;
   // FFmpeg's own lines (x264's settings, the muxer's statistics) are not pera's output; its

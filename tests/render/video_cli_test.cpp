@@ -161,7 +161,14 @@ TEST(VideoCli, BadVideoRequestsAreRefusedBeforeDrawing) {
   };
   const Case cases[] = {
       {odd, {"--video"}, "needs an even width and height (H.264 in yuv420p), not 129x72"},
-      {even, {"--video", "0"}, "--video expects frames per second in (0, 1000], not '0'"},
+      {even, {"--video", "0"}, "--video expects frames per second in [0.01, 1000], not '0'"},
+      // Below the floor the encoder's time base is not representable (libx264 refused 1e-6).
+      {even,
+       {"--video", "1e-300"},
+       "--video expects frames per second in [0.01, 1000], not '1e-300'"},
+      {even,
+       {"--video", "0.0099"},
+       "--video expects frames per second in [0.01, 1000], not '0.0099'"},
       {even, {"--video", "30", "--frames", "30"}, "--at, --frames and --video exclude each other"},
       // 1000 fps over 2 s: 2001 frames, within the default budget, not within this one.
       {even, {"--video", "1000", "--max-frames", "100"}, "is 2001 frames, more than the 100"},

@@ -30,8 +30,8 @@ inline constexpr int kVideoCrf = 20;
 class VideoEncoder {
  public:
   /// Opens the encoder and the file for frames of width x height (both even) at `fps` frames a
-  /// second (in (0, 1000]). Throws VideoError, or common::OutputError when the temporary file
-  /// cannot be created.
+  /// second (in [0.01, 1000], video_request.hpp). Throws VideoError, or common::OutputError when
+  /// the temporary file cannot be created.
   VideoEncoder(const std::filesystem::path& target, int width, int height, double fps);
   ~VideoEncoder();
   VideoEncoder(const VideoEncoder&) = delete;

@@ -12,6 +12,13 @@ namespace pera::scenario {
 /// The frame rate `pera render --video` uses without a value and `output.video: true` uses.
 inline constexpr double kDefaultVideoFps = 30.0;
 
+/// A video's frame rate, at least and at most [frames per simulated second]. Below the floor the
+/// encoder's time base (1/fps as a fraction of integers up to 1e6) is no longer representable:
+/// libx264 refused 1e-6 fps and below, took 1e-3; the floor keeps a margin (one frame per
+/// 100 s of a run). The ceiling is the frame sequences' (--frames).
+inline constexpr double kMinVideoFps = 0.01;
+inline constexpr double kMaxVideoFps = 1000.0;
+
 /// The video's file in the run folder: one per view, so a 3d and a side video can coexist.
 inline std::string video_file_name(const std::string& view) { return "video_" + view + ".mp4"; }
 
@@ -24,7 +31,7 @@ inline std::string video_size_problem(int width, int height) {
 }
 
 struct VideoRequest {
-  double fps = kDefaultVideoFps;  ///< frames per simulated second, in (0, 1000]
+  double fps = kDefaultVideoFps;  ///< frames per simulated second, in [kMinVideoFps, kMaxVideoFps]
   std::string view = "3d";        ///< "3d" or "side"
   /// Set (by a signal handler) to stop: the frame being drawn is the last, nothing is written.
   const std::atomic<bool>* stop = nullptr;
