@@ -20,7 +20,7 @@ FT_Face as_face(void* p) { return static_cast<FT_Face>(p); }
 }  // namespace
 
 GlyphAtlas::GlyphAtlas(const std::string& font_path)
-    : font_path_(font_path), texels_(static_cast<std::size_t>(kWidth) * kHeight, 0) {
+    : font_path_(font_path), texels_(static_cast<std::size_t>(kWidth) * kInitialHeight, 0) {
   FT_Library library = nullptr;
   if (FT_Init_FreeType(&library) != 0) throw RenderError("FreeType could not initialise");
   FT_Face face = nullptr;
@@ -67,8 +67,12 @@ void GlyphAtlas::rasterise_size(int size_px) {
       pen_y_ += row_height_ + 1;
       row_height_ = 0;
     }
-    if (pen_y_ + g.height + 1 > kHeight) {
-      throw RenderError("text atlas full: too many font sizes in one picture");
+    while (pen_y_ + g.height + 1 > height_) {
+      if (height_ >= kMaxHeight) {
+        throw RenderError("text atlas full: too many font sizes in one picture");
+      }
+      height_ *= 2;
+      texels_.resize(static_cast<std::size_t>(kWidth) * static_cast<std::size_t>(height_), 0);
     }
     g.x = pen_x_;
     g.y = pen_y_;

@@ -292,7 +292,7 @@ void SceneRenderer::draw_overlay(const Scene& scene) {
   glBindTexture(GL_TEXTURE_2D, atlas_texture_);
   if (atlas_version_ != atlas_.version()) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, GlyphAtlas::kWidth, GlyphAtlas::kHeight, 0, GL_RED,
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, GlyphAtlas::kWidth, atlas_.height(), 0, GL_RED,
                  GL_UNSIGNED_BYTE, atlas_.texels().data());
     atlas_version_ = atlas_.version();
   }
@@ -300,7 +300,7 @@ void SceneRenderer::draw_overlay(const Scene& scene) {
   glUniform2f(overlay_shader_->uniform("viewport"), static_cast<float>(width()),
               static_cast<float>(height()));
   glUniform2f(overlay_shader_->uniform("atlas_size"), static_cast<float>(GlyphAtlas::kWidth),
-              static_cast<float>(GlyphAtlas::kHeight));
+              static_cast<float>(atlas_.height()));
   glUniform1i(overlay_shader_->uniform("atlas"), 0);
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);

@@ -103,6 +103,45 @@ TEST(OffscreenRender, LinesHideBehindMeshes) {
   EXPECT_LE(channel_distance(at_front, Eigen::Vector3d(0, 0, 1)), 1.0);
 }
 
+// The glyph atlas grows as large sizes are added (the overlay of an 8192-pixel-high picture
+// asks for two sizes near 200 px, which a 1024-row atlas could not hold: "text atlas full"),
+// and growing keeps what it held: small text drawn with the grown atlas is the same pixels as
+// with the first one.
+TEST(OffscreenRender, LargeTextGrowsTheAtlasAndKeepsSmallText) {
+  testing::forget_display();
+  const OverlayText small{"PERA e = [+1.00e-03] rad", 10.0f, 30.0f, 18, {0, 0, 0, 1}};
+  auto draw = [&](bool with_large) {
+    SceneRenderer renderer(480, 640, find_font());
+    Scene scene;
+    scene.texts.push_back(small);
+    if (with_large) {
+      scene.texts.push_back({"t = 1.0 s", 10.0f, 300.0f, 228, {0, 0, 0, 1}});
+      scene.texts.push_back({"legend", 10.0f, 600.0f, 194, {0, 0, 0, 1}});
+    }
+    Image image;
+    renderer.render(scene, front_camera(480, 640), image);
+    return image;
+  };
+  const Image alone = draw(false);
+  const Image together = draw(true);
+  // The small line's band (its 18 px above the baseline and a few below), row by row.
+  int dark = 0;
+  for (int y = 8; y < 36; ++y) {
+    for (int x = 0; x < 480; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * 480 + static_cast<std::size_t>(x)) * 4;
+      ASSERT_EQ(alone.rgba[i], together.rgba[i]) << "pixel " << x << ", " << y;
+      dark += alone.rgba[i] < 128 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(dark, 100) << "the small text was not drawn";
+  // The large text is drawn too: dark pixels well below the small line.
+  int large_dark = 0;
+  for (std::size_t i = static_cast<std::size_t>(200) * 480 * 4; i < together.rgba.size(); i += 4) {
+    large_dark += together.rgba[i] < 128 ? 1 : 0;
+  }
+  EXPECT_GT(large_dark, 5000);
+}
+
 TEST(OffscreenRender, RejectsMoreThanFourSamples) {
   testing::forget_display();
   EXPECT_THROW(SceneRenderer(64, 64, find_font(), 8), std::runtime_error);

@@ -1,6 +1,9 @@
 // Text glyphs rasterised by FreeType into one 8-bit coverage texture: every printable ASCII
 // character of a pixel size is rendered the first time that size is asked for. The top-left
-// texels are opaque, so plain rectangles can be drawn with the same shader and texture.
+// texels are opaque, so plain rectangles can be drawn with the same shader and texture. The
+// texture is kWidth wide and grows in height (doubling, rows appended: glyphs keep their
+// places) as sizes are added, up to kMaxHeight: the overlay of an 8192-pixel-high picture sets
+// two sizes of about 200 px, 4600 rows, which the first 1024 could not hold.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +24,9 @@ struct Glyph {
 class GlyphAtlas {
  public:
   static constexpr int kWidth = 1024;
-  static constexpr int kHeight = 1024;
+  static constexpr int kInitialHeight = 1024;
+  /// GL_MAX_TEXTURE_SIZE of llvmpipe (and of OpenGL 3.3 hardware in general) is 16384.
+  static constexpr int kMaxHeight = 16384;
 
   /// Opens the font; throws RenderError if FreeType cannot.
   explicit GlyphAtlas(const std::string& font_path);
@@ -34,7 +39,8 @@ class GlyphAtlas {
   /// Width of `text` at `size_px`, from the pen start to the last advance [px].
   int text_width(int size_px, const std::string& text);
 
-  const std::vector<std::uint8_t>& texels() const { return texels_; }
+  const std::vector<std::uint8_t>& texels() const { return texels_; }  ///< kWidth x height()
+  int height() const { return height_; }
   /// Changes whenever texels() does, so that a texture copy can be refreshed only then.
   int version() const { return version_; }
 
@@ -44,6 +50,7 @@ class GlyphAtlas {
   void* library_ = nullptr;  // FT_Library, kept opaque so FreeType's headers stay private
   void* face_ = nullptr;     // FT_Face
   std::string font_path_;
+  int height_ = kInitialHeight;
   std::vector<std::uint8_t> texels_;
   std::map<int, std::vector<Glyph>> sizes_;     // size -> glyphs of ' '..'~'
   int pen_x_ = 4, pen_y_ = 0, row_height_ = 4;  // packing cursor (row 0..3 hold the white block)
