@@ -1,5 +1,6 @@
 #include "tune_command.hpp"
 
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "exit_codes.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/tune.hpp"
+#include "stop_signal.hpp"
 
 namespace pera::cli {
 
@@ -65,12 +67,20 @@ int tune_command(const std::vector<std::string>& args) {
     print_error(e.what());
     return kBadInput;
   }
-  const studies::TuneOutcome o = studies::run_tune(spec, threads, quiet);
+  // SIGINT / SIGTERM: the evaluation in progress stops, the finished ones are written.
+  install_stop_handlers();
+  const studies::TuneOutcome o = studies::run_tune(spec, threads, quiet, &g_stop);
   try {
     for (const std::string& l : studies::write_tune_outputs(spec, o, out)) std::cout << l << "\n";
   } catch (const std::exception& e) {
     print_error("tune: the outputs could not be written: ", e.what());
     return kOutputError;
+  }
+  if (o.interrupted) {
+    const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+    print_error("tune: ", signal_name(sig), ": stopped after ", o.history.size(),
+                " evaluations (kept in ", out, "/history.csv and summary.yaml)");
+    return kSignalBase + sig;
   }
   return o.best >= 0 ? kOk : kRunFailed;
 }

@@ -67,6 +67,9 @@ struct Problem {
   TuneOutcome* outcome;
   int start = 0;
   std::chrono::steady_clock::time_point t0;
+  const std::atomic<bool>* stop = nullptr;
+
+  bool stopped() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
 };
 
 std::vector<std::vector<double>> unpack(const Problem& p, const double* x) {
@@ -100,7 +103,7 @@ std::vector<SweepRecord> run_all(const Problem& p, const std::vector<std::vector
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t k; (k = next.fetch_add(1)) < runs.size();) {
-      records[k] = run_in_memory(spec.base, runs[k], nullptr, spec.base_setup.get());
+      records[k] = run_in_memory(spec.base, runs[k], p.stop, spec.base_setup.get());
     }
   };
   std::vector<std::thread> pool;
@@ -170,7 +173,17 @@ void record(Problem& p, const TuneEvaluation& e) {
 
 // Runs the nominal scenario and every variation with these gains (in parallel) and scores them.
 TuneEvaluation evaluate(Problem& p, const std::vector<std::vector<double>>& gains) {
+  // Stopped: no evaluation starts, and one whose runs the stop cut short is not scored (its
+  // numbers would be a shorter run's). NLopt ends the search on forced_stop.
+  if (p.stopped()) {
+    p.outcome->interrupted = true;
+    throw nlopt::forced_stop();
+  }
   const std::vector<SweepRecord> records = run_all(p, gains);
+  if (p.stopped()) {
+    p.outcome->interrupted = true;
+    throw nlopt::forced_stop();
+  }
   TuneEvaluation e;
   e.index = static_cast<long>(p.outcome->history.size());
   e.start = p.start;
@@ -258,7 +271,7 @@ std::optional<std::vector<double>> design_start(const scenario::Setup& setup, co
 
 }  // namespace
 
-TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
+TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet, const std::atomic<bool>* stop) {
   TuneOutcome outcome;
   const scenario::Scenario& base = spec.base_setup->scenario();
   Problem p{&spec,
@@ -267,7 +280,8 @@ TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
             base.dof(),
             &outcome,
             0,
-            std::chrono::steady_clock::now()};
+            std::chrono::steady_clock::now(),
+            stop};
   // The search space: log of every free gain entry, within its bounds.
   std::vector<double> lo, hi, x0;
   for (const TuneFree& f : spec.free) {
@@ -296,7 +310,9 @@ TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet) {
       design_start(*spec.base_setup, spec, x0, lo, hi);
   std::vector<TuneEvaluation> cache;
   Callback cb{&p, &cache};
-  for (int s = 0; s < starts && static_cast<long>(outcome.history.size()) < spec.budget; ++s) {
+  for (int s = 0; s < starts && static_cast<long>(outcome.history.size()) < spec.budget &&
+                  !outcome.interrupted;
+       ++s) {
     p.start = s;
     std::vector<double> x = x0;
     if (s == 1 && designed) {
@@ -415,16 +431,22 @@ std::string history_csv(const TuneSpec& spec, const TuneOutcome& o) {
 // summary.yaml: the base gains (before) against the best feasible evaluation (after, null when
 // there is none).
 std::string summary_yaml(const TuneSpec& spec, const TuneOutcome& o) {
-  const TuneEvaluation& before = o.history.front();
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "objective" << YAML::Value << spec.objective;
+  out << YAML::Key << "interrupted" << YAML::Value << o.interrupted;
   out << YAML::Key << "evaluations" << YAML::Value << static_cast<long>(o.history.size());
   out << YAML::Key << "runs_per_evaluation" << YAML::Value
       << static_cast<long>(1 + spec.variations.size());
   out << YAML::Key << "wall_time_s" << YAML::Value
       << common::format_number(std::round(o.wall_s * 10) / 10);
   out << YAML::Key << "before" << YAML::Value;
+  if (o.history.empty()) {  // stopped before the base's evaluation finished
+    out << YAML::Null << YAML::Key << "after" << YAML::Value << YAML::Null << YAML::EndMap;
+    return "# pera tune summary: interrupted before the first evaluation finished\n" +
+           std::string(out.c_str()) + "\n";
+  }
+  const TuneEvaluation& before = o.history.front();
   write_evaluation(out, spec, before);
   out << YAML::Key << "after" << YAML::Value;
   if (o.best >= 0) {
@@ -467,6 +489,13 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   std::vector<std::string> lines;
   common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
   common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
+  if (o.interrupted) {
+    lines.push_back("interrupted after " + std::to_string(o.history.size()) +
+                    " evaluations: they are in " + (dir / "history.csv").string() +
+                    " and summary.yaml; no tuned.yaml, no before/after runs (pera tune starts "
+                    "afresh when run again)");
+    return lines;
+  }
   if (o.best < 0) {
     lines.push_back(
         "no evaluation met the constraints (no clamping, certificate, no failed run): "

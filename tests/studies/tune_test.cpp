@@ -2,7 +2,15 @@
 // constraint held, its tuned.yaml runs and reproduces the tuned evaluation, bad files say where.
 #include "pera/studies/tune.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -46,6 +54,86 @@ TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(r.metrics.max_abs_error_after_settle(j), best.errors.front()[j]) << j;
   }
+}
+
+// SIGINT or SIGTERM during pera tune (after its second evaluation): it stops within the
+// evaluation in progress, keeps the finished ones in history.csv and summary.yaml (interrupted:
+// true), writes no tuned.yaml and no before/after runs, and exits 128 + the signal. A tune of
+// 200 evaluations of 20 s runs cannot finish in the milliseconds between the line and the
+// signal, so the order is certain.
+TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
+  const fs::path dir = testing::scratch("tune", "signal");
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml");
+  std::string base((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  base.replace(base.find("duration: 2.0"), 13, "duration: 20.0");
+  std::ofstream(dir / "base.yaml") << base;
+  std::ofstream(dir / "t.yaml") << "base: base.yaml\nfree:\n  controller.beta: {min: [10, 10, 10], "
+                                   "max: [160, 120, 120]}\nbudget: 200\n";
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path out = dir / (sig == SIGINT ? "out_int" : "out_term");
+    fs::remove_all(out);
+    const fs::path err = dir / (sig == SIGINT ? "err_int" : "err_term");
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 2);
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      execl(PERA_BINARY, PERA_BINARY, "tune", (dir / "t.yaml").c_str(), "--out", out.c_str(),
+            "--threads", "1", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    bool second = false;
+    for (int i = 0; i < 6000 && !second; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::ifstream e(err);
+      const std::string text((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+      second = text.find("tune: evaluation 2/200") != std::string::npos;
+    }
+    kill(pid, sig);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+    }
+    ASSERT_TRUE(second) << "no second evaluation";
+    ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    std::ifstream summary_file(out / "summary.yaml");
+    const std::string summary((std::istreambuf_iterator<char>(summary_file)),
+                              std::istreambuf_iterator<char>());
+    EXPECT_NE(summary.find("interrupted: true"), std::string::npos) << summary;
+    std::ifstream history_file(out / "history.csv");
+    long rows = -1;  // the header
+    for (std::string line; std::getline(history_file, line);) ++rows;
+    EXPECT_GE(rows, 2);
+    EXPECT_LT(rows, 200);
+    EXPECT_FALSE(fs::exists(out / "tuned.yaml"));
+    EXPECT_FALSE(fs::exists(out / "before"));
+    std::ifstream e(err);
+    const std::string text((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find(sig == SIGINT ? "pera: tune: SIGINT: stopped after "
+                                      : "pera: tune: SIGTERM: stopped after "),
+              std::string::npos)
+        << text;
+  }
+}
+
+// A stop before the first evaluation finishes: nothing measured, said as such.
+TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
+  const studies::TuneSpec spec = studies::load_tune(kTune);
+  const std::atomic<bool> stop{true};
+  const studies::TuneOutcome o = studies::run_tune(spec, 1, true, &stop);
+  EXPECT_TRUE(o.interrupted);
+  EXPECT_TRUE(o.history.empty());
+  const fs::path dir = testing::scratch("tune", "stopped_at_once");
+  const std::vector<std::string> lines = studies::write_tune_outputs(spec, o, dir.string());
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("interrupted after 0 evaluations", 0), 0u) << lines[0];
+  std::ifstream summary_file(dir / "summary.yaml");
+  const std::string summary((std::istreambuf_iterator<char>(summary_file)),
+                            std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("before: ~"), std::string::npos) << summary;
+  EXPECT_FALSE(fs::exists(dir / "tuned.yaml"));
 }
 
 std::string tune_error(const std::string& text) {

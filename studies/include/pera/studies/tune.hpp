@@ -19,6 +19,7 @@
 // box (a multistart), the evaluations' runs in parallel on every core.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -69,12 +70,19 @@ struct TuneOutcome {
   std::vector<TuneEvaluation> history;
   long best = -1;  ///< index into history of the best feasible evaluation, -1 if none
   double wall_s = 0.0;
+  /// Stopped by `stop`: history holds the evaluations that finished (the one running when the
+  /// stop came is dropped, its runs cut short).
+  bool interrupted = false;
 };
 
-/// Runs the optimisation (threads: 0 for every core); `quiet`: no progress lines.
-TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet);
+/// Runs the optimisation (threads: 0 for every core); `quiet`: no progress lines. `stop` set
+/// (by a signal handler): the runs of the evaluation in progress stop at their next tick, no
+/// evaluation starts, and the outcome says interrupted.
+TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet,
+                     const std::atomic<bool>* stop = nullptr);
 
-/// Writes DIR/tuned.yaml, history.csv, summary.yaml, the before/after run folders and plots.
+/// Writes DIR/tuned.yaml, history.csv, summary.yaml, the before/after run folders and plots;
+/// for an interrupted tune history.csv and summary.yaml only (no run starts after a stop).
 /// Returns the lines to print.
 std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& outcome,
                                             const std::string& dir);
