@@ -25,7 +25,8 @@ def main():
     with open(os.path.join(folder, "history.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     n = [int(r["evaluation"]) for r in rows]
-    y = [float(r["objective"]) for r in rows]
+    # An evaluation with a failed run has no objective (an empty cell): not plotted.
+    y = [float(r["objective"]) if r["objective"] else float("nan") for r in rows]
     ok = [r["feasible"] == "1" for r in rows]
     best, b = [], float("inf")
     for v, good in zip(y, ok):

@@ -132,10 +132,16 @@ void score_run(const Problem& p, const SweepRecord& r, TuneEvaluation& e) {
         std::max(e.clamp_margin, metric(r, "torque.max_command_to_limit" + jj, 2.0) - 1.0);
   }
   if (p.spec->objective == "rms_error_after_settle") score = std::sqrt(sum_sq / p.dof);
+  std::string failure;
   if (r.status != "completed" || !std::isfinite(score)) {
     e.failed_run = true;
     score = kFailedObjective;
+    failure = r.status == "completed" ? "a non-finite error" : "failed";
+    for (const auto& [key, value] : r.metrics) {
+      if (key == "failure" && !value.empty()) failure = value;
+    }
   }
+  e.failures.push_back(failure);
   // The certificate: the run's largest measured error against the certified tube. A law
   // without one has no certificate keys (nothing to hold); a null radius is not certified.
   if (has_metric(r, "certificate.tube_radius_rad")) {
@@ -371,13 +377,28 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
     out << YAML::EndSeq;
   }
   out << YAML::EndMap;
-  out << YAML::Key << "nominal_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
-      << YAML::BeginSeq;
-  for (double x : e.errors.front()) out << common::format_number(x);
-  out << YAML::EndSeq;
-  out << YAML::Key << "worst_case_max_abs_error_after_settle_rad" << YAML::Value << YAML::Flow
-      << YAML::BeginSeq;
-  for (double x : worst_case(e)) out << common::format_number(x);
+  // A failed run has no error to show (its numbers are the search's placeholder): null, and
+  // the failure named below; the worst case over runs one of which failed is not a number.
+  auto errors = [&out](const std::vector<double>& v, bool measured) {
+    if (!measured) {
+      out << YAML::Null;
+      return;
+    }
+    out << YAML::Flow << YAML::BeginSeq;
+    for (double x : v) out << common::format_number(x);
+    out << YAML::EndSeq;
+  };
+  out << YAML::Key << "nominal_max_abs_error_after_settle_rad" << YAML::Value;
+  errors(e.errors.front(), e.failures.front().empty());
+  out << YAML::Key << "worst_case_max_abs_error_after_settle_rad" << YAML::Value;
+  errors(worst_case(e), !e.failed_run);
+  out << YAML::Key << "failed_runs" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t k = 0; k < e.failures.size(); ++k) {
+    if (e.failures[k].empty()) continue;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "run" << YAML::Value
+        << (k == 0 ? std::string("nominal") : "variations[" + std::to_string(k - 1) + "]")
+        << YAML::Key << "failure" << YAML::Value << e.failures[k] << YAML::EndMap;
+  }
   out << YAML::EndSeq;
   double clamps = 0.0;
   for (double c : e.clamps) clamps += c;
@@ -416,7 +437,7 @@ std::string history_csv(const TuneSpec& spec, const TuneOutcome& o) {
     };
     csv += std::to_string(e.index);
     cell(std::to_string(e.start));
-    cell(common::format_number(e.objective));
+    cell(e.failed_run ? "" : common::format_number(e.objective));  // a failed run: no objective
     cell(e.feasible ? "1" : "0");
     cell(common::format_number(e.clamp_margin + 1.0));
     cell(common::format_number(-e.certificate_margin));
@@ -452,10 +473,19 @@ std::string summary_yaml(const TuneSpec& spec, const TuneOutcome& o) {
   if (o.best >= 0) {
     const TuneEvaluation& after = o.history[static_cast<std::size_t>(o.best)];
     write_evaluation(out, spec, after);
-    out << YAML::Key << "nominal_improvement" << YAML::Value
-        << common::format_number(max_of(before.errors.front()) / max_of(after.errors.front()));
-    out << YAML::Key << "worst_case_improvement" << YAML::Value
-        << common::format_number(max_of(worst_case(before)) / max_of(worst_case(after)));
+    // A ratio to a failed base run's placeholder would be no measurement: null.
+    auto ratio = [&out](bool measured, double b, double a) {
+      if (measured) {
+        out << common::format_number(b / a);
+      } else {
+        out << YAML::Null;
+      }
+    };
+    out << YAML::Key << "nominal_improvement" << YAML::Value;
+    ratio(before.failures.front().empty(), max_of(before.errors.front()),
+          max_of(after.errors.front()));
+    out << YAML::Key << "worst_case_improvement" << YAML::Value;
+    ratio(!before.failed_run, max_of(worst_case(before)), max_of(worst_case(after)));
   } else {
     out << YAML::Null;
   }
@@ -468,14 +498,18 @@ std::string summary_yaml(const TuneSpec& spec, const TuneOutcome& o) {
 // The line that says what the tuning gained, nominal and worst case.
 std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
                       const TuneEvaluation& after) {
+  // The base's error where its run failed is the search's placeholder: said as "a failed run".
+  const std::string nominal_before = before.failures.front().empty()
+                                         ? common::format_number(max_of(before.errors.front()))
+                                         : "a failed run";
+  const std::string worst_before =
+      before.failed_run ? "a failed run" : common::format_number(max_of(worst_case(before)));
   char line[256];
   std::snprintf(line, sizeof line,
                 "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
                 "worst case",
-                o.history.size(), o.wall_s,
-                common::format_number(max_of(before.errors.front())).c_str(),
-                common::format_number(max_of(after.errors.front())).c_str(),
-                common::format_number(max_of(worst_case(before))).c_str(),
+                o.history.size(), o.wall_s, nominal_before.c_str(),
+                common::format_number(max_of(after.errors.front())).c_str(), worst_before.c_str(),
                 common::format_number(max_of(worst_case(after))).c_str());
   return line;
 }

@@ -118,6 +118,48 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
   }
 }
 
+// A variation that fails in every evaluation (it diverges: 50 ms steps, enormous gains): its
+// errors are the search's placeholder, so the outputs show null for them and name the failure,
+// never the placeholder as a measured error.
+TEST(Tune, AFailedRunIsNullWithItsFailureNotAPlaceholder) {
+  const fs::path dir = testing::scratch("tune", "failing_variation");
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml",
+                dir / "short_paper.yaml");
+  std::ofstream(dir / "t.yaml")
+      << "base: short_paper.yaml\nfree:\n  controller.beta: {min: [10, 10, 10], max: [160, 120, "
+         "120]}\nvariations:\n  - {control_period: 0.05, plant.substep: 0.05, controller.alpha: "
+         "[1e6, 1e6, 1e6], torque_limits: [1e9, 1e9, 1e9]}\nbudget: 3\n";
+  const studies::TuneSpec spec = studies::load_tune((dir / "t.yaml").string());
+  const studies::TuneOutcome o = studies::run_tune(spec, 2, true);
+  ASSERT_EQ(o.history.size(), 3u);
+  EXPECT_EQ(o.best, -1);
+  for (const studies::TuneEvaluation& e : o.history) {
+    EXPECT_TRUE(e.failed_run);
+    ASSERT_EQ(e.failures.size(), 2u);
+    EXPECT_EQ(e.failures[0], "");
+    EXPECT_NE(e.failures[1].find("diverged"), std::string::npos) << e.failures[1];
+  }
+  const fs::path out = dir / "out";
+  studies::write_tune_outputs(spec, o, out.string());
+  std::ifstream summary_file(out / "summary.yaml");
+  const std::string summary((std::istreambuf_iterator<char>(summary_file)),
+                            std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("worst_case_max_abs_error_after_settle_rad: ~"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("- {run: \"variations[0]\", failure: \"diverged: "), std::string::npos)
+      << summary;
+  // The placeholder is 1000 rad per joint ("[1000, 1000, 1000]" before).
+  EXPECT_EQ(summary.find("[1000"), std::string::npos) << "the placeholder shown:\n" << summary;
+  // The nominal run completed: its errors are measured numbers.
+  EXPECT_EQ(summary.find("nominal_max_abs_error_after_settle_rad: ~"), std::string::npos);
+  std::ifstream history_file(out / "history.csv");
+  std::string header, row;
+  std::getline(history_file, header);
+  std::getline(history_file, row);
+  EXPECT_EQ(row.rfind("0,0,,0,", 0), 0u) << "no objective for a failed evaluation: " << row;
+}
+
 // A stop before the first evaluation finishes: nothing measured, said as such.
 TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
   const studies::TuneSpec spec = studies::load_tune(kTune);

@@ -62,8 +62,11 @@ struct TuneEvaluation {
   bool failed_run = false;
   bool feasible = false;
   /// Per run (nominal first): max abs error after settle per joint, and clamp counts summed.
+  /// A failed run's errors are a placeholder the search scores (kFailedObjective, tune.cpp);
+  /// the outputs write null for them and the failure from `failures`.
   std::vector<std::vector<double>> errors;
   std::vector<double> clamps;
+  std::vector<std::string> failures;  ///< per run: "" when it completed, else why it failed
 };
 
 struct TuneOutcome {
