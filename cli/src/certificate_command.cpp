@@ -6,6 +6,7 @@
 
 #include "exit_codes.hpp"
 #include "pera/common/atomic_file.hpp"
+#include "pera/common/printable_text.hpp"
 #include "pera/io/certificate_report.hpp"
 
 namespace pera::cli {
@@ -17,15 +18,20 @@ int certificate_command(const scenario::Setup& setup, const std::string& file, s
   try {
     c = setup.certificate(true);
   } catch (const std::exception& e) {
-    err << "pera: " << scenario.source << ": --certificate: " << e.what() << "\n";
+    err << "pera: "
+        << common::without_control_characters(scenario.source + ": --certificate: " + e.what())
+        << "\n";
     return kBadInput;
   }
   out << io::format_certificate_table(setup, *c, setup.certificate_seconds());
   try {
     common::write_file_atomically(file, io::format_certificate_yaml(setup, *c));
   } catch (const std::exception& e) {
-    err << "pera: " << scenario.source << ": the certificate could not be written to " << file
-        << " (" << e.what() << ")\n";
+    err << "pera: "
+        << common::without_control_characters(scenario.source +
+                                              ": the certificate could not be written to " + file +
+                                              " (" + e.what() + ")")
+        << "\n";
     return kOutputError;
   }
   out << "  certificate written to " << file << "\n";

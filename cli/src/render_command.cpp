@@ -131,8 +131,8 @@ bool read_video(const std::vector<std::string>& args, std::size_t& i, RenderArgs
     if (x) {
       ++i;
       if (!(*x >= scenario::kMinVideoFps && *x <= scenario::kMaxVideoFps)) {
-        print_error("render: --video expects frames per second in [0.01, 1000], not '", args[i],
-                    "'");
+        print_error("render: --video expects frames per second in ", scenario::kVideoFpsRange,
+                    ", not '", args[i], "'");
         return false;
       }
       r.video_fps = *x;

@@ -82,6 +82,13 @@ int tune_command(const std::vector<std::string>& args) {
                 " evaluations (kept in ", out, "/history.csv and summary.yaml)");
     return kSignalBase + sig;
   }
+  // A signal after the search (while the before/after runs were written): the outputs are
+  // complete, and the exit code still says a signal came.
+  if (g_signal != 0) {
+    print_error("tune: ", signal_name(g_signal), " after the search: its outputs are in ", out,
+                "/");
+    return kSignalBase + g_signal;
+  }
   return o.best >= 0 ? kOk : kRunFailed;
 }
 

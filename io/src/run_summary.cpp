@@ -41,6 +41,15 @@ SummaryField list(std::string path, const Vector& v) {
   return f;
 }
 
+// A count per joint: written in digits, an int in Python (not a number that happens to be whole).
+SummaryField count_list(std::string path, const Vector& v) {
+  SummaryField f{std::move(path), {}, true, {}};
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    f.values.push_back(SummaryValue::count(static_cast<long>(v(i))));
+  }
+  return f;
+}
+
 SummaryValue optional_number(const std::optional<double>& x) {
   return x ? SummaryValue::of(*x) : SummaryValue::null();
 }
@@ -110,7 +119,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   s.push_back(list("torque.max_abs_command_Nm", m.max_abs_command));
   s.push_back(list("torque.max_abs_applied_Nm", m.max_abs_torque));
   s.push_back(list("torque.max_command_to_limit", ratio));
-  s.push_back(list("torque.clamp_count", clamps));
+  s.push_back(count_list("torque.clamp_count", clamps));
   s.push_back(scalar("torque.first_clamp_time_s", optional_number(m.first_clamp_time)));
   if (!m.lyapunov_recorded) {
     // Not evaluated (output.lyapunov: false): no figures rather than zeros.
@@ -133,7 +142,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
     for (std::size_t i = 0; i < c.steps.size(); ++i) {
       ticks(static_cast<Eigen::Index>(i)) = static_cast<double>(c.steps[i]);
     }
-    s.push_back(list("joint_limits.contact_ticks", ticks));
+    s.push_back(count_list("joint_limits.contact_ticks", ticks));
     s.push_back(list("joint_limits.max_penetration_rad", c.max_penetration));
   }
   if (const auto& cert = result.certificate) {

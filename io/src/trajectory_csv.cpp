@@ -124,7 +124,7 @@ sim::RecordedTable read_trajectory_csv(const std::string& path, const Trajectory
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw std::runtime_error("cannot open " + path);
-  if (!fs::is_regular_file(status)) throw std::runtime_error(path + ": not a regular file");
+  if (!fs::is_regular_file(status)) throw std::runtime_error(path + ": is not a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw std::runtime_error("cannot read " + path + ": " + ec.message());
   if (size > limits.max_bytes) {

@@ -95,6 +95,7 @@ def test_run_equals_pera_run(tmp_path, name):
     assert run.summary["ticks"] == len(run.trajectory["t_s"])
     # Typed, not parsed: a count is an int, a measured number a float even when it is whole.
     assert type(run.summary["ticks"]) is int
+    assert all(type(x) is int for x in run.summary["torque"]["clamp_count"])
     assert all(type(x) is float for x in run.summary["tracking_error"]["max_abs_after_settle_rad"])
     assert list(run.summary) == list(yaml.load(summary_text, Loader=SummaryLoader))
 

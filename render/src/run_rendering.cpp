@@ -144,7 +144,8 @@ RenderTiming render_video(const RunToDraw& run, const sim::RecordedTable& table,
                           const scenario::VideoRequest& request) {
   const double fps = request.fps;
   if (!(fps >= scenario::kMinVideoFps && fps <= scenario::kMaxVideoFps)) {
-    throw std::invalid_argument("frames per second must be in [0.01, 1000]");
+    throw std::invalid_argument(std::string("frames per second must be in ") +
+                                scenario::kVideoFpsRange);
   }
   if (request.view != "3d" && request.view != "side") {
     throw std::invalid_argument("the view must be 3d or side, not '" + request.view + "'");

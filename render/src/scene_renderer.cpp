@@ -294,6 +294,9 @@ void SceneRenderer::draw_overlay(const Scene& scene) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, GlyphAtlas::kWidth, atlas_.height(), 0, GL_RED,
                  GL_UNSIGNED_BYTE, atlas_.texels().data());
+    // A GL whose largest texture is below the grown atlas's height says so here, rather than
+    // drawing every glyph from the wrong texels.
+    check_gl("uploading the text atlas");
     atlas_version_ = atlas_.version();
   }
   overlay_shader_->use();

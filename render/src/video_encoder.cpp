@@ -131,7 +131,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& target, int width, int h
         std::string("video: the frame size must be even and positive (yuv420p), not ") + size);
   }
   if (!(fps >= scenario::kMinVideoFps && fps <= scenario::kMaxVideoFps))
-    throw VideoError("video: frames per second must be in [0.01, 1000]");
+    throw VideoError(std::string("video: frames per second must be in ") +
+                     scenario::kVideoFpsRange);
   s.width = width;
   s.height = height;
   // FFmpeg's own lines (x264's settings, the muxer's statistics) are not pera's output; its

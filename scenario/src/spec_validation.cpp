@@ -37,10 +37,9 @@ void require_size(const Context& ctx, const std::string& path, const Vector& v, 
   }
 }
 
-// Counts computed from doubles are range-checked before any cast (a huge ratio is not an int).
-
 // The run's ticks: the control period within the duration, a whole number of them, within the
-// budget.
+// budget. Counts computed from doubles are range-checked before any cast (a huge ratio is not
+// an int), here and below.
 void validate_ticks(const Scenario& s, const Context& ctx) {
   if (s.control_period > s.duration) {
     ctx.fail_at("control_period",

@@ -77,13 +77,20 @@ void read_joint_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec) {
   if (type != K::kWaypoints) t.forbid("velocities", "belongs to trajectory type 'waypoints'");
 }
 
-// The Cartesian keys: the points, the circle's plane, the tool frame and the posture.
-void read_cartesian_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec) {
+// The points, the csv file, the circle's plane, the tool frame and the posture (in this order:
+// the order in which a file's errors are reported, as before the readers were split).
+void read_path_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec,
+                    std::string& trajectory_file) {
   const K type = spec.kind;
   if (type == K::kCartesianWaypoints) {
     spec.points = read_points(t.at("points"), ctx);
   } else {
     t.forbid("points", "belongs to trajectory type 'cartesian_waypoints'");
+  }
+  if (type == K::kCsv) {
+    trajectory_file = read_text(t.at("file"), "trajectory.file", ctx, "a file path");
+  } else {
+    t.forbid("file", "belongs to trajectory type 'csv'");
   }
   if (type == K::kCartesianCircle) {
     spec.center = read_point(t.at("center"), "trajectory.center", ctx);
@@ -122,15 +129,10 @@ void read_trajectory(const YAML::Node& node, const Context& ctx, Draft& d) {
   MapReader t(node, "trajectory", ctx);
   spec.kind = read_kind<TrajectoryKind>(t.at("type"), "trajectory.type", ctx);
   read_joint_keys(t, ctx, spec);
-  read_cartesian_keys(t, ctx, spec);
-  if (spec.kind == K::kCsv) {
-    d.trajectory_file = read_text(t.at("file"), "trajectory.file", ctx, "a file path");
-  } else {
-    t.forbid("file", "belongs to trajectory type 'csv'");
-  }
+  read_path_keys(t, ctx, spec, d.trajectory_file);
   if (t.has("approach_duration")) {
-    spec.approach_duration =
-        read_key_number(t.node()["approach_duration"], "trajectory.approach_duration", ctx);
+    spec.approach_duration = read_key_number(t.node()["approach_duration"],
+                                             "trajectory.approach_duration", ctx, "0: no approach");
   }
   t.finish();
 }

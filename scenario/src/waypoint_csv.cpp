@@ -49,7 +49,7 @@ WaypointTable read_waypoint_csv(const std::string& path, const std::string& file
   if (read == common::BoundedRead::kCannotOpen)
     throw WaypointCsvError(file, "cannot open the file");
   if (read == common::BoundedRead::kNotRegular) {
-    throw WaypointCsvError(file, "is not a regular file (a folder, a FIFO or a device)");
+    throw WaypointCsvError(file, "is not a regular file");
   }
   if (read == common::BoundedRead::kTooLarge) {
     throw WaypointCsvError(file, "larger than " + std::to_string(kMaxWaypointCsvBytes >> 20) +

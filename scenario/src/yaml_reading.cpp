@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace pera::scenario::loader {
@@ -117,8 +118,6 @@ std::string read_word(const YAML::Node& node, const std::string& path, const Con
   ctx.fail(path, node, "unknown value '" + shown(s) + "' (expected one of: " + list + ")");
 }
 
-// A kind's word (kinds.hpp), one of `allowed` (default: all of the kind's words).
-
 namespace {
 
 enum class Sign { kAny, kPositive, kNonNegative };
@@ -150,10 +149,22 @@ Vector read_numbers(const YAML::Node& node, const std::string& path, const Conte
   return v;
 }
 
-// The PERA's motor limits [N m] (docs/control_law.md, "Torque limits"), the default for the paper's
+// The schema's range of `path` (a list item's is its list's); any value outside the schema (the
+// read_key_* functions are for its keys: expect_in_schema has let only those through).
+const ValueRange& range_of(const std::string& path) {
+  static const ValueRange kAnyValue;
+  const ScenarioKey* key = find_scenario_key(path);
+  return key != nullptr ? key->range : kAnyValue;
+}
 
-// The schema's range of `path` (a list item's is its list's).
-const ValueRange& range_of(const std::string& path) { return find_scenario_key(path)->range; }
+}  // namespace
+
+namespace {
+
+bool is_file(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec) && !std::filesystem::is_directory(p, ec);
+}
 
 }  // namespace
 
@@ -162,18 +173,26 @@ std::string resolve_input_path(const std::string& written, const Context& ctx) {
   const fs::path p(written);
   if (p.is_absolute()) return p.string();
   std::error_code ec;
+  // Any file that is there, regular or not: the reader refuses what it cannot read, naming the
+  // file that was meant (a FIFO next to the scenario is that FIFO, not "not found"). A folder
+  // of that name does not stop the search (a file further up is meant); when nothing else is
+  // found, the first folder is named (it is "not a regular file", not "cannot open").
+  std::optional<fs::path> first_folder;
+  auto found = [&](const fs::path& candidate) {
+    if (is_file(candidate)) return true;
+    if (!first_folder && fs::is_directory(candidate, ec)) first_folder = candidate;
+    return false;
+  };
   for (fs::path dir = fs::absolute(fs::path(ctx.source), ec).parent_path(); !dir.empty();
        dir = dir.parent_path()) {
-    // Any file that is there, regular or not: the reader refuses what it cannot read, naming
-    // the file that was meant (a FIFO next to the scenario is that FIFO, not "not found").
-    if (fs::exists(dir / p, ec)) return (dir / p).lexically_normal().string();
+    if (found(dir / p)) return (dir / p).lexically_normal().string();
     if (dir == dir.parent_path()) break;
   }
-  if (!fs::exists(p, ec)) {
-    if (const fs::path data = fs::path(common::data_dir()) / p; fs::exists(data, ec)) {
-      return data.lexically_normal().string();
-    }
+  if (found(p)) return fs::absolute(p, ec).lexically_normal().string();
+  if (const fs::path data = fs::path(common::data_dir()) / p; found(data)) {
+    return data.lexically_normal().string();
   }
+  if (first_folder) return first_folder->lexically_normal().string();
   return fs::absolute(p, ec).lexically_normal().string();
 }
 
@@ -234,26 +253,27 @@ std::vector<Vector> read_vector_list(const YAML::Node& node, const std::string& 
   return rows;
 }
 
-double read_key_number(const YAML::Node& node, const std::string& path, const Context& ctx) {
+double read_key_number(const YAML::Node& node, const std::string& path, const Context& ctx,
+                       const char* hint) {
   expect_in_schema(path, {ValueType::kNumber});
   const double v = read_number(node, path, ctx);
   const ValueRange& r = range_of(path);
+  const std::string why =
+      hint != nullptr ? std::string(" (") + hint + ")" : " (not " + shown(node.Scalar()) + ")";
   switch (r.kind) {
     case ValueRange::Kind::kAny:
       break;
     case ValueRange::Kind::kPositive:
-      if (!(v > 0.0)) ctx.fail(path, node, "must be positive (not " + shown(node.Scalar()) + ")");
+      if (!(v > 0.0)) ctx.fail(path, node, "must be positive" + why);
       break;
     case ValueRange::Kind::kNonNegative:
-      if (!(v >= 0.0)) {
-        ctx.fail(path, node, "must not be negative (not " + shown(node.Scalar()) + ")");
-      }
+      if (!(v >= 0.0)) ctx.fail(path, node, "must not be negative" + why);
       break;
     case ValueRange::Kind::kClosed:
       if (!(v >= r.low && v <= r.high)) {
         ctx.fail(path, node,
                  "must be in [" + common::format_number(r.low) + ", " +
-                     common::format_number(r.high) + "] (not " + shown(node.Scalar()) + ")");
+                     common::format_number(r.high) + "]" + why);
       }
       break;
   }

@@ -186,8 +186,10 @@ std::string read_text(const YAML::Node& node, const std::string& path, const Con
 std::vector<Vector> read_vector_list(const YAML::Node& node, const std::string& path,
                                      const Context& ctx);
 
-// The schema's keys, read with the entry's range (and words).
-double read_key_number(const YAML::Node& node, const std::string& path, const Context& ctx);
+// The schema's keys, read with the entry's range (and words). `hint`, if given, says more than
+// "(not X)" after a value outside the range ("must not be negative (0: no approach)").
+double read_key_number(const YAML::Node& node, const std::string& path, const Context& ctx,
+                       const char* hint = nullptr);
 long read_key_whole(const YAML::Node& node, const std::string& path, const Context& ctx);
 // A list of numbers of any length: its length is checked against the robot's joints in the
 // validate stage, once the robot is known.

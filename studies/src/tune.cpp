@@ -166,9 +166,11 @@ void record(Problem& p, const TuneEvaluation& e) {
   }
   if (!p.quiet) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
+    char objective[48] = "none (a run failed)";  // a failed run's objective is a placeholder
+    if (!e.failed_run) std::snprintf(objective, sizeof objective, "%.3g", e.objective);
     std::fprintf(
-        stderr, "tune: evaluation %ld/%ld (start %d): %s %.3g%s; best %s (%.0f s)\n", e.index + 1,
-        p.spec->budget, p.start, p.spec->objective.c_str(), e.objective,
+        stderr, "tune: evaluation %ld/%ld (start %d): %s %s%s; best %s (%.0f s)\n", e.index + 1,
+        p.spec->budget, p.start, p.spec->objective.c_str(), objective,
         e.feasible ? "" : " (infeasible)",
         o.best < 0
             ? "none yet"
@@ -400,11 +402,22 @@ void write_evaluation(YAML::Emitter& out, const TuneSpec& spec, const TuneEvalua
         << YAML::Key << "failure" << YAML::Value << e.failures[k] << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  // The clamps and the command-to-limit ratio over the runs: placeholders for a failed run (the
+  // search's constraint values), so null when any failed.
   double clamps = 0.0;
   for (double c : e.clamps) clamps += c;
-  out << YAML::Key << "clamped_ticks" << YAML::Value << common::format_number(clamps);
-  out << YAML::Key << "max_command_to_limit" << YAML::Value
-      << common::format_number(e.clamp_margin + 1.0);
+  out << YAML::Key << "clamped_ticks" << YAML::Value;
+  if (e.failed_run) {
+    out << YAML::Null;
+  } else {
+    out << common::format_number(clamps);
+  }
+  out << YAML::Key << "max_command_to_limit" << YAML::Value;
+  if (e.failed_run) {
+    out << YAML::Null;
+  } else {
+    out << common::format_number(e.clamp_margin + 1.0);
+  }
   out << YAML::Key << "certificate_margin_rad" << YAML::Value
       << common::format_number(-e.certificate_margin);
   out << YAML::Key << "feasible" << YAML::Value << e.feasible;
@@ -439,7 +452,7 @@ std::string history_csv(const TuneSpec& spec, const TuneOutcome& o) {
     cell(std::to_string(e.start));
     cell(e.failed_run ? "" : common::format_number(e.objective));  // a failed run: no objective
     cell(e.feasible ? "1" : "0");
-    cell(common::format_number(e.clamp_margin + 1.0));
+    cell(e.failed_run ? "" : common::format_number(e.clamp_margin + 1.0));
     cell(common::format_number(-e.certificate_margin));
     for (const auto& g : e.gains) {
       for (double x : g) cell(common::format_number(x));
@@ -523,6 +536,14 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   std::vector<std::string> lines;
   common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
   common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
+  if (o.interrupted || o.best < 0) {
+    // No tuned gains this time: a previous tune's tuned.yaml, runs and plot must not stay
+    // beside a summary that says otherwise (only the files pera tune writes are removed).
+    for (const char* stale : {"tuned.yaml", "before", "after", "history.png"}) {
+      std::error_code ec;
+      fs::remove_all(dir / stale, ec);
+    }
+  }
   if (o.interrupted) {
     lines.push_back("interrupted after " + std::to_string(o.history.size()) +
                     " evaluations: they are in " + (dir / "history.csv").string() +

@@ -226,7 +226,7 @@ TEST(CliRender, ATrajectoryTooLargeOrNotAFileIsNotRead) {
                  "have to be read back (record fewer rows: output.decimation)");
   fs::remove(folder / "trajectory.csv");
   fs::create_symlink("/dev/zero", folder / "trajectory.csv");
-  expect_refused(folder, "", "trajectory.csv: not a regular file");
+  expect_refused(folder, "", "trajectory.csv: is not a regular file");
 }
 
 // The frame count is computed before rendering and held to a budget that --max-frames raises.

@@ -143,7 +143,7 @@ TEST(TrajectoryCsv, AFileIsCheckedBeforeItIsRead) {
       io::read_trajectory_csv(not_a_file);
       ADD_FAILURE() << not_a_file << " was read";
     } catch (const std::runtime_error& e) {
-      EXPECT_EQ(std::string(e.what()), not_a_file + ": not a regular file");
+      EXPECT_EQ(std::string(e.what()), not_a_file + ": is not a regular file");
     }
   }
   EXPECT_THROW(io::read_trajectory_csv((dir / "none.csv").string()), std::runtime_error);

@@ -136,13 +136,25 @@ TEST(TrajectoryTypes, ACsvThatIsNotARegularFileIsRefusedAtOnce) {
   const fs::path fifo = c.dir / "fifo.csv";
   fs::remove(fifo);
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(
-      error_of(head + "fifo.csv}\n", c.scenario()),
-      fifo.lexically_normal().string() + ": is not a regular file (a folder, a FIFO or a device)");
+  EXPECT_EQ(error_of(head + "fifo.csv}\n", c.scenario()),
+            fifo.lexically_normal().string() + ": is not a regular file");
   fs::create_directories(c.dir / "folder.csv");
   EXPECT_EQ(error_of(head + "folder.csv}\n", c.scenario()),
-            (c.dir / "folder.csv").lexically_normal().string() +
-                ": is not a regular file (a folder, a FIFO or a device)");
+            (c.dir / "folder.csv").lexically_normal().string() + ": is not a regular file");
+}
+
+// Read by the schema's range (>= 0), with the words that say what 0 means; and a csv trajectory
+// without its file reports that before another type's stray key (the order of the file's
+// checks, kept when the readers were split).
+TEST(TrajectoryTypes, ApproachAndFileMessages) {
+  const std::string hold = std::string(kPaperHead) + "trajectory: {type: hold, q: [0, 0, 0.5]}\n";
+  EXPECT_EQ(error_of(hold, "h.yaml", {{"trajectory.approach_duration=-1"}}),
+            "--set trajectory.approach_duration=-1: trajectory.approach_duration: must not be "
+            "negative (0: no approach)");
+  EXPECT_EQ(
+      error_of(std::string(kPaperHead) + "trajectory: {type: csv, center: [0, 0, 0]}\n", "c.yaml")
+          .substr(0, 50),
+      std::string("c.yaml:11:13: trajectory.file: missing (required)").substr(0, 50));
 }
 
 TEST(TrajectoryTypes, CsvRowsOutsideTheUrdfLimitsNameTheLine) {

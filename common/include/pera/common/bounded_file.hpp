@@ -25,10 +25,17 @@ enum class BoundedRead { kOk, kCannotOpen, kNotRegular, kTooLarge };
 inline BoundedRead read_bounded_file(const std::string& path, std::size_t max_bytes,
                                      std::string& text) {
   text.clear();
+  // Checked by name first, so that a device is never opened (opening some has effects: a tty,
+  // a tape, a watchdog), then on the open descriptor (the name may have changed in between).
+  struct stat named {};
+  if (::stat(path.c_str(), &named) == 0 && !S_ISREG(named.st_mode)) return BoundedRead::kNotRegular;
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer. A regular file
   // ignores the flag; it is cleared before reading all the same.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return errno == EISDIR ? BoundedRead::kNotRegular : BoundedRead::kCannotOpen;
+  int fd = -1;
+  do {
+    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  } while (fd < 0 && errno == EINTR);
+  if (fd < 0) return BoundedRead::kCannotOpen;
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }

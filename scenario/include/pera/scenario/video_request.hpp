@@ -18,6 +18,8 @@ inline constexpr double kDefaultVideoFps = 30.0;
 /// 100 s of a run). The ceiling is the frame sequences' (--frames).
 inline constexpr double kMinVideoFps = 0.01;
 inline constexpr double kMaxVideoFps = 1000.0;
+/// The range as messages write it.
+inline constexpr const char* kVideoFpsRange = "[0.01, 1000]";
 
 /// The video's file in the run folder: one per view, so a 3d and a side video can coexist.
 inline std::string video_file_name(const std::string& view) { return "video_" + view + ".mp4"; }
