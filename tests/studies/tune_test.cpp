@@ -168,7 +168,12 @@ TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
   EXPECT_TRUE(o.interrupted);
   EXPECT_TRUE(o.history.empty());
   const fs::path dir = testing::scratch("tune", "stopped_at_once");
+  // A previous tune's results in the folder: they must not stay beside an interrupted summary.
+  fs::create_directories(dir / "before");
+  std::ofstream(dir / "before" / "summary.yaml") << "old\n";
+  std::ofstream(dir / "tuned.yaml") << "old\n";
   const std::vector<std::string> lines = studies::write_tune_outputs(spec, o, dir.string());
+  EXPECT_FALSE(fs::exists(dir / "before"));
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0].rfind("interrupted after 0 evaluations", 0), 0u) << lines[0];
   std::ifstream summary_file(dir / "summary.yaml");
