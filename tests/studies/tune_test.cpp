@@ -64,8 +64,7 @@ TEST(Tune, LowersTheWorstCaseWithTheConstraintsHeld) {
 TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
   const fs::path dir = testing::scratch("tune", "signal");
   fs::create_directories(dir);
-  std::ifstream in(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml");
-  std::string base((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string base = testing::slurp(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml");
   base.replace(base.find("duration: 2.0"), 13, "duration: 20.0");
   std::ofstream(dir / "base.yaml") << base;
   std::ofstream(dir / "t.yaml") << "base: base.yaml\nfree:\n  controller.beta: {min: [10, 10, 10], "
@@ -87,8 +86,7 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
     bool second = false;
     for (int i = 0; i < 6000 && !second; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      std::ifstream e(err);
-      const std::string text((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+      const std::string text = testing::slurp(err);
       second = text.find("tune: evaluation 2/200") != std::string::npos;
     }
     kill(pid, sig);
@@ -98,9 +96,7 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
     ASSERT_TRUE(second) << "no second evaluation";
     ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal";
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
-    std::ifstream summary_file(out / "summary.yaml");
-    const std::string summary((std::istreambuf_iterator<char>(summary_file)),
-                              std::istreambuf_iterator<char>());
+    const std::string summary = testing::slurp(out / "summary.yaml");
     EXPECT_NE(summary.find("interrupted: true"), std::string::npos) << summary;
     std::ifstream history_file(out / "history.csv");
     long rows = -1;  // the header
@@ -109,8 +105,7 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
     EXPECT_LT(rows, 200);
     EXPECT_FALSE(fs::exists(out / "tuned.yaml"));
     EXPECT_FALSE(fs::exists(out / "before"));
-    std::ifstream e(err);
-    const std::string text((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+    const std::string text = testing::slurp(err);
     EXPECT_NE(text.find(sig == SIGINT ? "pera: tune: SIGINT: stopped after "
                                       : "pera: tune: SIGTERM: stopped after "),
               std::string::npos)
@@ -142,9 +137,7 @@ TEST(Tune, AFailedRunIsNullWithItsFailureNotAPlaceholder) {
   }
   const fs::path out = dir / "out";
   studies::write_tune_outputs(spec, o, out.string());
-  std::ifstream summary_file(out / "summary.yaml");
-  const std::string summary((std::istreambuf_iterator<char>(summary_file)),
-                            std::istreambuf_iterator<char>());
+  const std::string summary = testing::slurp(out / "summary.yaml");
   EXPECT_NE(summary.find("worst_case_max_abs_error_after_settle_rad: ~"), std::string::npos)
       << summary;
   EXPECT_NE(summary.find("- {run: \"variations[0]\", failure: \"diverged: "), std::string::npos)
@@ -176,9 +169,7 @@ TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
   EXPECT_FALSE(fs::exists(dir / "before"));
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0].rfind("interrupted after 0 evaluations", 0), 0u) << lines[0];
-  std::ifstream summary_file(dir / "summary.yaml");
-  const std::string summary((std::istreambuf_iterator<char>(summary_file)),
-                            std::istreambuf_iterator<char>());
+  const std::string summary = testing::slurp(dir / "summary.yaml");
   EXPECT_NE(summary.find("before: ~"), std::string::npos) << summary;
   EXPECT_FALSE(fs::exists(dir / "tuned.yaml"));
 }
