@@ -9,11 +9,13 @@ target_include_directories(pera_common INTERFACE
 
 # pera_common_files: the compiled part of common/, for the programs (not installed with the
 # headers-only pera::common): a file written atomically (atomic_file.hpp), a progress bar on
-# the terminal (progress_bar.hpp) and where the data folder is (resource_paths.hpp).
+# the terminal (progress_bar.hpp), real subfolders to write into (real_folder.hpp) and where the
+# data folder is (resource_paths.hpp).
 # Position-independent: the renderer module links it (its PNG and video files).
 add_library(pera_common_files
   src/atomic_file.cpp
   src/progress_bar.cpp
+  src/real_folder.cpp
   src/resource_paths.cpp
 )
 target_include_directories(pera_common_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

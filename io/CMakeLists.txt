@@ -10,6 +10,7 @@ add_library(pera_io
   src/run_folder.cpp
   src/run_output.cpp
   src/run_summary.cpp
+  src/study_folder.cpp
   src/trajectory_csv.cpp
   src/trajectory_csv_writer.cpp
   src/trajectory_fit.cpp

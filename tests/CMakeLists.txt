@@ -89,10 +89,12 @@ pera_test(io_tests
   io/certificate_report_test.cpp
   io/golden_outputs_test.cpp
   io/run_folder_test.cpp
+  io/study_folder_test.cpp
   io/trajectory_csv_test.cpp
   io/trajectory_fit_test.cpp
 )
 pera_test(studies_tests
+  studies/study_folders_test.cpp
   studies/sweep_test.cpp
   studies/tune_test.cpp
 )

@@ -105,6 +105,9 @@ def main():
     t = cols["t_s"]
     out_dir = os.path.join(args.run_dir, "figures")
     os.makedirs(out_dir, exist_ok=True)
+    if os.path.islink(out_dir) or not os.path.isdir(out_dir):
+        # Never written through: a symlinked subfolder could point anywhere (pera checks too).
+        sys.exit(f"plot_run.py: {out_dir} is a symlink or not a folder: nothing written through it")
     name = scenario_name(args.run_dir)
     size = (args.width, args.height, args.dpi)
 

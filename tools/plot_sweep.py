@@ -63,6 +63,9 @@ def main():
     ok = [r for r in rows if r[status] == "completed"]
     out = os.path.join(folder, "plots")
     os.makedirs(out, exist_ok=True)
+    if os.path.islink(out) or not os.path.isdir(out):
+        # Never written through: a symlinked subfolder could point anywhere (pera checks too).
+        sys.exit(f"plot_sweep.py: {out} is a symlink or not a folder: nothing written through it")
 
     metric_cols = [i for i, h in enumerate(header) if h.split("[")[0] in HEADLINES]
     for p, name in enumerate(params, start=1):

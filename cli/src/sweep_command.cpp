@@ -10,6 +10,8 @@
 
 #include "error_line.hpp"
 #include "exit_codes.hpp"
+#include "pera/common/atomic_file.hpp"
+#include "pera/io/study_folder.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/sweep.hpp"
 #include "stop_signal.hpp"
@@ -66,9 +68,14 @@ int merge_command(const std::vector<std::string>& args) {
     return kBadInput;
   }
   studies::SweepSpec spec;
+  std::optional<io::StudyFolder> folder;
   try {
     spec = studies::load_sweep(studies::sweep_file_of(shards.front()));
-    studies::merge_records(spec, shards, *out);
+    folder.emplace(studies::claim_sweep_folder(spec, *out, 0, 1));
+    studies::merge_records(spec, shards, *folder);
+  } catch (const common::OutputError& e) {
+    print_error("sweep merge: the records could not be copied: ", e.what());
+    return kOutputError;
   } catch (const std::exception& e) {
     print_error("sweep merge: ", e.what());
     return kBadInput;
@@ -180,20 +187,34 @@ int sweep_command(const std::vector<std::string>& args) {
   SweepArgs s;
   if (const std::optional<int> done = parse_args(args, s)) return *done;
   studies::SweepOptions& options = s.options;
+  // From here a signal stops the sweep: checking a large grid's points is long work too.
+  install_stop_handlers();
+  options.stop = &g_stop;
   studies::SweepSpec spec;
   try {
-    spec = studies::load_sweep(s.file);
+    spec = studies::load_sweep(s.file, &g_stop);
   } catch (const scenario::ScenarioError& e) {
     print_error(e.what());
     return kBadInput;
+  } catch (const studies::StudyInterrupted& e) {
+    const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+    print_error("sweep: ", signal_name(sig), ": ", e.what(), "; nothing was run or written");
+    return kSignalBase + sig;
   }
   const std::string dir =
       s.out ? *s.out : "sweeps/" + std::filesystem::path(s.file).stem().string();
-  install_stop_handlers();
-  options.stop = &g_stop;
+  // Claimed before the first run and held to the last output: a second sweep into the folder
+  // is refused while this one runs.
+  std::optional<io::StudyFolder> folder;
+  try {
+    folder.emplace(studies::claim_sweep_folder(spec, dir, options.shard, options.shards));
+  } catch (const studies::SweepError& e) {
+    print_error("sweep: ", e.what());
+    return kBadInput;
+  }
   studies::SweepProgress progress;
   try {
-    progress = studies::run_sweep(spec, dir, options);
+    progress = studies::run_sweep(spec, *folder, options);
   } catch (const studies::SweepError& e) {
     print_error("sweep: ", e.what());
     return kBadInput;

@@ -3,10 +3,9 @@
 #include <csignal>
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "error_line.hpp"
@@ -16,8 +15,6 @@
 #include "stop_signal.hpp"
 
 namespace pera::cli {
-
-namespace fs = std::filesystem;
 
 int tune_command(const std::vector<std::string>& args) {
   std::string file;
@@ -55,11 +52,6 @@ int tune_command(const std::vector<std::string>& args) {
     print_error("tune: needs TUNE.yaml and --out DIR (see pera tune --help)");
     return kBadInput;
   }
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !fs::exists(fs::path(out) / "history.csv")) {
-    print_error("tune: ", out, " is not empty and not a tune folder");
-    return kBadInput;
-  }
   studies::TuneSpec spec;
   try {
     spec = studies::load_tune(file);
@@ -67,11 +59,21 @@ int tune_command(const std::vector<std::string>& args) {
     print_error(e.what());
     return kBadInput;
   }
+  // Claimed before the search and held to the last output: an unusable folder is found now,
+  // and a second tune into it is refused while this one runs.
+  std::optional<io::StudyFolder> folder;
+  try {
+    folder.emplace(studies::claim_tune_folder(spec, out));
+  } catch (const io::StudyFolderError& e) {
+    print_error("tune: ", e.what());
+    return kBadInput;
+  }
   // SIGINT / SIGTERM: the evaluation in progress stops, the finished ones are written.
   install_stop_handlers();
   const studies::TuneOutcome o = studies::run_tune(spec, threads, quiet, &g_stop);
   try {
-    for (const std::string& l : studies::write_tune_outputs(spec, o, out)) std::cout << l << "\n";
+    for (const std::string& l : studies::write_tune_outputs(spec, o, *folder))
+      std::cout << l << "\n";
   } catch (const std::exception& e) {
     print_error("tune: the outputs could not be written: ", e.what());
     return kOutputError;

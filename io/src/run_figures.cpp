@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "pera/common/atomic_file.hpp"
+#include "pera/common/real_folder.hpp"
 #include "pera/common/resource_paths.hpp"
 
 extern char** environ;
@@ -75,13 +77,30 @@ FiguresOutcome run_plot_script_for(const std::string& script, const std::string&
   return {true, produced};
 }
 
+namespace {
+
+// The script writes into dir/name: made here as a real folder first, so that a symlink there
+// is refused (common/real_folder.hpp) rather than written through; the scripts check it too.
+std::optional<FiguresOutcome> refused_subfolder(const std::string& dir, const char* name) {
+  try {
+    common::real_subfolder(dir, name);
+  } catch (const common::OutputError& e) {
+    return FiguresOutcome{false, std::string("no figures: ") + e.what()};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 FiguresOutcome make_run_figures(const std::string& run_dir) {
+  if (auto refused = refused_subfolder(run_dir, "figures")) return *refused;
   return run_plot_script_for(plot_script_path(), run_dir,
                              "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
                                  "/ (joints.png, errors.png, torques.png)");
 }
 
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {
+  if (auto refused = refused_subfolder(sweep_dir, "plots")) return *refused;
   return run_plot_script_for(
       common::tools_dir() + "/plot_sweep.py", sweep_dir,
       "plots in " + (std::filesystem::path(sweep_dir) / "plots").string() + "/");

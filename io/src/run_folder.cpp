@@ -14,23 +14,17 @@
 #include <set>
 #include <sstream>
 
+#include "pera/common/real_folder.hpp"
+
 namespace pera::io {
 
 namespace fs = std::filesystem;
+using common::is_directory_no_follow;
+using common::is_regular_no_follow;
 
 namespace {
 
 std::string errno_text(int err) { return std::strerror(err); }
-
-bool is_regular_no_follow(const fs::path& p) {
-  struct stat st {};
-  return ::lstat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-bool is_directory_no_follow(const fs::path& p) {
-  struct stat st {};
-  return ::lstat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 
 void sync_directory(const fs::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -62,9 +56,23 @@ bool has_foreign_entries(const fs::path& dir, bool temporaries_too) {
   return false;
 }
 
-}  // namespace
+// The subfolders pera writes into a run folder: each must be a real folder when present (a
+// symlink there would put a run's pictures outside its folder). Checked when the folder is
+// opened, before the run or the rendering (common/real_folder.hpp makes them when written).
+void refuse_linked_subfolders(const fs::path& dir) {
+  for (const char* name : {"snapshots", "frames", "figures"}) {
+    const fs::path p = dir / name;
+    std::error_code ec;
+    if (fs::symlink_status(p, ec).type() == fs::file_type::not_found) continue;
+    if (!is_directory_no_follow(p)) {
+      throw RunFolderError(p.string() +
+                           " is a symlink or not a folder: pera writes only into real folders "
+                           "inside the run folder (remove it)");
+    }
+  }
+}
 
-// ---------------------------------------------------------------------------------------------
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 
@@ -165,6 +173,7 @@ RunFolder RunFolder::open_for_run(const std::string& dir) {
       sync_directory(d);
     } else {
       folder.listed_files();  // a malformed manifest is an error now, not after the run
+      refuse_linked_subfolders(d);
     }
   } catch (const common::OutputError& e) {
     folder.unlock();
@@ -183,6 +192,7 @@ RunFolder RunFolder::open_existing(const std::string& dir) {
   }
   RunFolder folder(d);
   folder.listed_files();
+  refuse_linked_subfolders(d);
   return folder;
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "pera/common/real_folder.hpp"
 #include "pera/render/frame_queue.hpp"
 #include "pera/render/png_writer.hpp"
 #include "pera/render/render_error.hpp"
@@ -27,12 +28,12 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// A real folder of the run folder (never through a symlink: common/real_folder.hpp); the run
+// folder itself is made if a caller of the library has not.
 std::filesystem::path make_folder(const std::string& run_dir, const char* name) {
-  const std::filesystem::path dir = std::filesystem::path(run_dir) / name;
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
-  return dir;
+  std::filesystem::create_directories(run_dir, ec);
+  return common::real_subfolder(run_dir, name);
 }
 
 std::string format_count(double x) {

@@ -250,40 +250,73 @@ void read_parameters(const std::string& path, const YAML::Node& root, SweepSpec&
   }
 }
 
-// Every grid value, and a first random draw, validated as --set would: a typo in a key or a
-// value is found now, not after hours of runs.
-void check_against_base(const std::string& path, const YAML::Node& root, SweepSpec& spec) {
+// A random parameter's value at the centre of its distribution (the mean of a normal, the
+// middle of a uniform range, the geometric middle of a log-uniform one), as flow text: what the
+// check before the first run puts in for it (a draw's own validity is checked when it runs).
+std::string centre_text(const SweepParameter& p) {
+  std::string text = p.vector ? "[" : "";
+  for (std::size_t e = 0; e < p.a.size(); ++e) {
+    const double x = p.kind == SweepParameter::Kind::kNormal       ? p.a[e]
+                     : p.kind == SweepParameter::Kind::kLogUniform ? std::sqrt(p.a[e] * p.b[e])
+                                                                   : 0.5 * (p.a[e] + p.b[e]);
+    if (e > 0) text += ", ";
+    text += common::format_number(x);
+  }
+  return text + (p.vector ? "]" : "");
+}
+
+// Every grid point validated as it will run, all its keys together (a grid over duration with
+// metrics.settle_time beside it is checked point by point, never a value against the base
+// alone), random parameters at their centre: a typo in a key or a value is found now, not after
+// hours of runs. The error names the parameter's value when the point has one parameter, else
+// the point and its values.
+void check_against_base(const std::string& path, const YAML::Node& root, SweepSpec& spec,
+                        const std::atomic<bool>* stop) {
   try {
     spec.base_setup = scenario::load_setup(spec.base);
   } catch (const scenario::ScenarioError& e) {
     fail(path, root["base"], "base", std::string("the base scenario: ") + e.what());
   }
   const YAML::Node params = root["parameters"];
-  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
-    const SweepParameter& p = spec.parameters[k];
-    const std::vector<std::string> texts = p.kind == SweepParameter::Kind::kValues
-                                               ? p.values
-                                               : std::vector<std::string>{spec.values(0)[k]};
-    for (std::size_t v = 0; v < texts.size(); ++v) {
-      try {
-        (void)scenario::load_setup(spec.base, {{p.key + "=" + texts[v]}}, spec.base_setup.get());
-      } catch (const scenario::ScenarioError& e) {
-        fail(path, params[k], "parameters[" + std::to_string(k) + "]",
-             "value " + std::to_string(v) + " (" + texts[v].substr(0, 64) + "): " + e.what());
+  const long points = spec.runs() / spec.samples;
+  for (long g = 0; g < points; ++g) {
+    if (stop && stop->load()) throw StudyInterrupted("stopped while the grid points were checked");
+    const std::vector<std::string> values = spec.values(g * spec.samples);
+    std::vector<scenario::Override> set;
+    std::string listed;
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+      const SweepParameter& p = spec.parameters[k];
+      const std::string text = p.kind == SweepParameter::Kind::kValues ? values[k] : centre_text(p);
+      set.push_back({p.key + "=" + text});
+      if (k > 0) listed += ", ";
+      listed += p.key;
+      listed += '=';
+      listed += text.substr(0, 64);
+    }
+    try {
+      (void)scenario::load_setup(spec.base, set, spec.base_setup.get());
+    } catch (const scenario::ScenarioError& e) {
+      if (spec.parameters.size() == 1) {
+        const bool grid = spec.parameters[0].kind == SweepParameter::Kind::kValues;
+        fail(path, params[0], "parameters[0]",
+             (grid ? "value " + std::to_string(g) : std::string("the centre value")) + " (" +
+                 set[0].text.substr(spec.parameters[0].key.size() + 1, 64) + "): " + e.what());
       }
+      fail(path, params, "parameters",
+           "grid point " + std::to_string(g) + " (" + listed + "): " + e.what());
     }
   }
 }
 
 }  // namespace
 
-SweepSpec load_sweep(const std::string& path) {
+SweepSpec load_sweep(const std::string& path, const std::atomic<bool>* stop) {
   SweepSpec spec;
   spec.source = path;
   const YAML::Node root = read_root(path, spec.text);
   read_base_seed_samples(path, root, spec);
   read_parameters(path, root, spec);
-  check_against_base(path, root, spec);
+  check_against_base(path, root, spec, stop);
   return spec;
 }
 

@@ -529,10 +529,26 @@ std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
 
 }  // namespace
 
+io::StudyFolder claim_tune_folder(const TuneSpec& spec, const std::string& dir) {
+  // Any tune's folder is taken: a tune does not resume, it replaces the previous tune's outputs
+  // (the marker then names the new tune file).
+  io::StudyFolder folder = io::StudyFolder::claim(
+      dir, "tune", "tune_file: " + fs::absolute(spec.source).lexically_normal().string() + "\n",
+      [](const std::string&) { return std::string(); });
+  folder.refuse_linked({"before", "after"});
+  return folder;
+}
+
 std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
-                                            const std::string& dir_text) {
-  const fs::path dir(dir_text);
-  fs::create_directories(dir);
+                                            const std::string& dir) {
+  const io::StudyFolder folder = claim_tune_folder(spec, dir);
+  return write_tune_outputs(spec, o, folder);
+}
+
+std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
+                                            const io::StudyFolder& folder) {
+  const fs::path& dir = folder.path();
+  const std::string dir_text = dir.string();
   std::vector<std::string> lines;
   common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
   common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
@@ -566,8 +582,8 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
                           spec.base_setup->scenario().name + "_tuned",
                           "Tuned by pera tune " + spec.source + " (evaluation " +
                               std::to_string(after.index) + "): pera run tuned.yaml"));
-  write_run(spec, before, dir / "before");
-  write_run(spec, after, dir / "after");
+  write_run(spec, before, folder.subfolder("before"));
+  write_run(spec, after, folder.subfolder("after"));
   (void)io::run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
   lines.push_back(gain_line(o, before, after));
   lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +

@@ -68,6 +68,21 @@ TEST(RunFolder, SymlinksAtPerasOwnNamesAreNotFollowed) {
   EXPECT_EQ(slurp(victim), "precious");
 }
 
+// A run folder whose snapshots/ (or frames/, figures/) became a symlink: pera run and pera render
+// refuse it when they open the folder, before drawing, instead of writing PNGs through it.
+TEST(RunFolder, ASymlinkedPictureSubfolderIsRefusedWhenOpened) {
+  for (const std::string sub : {"snapshots", "frames", "figures"}) {
+    const fs::path dir = scratch("linked_" + sub);
+    const fs::path outside = scratch("outside_" + sub);
+    fs::create_directories(outside);
+    (void)io::RunFolder::open_for_run(dir.string());
+    fs::create_directory_symlink(outside, dir / sub);
+    EXPECT_THROW(io::RunFolder::open_for_run(dir.string()), io::RunFolderError) << sub;
+    EXPECT_THROW(io::RunFolder::open_existing(dir.string()), io::RunFolderError) << sub;
+    EXPECT_TRUE(fs::is_empty(outside));
+  }
+}
+
 TEST(RunFolder, ANewOrEmptyFolderIsClaimedWithAnEmptyManifest) {
   const fs::path dir = scratch("fresh") / "nested";
   const io::RunFolder folder = io::RunFolder::open_for_run(dir.string());

@@ -161,7 +161,8 @@ TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
   EXPECT_TRUE(o.interrupted);
   EXPECT_TRUE(o.history.empty());
   const fs::path dir = testing::scratch("tune", "stopped_at_once");
-  // A previous tune's results in the folder: they must not stay beside an interrupted summary.
+  // A previous tune's results in its folder: they must not stay beside an interrupted summary.
+  (void)studies::claim_tune_folder(spec, dir.string());
   fs::create_directories(dir / "before");
   std::ofstream(dir / "before" / "summary.yaml") << "old\n";
   std::ofstream(dir / "tuned.yaml") << "old\n";

@@ -5,13 +5,16 @@
 // the sweep's outputs made from the records alone:
 //   runs.csv      one row a run: run, one column per parameter (its key path), status, then the
 //                 summary's metrics flattened with dots, vector entries as [i] (0-based)
-//   summary.yaml  how many runs passed (completed, max |error| after settle below 0.05 rad on
-//                 every joint, no clamped tick), the worst run and its parameters
-//   worst.yaml    a scenario that reproduces the worst run with `pera run`
+//   summary.yaml  how many runs completed, failed, were invalid and passed (completed, max |error|
+//                 after settle below 0.05 rad on every joint, no clamped tick); the worst
+//                 completed run, the first failed and the first invalid run, with parameters
+//   worst.yaml    a scenario that reproduces the worst completed run with `pera run`
+//   failed.yaml   one that reproduces the first failed run (when a run failed)
 //   plots/        each headline metric against each numeric parameter, the error histogram
 // Because the outputs come from the records, a rerun resumes (runs with a record are not run
 // again), and shards (--shard K/N: the runs i with i % N == K) merged give the same bytes as one
-// process.
+// process. The folder is a study folder (io/study_folder.hpp): claimed before the first run,
+// held for the whole sweep, refused when it is someone else's.
 #pragma once
 
 #include <atomic>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "pera/io/run_summary.hpp"
+#include "pera/io/study_folder.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/sweep_spec.hpp"
 
@@ -31,7 +35,11 @@ inline constexpr double kSweepErrorBound = 0.05;
 
 struct SweepRecord {
   long run = 0;
-  std::string status;                                        ///< completed | failed
+  /// completed | failed (it ran and did not complete, or its parts could not be made) |
+  /// invalid (its values make no valid scenario: a draw outside a key's range) | interrupted
+  /// (stopped by a signal; never recorded). A failed or invalid record's "failure" metric says
+  /// why.
+  std::string status;
   std::vector<std::pair<std::string, std::string>> metrics;  ///< flattened summary, in order
   /// The same, typed (run_summary.hpp), for a run made in this process; empty for a record read
   /// back from its file (the records at rest are text: a sweep resumes and merges from them).
@@ -53,12 +61,22 @@ struct SweepProgress {
   double wall_s = 0.0;  ///< this call's runs, wall time
 };
 
-/// Runs the runs of this shard that have no record in `dir` yet, on `threads` threads, writing
-/// a record for each. The folder must be new, empty, or this sweep's (SweepError otherwise).
+/// Claims `dir` for this sweep's shard: new, empty, or already this sweep's and shard's, and not
+/// held by another running sweep. SweepError otherwise, with the folder left as it was.
+io::StudyFolder claim_sweep_folder(const SweepSpec& spec, const std::string& dir, long shard,
+                                   long shards);
+
+/// Runs the runs of this shard that have no record in the folder yet, on `threads` threads,
+/// writing a record for each. A record that cannot be written (a full disk) stops the sweep
+/// with common::OutputError; the records written before it are kept.
+SweepProgress run_sweep(const SweepSpec& spec, const io::StudyFolder& folder,
+                        const SweepOptions& options);
+/// The same into `dir`, claimed for the call (SweepError if it cannot be).
 SweepProgress run_sweep(const SweepSpec& spec, const std::string& dir, const SweepOptions& options);
 
 /// The records in the folders (a sweep folder or shard folders of the same sweep), one per run
-/// of the sweep; SweepError if one is missing, repeated, or from another sweep.
+/// of the sweep; SweepError if one is missing or repeated, or a record file holds another run's
+/// record or another sweep's (the message names the file: deleting it and rerunning reruns it).
 std::vector<SweepRecord> collect_records(const SweepSpec& spec,
                                          const std::vector<std::string>& dirs);
 
@@ -75,14 +93,15 @@ std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepR
 /// The sweep file a sweep or shard folder was made from (its marker says).
 std::string sweep_file_of(const std::string& dir);
 
-/// Copies the records of the shard folders (all the sweep's runs) into the sweep folder `out`.
+/// Copies the records of the shard folders (all the sweep's runs) into the sweep folder `out`
+/// (claimed as shard 0/1).
 void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
-                   const std::string& out);
+                   const io::StudyFolder& out);
 
 /// Loads `base` with the overrides, compiles it against `previous` (its parts with equal inputs
 /// are shared: a sweep over gains solves the base's inverse kinematics once) and runs it in
-/// memory: its status and flattened summary (a loader or construction error is a failed record
-/// that says why).
+/// memory: its status and flattened summary (a loader error is an invalid record, a construction
+/// or run error a failed one; each says why).
 SweepRecord run_in_memory(const std::string& base, const std::vector<scenario::Override>& set,
                           const std::atomic<bool>* stop = nullptr,
                           const scenario::Setup* previous = nullptr);

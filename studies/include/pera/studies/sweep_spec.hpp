@@ -18,8 +18,10 @@
 // so that a run's parameters do not depend on how the sweep is split or threaded.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,9 +61,17 @@ struct SweepSpec {
   std::vector<std::string> values(long i) const;
 };
 
+/// A study stopped (by a signal: the stop flag) before it began its runs.
+class StudyInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Reads and checks a sweep file; errors are ScenarioError (file:line:col, key path). Every
-/// grid value and the random ranges are checked against the base scenario as --set would be.
-SweepSpec load_sweep(const std::string& path);
+/// grid point (its values together, random parameters at the centre of their distributions) is
+/// loaded against the base scenario as --set would; a random draw is checked when its run
+/// starts (an invalid draw is an invalid run). `stop` set during the check: StudyInterrupted.
+SweepSpec load_sweep(const std::string& path, const std::atomic<bool>* stop = nullptr);
 
 /// The most runs a sweep may have (a sweep of 1e6 runs of the 30 s paper scenario takes hours).
 inline constexpr double kMaxSweepRuns = 1e7;

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/io/study_folder.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/setup.hpp"
 
@@ -84,9 +85,18 @@ struct TuneOutcome {
 TuneOutcome run_tune(const TuneSpec& spec, int threads, bool quiet,
                      const std::atomic<bool>* stop = nullptr);
 
-/// Writes DIR/tuned.yaml, history.csv, summary.yaml, the before/after run folders and plots;
-/// for an interrupted tune history.csv and summary.yaml only (no run starts after a stop).
-/// Returns the lines to print.
+/// Claims `dir` for a tune (io/study_folder.hpp): new, empty, or a tune folder (marked by
+/// .pera-tune: a tune replaces the previous tune's outputs there), and not held by another
+/// running tune. Call it before run_tune: an unusable folder is found before the search.
+/// Throws io::StudyFolderError, with the folder left as it was.
+io::StudyFolder claim_tune_folder(const TuneSpec& spec, const std::string& dir);
+
+/// Writes tuned.yaml, history.csv, summary.yaml, the before/after run folders and plots into
+/// the folder; for an interrupted tune history.csv and summary.yaml only (no run starts after a
+/// stop). Returns the lines to print. Throws common::OutputError.
+std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& outcome,
+                                            const io::StudyFolder& folder);
+/// The same into `dir`, claimed for the call.
 std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& outcome,
                                             const std::string& dir);
 

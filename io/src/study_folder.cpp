@@ -1,0 +1,152 @@
+#include "pera/io/study_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "pera/common/atomic_file.hpp"
+#include "pera/common/bounded_file.hpp"
+#include "pera/common/real_folder.hpp"
+
+namespace pera::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A marker is a few lines; a bigger file of that name is not one.
+constexpr std::size_t kMaxMarkerBytes = 1 << 16;
+
+// Why `dir` cannot be claimed for `kind` as it is now ("" if it can): its marker as `check`
+// judges it, else it must hold nothing but the lock file and temporary files (a killed pera's
+// leftovers, or another claim under way: the check under the lock decides).
+std::string refusal(const fs::path& dir, const std::string& kind,
+                    const StudyFolder::MarkerCheck& check) {
+  const fs::path mark = dir / StudyFolder::marker_name(kind);
+  if (common::is_regular_no_follow(mark)) {
+    std::string text;
+    if (common::read_bounded_file(mark.string(), kMaxMarkerBytes, text) !=
+        common::BoundedRead::kOk) {
+      return mark.filename().string() + " cannot be read as a marker";
+    }
+    return check(text);
+  }
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name == kStudyLockFile || name.rfind(".pera-tmp.", 0) == 0) continue;
+    return "not empty and not a " + kind + " folder (it holds " + name + ")";
+  }
+  if (ec) return "cannot list it: " + ec.message();
+  return "";
+}
+
+// The lock file opened and locked without waiting; -1 and `why` if another holds it.
+int try_lock(const fs::path& dir, const std::string& kind, std::string& why) {
+  const fs::path p = dir / kStudyLockFile;
+  const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    why = "cannot open " + p.string() + ": " + std::strerror(errno);
+    return -1;
+  }
+  while (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EINTR) continue;
+    why = errno == EWOULDBLOCK
+              ? "another pera " + kind + " is using it now (it holds " + kStudyLockFile +
+                    "); wait for that one to end, or use another --out"
+              : "cannot lock " + p.string() + ": " + std::strerror(errno);
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+}  // namespace
+
+StudyFolder StudyFolder::claim(const std::string& dir, const std::string& kind,
+                               const std::string& marker, const MarkerCheck& check) {
+  if (dir.empty()) throw StudyFolderError("the " + kind + " folder path is empty");
+  const fs::path d(dir);
+  std::error_code ec;
+  const bool existed = fs::exists(fs::symlink_status(d, ec));
+  if (!existed) {
+    fs::create_directories(d, ec);
+    if (ec) throw StudyFolderError(dir + ": cannot create the folder: " + ec.message());
+  }
+  // A refused folder made here is removed again; one that was there is left as it was.
+  auto refuse = [&](const std::string& why, int fd = -1) {
+    if (fd >= 0) ::close(fd);
+    if (!existed) fs::remove_all(d, ec);
+    return StudyFolderError(dir + ": " + why);
+  };
+  if (!fs::is_directory(d, ec)) throw refuse("not a folder");
+  if (std::string why = refusal(d, kind, check); !why.empty())
+    throw refuse(why + "; use another --out");
+  if (::access(d.c_str(), W_OK | X_OK) != 0) {
+    throw refuse(std::string("not writable: ") + std::strerror(errno));
+  }
+  std::string why;
+  const int fd = try_lock(d, kind, why);
+  if (fd < 0) throw refuse(why);
+  // Under the lock: another study may have claimed the folder since the first look.
+  if (std::string again = refusal(d, kind, check); !again.empty()) {
+    throw refuse(again + "; use another --out", fd);
+  }
+  const fs::path mark = d / marker_name(kind);
+  std::string have;
+  if (!common::is_regular_no_follow(mark) ||
+      common::read_bounded_file(mark.string(), kMaxMarkerBytes, have) != common::BoundedRead::kOk ||
+      have != marker) {
+    try {
+      common::write_file_atomically(mark.string(), marker);
+    } catch (const common::OutputError& e) {
+      throw refuse(std::string("cannot write its marker: ") + e.what(), fd);
+    }
+  }
+  return StudyFolder(d, fd);
+}
+
+StudyFolder::StudyFolder(StudyFolder&& o) noexcept : dir_(std::move(o.dir_)), lock_fd_(o.lock_fd_) {
+  o.lock_fd_ = -1;
+}
+
+StudyFolder& StudyFolder::operator=(StudyFolder&& o) noexcept {
+  if (this != &o) {
+    release();
+    dir_ = std::move(o.dir_);
+    lock_fd_ = o.lock_fd_;
+    o.lock_fd_ = -1;
+  }
+  return *this;
+}
+
+StudyFolder::~StudyFolder() { release(); }
+
+void StudyFolder::release() noexcept {
+  if (lock_fd_ < 0) return;
+  ::flock(lock_fd_, LOCK_UN);
+  ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
+fs::path StudyFolder::subfolder(const std::string& name) const {
+  return common::real_subfolder(dir_, name);
+}
+
+void StudyFolder::refuse_linked(const std::vector<std::string>& names) const {
+  for (const std::string& name : names) {
+    const fs::path p = dir_ / name;
+    std::error_code ec;
+    if (fs::symlink_status(p, ec).type() == fs::file_type::not_found) continue;
+    if (!common::is_directory_no_follow(p)) {
+      throw StudyFolderError(p.string() +
+                             " is a symlink or not a folder: pera writes only into real folders "
+                             "inside the study folder (remove it)");
+    }
+  }
+}
+
+}  // namespace pera::io
