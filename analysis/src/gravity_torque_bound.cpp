@@ -84,6 +84,10 @@ double concave_quadratic_bound(const Vector& lambda, const Vector& weight, doubl
   return value(mu > std::max(top, 0.0) ? mu : hi);
 }
 
+bool stop_requested(const std::atomic<bool>* stop) {
+  return stop != nullptr && stop->load(std::memory_order_relaxed);
+}
+
 class Search {
  public:
   Search(const model::RobotModel& model, int joint, const JointRegion& region)
@@ -274,6 +278,12 @@ GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int join
       out.converged = false;
       break;
     }
+    // Before the next two boxes: the gap between two reads is one parent's split.
+    if (stop_requested(options.stop)) {
+      out.converged = false;
+      out.stopped = true;
+      break;
+    }
     const Box parent = top;
     heap.pop();
     search.halves(parent, low, high, half);
@@ -293,7 +303,7 @@ GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int join
 
 BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
                                           const JointRegion& region, double threshold,
-                                          long max_boxes) {
+                                          long max_boxes, const std::atomic<bool>* stop) {
   Search search(model, joint, region);
   std::priority_queue<Box, std::vector<Box>, LowerBound> heap;
   Box box;
@@ -305,6 +315,7 @@ BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int jo
     const Box& top = heap.top();
     if (top.upper <= threshold) return BoundDecision::kBelow;
     if (search.boxes() >= max_boxes || top.split < 0) return BoundDecision::kUndecided;
+    if (stop_requested(stop)) return BoundDecision::kStopped;
     const Box parent = top;
     heap.pop();
     search.halves(parent, low, high, half);

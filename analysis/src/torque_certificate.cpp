@@ -24,24 +24,41 @@ void require_positive(const Vector& v, int n, const char* name) {
   }
 }
 
+bool stop_requested(const TorqueCertificateSettings& s) {
+  return s.stop != nullptr && s.stop->load(std::memory_order_relaxed);
+}
+
 // The largest radius in [0, pi] whose tube keeps joint i's gravity torque within `threshold`,
-// to `resolution` from below; negative when not even radius 0 does.
+// to `resolution` from below; negative when not even radius 0 does. `stopped` set: the stop
+// flag ended a decision, and the radius is no result.
 double largest_radius(const model::RobotModel& model, int joint, const TrajectoryTube& tube,
-                      double threshold, const TorqueCertificateSettings& s) {
+                      double threshold, const TorqueCertificateSettings& s, bool& stopped) {
   auto certified = [&](double radius) {
+    const BoundDecision d = decide_gravity_torque_bound(model, joint, tube.region(radius),
+                                                        threshold, s.max_boxes, s.stop);
+    if (d == BoundDecision::kStopped) stopped = true;
     // Undecided (a budget ran out) counts as not certified: the radius stays a lower bound.
-    return decide_gravity_torque_bound(model, joint, tube.region(radius), threshold, s.max_boxes) ==
-           BoundDecision::kBelow;
+    return d == BoundDecision::kBelow;
   };
   if (threshold < 0.0 || !certified(0.0)) return -1.0;
   // The tube of radius pi holds every configuration (V is 2 pi-periodic): it certifies only if
   // the global bound would, which the caller has found it does not, so hi = pi fails.
   double lo = 0.0, hi = std::numbers::pi;
-  while (hi - lo > s.radius_resolution) {
+  while (hi - lo > s.radius_resolution && !stopped) {
     const double mid = 0.5 * (lo + hi);
     (certified(mid) ? lo : hi) = mid;
   }
   return lo;
+}
+
+// What a stopped certificate returns: no figures, only the mark (the header's promise).
+TorqueCertificate interrupted_certificate(const JointBox& global_region, long ticks) {
+  TorqueCertificate c;
+  c.global_lower = global_region.lower();
+  c.global_upper = global_region.upper();
+  c.ticks = ticks;
+  c.interrupted = true;
+  return c;
 }
 
 }  // namespace
@@ -72,8 +89,10 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
   c.global_upper = global_region.upper();
   c.ticks = s.periods + 1;
 
-  // The feedforward at every tick, as the law evaluates it.
+  // The feedforward at every tick, as the law evaluates it (a few microseconds a tick: the
+  // flag is read at each).
   for (long k = 0; k <= s.periods; ++k) {
+    if (stop_requested(s)) return interrupted_certificate(global_region, c.ticks);
     const double t = static_cast<double>(k) * s.control_period;
     const planning::TrajectorySample d = trajectory.sample(t);
     const Vector u = control::feedforward_torque(model, d.q, d.q_dot, d.q_ddot);
@@ -89,6 +108,8 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
   GravityTorqueBoundOptions options;
   options.tolerance = s.tolerance;
   options.max_boxes = s.max_boxes;
+  options.stop = s.stop;
+  bool stopped = false;
   const TrajectoryTube tube(trajectory, s.control_period, s.periods);
   c.tube_radius = std::numbers::pi;
   c.tube_certified = true;
@@ -98,11 +119,15 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
     j.alpha = s.alpha(i);
     // What the gravity torque may use of the limit.
     const double threshold = j.limit - j.alpha - j.feedforward;
-    j.global_certified =
-        threshold >= 0.0 && decide_gravity_torque_bound(model, i, global_region, threshold,
-                                                        s.max_boxes) == BoundDecision::kBelow;
+    const BoundDecision global =
+        threshold >= 0.0
+            ? decide_gravity_torque_bound(model, i, global_region, threshold, s.max_boxes, s.stop)
+            : BoundDecision::kAbove;
+    if (global == BoundDecision::kStopped) return interrupted_certificate(global_region, c.ticks);
+    j.global_certified = global == BoundDecision::kBelow;
     if (s.bounds) {
       GravityTorqueBound b = gravity_torque_bound(model, i, global_region, options);
+      if (b.stopped) return interrupted_certificate(global_region, c.ticks);
       // Either proof certifies; a proved threshold is a bound as good as the search's.
       if (b.upper <= threshold) j.global_certified = true;
       if (j.global_certified) b.upper = std::min(b.upper, threshold);
@@ -113,7 +138,8 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
       j.tube_radius = std::numbers::pi;
       j.tube_certified = true;
     } else {
-      const double r = largest_radius(model, i, tube, threshold, s);
+      const double r = largest_radius(model, i, tube, threshold, s, stopped);
+      if (stopped) return interrupted_certificate(global_region, c.ticks);
       j.tube_certified = r >= 0.0;
       j.tube_radius = std::max(r, 0.0);
     }
@@ -128,6 +154,7 @@ TorqueCertificate certify_torque_limits(const model::RobotModel& model,
     j.tube_gravity = c.tube_radius >= std::numbers::pi
                          ? *j.global_gravity
                          : gravity_torque_bound(model, i, tube.region(c.tube_radius), options);
+    if (j.tube_gravity->stopped) return interrupted_certificate(global_region, c.ticks);
     j.tube_bound = j.tube_gravity->upper + j.alpha + j.feedforward;
   }
   return c;

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -400,6 +402,56 @@ TEST(TrajectoryTube, MeetsBoxesNearTheTicksOnly) {
   }
   EXPECT_GT(met, 100);  // the samples do reach the tube (and miss it: expected is false often)
   EXPECT_LT(met, 1900);
+}
+
+// A stop flag already set: the certificate returns at once, marked interrupted, with no figures
+// (a certificate of a cut-short search would be made-up numbers). The full one takes about a
+// second here (docs/torque_certificate.md): 0.2 s is far below it and far above the few
+// microseconds a stopped one takes, so a certificate that ignored the flag fails it.
+TEST(TorqueCertificate, AStopFlagAlreadySetReturnsInterruptedAtOnce) {
+  const PaperRun run;
+  const std::atomic<bool> stop{true};
+  for (const bool bounds : {false, true}) {
+    TorqueCertificateSettings s = run.settings(paper_gains().alpha, bounds);
+    s.stop = &stop;
+    const auto start = std::chrono::steady_clock::now();
+    const TorqueCertificate c =
+        certify_torque_limits(*run.model, run.trajectory, JointBox::torus(3), s);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(c.interrupted);
+    EXPECT_TRUE(c.joints.empty());
+    EXPECT_FALSE(c.tube_certified);
+    EXPECT_LT(seconds, 0.2);
+  }
+  // A flag that stays clear changes nothing: the same radius as with no flag.
+  const std::atomic<bool> clear{false};
+  TorqueCertificateSettings s = run.settings(paper_gains().alpha, false);
+  const TorqueCertificate without =
+      certify_torque_limits(*run.model, run.trajectory, JointBox::torus(3), s);
+  s.stop = &clear;
+  const TorqueCertificate with =
+      certify_torque_limits(*run.model, run.trajectory, JointBox::torus(3), s);
+  EXPECT_FALSE(with.interrupted);
+  EXPECT_EQ(with.tube_radius, without.tube_radius);
+  EXPECT_EQ(with.tube_certified, without.tube_certified);
+}
+
+// The searches read the flag before every box past the first: set, they stop after the first
+// box (the whole region's), and say so instead of giving a bound or a decision.
+TEST(GravityTorqueBound, AStopFlagEndsTheSearchAfterOneBox) {
+  const model::PaperModel model;
+  const std::atomic<bool> stop{true};
+  GravityTorqueBoundOptions options;
+  options.stop = &stop;
+  const GravityTorqueBound b = gravity_torque_bound(model, 0, JointBox::torus(3), options);
+  EXPECT_TRUE(b.stopped);
+  EXPECT_FALSE(b.converged);
+  EXPECT_EQ(b.boxes, 1);
+  // A threshold between the best point and the first box's bound, so that the search needs
+  // more than one box: 1 N m (the sup is k1 + k2, several N m).
+  EXPECT_EQ(decide_gravity_torque_bound(model, 0, JointBox::torus(3), 1.0, 5'000'000, &stop),
+            BoundDecision::kStopped);
 }
 
 }  // namespace

@@ -18,8 +18,14 @@
 // of that value. The bounds carry a rounding allowance of 1e-12 relative, far above the
 // round-off of these few-dozen-flop evaluations (they are not done in interval arithmetic).
 //
-// Not real-time code: it allocates (a heap of boxes) and may take seconds.
+// Not real-time code: it allocates (a heap of boxes) and may take seconds. It can be stopped: a
+// stop flag is read before every box is evaluated (one box is a few AutoDiff evaluations of
+// dV/dq and a small eigenproblem, well under a millisecond up to 7 joints), so the search ends
+// within about a box of the flag being set and says it was stopped; it throws only for its
+// arguments, never on the stop.
 #pragma once
+
+#include <atomic>
 
 #include "pera/analysis/joint_region.hpp"
 #include "pera/model/robot_model.hpp"
@@ -31,6 +37,9 @@ struct GravityTorqueBoundOptions {
   /// Evaluations allowed before giving up on the tolerance (the heap of boxes can then hold a
   /// few hundred MB; the configs need 250 000 at most).
   long max_boxes = 5'000'000;
+  /// Read (relaxed) before each box: once true, the search ends with `stopped`. The caller owns
+  /// the flag (a signal handler sets it); null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct GravityTorqueBound {
@@ -39,6 +48,8 @@ struct GravityTorqueBound {
   Vector best_q;           ///< [rad]
   long boxes = 0;          ///< boxes evaluated
   bool converged = false;  ///< upper - best <= tolerance (else the box budget ran out)
+  /// The stop flag ended the search: upper is then no bound (nothing here is a result).
+  bool stopped = false;
 };
 
 /// sup over `region` of |dV/dq_joint| (joint 0-based), bounded from above and below.
@@ -52,13 +63,16 @@ enum class BoundDecision {
   kBelow,      ///< proved: |dV/dq_joint| <= threshold everywhere in the region
   kAbove,      ///< a point of the region has |dV/dq_joint| > threshold
   kUndecided,  ///< the box budget ran out, or the sup equals the threshold to round-off
+  kStopped,    ///< the stop flag ended the search first: nothing was decided
 };
 
 /// Whether sup over `region` of |dV/dq_joint| <= threshold: the same search, which stops as soon
 /// as every box is below the threshold or a point is above it (much faster than the sup when
-/// the two are apart). Throws as gravity_torque_bound.
+/// the two are apart). `stop` as GravityTorqueBoundOptions::stop. Throws as
+/// gravity_torque_bound.
 BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
                                           const JointRegion& region, double threshold,
-                                          long max_boxes = 5'000'000);
+                                          long max_boxes = 5'000'000,
+                                          const std::atomic<bool>* stop = nullptr);
 
 }  // namespace pera::analysis

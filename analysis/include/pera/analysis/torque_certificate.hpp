@@ -18,9 +18,13 @@
 // is not within round-off of the threshold); the sups themselves, to the tolerance, are the slow
 // part (seconds for a rigid chain: docs/torque_certificate.md), computed only when asked for.
 //
-// Not real-time code: it allocates; it is computed before a run.
+// Not real-time code: it allocates; it is computed before a run or after its loop. It can be
+// stopped (settings.stop, read at every tick of the feedforward and before every box of the
+// searches): it then returns soon after, marked interrupted, with no figures, and throws
+// nothing on that path.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -42,6 +46,10 @@ struct TorqueCertificateSettings {
   /// Also bound each sup to the tolerance (global_gravity, tube_gravity); without them the
   /// certificate holds the radii and the decisions only.
   bool bounds = true;
+  /// Read (relaxed) at every tick of the feedforward and before every box of the branch and
+  /// bounds: once true, the certificate ends with `interrupted`. The caller owns the flag (a
+  /// signal handler sets it); null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct JointTorqueCertificate {
@@ -74,11 +82,15 @@ struct TorqueCertificate {
   bool tube_certified = false;        ///< every joint's tube_certified
   Vector global_lower, global_upper;  ///< the global region [rad]
   long ticks = 0;                     ///< the ticks the trajectory was evaluated at
+  /// settings.stop ended the computation: no certificate. Nothing else here is a figure (joints
+  /// is empty, tube_certified false), and no caller may keep it in place of one.
+  bool interrupted = false;
 };
 
 /// The certificate of `model` (the controller's) and `trajectory` over the run's ticks.
 /// Throws std::invalid_argument for mis-sized or non-positive settings or a model without a
 /// third-derivative bound, std::domain_error when M(q_d) is not positive definite at a tick.
+/// A stop is not an error: it returns a certificate marked interrupted.
 TorqueCertificate certify_torque_limits(const model::RobotModel& model,
                                         const planning::Trajectory& trajectory,
                                         const JointBox& global_region,
