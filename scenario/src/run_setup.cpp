@@ -23,7 +23,18 @@ sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSett
                                 scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
-  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error);
+  // The certificate reads the loop's stop flag too: a stop during it ends the run as a stop
+  // during the loop would (status interrupted, the recording kept), not with a certificate
+  // made up of a cut-short search, and not after minutes of it.
+  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error, settings.stop);
+  if (r.certificate->interrupted && r.status.completed) {
+    // Every tick ran: interrupted at the last one, and the recording is whole.
+    r.status.completed = false;
+    r.status.interrupted = true;
+    r.status.interrupted_after_loop = true;
+    r.status.message = "interrupted in the torque certificate, after the loop";
+    r.status.failure_time = r.metrics.simulated_time;
+  }
   return r;
 }
 
@@ -34,7 +45,8 @@ sim::Result run_scenario(const Setup& setup) {
 
 sim::Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
 
-sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error) {
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error,
+                                                   const std::atomic<bool>* stop) {
   sim::CertificateRunSummary s;
   s.max_error = max_error;
   if (!setup.has_certificate()) {
@@ -42,7 +54,12 @@ sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double ma
     return s;
   }
   try {
-    const auto c = setup.certificate(false);
+    const auto c = setup.certificate(false, stop);
+    if (c->interrupted) {
+      s.interrupted = true;
+      s.note = "not computed: interrupted";
+      return s;
+    }
     s.tube_radius = c->tube_radius;
     // A radius of pi: every global bound holds, whatever the error.
     s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;

@@ -340,7 +340,8 @@ RunParts Setup::make_parts() const {
 
 bool Setup::has_certificate() const { return !parts_->certificate_key.empty(); }
 
-std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(bool bounds) const {
+std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(
+    bool bounds, const std::atomic<bool>* stop) const {
   if (!has_certificate()) {
     throw std::invalid_argument(
         "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
@@ -361,11 +362,15 @@ std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(bool bound
   settings.control_period = scenario_.control_period;
   settings.periods = scenario_.periods();
   settings.bounds = bounds;
+  settings.stop = stop;
   ++build_counts().certificates;
   const auto start = std::chrono::steady_clock::now();
   auto certificate =
       std::make_shared<const analysis::TorqueCertificate>(analysis::certify_torque_limits(
           *controller_model_, *trajectory_, global_region(*controller_model_), settings));
+  // A stopped one is no result: returned to say so, never kept (a later caller, or another
+  // Setup sharing this slot, would read it as the certificate).
+  if (certificate->interrupted) return certificate;
   if (bounds) {
     slot.full_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

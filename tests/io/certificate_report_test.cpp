@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -213,6 +214,51 @@ TEST(CertificateCache, IsKeyedOnWhatTheCertificateDependsOn) {
   EXPECT_NE(radii, full);
   EXPECT_EQ(radii->tube_radius, full->tube_radius);
   EXPECT_EQ(scenario::compile(load({{"duration=0.5"}}))->certificate(false), radii);
+}
+
+// A stopped certificate is no result: the Setup returns it marked interrupted and does not keep
+// it, so the next caller, of this Setup or of one that shares its slot, computes the real one;
+// a certificate already kept is returned whatever the flag (there is nothing left to stop).
+TEST(CertificateCache, KeepsNoStoppedCertificate) {
+  // An alpha no other test uses: this slot is this test's, empty at the start.
+  const std::vector<scenario::Override> o{
+      {"duration=0.5"}, {"metrics.settle_time=0"}, {"controller.alpha=[10.5,1.5,5.5]"}};
+  const std::shared_ptr<const scenario::Setup> setup =
+      scenario::compile(scenario::load_scenario(kConfigs + "paper_simulation.yaml", o));
+  const std::atomic<bool> stop{true};
+  for (const bool bounds : {false, true}) {
+    const auto stopped = setup->certificate(bounds, &stop);
+    EXPECT_TRUE(stopped->interrupted);
+    EXPECT_TRUE(stopped->joints.empty());
+    const auto real = setup->certificate(bounds);
+    EXPECT_NE(real, stopped);
+    EXPECT_FALSE(real->interrupted);
+    EXPECT_EQ(real->joints.size(), 3u);
+    EXPECT_EQ(setup->certificate(bounds, &stop), real);
+  }
+  EXPECT_GT(setup->certificate_seconds(), 0.0);
+}
+
+// A run whose loop was stopped does not wait for its certificate either: the summary has no
+// radius and says why (the loop's status is the loop's: interrupted at its first tick).
+TEST(CertificateSummary, AStoppedRunsCertificateIsNotComputed) {
+  const scenario::Scenario s = scenario::load_scenario(
+      kConfigs + "paper_simulation.yaml",
+      {{"duration=0.5"}, {"metrics.settle_time=0"}, {"controller.alpha=[10.4,1.5,5.5]"}});
+  const std::shared_ptr<const scenario::Setup> setup = scenario::compile(s);
+  scenario::RunParts parts = setup->make_parts();
+  sim::RunSettings settings = scenario::run_settings(s);
+  const std::atomic<bool> stop{true};
+  settings.stop = &stop;
+  const sim::Result r = scenario::run_scenario(*setup, parts, settings);
+  EXPECT_TRUE(r.status.interrupted);
+  EXPECT_FALSE(r.status.interrupted_after_loop);
+  ASSERT_TRUE(r.certificate.has_value());
+  EXPECT_TRUE(r.certificate->interrupted);
+  EXPECT_FALSE(r.certificate->tube_radius.has_value());
+  const std::string summary = io::format_summary_yaml(s, r);
+  EXPECT_NE(summary.find("  tube_radius_rad: null\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("  note: \"not computed: interrupted\"\n"), std::string::npos) << summary;
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // the loop settings the scenario asks for and the certificate's summary of the run.
 #pragma once
 
+#include <atomic>
+
 #include "pera/scenario/scenario.hpp"
 #include "pera/scenario/setup.hpp"
 #include "pera/sim/certificate_run_summary.hpp"
@@ -14,7 +16,9 @@ sim::RunSettings run_settings(const Scenario& scenario);
 
 /// Runs a compiled scenario on its per-run parts (setup.make_parts()) with the given settings
 /// (from run_settings(setup.scenario()), plus a stop flag or a row sink). The summary's
-/// certificate section comes from the Setup's certificate (computed on first use, then kept).
+/// certificate section comes from the Setup's certificate (computed on first use, then kept),
+/// which reads settings.stop too: a stop during it makes a run whose loop completed
+/// interrupted (RunStatus::interrupted_after_loop, at its last tick), its recording whole.
 sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings);
 
 /// Makes the parts of a Setup and runs it, keeping the rows in memory.
@@ -25,7 +29,9 @@ sim::Result run_scenario(const Setup& setup);
 sim::Result run_scenario(const Scenario& scenario);
 
 /// The summary of a run that reached `max_error`: never throws (a certificate that cannot be
-/// computed leaves the radius empty, with the reason in note).
-sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error);
+/// computed leaves the radius empty, with the reason in note). `stop` set while it is computed
+/// (Setup::certificate): no radius, `interrupted` and a note that says so.
+sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error,
+                                                   const std::atomic<bool>* stop = nullptr);
 
 }  // namespace pera::scenario

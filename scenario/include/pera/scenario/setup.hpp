@@ -73,9 +73,14 @@ class Setup {
   /// YAML of `pera check --certificate`); without, the radii and decisions only (what a run's
   /// summary needs). The two are computed and kept apart (with its sups, the one with bounds
   /// can certify a joint the radii's capped decision leaves open). Thread-safe: two
-  /// threads asking at once compute it once. Throws std::invalid_argument without a
-  /// certificate, and what analysis::certify_torque_limits throws.
-  std::shared_ptr<const analysis::TorqueCertificate> certificate(bool bounds) const;
+  /// threads asking at once compute it once (the second waits for the first, without reading
+  /// its own stop flag meanwhile). `stop`: read while computing (analysis::
+  /// TorqueCertificateSettings::stop); once it is set the result is marked interrupted and is
+  /// not kept, so that a later call computes the certificate anew; one already kept is returned
+  /// whatever the flag. Throws std::invalid_argument without a certificate, and what
+  /// analysis::certify_torque_limits throws.
+  std::shared_ptr<const analysis::TorqueCertificate> certificate(
+      bool bounds, const std::atomic<bool>* stop = nullptr) const;
   /// How long the certificate with bounds took to compute [s] (0 until it is), for the table.
   double certificate_seconds() const;
 

@@ -14,6 +14,8 @@ struct CertificateRunSummary {
   double max_error = 0.0;  ///< max over the run's ticks of max_j |q_meas,j - q_d,j| [rad]
   std::optional<bool> stayed_in_tube;  ///< max_error <= tube_radius; none without a radius
   std::string note;  ///< why there is no radius (the law, or the certificate's failure)
+  /// The run's stop flag ended the certificate's computation: no radius (note says so).
+  bool interrupted = false;
 };
 
 }  // namespace pera::sim

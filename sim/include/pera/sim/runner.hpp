@@ -51,6 +51,9 @@ struct RunStatus {
   bool interrupted = false;            ///< stopped through RunSettings::stop (not completed)
   std::string message;                 ///< why the run stopped early
   std::optional<double> failure_time;  ///< when [s]: the failing step's end, or the last tick
+  /// Interrupted after the loop had run every tick: the stop came while the torque certificate
+  /// was computed for the summary (scenario::run_scenario sets it; the recording is whole).
+  bool interrupted_after_loop = false;
 };
 
 struct Result {
