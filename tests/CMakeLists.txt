@@ -97,6 +97,7 @@ pera_test(studies_tests
   studies/tune_test.cpp
 )
 pera_test(cli_tests
+  cli/cli_certificate_stop_test.cpp
   cli/cli_outputs_test.cpp
   cli/cli_render_test.cpp
   cli/cli_test.cpp
@@ -126,6 +127,11 @@ if(PERA_BUILD_BENCHMARKS)
   add_executable(controller_latency benchmarks/controller_latency.cpp)
   target_link_libraries(controller_latency PRIVATE pera_cli pera_warnings)
   target_compile_definitions(controller_latency PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # How soon the torque certificate stops once its stop flag is set (a signal): a plain program.
+  add_executable(certificate_stop_latency benchmarks/certificate_stop_latency.cpp)
+  target_link_libraries(certificate_stop_latency PRIVATE pera_cli pera_warnings)
+  target_compile_definitions(certificate_stop_latency PRIVATE
+    PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The renderer (its own folder: headless GL tests with their LeakSanitizer suppressions).

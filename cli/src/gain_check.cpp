@@ -82,8 +82,14 @@ void check_loops(const scenario::Setup& setup, GainCheck& out) {
   }
 }
 
-void check_certificate(const scenario::Setup& setup, bool bounds, GainCheck& out) {
-  const auto c = setup.certificate(bounds);
+void check_certificate(const scenario::Setup& setup, bool bounds, const std::atomic<bool>* stop,
+                       GainCheck& out) {
+  const auto c = setup.certificate(bounds, stop);
+  if (c->interrupted) {
+    out.lines.push_back("certificate:    not computed (interrupted)");
+    out.interrupted = true;
+    return;
+  }
   out.lines.push_back("certificate:    torque limits proven within " + num(c->tube_radius) +
                       " rad of the trajectory" +
                       (c->tube_radius >= 3.14159 ? " (everywhere)" : ""));
@@ -111,7 +117,8 @@ void check_certificate(const scenario::Setup& setup, bool bounds, GainCheck& out
 
 }  // namespace
 
-GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool certificate_bounds) {
+GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool certificate_bounds,
+                     const std::atomic<bool>* stop) {
   const scenario::Scenario& s = setup.scenario();
   GainCheck out;
   const scenario::ControllerSpec& c = s.controller;
@@ -130,7 +137,7 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool c
   }
   if (with_certificate && setup.has_certificate()) {
     try {
-      check_certificate(setup, certificate_bounds, out);
+      check_certificate(setup, certificate_bounds, stop, out);
     } catch (const std::exception& e) {
       out.lines.push_back(std::string("certificate:    not computed (") + e.what() + ")");
     }

@@ -90,7 +90,8 @@ and its torque is applied over the period. Outputs go to the scenario's output.d
 runs/<name>), each file written completely or not at all. The folder must be new, empty or a
 previous pera run folder (it has a .pera-run manifest); a run replaces a previous run's files
 as a whole. Ctrl-C (SIGINT) or SIGTERM stops the run at the next tick and keeps what was
-recorded; a second one ends pera at once.
+recorded; during the torque certificate after the loop, it stops the certificate and keeps the
+whole recording (status: interrupted, no certificate radius); a second one ends pera at once.
 
 Options:
   --out DIR               write the run folder here instead of output.dir
@@ -214,15 +215,36 @@ int check_command(const pera::scenario::Setup& setup,
     print_error(e.what());
     return kBadInput;
   }
+  // The certificate is the check's long part (seconds to minutes for many joints): it reads
+  // the stop flag, so that SIGINT / SIGTERM end the check within a fraction of a second.
+  install_stop_handlers();
   // With --certificate, the gain check reads the certificate with bounds, whose table follows:
   // one computation, and the line agrees with the table.
   std::cout << pera::cli::check_report(setup);
-  const pera::cli::GainCheck gains = pera::cli::gain_check(
-      setup, /*with_certificate=*/true, /*certificate_bounds=*/certificate.has_value());
+  const pera::cli::GainCheck gains =
+      pera::cli::gain_check(setup, /*with_certificate=*/true,
+                            /*certificate_bounds=*/certificate.has_value(), &g_stop);
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
   for (const std::string& w : gains.warnings) print_error("warning: ", w);
-  if (!certificate) return kOk;
-  return pera::cli::certificate_command(setup, *certificate, std::cout, std::cerr);
+  if (certificate) {
+    // Stopped in the gain check's certificate: this one stops at once and says what of FILE.
+    const int code =
+        pera::cli::certificate_command(setup, *certificate, std::cout, std::cerr, &g_stop);
+    if (code != kOk || g_signal == 0) return code;
+  } else if (gains.interrupted) {
+    const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+    print_error(setup.scenario().source, ": ", signal_name(sig),
+                ": the check was stopped before its torque certificate finished");
+    return kSignalBase + sig;
+  }
+  // The signal came after everything was computed: the report is whole, the exit code still
+  // says the check was signalled (as for a run).
+  if (g_signal != 0) {
+    print_error(setup.scenario().source, ": ", signal_name(g_signal),
+                " after the check: its report is complete");
+    return kSignalBase + g_signal;
+  }
+  return kOk;
 }
 
 void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet) {
@@ -270,7 +292,12 @@ int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
 
   const pera::sim::RunStatus& st = result.status;
   if (g_signal != 0) {
-    if (st.interrupted) {
+    if (st.interrupted_after_loop) {
+      print_error(scenario.name, ": ", signal_name(g_signal),
+                  ": stopped in the torque certificate, after the loop (the whole recording "
+                  "and its summary, status interrupted, are in ",
+                  dir, "/)");
+    } else if (st.interrupted) {
       print_error(scenario.name, ": ", signal_name(g_signal),
                   ": run stopped at t = ", (st.failure_time ? *st.failure_time : 0.0),
                   " s (the recording up to then is in ", dir, "/)");
@@ -336,7 +363,9 @@ int run_command(const Args& args) {
   }
   pera::sim::Result result = pera::scenario::run_scenario(*setup, parts, settings);
   if (result.status.interrupted) {
-    result.status.message = std::string("interrupted by ") + signal_name(g_signal);
+    result.status.message =
+        std::string("interrupted by ") + signal_name(g_signal) +
+        (result.status.interrupted_after_loop ? " in the torque certificate, after the loop" : "");
   }
   return write_outputs(args, scenario, *folder, *writer, result,
                        picture_rows ? &*picture_rows : nullptr);

@@ -4,6 +4,7 @@
 // torque certificate that holds only close to the trajectory.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -14,14 +15,17 @@ namespace pera::cli {
 struct GainCheck {
   std::vector<std::string> lines;     ///< what the report prints, without indentation
   std::vector<std::string> warnings;  ///< one line each, without "warning: "
+  bool interrupted = false;           ///< the stop flag ended the certificate (a line says so)
 };
 
 /// The torque certificate is looked at only when `with_certificate` (a fraction of a second to a
 /// second: its radii). Never throws: what cannot be computed is said in a line.
 /// `certificate_bounds`: read the certificate with its bounds (`pera check --certificate`, which
 /// prints its table next), so that one certificate is computed and the line and the table agree.
+/// `stop`: read while the certificate is computed (Setup::certificate); once set, the line says
+/// it was interrupted and the caller, which owns the flag, decides what follows.
 GainCheck gain_check(const scenario::Setup& setup, bool with_certificate,
-                     bool certificate_bounds = false);
+                     bool certificate_bounds = false, const std::atomic<bool>* stop = nullptr);
 
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.
