@@ -437,8 +437,8 @@ TEST(TorqueCertificate, AStopFlagAlreadySetReturnsInterruptedAtOnce) {
   EXPECT_EQ(with.tube_certified, without.tube_certified);
 }
 
-// The searches read the flag before every box past the first: set, they stop after the first
-// box (the whole region's), and say so instead of giving a bound or a decision.
+// The searches read the flag before every split: set, they stop after the first box (the whole
+// region's), and say so instead of giving a bound or a decision.
 TEST(GravityTorqueBound, AStopFlagEndsTheSearchAfterOneBox) {
   const model::PaperModel model;
   const std::atomic<bool> stop{true};

@@ -19,10 +19,10 @@
 // round-off of these few-dozen-flop evaluations (they are not done in interval arithmetic).
 //
 // Not real-time code: it allocates (a heap of boxes) and may take seconds. It can be stopped: a
-// stop flag is read before every box is evaluated (one box is a few AutoDiff evaluations of
-// dV/dq and a small eigenproblem, well under a millisecond up to 7 joints), so the search ends
-// within about a box of the flag being set and says it was stopped; it throws only for its
-// arguments, never on the stop.
+// stop flag is read before each split (two boxes, each a few AutoDiff evaluations of dV/dq and
+// a small eigenproblem), so the search ends within a split of the flag being set and says it
+// was stopped (the certificate stops within milliseconds on a 7-joint chain:
+// docs/torque_certificate.md); it throws only for its arguments, never on the stop.
 #pragma once
 
 #include <atomic>
@@ -37,7 +37,7 @@ struct GravityTorqueBoundOptions {
   /// Evaluations allowed before giving up on the tolerance (the heap of boxes can then hold a
   /// few hundred MB; the configs need 250 000 at most).
   long max_boxes = 5'000'000;
-  /// Read (relaxed) before each box: once true, the search ends with `stopped`. The caller owns
+  /// Read (relaxed) before each split: once true, the search ends with `stopped`. The caller owns
   /// the flag (a signal handler sets it); null: never stopped.
   const std::atomic<bool>* stop = nullptr;
 };

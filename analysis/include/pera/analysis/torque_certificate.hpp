@@ -19,7 +19,7 @@
 // part (seconds for a rigid chain: docs/torque_certificate.md), computed only when asked for.
 //
 // Not real-time code: it allocates; it is computed before a run or after its loop. It can be
-// stopped (settings.stop, read at every tick of the feedforward and before every box of the
+// stopped (settings.stop, read at every tick of the feedforward and before every split of the
 // searches): it then returns soon after, marked interrupted, with no figures, and throws
 // nothing on that path.
 #pragma once
@@ -46,7 +46,7 @@ struct TorqueCertificateSettings {
   /// Also bound each sup to the tolerance (global_gravity, tube_gravity); without them the
   /// certificate holds the radii and the decisions only.
   bool bounds = true;
-  /// Read (relaxed) at every tick of the feedforward and before every box of the branch and
+  /// Read (relaxed) at every tick of the feedforward and before every split of the branch and
   /// bounds: once true, the certificate ends with `interrupted`. The caller owns the flag (a
   /// signal handler sets it); null: never stopped.
   const std::atomic<bool>* stop = nullptr;
