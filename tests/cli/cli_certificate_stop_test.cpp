@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -35,82 +36,20 @@ const std::string kScenario = std::string(PERA_SOURCE_DIR) + "/tests/scenarios/c
 // sanitizers, while a certificate that ignored the flag would run for minutes.
 constexpr auto kHangBound = std::chrono::seconds(20);
 
-struct Child {
-  pid_t pid = -1;
-  fs::path out, err;  // its stdout and stderr
-};
+using pera::tests::testing::Child;
+using pera::tests::testing::Ended;
 
-// `pera <args>` in a child process, its streams to files next to `dir`.
-Child start_pera(const fs::path& dir, std::vector<std::string> args) {
-  const fs::path streams = dir.string() + ".streams";
-  fs::remove_all(streams);
-  fs::create_directories(streams);
-  args.insert(args.begin(), PERA_BINARY);
-  const std::string out = (streams / "out").string(), err = (streams / "err").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-    dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-    std::vector<char*> c;
-    for (auto& a : args) c.push_back(a.data());
-    c.push_back(nullptr);
-    execv(c[0], c.data());
-    _exit(127);
-  }
-  return {pid, streams / "out", streams / "err"};
+// `pera <args>` in a child process (tests/support/child_process.hpp), its streams next to `dir`.
+Child start_pera(const fs::path& dir, const std::vector<std::string>& args) {
+  return pera::tests::testing::start_pera(dir.string() + ".streams", args);
 }
 
-// Whether the child has its own handler for `sig` (the SigCgt mask of /proc/PID/status): from
-// then on a signal is pera's to handle, not the default action's.
-bool catches(pid_t pid, int sig) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("SigCgt:", 0) == 0) {
-      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
-      return (mask >> (sig - 1)) & 1u;
-    }
-  }
-  return false;
-}
-
-// Waits (up to a minute: compiling the chain's gains comes first) until the child handles
-// `sig`, then `settle` more, then sends it.
 bool signal_once_handled(const Child& c, int sig, std::chrono::milliseconds settle) {
-  const auto give_up = Clock::now() + std::chrono::seconds(60);
-  while (!catches(c.pid, sig)) {
-    if (Clock::now() > give_up) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(settle);
-  return kill(c.pid, sig) == 0;
+  return pera::tests::testing::signal_when_handled(c, sig, settle);
 }
 
-struct Ended {
-  int exit_code = -1;  // -1: killed by a signal, or hung (then killed by the test)
-  bool hung = false;
-  double seconds = 0.0;  // from the signal to the exit
-  std::string out, err;
-};
-
-Ended wait_for(const Child& c) {
-  const auto start = Clock::now();
-  Ended e;
-  int status = 0;
-  while (waitpid(c.pid, &status, WNOHANG) == 0) {
-    if (Clock::now() - start > kHangBound) {
-      e.hung = true;
-      kill(c.pid, SIGKILL);
-      waitpid(c.pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  e.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  if (!e.hung && WIFEXITED(status)) e.exit_code = WEXITSTATUS(status);
-  e.out = slurp(c.out);
-  e.err = slurp(c.err);
-  return e;
-}
+// Waited for with the hang bound above.
+Ended wait_bounded(const Child& c) { return pera::tests::testing::wait_for(c, kHangBound); }
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
@@ -139,7 +78,7 @@ TEST(CliCertificateStop, ASignalInARunsCertificateKeepsTheWholeRecording) {
   // a 7-joint Bullet chain take milliseconds (tenths of a second under the sanitizers), so a
   // second later the run is in its certificate, which takes minutes.
   ASSERT_TRUE(signal_once_handled(c, SIGTERM, std::chrono::milliseconds(1000)));
-  const Ended e = wait_for(c);
+  const Ended e = wait_bounded(c);
   ASSERT_FALSE(e.hung) << "pera run did not end within " << kHangBound.count()
                        << " s of SIGTERM in its certificate";
   std::printf("pera run: exit %.3f s after SIGTERM in the certificate\n", e.seconds);
@@ -181,7 +120,7 @@ TEST(CliCertificateStop, ASignalInCheckCertificateWritesNoFile) {
   // The handler is installed once the scenario is compiled, just before the report; the
   // certificate, the check's long part, follows within a fraction of a second.
   ASSERT_TRUE(signal_once_handled(c, SIGINT, std::chrono::milliseconds(500)));
-  const Ended e = wait_for(c);
+  const Ended e = wait_bounded(c);
   ASSERT_FALSE(e.hung) << "pera check did not end within " << kHangBound.count()
                        << " s of SIGINT in its certificate";
   std::printf("pera check: exit %.3f s after SIGINT in the certificate\n", e.seconds);

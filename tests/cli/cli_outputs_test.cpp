@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -36,61 +37,22 @@ using pera::tests::testing::slurp;
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
-struct Child {
-  pid_t pid = -1;
-  fs::path err;  // its stderr
-};
+using pera::tests::testing::Child;
+using pera::tests::testing::Ended;
+using pera::tests::testing::wait_for;
 
-// `pera run <paper_simulation.yaml> --out <out> <args>` in a child process, stdout and stderr to
-// files of the test's output folder. `file_size_limit` sets RLIMIT_FSIZE in the child (with SIGXFSZ
-// ignored, so that a write past it fails with EFBIG instead of killing the process: a full disk).
+// `pera run <paper_simulation.yaml> --out <out> <args>` in a child process
+// (tests/support/child_process.hpp). `file_size_limit`: a full disk past that many bytes.
 Child start_pera(const fs::path& out, const std::vector<std::string>& args,
                  std::optional<rlim_t> file_size_limit = std::nullopt) {
-  // Named by this test process too: ctest runs the tests of this file as parallel processes,
-  // each counting from 1, and they must not write each other's streams.
-  static int counter = 0;
-  const fs::path streams = fs::path(PERA_TEST_OUTPUT_DIR) / "cli_outputs" /
-                           ("streams" + std::to_string(getpid()) + "_" + std::to_string(++counter));
-  fs::create_directories(streams);
-  std::vector<std::string> argv{PERA_BINARY, "run",
+  std::vector<std::string> argv{"run",
                                 std::string(PERA_SOURCE_DIR) + "/configs/paper_simulation.yaml",
                                 "--out", out.string(), "--quiet",
                                 // valid for every duration below; a test may set another
                                 "--set", "metrics.settle_time=0"};
   argv.insert(argv.end(), args.begin(), args.end());
-  const std::string out_path = (streams / "out").string(), err_path = (streams / "err").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(o, 1);
-    dup2(e, 2);
-    if (file_size_limit) {
-      signal(SIGXFSZ, SIG_IGN);
-      const rlimit lim{*file_size_limit, *file_size_limit};
-      setrlimit(RLIMIT_FSIZE, &lim);
-    }
-    std::vector<char*> c;
-    for (auto& a : argv) c.push_back(a.data());
-    c.push_back(nullptr);
-    execv(c[0], c.data());
-    _exit(127);
-  }
-  return {pid, streams / "err"};
-}
-
-struct Ended {
-  int exit_code = -1;
-  long max_rss_kb = 0;
-  std::string err;
-};
-
-Ended wait_for(const Child& c) {
-  int status = 0;
-  rusage usage{};
-  while (wait4(c.pid, &status, 0, &usage) < 0) {
-  }
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss, slurp(c.err)};
+  return pera::tests::testing::start_pera(pera::tests::testing::unique_streams("cli_outputs"), argv,
+                                          {file_size_limit});
 }
 
 Ended run_pera(const fs::path& out, const std::vector<std::string>& args,

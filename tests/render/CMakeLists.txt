@@ -20,6 +20,8 @@ add_executable(render_tests
 )
 target_link_libraries(render_tests PRIVATE pera_render pera_render_internal pera_cli PNG::PNG PkgConfig::FFMPEG GTest::gtest
                       GTest::gtest_main pera_warnings)
+# tests/support: the child-process helper the command tests share (child_process.hpp).
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(render_tests PRIVATE
   PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "cli_support.hpp"
 #include "video_reader.hpp"
 
@@ -34,62 +35,19 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-struct Child {
-  pid_t pid = -1;
-  fs::path err;
-};
+using pera::tests::testing::Child;
+using pera::tests::testing::Ended;
+using pera::tests::testing::wait_for;
 
-// The pera command with `args` in a child process, its streams in files next to `dir` (not in
-// it: a run folder holds only pera's files). `file_size_limit` sets RLIMIT_FSIZE in the child
-// with SIGXFSZ ignored, so that a write past it fails with EFBIG: a full disk.
+// The pera command with `args` in a child process (tests/support/child_process.hpp), its streams
+// in a folder next to `dir` (not in it: a run folder holds only pera's files).
+// `file_size_limit`: a full disk past that many bytes.
 Child start_pera(const fs::path& dir, const std::vector<std::string>& args,
                  std::optional<rlim_t> file_size_limit = std::nullopt) {
   static int counter = 0;
   const fs::path streams =
       dir.parent_path() / (dir.filename().string() + "_streams" + std::to_string(++counter));
-  // Emptied first: the names repeat from one test process to the next, and a caller that polls
-  // the child's stderr (the signal test) must not read a previous run's lines before the child
-  // has truncated the file (it would signal a pera that has not yet installed its handler).
-  fs::remove_all(streams);
-  fs::create_directories(streams);
-  std::vector<std::string> argv{PERA_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const std::string out = (streams / "out").string(), err = (streams / "err").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(o, 1);
-    dup2(e, 2);
-    unsetenv("DISPLAY");
-    if (file_size_limit) {
-      signal(SIGXFSZ, SIG_IGN);
-      const rlimit lim{*file_size_limit, *file_size_limit};
-      setrlimit(RLIMIT_FSIZE, &lim);
-    }
-    std::vector<char*> c;
-    for (auto& a : argv) c.push_back(a.data());
-    c.push_back(nullptr);
-    execv(c[0], c.data());
-    _exit(127);
-  }
-  return {pid, streams / "err"};
-}
-
-struct Ended {
-  int exit_code = -1;
-  std::string err;
-};
-
-Ended wait_for(const Child& c) {
-  int status = 0;
-  while (waitpid(c.pid, &status, 0) < 0) {
-  }
-  // Ended by a signal: -1, and which one said with the streams (a crash at exit is not an exit
-  // code).
-  std::string err = slurp(c.err);
-  if (WIFSIGNALED(status)) err += "[killed by signal " + std::to_string(WTERMSIG(status)) + "]\n";
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+  return pera::tests::testing::start_pera(streams, args, {file_size_limit});
 }
 
 Ended run_pera(const fs::path& dir, const std::vector<std::string>& args,

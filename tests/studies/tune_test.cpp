@@ -16,6 +16,7 @@
 #include <fstream>
 #include <string>
 
+#include "child_process.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
@@ -72,30 +73,14 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path out = dir / (sig == SIGINT ? "out_int" : "out_term");
     fs::remove_all(out);
-    const fs::path err = dir / (sig == SIGINT ? "err_int" : "err_term");
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 2);
-      const int null = open("/dev/null", O_WRONLY);
-      dup2(null, 1);
-      execl(PERA_BINARY, PERA_BINARY, "tune", (dir / "t.yaml").c_str(), "--out", out.c_str(),
-            "--threads", "1", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    bool second = false;
-    for (int i = 0; i < 6000 && !second; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      const std::string text = testing::slurp(err);
-      second = text.find("tune: evaluation 2/200") != std::string::npos;
-    }
-    kill(pid, sig);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-    }
+    const testing::Child c = testing::start_pera(
+        dir / (sig == SIGINT ? "streams_int" : "streams_term"),
+        {"tune", (dir / "t.yaml").string(), "--out", out.string(), "--threads", "1"});
+    const bool second = testing::wait_for_text(c.err, "tune: evaluation 2/200");
+    kill(c.pid, sig);
+    const testing::Ended e = testing::wait_for(c);
     ASSERT_TRUE(second) << "no second evaluation";
-    ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal";
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_EQ(e.exit_code, 128 + sig) << e.err;
     const std::string summary = testing::slurp(out / "summary.yaml");
     EXPECT_NE(summary.find("interrupted: true"), std::string::npos) << summary;
     std::ifstream history_file(out / "history.csv");
@@ -105,7 +90,7 @@ TEST(Tune, ASignalStopsTheTuneAndKeepsItsEvaluations) {
     EXPECT_LT(rows, 200);
     EXPECT_FALSE(fs::exists(out / "tuned.yaml"));
     EXPECT_FALSE(fs::exists(out / "before"));
-    const std::string text = testing::slurp(err);
+    const std::string& text = e.err;
     EXPECT_NE(text.find(sig == SIGINT ? "pera: tune: SIGINT: stopped after "
                                       : "pera: tune: SIGTERM: stopped after "),
               std::string::npos)

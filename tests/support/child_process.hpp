@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <thread>
@@ -64,18 +65,32 @@ inline Child start_pera(const std::filesystem::path& streams, const std::vector<
 }
 
 struct Ended {
-  int exit_code = -1;  ///< -1 if the child was killed by a signal (said in err)
+  int exit_code = -1;    ///< -1 if the child was killed by a signal (said in err) or hung
+  bool hung = false;     ///< it outlived the wait's hang bound and the test killed it
+  double seconds = 0.0;  ///< how long the wait took
+  long max_rss_kb = 0;   ///< the child's peak resident memory
   std::string out, err;
 };
+
+/// A folder for a child's streams, unique to this test process and call: ctest runs the tests
+/// of one file as parallel processes, each counting from 1, and they must not write each
+/// other's streams.
+inline std::filesystem::path unique_streams(const std::string& suite) {
+  static int counter = 0;
+  return std::filesystem::path(PERA_TEST_OUTPUT_DIR) / suite /
+         ("streams" + std::to_string(getpid()) + "_" + std::to_string(++counter));
+}
 
 /// Waits for the child; after `hang_after` it is killed and the result says so. The bound is a
 /// hang detector for a test that would otherwise never end, not a speed assertion.
 inline Ended wait_for(const Child& c, std::chrono::seconds hang_after = std::chrono::seconds(600)) {
-  const auto give_up = std::chrono::steady_clock::now() + hang_after;
+  const auto start = std::chrono::steady_clock::now();
+  const auto give_up = start + hang_after;
   int status = 0;
   bool hung = false;
+  rusage usage{};
   for (;;) {
-    const pid_t r = waitpid(c.pid, &status, WNOHANG);
+    const pid_t r = wait4(c.pid, &status, WNOHANG, &usage);
     if (r == c.pid) break;
     if (r < 0 && errno != EINTR) break;
     if (!hung && std::chrono::steady_clock::now() > give_up) {
@@ -84,10 +99,42 @@ inline Ended wait_for(const Child& c, std::chrono::seconds hang_after = std::chr
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  Ended e{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(c.out), slurp(c.err)};
+  Ended e;
+  e.exit_code = !hung && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  e.hung = hung;
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  e.max_rss_kb = usage.ru_maxrss;
+  e.out = slurp(c.out);
+  e.err = slurp(c.err);
   if (WIFSIGNALED(status)) e.err += "[killed by signal " + std::to_string(WTERMSIG(status)) + "]\n";
   if (hung) e.err += "[did not end within the test's hang bound: killed]\n";
   return e;
+}
+
+/// Whether the child has its own handler for `sig` (the SigCgt mask of /proc/PID/status): from
+/// then on a signal is pera's to handle, not the default action's.
+inline bool handles_signal(pid_t pid, int sig) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (sig - 1)) & 1u;
+    }
+  }
+  return false;
+}
+
+/// Waits (up to `bound`) until the child handles `sig`, then `settle` more, then sends it;
+/// false if it never came to handle it.
+inline bool signal_when_handled(const Child& c, int sig, std::chrono::milliseconds settle,
+                                std::chrono::seconds bound = std::chrono::seconds(60)) {
+  const auto give_up = std::chrono::steady_clock::now() + bound;
+  while (!handles_signal(c.pid, sig)) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(settle);
+  return kill(c.pid, sig) == 0;
 }
 
 /// Runs `pera args...` to its end.
