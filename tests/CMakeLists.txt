@@ -171,6 +171,18 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
     ENVIRONMENT "CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
 
+# Every example of the README and docs/ (sh, yaml and python blocks, the command synopsis) run
+# as a reader would (tests/docs/doc_examples.py; the exempt blocks are listed there with why).
+set(PERA_DOC_EXAMPLES_ARGS --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
+    --pera $<TARGET_FILE:pera>)
+if(PERA_BUILD_PYTHON)
+  list(APPEND PERA_DOC_EXAMPLES_ARGS --python-module $<TARGET_FILE_DIR:pera_python>)
+endif()
+add_test(NAME doc_examples
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_examples.py
+                 ${PERA_DOC_EXAMPLES_ARGS})
+set_tests_properties(doc_examples PROPERTIES TIMEOUT 900 ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
+
 # The scale-out scripts (tests/scale_out/scale_out_test.sh): a sweep as a 4-task Slurm job array
 # on a one-node loopback cluster, and as 4 GNU parallel shards, each merged and compared with one
 # process's bytes. Slurm, munge and parallel are test-only extras (.ci/run installs them): without

@@ -54,7 +54,10 @@ int merge_command(const std::vector<std::string>& args) {
   std::vector<std::string> shards;
   std::optional<std::string> out;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size()) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::cout << kHelp;
+      return kOk;
+    } else if (args[i] == "--out" && i + 1 < args.size()) {
       out = args[++i];
     } else if (args[i].rfind("--", 0) == 0) {
       print_error("sweep merge: unknown option '", args[i], "'");
