@@ -195,12 +195,12 @@ void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r
               r.wall_time_s > 0 ? m.simulated_time / r.wall_time_s : 0.0);
   if (m.ticks_after_settle > 0) {
     std::printf("  max |error| after %.6g s: %s rad\n", m.settle_time,
-                list(m.max_abs_error_after_settle, "%.3g").c_str());
+                list(m.max_abs_error_after_settle, "%.4g").c_str());
   } else {
     std::printf("  max |error| after %.6g s: none (no tick after it)\n", m.settle_time);
   }
   std::printf("  max |command|:           %s N m (limits %s)\n",
-              list(m.max_abs_command, "%.3g").c_str(), list(m.torque_limit, "%.4g").c_str());
+              list(m.max_abs_command, "%.4g").c_str(), list(m.torque_limit, "%.4g").c_str());
   long clamps = 0;
   for (int i = 0; i < s.dof(); ++i) clamps += m.clamp_count[static_cast<std::size_t>(i)];
   std::printf("  clamped ticks:           %ld\n", clamps);

@@ -118,6 +118,10 @@ Draft parse_stage(const YAML::Node& root, const Context& ctx) {
     if (m.has("settle_time")) {
       s.settle_time = read_key_number(m.node()["settle_time"], "metrics.settle_time", ctx);
     }
+    if (m.has("error_threshold")) {
+      s.error_threshold =
+          read_key_number(m.node()["error_threshold"], "metrics.error_threshold", ctx);
+    }
     m.finish();
   }
   if (top.has("output")) read_output(root["output"], ctx, d);

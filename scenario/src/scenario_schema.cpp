@@ -131,6 +131,7 @@ std::vector<ScenarioKey> output_keys([[maybe_unused]] const Scenario& s) {
       {"torque_limits", ValueType::kJointVector, "", "the URDF's efforts, or the PERA's [18.77, 3.32, 7.72]", positive(), "N m", "", "per-joint motor limits [N m]; the command is clamped to them; a URDF robot's may be lowered, never raised"},
       {"metrics", ValueType::kSection, "", "", {}, "", "", "what the summary measures"},
       {"metrics.settle_time", ValueType::kNumber, number(s.settle_time), "", {}, "s", "", "\"after settle\" metrics start here [s]"},
+      {"metrics.error_threshold", ValueType::kNumber, number(s.error_threshold), "", positive(), "rad", "", "the tracking bound a run passes below: the band of the error figures and a sweep's pass rule [rad]"},
       {"output", ValueType::kSection, "", "", {}, "", "", "where and what a run writes"},
       {"output.dir", ValueType::kPath, "", "`runs/<name>`", {}, "", "", "run folder"},
       {"output.decimation", ValueType::kWholeNumber, "", "the ticks in 1 ms (at least 1)", closed(1, 1000000), "", "", "record every N-th tick"},

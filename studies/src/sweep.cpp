@@ -189,8 +189,13 @@ double headline(const SweepRecord& r) {
   return any ? worst : INFINITY;
 }
 
-bool passed(const SweepRecord& r) {
-  if (!(headline(r) < kSweepErrorBound)) return false;
+// The sweep's pass bound: the base scenario's metrics.error_threshold (0.05 rad by default).
+double threshold_of(const SweepSpec& spec) {
+  return spec.base_setup ? spec.base_setup->scenario().error_threshold : kSweepErrorBound;
+}
+
+bool passed(const SweepRecord& r, double threshold) {
+  if (!(headline(r) < threshold)) return false;
   for (const auto& [k, v] : r.metrics) {
     if (k.rfind("torque.clamp_count[", 0) == 0 && v != "0") return false;
   }
@@ -553,8 +558,9 @@ std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepR
   for (const SweepRecord& r : records) {
     completed += r.status == "completed";
     failed += r.status == "failed";
-    passed_count += passed(r);
+    passed_count += passed(r, threshold_of(spec));
   }
+  const std::string bound = common::format_number(threshold_of(spec));
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "runs" << YAML::Value << static_cast<long>(records.size());
@@ -564,7 +570,9 @@ std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepR
       << static_cast<long>(records.size()) - completed - failed;
   out << YAML::Key << "passed" << YAML::Value << passed_count;
   out << YAML::Key << "pass_rule" << YAML::Value
-      << "completed, max |error| after settle below 0.05 rad on every joint, no clamped tick";
+      << "completed, max |error| after settle below " + bound +
+             " rad on every joint, no clamped tick";
+  out << YAML::Key << "error_threshold_rad" << YAML::Value << bound;
   out << YAML::Key << "worst" << YAML::Value;
   if (const long w = worst_completed(records); w >= 0) {
     const SweepRecord& worst = records[static_cast<std::size_t>(w)];
@@ -607,12 +615,13 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   write_rerun_file(spec, failed, dir, "failed", "The first failed run");
   long passed_count = 0, failed_count = 0, invalid_count = 0;
   for (const SweepRecord& r : records) {
-    passed_count += passed(r);
+    passed_count += passed(r, threshold_of(spec));
     failed_count += r.status == "failed";
     invalid_count += r.status == "invalid";
   }
   std::string line = std::to_string(records.size()) + " runs, " + std::to_string(passed_count) +
-                     " passed (below 0.05 rad after settle, no clamping); ";
+                     " passed (below " + common::format_number(threshold_of(spec)) +
+                     " rad after settle, no clamping); ";
   line += worst >= 0 ? "worst: run " + std::to_string(worst) + " (" + dir_text + "/worst.yaml)"
                      : std::string("no run completed");
   std::vector<std::string> lines{line};

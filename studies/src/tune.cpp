@@ -167,14 +167,14 @@ void record(Problem& p, const TuneEvaluation& e) {
   if (!p.quiet) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
     char objective[48] = "none (a run failed)";  // a failed run's objective is a placeholder
-    if (!e.failed_run) std::snprintf(objective, sizeof objective, "%.3g", e.objective);
+    if (!e.failed_run) std::snprintf(objective, sizeof objective, "%.4g", e.objective);
     std::fprintf(
         stderr, "tune: evaluation %ld/%ld (start %d): %s %s%s; best %s (%.0f s)\n", e.index + 1,
         p.spec->budget, p.start, p.spec->objective.c_str(), objective,
         e.feasible ? "" : " (infeasible)",
-        o.best < 0
-            ? "none yet"
-            : common::format_number(o.history[static_cast<std::size_t>(o.best)].objective).c_str(),
+        o.best < 0 ? "none yet"
+                   : common::format_readable(o.history[static_cast<std::size_t>(o.best)].objective)
+                         .c_str(),
         s);
   }
 }
@@ -513,17 +513,17 @@ std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
                       const TuneEvaluation& after) {
   // The base's error where its run failed is the search's placeholder: said as "a failed run".
   const std::string nominal_before = before.failures.front().empty()
-                                         ? common::format_number(max_of(before.errors.front()))
+                                         ? common::format_readable(max_of(before.errors.front()))
                                          : "a failed run";
   const std::string worst_before =
-      before.failed_run ? "a failed run" : common::format_number(max_of(worst_case(before)));
+      before.failed_run ? "a failed run" : common::format_readable(max_of(worst_case(before)));
   char line[256];
   std::snprintf(line, sizeof line,
                 "%zu evaluations in %.0f s: max error after settle %s -> %s rad nominal, %s -> %s "
                 "worst case",
                 o.history.size(), o.wall_s, nominal_before.c_str(),
-                common::format_number(max_of(after.errors.front())).c_str(), worst_before.c_str(),
-                common::format_number(max_of(worst_case(after))).c_str());
+                common::format_readable(max_of(after.errors.front())).c_str(), worst_before.c_str(),
+                common::format_readable(max_of(worst_case(after))).c_str());
   return line;
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "child_process.hpp"
+#include "pera/common/number_text.hpp"
 #include "pera/io/study_folder.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/studies/sweep.hpp"
@@ -271,6 +272,53 @@ TEST(TuneFolder, ASecondTuneOrASymlinkedRunFolderIsRefused) {
   fs::create_directory_symlink(outside, dir / "before");
   EXPECT_THROW(studies::claim_tune_folder(spec, dir.string()), io::StudyFolderError);
   EXPECT_TRUE(fs::is_empty(outside));
+}
+
+}  // namespace
+}  // namespace pera::tests
+
+namespace pera::tests {
+namespace {
+
+// metrics.error_threshold of the base is the sweep's pass bound: the same records pass or not
+// by it alone. The count is made here from the records' own errors and clamp counts.
+TEST(SweepPassRule, TheBasesErrorThresholdIsTheBound) {
+  const fs::path dir = scratch("study_folders", "threshold");
+  const studies::SweepSpec paper = studies::load_sweep(kSweep);
+  studies::SweepOptions options;
+  options.quiet = true;
+  studies::run_sweep(paper, dir.string(), options);
+  const std::vector<studies::SweepRecord> records = studies::collect_records(paper, {dir.string()});
+  for (const double threshold : {1e-9, 2e-3, 1.0}) {
+    std::string base = slurp(kShortBase);
+    const std::string settle = "  settle_time: 1.0\n";
+    base.replace(base.find(settle), settle.size(),
+                 settle + "  error_threshold: " + common::format_number(threshold) + "\n");
+    const fs::path folder =
+        scratch("study_folders_files", "threshold_" + std::to_string(threshold));
+    fs::create_directories(folder);
+    std::ofstream(folder / "short_paper.yaml") << base;
+    std::ofstream(folder / "s.yaml") << slurp(kSweep);
+    const studies::SweepSpec spec = studies::load_sweep((folder / "s.yaml").string());
+    long want = 0;
+    for (const studies::SweepRecord& r : records) {
+      bool ok = r.status == "completed";
+      for (const auto& [k, v] : r.metrics) {
+        if (k.rfind("tracking_error.max_abs_after_settle_rad[", 0) == 0 &&
+            !(std::stod(v) < threshold))
+          ok = false;
+        if (k.rfind("torque.clamp_count[", 0) == 0 && v != "0") ok = false;
+      }
+      want += ok;
+    }
+    const std::string summary = studies::format_sweep_summary(spec, records);
+    EXPECT_NE(summary.find("passed: " + std::to_string(want) + "\n"), std::string::npos)
+        << threshold << ":\n"
+        << summary;
+    EXPECT_NE(summary.find("error_threshold_rad: " + common::format_number(threshold)),
+              std::string::npos)
+        << summary;
+  }
 }
 
 }  // namespace

@@ -14,6 +14,14 @@ inline std::string format_number(double x) {
   return std::string(buf, r.ptr);
 }
 
+/// A number for people to read in a printed table or line: 4 significant digits ("0.001394",
+/// "1.234e-05"). The files (YAML, CSV) keep format_number's shortest round-trip text.
+inline std::string format_readable(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
 /// A size for people: "12.5 MB", "3 GB" (decimal units, three significant digits).
 inline std::string format_bytes(double bytes) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};

@@ -152,6 +152,9 @@ struct Scenario {
   ControllerSpec controller;
   Vector torque_limits;      ///< [N m], per joint; default: the URDF efforts or the PERA motors
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
+  /// The tracking bound a run passes below [rad]: the paper's 0.05 rad by default; the
+  /// figures' band and a sweep's pass rule (the summary's numbers do not depend on it).
+  double error_threshold = 0.05;
   OutputSpec output;         ///< what the run writes, and where
   BudgetSpec budget;         ///< the limits the run is checked against
 

@@ -6,7 +6,8 @@
 //   runs.csv      one row a run: run, one column per parameter (its key path), status, then the
 //                 summary's metrics flattened with dots, vector entries as [i] (0-based)
 //   summary.yaml  how many runs completed, failed, were invalid and passed (completed, max |error|
-//                 after settle below 0.05 rad on every joint, no clamped tick); the worst
+//                 after settle below the base's metrics.error_threshold, 0.05 rad by default, on
+//                 every joint, no clamped tick); the worst
 //                 completed run, the first failed and the first invalid run, with parameters
 //   worst.yaml    a scenario that reproduces the worst completed run with `pera run`
 //   failed.yaml   one that reproduces the first failed run (when a run failed)
@@ -30,7 +31,8 @@
 
 namespace pera::studies {
 
-/// The 0.05 rad bound of the paper's experiment, which a run must stay below to pass.
+/// The 0.05 rad bound of the paper's experiment, which a run must stay below to pass: the
+/// default of metrics.error_threshold (a sweep uses its base scenario's).
 inline constexpr double kSweepErrorBound = 0.05;
 
 struct SweepRecord {
