@@ -9,6 +9,7 @@ add_library(pera_planning
   src/circle_trajectory.cpp
   src/inverse_kinematics.cpp
   src/quintic_spline_trajectory.cpp
+  src/task_axes.cpp
   src/waypoint_trajectory.cpp
 )
 add_library(pera::planning ALIAS pera_planning)

@@ -35,7 +35,7 @@ Eigen::Vector3d circle_point(const CartesianCircle& c, double t) {
 
 std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
     const CartesianCircle& circle, const model::ToolKinematics& kin, const Vector& posture,
-    int samples) {
+    int samples, const TaskAxes& axes) {
   if (!(circle.radius > 0.0) || !(circle.period > 0.0) || !(circle.normal.norm() > 0.0) ||
       samples < 8 || posture.size() != kin.dof()) {
     throw std::invalid_argument("cartesian circle: bad radius, period, normal or posture");
@@ -50,7 +50,7 @@ std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
   };
   std::vector<Vector> q = solve_ik_along_path(
       kin, posture, samples + 1, [&](int k) { return circle_point(circle, k * h); }, where,
-      "cartesian_circle");
+      "cartesian_circle", axes);
   // After a full turn the solution must be the first one again (the posture task makes it a
   // function of the point; without it an arm could drift along its self-motion).
   const double gap = (q.back() - q.front()).cwiseAbs().maxCoeff();

@@ -18,7 +18,7 @@ std::shared_ptr<const Trajectory> make_cartesian_path(const std::vector<double>&
 
 std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_waypoint_trajectory(
     const std::vector<double>& times, const std::vector<Eigen::Vector3d>& points,
-    const model::ToolKinematics& kin, const Vector& posture, double step) {
+    const model::ToolKinematics& kin, const Vector& posture, double step, const TaskAxes& axes) {
   if (posture.size() != kin.dof() || !(step > 0.0)) {
     throw std::invalid_argument("cartesian waypoints: bad posture or step");
   }
@@ -43,7 +43,7 @@ std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_waypoint_trajector
     return std::string(buf);
   };
   const std::vector<Vector> q =
-      solve_ik_along_path(kin, posture, samples + 1, point, where, "cartesian_waypoints");
+      solve_ik_along_path(kin, posture, samples + 1, point, where, "cartesian_waypoints", axes);
   // Velocities and accelerations from central differences: fourth order inside, second order
   // next to the ends, zero at the ends (the path is at rest there, and so are the joints:
   // q_dot = dq/dx x_dot and q_ddot = dq/dx x_ddot + d2q/dx2 (x_dot, x_dot) both vanish).

@@ -10,10 +10,19 @@ IkResult solve_position_ik(const model::ToolKinematics& kin, const Eigen::Vector
   IkResult r;
   r.q = q_start;
   const Eigen::Index n = q_start.size();
-  const int rank_max = static_cast<int>(std::min<Eigen::Index>(3, n));
+  const int m = o.axes.count();
+  const int rank_max = static_cast<int>(std::min<Eigen::Index>(m, n));
   for (r.iterations = 0;; ++r.iterations) {
-    const Eigen::Vector3d e = target - kin.position(r.q);
-    const model::PositionJacobian j = kin.jacobian(r.q);
+    Eigen::Vector3d e = target - kin.position(r.q);
+    model::PositionJacobian j = kin.jacobian(r.q);
+    // A coordinate outside the task: its rows zeroed rather than removed, so that the task of
+    // all three axes does exactly the arithmetic it did before task axes existed (the same
+    // bytes out). A zero row adds a zero singular value, sorted after the task's m.
+    for (int a = 0; a < 3; ++a) {
+      if (o.axes.named[static_cast<std::size_t>(a)]) continue;
+      e(a) = 0.0;
+      j.row(a).setZero();
+    }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::VectorXd sigma = svd.singularValues();
     r.residual = e.norm();
@@ -21,7 +30,7 @@ IkResult solve_position_ik(const model::ToolKinematics& kin, const Eigen::Vector
     // The posture error in the null space: I - J^+ J = the right singular vectors beyond the
     // rank. A singular value below 1e-12 m/rad counts as zero (J's entries are ~1 m/rad).
     Vector null_error = Vector::Zero(n);
-    if (n > 3) {
+    if (n > m) {
       int rank = 0;
       while (rank < rank_max && sigma(rank) > 1e-12) ++rank;
       const Eigen::MatrixXd v = svd.matrixV().rightCols(n - rank);

@@ -36,9 +36,10 @@ inline constexpr int kCircleSamplesPerPeriod = 720;
 /// Throws std::invalid_argument naming the angle and the time on the circle where inverse
 /// kinematics fails: out of reach (the residual does not vanish), singular (J's smallest singular
 /// value below min_sigma), a jump between samples (the arm changes branch), or not back at its
-/// start after a full turn.
+/// start after a full turn. Only the `axes` coordinates of the circle's points are solved (a
+/// planar arm's circle in its plane: the plane's two axes).
 std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_circle_trajectory(
     const CartesianCircle& circle, const model::ToolKinematics& kinematics, const Vector& posture,
-    int samples_per_period = kCircleSamplesPerPeriod);
+    int samples_per_period = kCircleSamplesPerPeriod, const TaskAxes& axes = {});
 
 }  // namespace pera::planning

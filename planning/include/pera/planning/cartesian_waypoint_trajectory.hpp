@@ -28,10 +28,11 @@ std::shared_ptr<const Trajectory> make_cartesian_path(const std::vector<double>&
                                                       const std::vector<Eigen::Vector3d>& points);
 
 /// Throws std::invalid_argument for bad times or points, a path of more than
-/// kMaxCartesianPathSamples samples, or where inverse kinematics fails (naming the time).
+/// kMaxCartesianPathSamples samples, or where inverse kinematics fails (naming the time). Only
+/// the points' `axes` coordinates are solved (the others follow from the arm).
 std::shared_ptr<const QuinticSplineTrajectory> make_cartesian_waypoint_trajectory(
     const std::vector<double>& times, const std::vector<Eigen::Vector3d>& points,
     const model::ToolKinematics& kinematics, const Vector& posture,
-    double step = kCartesianPathStep);
+    double step = kCartesianPathStep, const TaskAxes& axes = {});
 
 }  // namespace pera::planning
