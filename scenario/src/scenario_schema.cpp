@@ -99,6 +99,7 @@ std::vector<ScenarioKey> motion_keys([[maybe_unused]] const Scenario& s) {
       {"trajectory.points", ValueType::kPoints, "", "required", {}, "m", "", "`cartesian_waypoints`: the tool frame's position [x, y, z] per time [m], a C2 path at rest at both ends"},
       {"trajectory.tool_frame", ValueType::kText, "", "the deepest link on the last moving body", {}, "", "", "`cartesian_circle`, `cartesian_waypoints`: the controller URDF's link on the circle (the paper's model: its tip)"},
       {"trajectory.posture", ValueType::kJointVector, "", "`initial_state.q`", {}, "rad", "", "`cartesian_circle`, `cartesian_waypoints`: where inverse kinematics starts, and the posture it keeps in the null space of a redundant arm [rad]"},
+      {"trajectory.task_axes", ValueType::kWords, s.trajectory.task_axes.text(), "", {}, "", "x, y, z", "`cartesian_circle`, `cartesian_waypoints`: the coordinates of the tool frame's position the path constrains, a subset of `x`, `y`, `z` (a planar arm: its plane's two, e.g. `[x, z]`); the others follow from the arm: [docs/trajectories.md](docs/trajectories.md)"},
       {"trajectory.approach_duration", ValueType::kNumber, number(s.trajectory.approach_duration), "", non_negative(), "s", "", "> 0: start at rest at `initial_state.q` and blend onto the trajectory over this time (quintic, C2) [s]"},
   };
 }
@@ -185,6 +186,8 @@ const char* type_name(ValueType type) {
       return "true or false";
     case ValueType::kWord:
       return "word";
+    case ValueType::kWords:
+      return "list of words";
     case ValueType::kText:
       return "name";
     case ValueType::kPath:

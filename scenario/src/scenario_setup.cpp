@@ -85,7 +85,7 @@ std::shared_ptr<const planning::Trajectory> make_target_trajectory(
   if (spec.kind == TrajectoryKind::kCartesianWaypoints) {
     return planning::make_cartesian_waypoint_trajectory(
         spec.times, spec.points, *make_tool_kinematics(controller_model, spec.tool_frame),
-        spec.posture);
+        spec.posture, planning::kCartesianPathStep, spec.task_axes);
   }
   if (spec.kind == TrajectoryKind::kCartesianCircle) {
     planning::CartesianCircle c;
@@ -95,7 +95,8 @@ std::shared_ptr<const planning::Trajectory> make_target_trajectory(
     c.period = spec.period;
     c.start_angle = spec.start_angle;
     return planning::make_cartesian_circle_trajectory(
-        c, *make_tool_kinematics(controller_model, spec.tool_frame), spec.posture);
+        c, *make_tool_kinematics(controller_model, spec.tool_frame), spec.posture,
+        planning::kCircleSamplesPerPeriod, spec.task_axes);
   }
   return std::make_shared<planning::CircleTrajectory>(spec.radius, spec.period,
                                                       forearm_length(controller_model));

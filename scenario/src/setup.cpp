@@ -125,6 +125,7 @@ std::string target_key(const TrajectorySpec& t, const ModelSpec& model) {
     key += ' ';
     key += exact(t.tool_frame);
     key += exact(t.posture);
+    key += " axes " + t.task_axes.text();
     // Frames on the last body (a tool0 on a fixed joint) are not bodies of the chain model; the
     // tool frame is found by name, so its link's index is part of what the path depends on.
     if (model.kind == ModelKind::kUrdf) {

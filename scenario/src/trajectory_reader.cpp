@@ -77,8 +77,9 @@ void read_joint_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec) {
   if (type != K::kWaypoints) t.forbid("velocities", "belongs to trajectory type 'waypoints'");
 }
 
-// The points, the csv file, the circle's plane, the tool frame and the posture (in this order:
-// the order in which a file's errors are reported, as before the readers were split).
+// The points, the csv file, the circle's plane, the tool frame, the posture and the task's axes
+// (in this order: the order in which a file's errors are reported, as before the readers were
+// split).
 void read_path_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec,
                     std::string& trajectory_file) {
   const K type = spec.kind;
@@ -115,8 +116,15 @@ void read_path_keys(MapReader& t, const Context& ctx, TrajectorySpec& spec,
     if (t.has("posture")) {
       spec.posture = read_key_numbers(t.node()["posture"], "trajectory.posture", ctx);
     }
+    if (t.has("task_axes")) {
+      spec.task_axes.named = {false, false, false};
+      for (const std::string& w :
+           read_key_words(t.node()["task_axes"], "trajectory.task_axes", ctx)) {
+        spec.task_axes.named[static_cast<std::size_t>(*planning::task_axis_index(w))] = true;
+      }
+    }
   } else {
-    for (const char* k : {"tool_frame", "posture"}) {
+    for (const char* k : {"tool_frame", "posture", "task_axes"}) {
       t.forbid(k, "belongs to trajectory types 'cartesian_circle' and 'cartesian_waypoints'");
     }
   }

@@ -4,6 +4,7 @@
 #include "pera/common/printable_text.hpp"
 #include "pera/common/resource_paths.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -315,8 +316,10 @@ Vector read_key_numbers(const YAML::Node& node, const std::string& path, const C
   }
 }
 
-std::string read_key_word(const YAML::Node& node, const std::string& path, const Context& ctx) {
-  expect_in_schema(path, {ValueType::kWord});
+namespace {
+
+// The schema's words of a word key ("rk4, euler" -> {"rk4", "euler"}).
+std::vector<std::string> schema_words(const std::string& path) {
   std::vector<std::string> choices;
   const std::string& all = find_scenario_key(path)->choices;
   for (std::size_t a = 0; a < all.size();) {
@@ -325,7 +328,38 @@ std::string read_key_word(const YAML::Node& node, const std::string& path, const
     choices.push_back(all.substr(a, b - a));
     a = b + 2;
   }
-  return read_word(node, path, ctx, choices);
+  return choices;
+}
+
+}  // namespace
+
+std::string read_key_word(const YAML::Node& node, const std::string& path, const Context& ctx) {
+  expect_in_schema(path, {ValueType::kWord});
+  return read_word(node, path, ctx, schema_words(path));
+}
+
+std::vector<std::string> read_key_words(const YAML::Node& node, const std::string& path,
+                                        const Context& ctx) {
+  expect_in_schema(path, {ValueType::kWords});
+  ctx.record(path, node);
+  const std::vector<std::string> choices = schema_words(path);
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+  if (!node.IsSequence() || node.size() == 0) {
+    ctx.fail(path, node,
+             "expected a list of at least one of " + list + " (each at most once), got " +
+                 (node.IsSequence() ? std::string("an empty list") : describe(node)));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    std::string w = read_word(node[i], item, ctx, choices);
+    if (std::find(out.begin(), out.end(), w) != out.end()) {
+      ctx.fail(item, node[i], "'" + shown(w) + "' is named twice (each at most once)");
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
 }
 
 }  // namespace pera::scenario::loader

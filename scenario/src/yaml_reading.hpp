@@ -195,6 +195,9 @@ long read_key_whole(const YAML::Node& node, const std::string& path, const Conte
 // validate stage, once the robot is known.
 Vector read_key_numbers(const YAML::Node& node, const std::string& path, const Context& ctx);
 std::string read_key_word(const YAML::Node& node, const std::string& path, const Context& ctx);
+// A non-empty list of the schema's words, each at most once (in the order written).
+std::vector<std::string> read_key_words(const YAML::Node& node, const std::string& path,
+                                        const Context& ctx);
 
 // A kind's word (kinds.hpp), one of `allowed` (default: all of the kind's words).
 template <class Kind>

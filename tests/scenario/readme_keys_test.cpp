@@ -102,8 +102,8 @@ TEST(ReadmeKeys, EverySchemaKeyIsDocumentedWithItsDefaultAndHelp) {
   }
 }
 
-// The schema's own consistency: parents before children, each path once, a word key with its
-// words, a range only on numbers.
+// The schema's own consistency: parents before children, each path once, a word key (or a list
+// of words) with its words, a range only on numbers.
 TEST(ScenarioSchema, IsATreeWithWordsAndRangesWhereTheyBelong) {
   std::vector<std::string> seen;
   for (const scenario::ScenarioKey& k : scenario::scenario_keys()) {
@@ -116,7 +116,9 @@ TEST(ScenarioSchema, IsATreeWithWordsAndRangesWhereTheyBelong) {
       EXPECT_EQ(scenario::find_scenario_key(parent)->type, scenario::ValueType::kSection) << parent;
     }
     seen.push_back(k.path);
-    EXPECT_EQ(k.type == scenario::ValueType::kWord, !k.choices.empty()) << k.path;
+    EXPECT_EQ(k.type == scenario::ValueType::kWord || k.type == scenario::ValueType::kWords,
+              !k.choices.empty())
+        << k.path;
     const bool numeric = k.type == scenario::ValueType::kNumber ||
                          k.type == scenario::ValueType::kWholeNumber ||
                          k.type == scenario::ValueType::kJointVector;

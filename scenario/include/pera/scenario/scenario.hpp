@@ -14,6 +14,7 @@
 #include "pera/control/passivity_controller.hpp"
 #include "pera/model/paper_model.hpp"
 #include "pera/model/types.hpp"
+#include "pera/planning/task_axes.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_friction.hpp"
 #include "pera/plant/sensed_plant.hpp"
@@ -75,6 +76,9 @@ struct TrajectorySpec {
   /// it is not given.
   std::string tool_frame;
   Vector posture;
+  /// cartesian_circle and cartesian_waypoints: the coordinates of the tool frame's position
+  /// the path constrains (a planar arm: its plane's two); the others follow from the arm.
+  planning::TaskAxes task_axes;
   double approach_duration =
       0.0;  ///< > 0: blend from the initial q at rest onto the trajectory [s]
 };

@@ -27,6 +27,7 @@ enum class ValueType {
   kWholeNumber,        ///< an integer
   kBool,               ///< true or false
   kWord,               ///< one of the entry's choices
+  kWords,              ///< a list of the entry's choices, each at most once
   kText,               ///< a word of the user's (a name, a link)
   kPath,               ///< a file or folder path
   kJointVector,        ///< a list of numbers, one per joint
@@ -57,7 +58,7 @@ struct ScenarioKey {
   std::string default_note;
   ValueRange range;
   std::string unit;     ///< "s", "N m", ...; "" for none (written in help as [unit])
-  std::string choices;  ///< kWord: the words, ", "-separated
+  std::string choices;  ///< kWord, kWords: the words, ", "-separated
   std::string help;     ///< the README's meaning column (Markdown)
 };
 
