@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Writes the URDFs of the bench's other test arms, from primitive shapes: assets/arms/planar2.urdf
-(a 2-joint arm in a vertical plane) and assets/arms/arm6.urdf (a 6-joint arm of the usual
+(a 2-joint arm in a vertical plane), assets/arms/planar3.urdf (a 3-joint arm in a vertical
+plane: as many joints as a Cartesian point has coordinates, yet it moves the point in only two
+directions; its tasks name their axes, trajectory.task_axes) and assets/arms/arm6.urdf (a 6-joint arm of the usual
 waist / shoulder / elbow / three-axis wrist layout). Every link is a solid cylinder along its
 length (its inertial is the solid cylinder's, computed here), with a revolute joint at each end
 and a massless tool0 frame at the tip. Run from anywhere: python3 tools/make_arm_urdf.py.
@@ -98,6 +100,18 @@ def main():
               direction=-1, effort=25.0, limit=2.8),
          dict(joint="elbow", link="fore_link", axis=y, mass=1.0, radius=0.025, length=0.3,
               direction=-1, effort=6.0, limit=2.8)])
+    planar3 = arm_urdf(
+        "planar3",
+        "A 3-joint arm in the vertical x-z plane: all three joints turn about y; at q = 0 it\n"
+        "  hangs along -z from the top of its pedestal. Links 0.35 m, 2 kg; 0.3 m, 1.2 kg; 0.2 m,\n"
+        "  0.5 kg. Its tool moves in x and z only: a Cartesian task names those axes.",
+        (5.0, 0.06, 0.1),
+        [dict(joint="shoulder", link="upper_link", axis=y, mass=2.0, radius=0.03, length=0.35,
+              direction=-1, effort=30.0, limit=2.8),
+         dict(joint="elbow", link="fore_link", axis=y, mass=1.2, radius=0.025, length=0.3,
+              direction=-1, effort=8.0, limit=2.8),
+         dict(joint="wrist", link="hand_link", axis=y, mass=0.5, radius=0.02, length=0.2,
+              direction=-1, effort=1.5, limit=2.8)])
     arm6 = arm_urdf(
         "arm6",
         "A 6-joint arm: waist (z), shoulder (y), elbow (y), wrist roll (z), wrist pitch (y),\n"
@@ -116,7 +130,7 @@ def main():
               direction=+1, effort=3.0, limit=2.5),
          dict(joint="tool_roll", link="flange", axis=z, mass=0.1, radius=0.03, length=0.02,
               direction=+1, effort=1.0, limit=3.1)])
-    for name, text in (("planar2.urdf", planar2), ("arm6.urdf", arm6)):
+    for name, text in (("planar2.urdf", planar2), ("planar3.urdf", planar3), ("arm6.urdf", arm6)):
         with open(os.path.join(OUT, name), "w") as f:
             f.write(text)
         print("wrote", os.path.normpath(os.path.join(OUT, name)))
