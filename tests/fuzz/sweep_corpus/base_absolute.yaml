@@ -1,0 +1,4 @@
+base: /nonexistent/base.yaml
+parameters:
+  - key: duration
+    values: [1]

@@ -1,0 +1,4 @@
+base: .
+parameters:
+  - key: duration
+    values: [1]

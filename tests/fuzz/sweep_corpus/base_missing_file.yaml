@@ -1,0 +1,4 @@
+base: nothing.yaml
+parameters:
+  - key: duration
+    values: [1]

@@ -1,0 +1,4 @@
+base: sweep.yaml
+parameters:
+  - key: duration
+    values: [1]

@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: duration
+    normal: [-1, 1e-3]

@@ -1,0 +1,1 @@
+{base: base.yaml, seed: 3, samples: 2, parameters: [{key: duration, uniform: [0.1, 0.2]}]}

@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: duration
+    log_uniform: [0, 1]

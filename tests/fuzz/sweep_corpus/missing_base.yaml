@@ -1,0 +1,3 @@
+parameters:
+  - key: duration
+    values: [1]

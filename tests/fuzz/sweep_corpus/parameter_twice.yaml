@@ -1,0 +1,6 @@
+base: base.yaml
+parameters:
+  - key: duration
+    values: [1]
+  - key: duration
+    values: [2]

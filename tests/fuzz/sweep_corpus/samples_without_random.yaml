@@ -1,0 +1,5 @@
+base: base.yaml
+samples: 3
+parameters:
+  - key: duration
+    values: [1]

@@ -1,0 +1,5 @@
+base: base.yaml
+seed: seven
+parameters:
+  - key: duration
+    values: [1]

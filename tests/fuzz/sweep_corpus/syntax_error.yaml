@@ -1,0 +1,2 @@
+base: base.yaml
+parameters: [{key: duration, values: [1, 2}

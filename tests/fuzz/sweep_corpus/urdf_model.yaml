@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: plant.model
+    values: [urdf, paper]

@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: controller.alphx
+    values: [1]

@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: controller.alpha
+    values: [[1, 2]]

@@ -1,0 +1,4 @@
+base: base.yaml
+parameters:
+  - key: duration
+    values: 1

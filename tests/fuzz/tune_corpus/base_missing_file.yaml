@@ -1,0 +1,3 @@
+base: ../nothing.yaml
+free:
+  controller.beta: {min: [10, 10, 10], max: [20, 20, 20]}

@@ -1,0 +1,3 @@
+base: base.yaml
+free:
+  controller.beta: {min: [30, 10, 10], max: [20, 20, 20]}

@@ -1,0 +1,3 @@
+base: base.yaml
+free:
+  controller.beta: [10, 20]

@@ -1,0 +1,4 @@
+base: base.yaml
+base: nothing.yaml
+free:
+  controller.beta: {min: [10, 10, 10], max: [20, 20, 20]}
