@@ -40,11 +40,17 @@ YAML::Node read_study_file(const std::string& path, const char* kind, const char
     throw scenario::ScenarioError(path, "",
                                   std::string("expected a mapping (") + first_keys + ", ...)");
   }
+  std::vector<std::string> seen;
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       scenario::fail_at_node(path, kv.first, k, "unknown key (expected one of: " + listed + ")");
     }
+    // yaml-cpp keeps a repeated key, and root[k] finds the first: the second would be ignored.
+    if (std::find(seen.begin(), seen.end(), k) != seen.end()) {
+      scenario::fail_at_node(path, kv.first, k, "duplicate key");
+    }
+    seen.push_back(k);
   }
   return root;
 }

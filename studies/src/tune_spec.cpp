@@ -66,6 +66,11 @@ TuneFree read_free(const std::string& path, const YAML::Node& key, const YAML::N
   TuneFree f;
   f.key = key.Scalar();
   const std::string at = "free." + f.key;
+  // yaml-cpp keeps a mapping's repeated keys: a gain freed twice would be two search dimensions,
+  // the first undone by the second's override in every run.
+  for (const TuneFree& other : spec.free) {
+    if (other.key == f.key) fail(path, key, at, "freed twice");
+  }
   if (!bounds.IsMap() || !bounds["min"] || !bounds["max"] || bounds.size() != 2) {
     fail(path, bounds, at, "expected {min: [...], max: [...]}");
   }

@@ -157,6 +157,14 @@ TEST(Sweep, BadSweepFilesSayWhere) {
             0u);
 }
 
+// yaml-cpp keeps a mapping's repeated keys and finds the first: a second `parameters` was
+// ignored, its grid never run (found reading the reader while fuzzing it; no fuzz check sees it).
+TEST(Sweep, ARepeatedKeyIsRefusedNotIgnored) {
+  EXPECT_EQ(sweep_error("base: short_paper.yaml\nparameters:\n  - key: duration\n"
+                        "    values: [1]\nparameters:\n  - key: duration\n    values: [2]\n"),
+            "s.yaml:5:1: parameters: duplicate key");
+}
+
 // A sweep or tune file that is a FIFO (or a folder) is refused at once, not read: the reader
 // opens without waiting for a writer and finds it is not a regular file. The test finishing at
 // all is the bound on its time.

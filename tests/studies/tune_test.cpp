@@ -210,5 +210,18 @@ TEST(Tune, BadTuneFilesSayWhere) {
             0u);
 }
 
+// yaml-cpp keeps a mapping's repeated keys: a gain freed twice was two search dimensions whose
+// first every run's override undid (tune_file_fuzz's check of an accepted tune, on a seed written
+// for it), and a second top-level key was ignored for the first (found reading the reader).
+TEST(Tune, RepeatedKeysAreRefusedNotIgnored) {
+  const std::string base = "base: short_paper.yaml\n";
+  EXPECT_EQ(tune_error(base + "free:\n  controller.beta: {min: [1, 1, 1], max: [2, 2, 2]}\n"
+                              "  controller.beta: {min: [3, 3, 3], max: [4, 4, 4]}\n"),
+            "t.yaml:4:3: free.controller.beta: freed twice");
+  EXPECT_EQ(tune_error(base + "free:\n  controller.beta: {min: [1, 1, 1], max: [2, 2, 2]}\n"
+                              "budget: 3\nbudget: 4\n"),
+            "t.yaml:5:1: budget: duplicate key");
+}
+
 }  // namespace
 }  // namespace pera::tests
