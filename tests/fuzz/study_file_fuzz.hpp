@@ -50,8 +50,9 @@ inline std::string base_scenario_text() {
          "metrics: {settle_time: 0.1}\n"
          "output: {snapshots: false, figures: false}\n"
          // A Cartesian path (a tune variation can bring one, with the URDF models it needs) costs
-         // about 250 us a sample here: 1000 samples (2.5 s of path) keep a compile near 0.25 s.
-         "budget: {max_path_samples: 1000}\n";
+         // about 1.4 ms a sample here (measured: 100 samples 0.29 s, 960 samples 1.5 s, the
+         // process's start included): 200 samples (0.5 s of path) keep a compile near 0.3 s.
+         "budget: {max_path_samples: 200}\n";
 }
 
 /// The input's YAML, a null node when it is not YAML: the targets count the compiles an input

@@ -18,11 +18,11 @@
 // one evaluation of the tune (which runs every variation). A variation sets several keys at once,
 // so one can ask for a Cartesian path (URDF models and a Cartesian trajectory); the loader's
 // budget.max_path_samples bounds that compile, as it bounds `pera run`'s, at up to 4e5 samples,
-// 250 us each here. So that a timeout (-timeout=10, tools/fuzz_loader.sh) means unbounded work,
-// not a long list of costly but bounded compiles:
-//   - the base's budget is 1000 samples (study_file_fuzz.hpp), and an input that names
-//     max_path_samples (a variation raising it) is skipped: a compile stays under about 0.25 s;
-//   - an input that asks for more than kMaxCompiles compiles is skipped (about 4 s at most).
+// about 1.4 ms each here. So that a timeout (-timeout=10, tools/fuzz_loader.sh) means unbounded
+// work, not a long list of costly but bounded compiles:
+//   - the base's budget is 200 samples (study_file_fuzz.hpp), and an input that names
+//     max_path_samples (a variation raising it) is skipped: a compile stays near 0.3 s;
+//   - an input that asks for more than kMaxCompiles compiles is skipped (about 5 s at most).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
