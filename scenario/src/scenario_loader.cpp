@@ -2,10 +2,10 @@
 
 #include "pera/common/bounded_file.hpp"
 #include "pera/scenario/setup.hpp"
+#include "pera/scenario/yaml_location.hpp"
 #include "spec_draft.hpp"
 #include "yaml_reading.hpp"
 
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -171,45 +171,13 @@ void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
   resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, read_urdf, cache);
 }
 
-// The start of the second document of a YAML stream, if it has one (the other events ignored).
-class DocumentStarts final : public YAML::EventHandler {
- public:
-  YAML::Mark second;
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++count_ == 2) second = mark;
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-
- private:
-  int count_ = 0;
-};
-
 Scenario parse_with_context(const std::string& text, Context ctx,
                             const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
   YAML::Node root;
   std::optional<YAML::Mark> second;
   try {
     root = YAML::Load(text);
-    // YAML::Load reads the first document and ignores the rest, so that the keys of a second
-    // one (two files concatenated) went unchecked: the stream's events say whether there is
-    // one. Not YAML::LoadAll: yaml-cpp 0.7 loops for ever, allocating, on some inputs
-    // (",#\xe7\xff", found by the fuzz target); here the parser runs twice at most.
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentStarts starts;
-    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
-      second = starts.second;
-    }
+    second = second_document(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(ctx.source + ":" + std::to_string(e.mark.line + 1) + ":" +
                             std::to_string(e.mark.column + 1),

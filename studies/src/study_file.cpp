@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "pera/common/bounded_file.hpp"
 #include "pera/scenario/scenario_loader.hpp"
@@ -27,8 +28,10 @@ YAML::Node read_study_file(const std::string& path, const char* kind, const char
       throw scenario::ScenarioError(path, "", "larger than 1 MB");
   }
   YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
     root = YAML::Load(text);
+    second = scenario::second_document(text);
   } catch (const YAML::ParserException& e) {
     throw scenario::ScenarioError(
         path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
@@ -41,6 +44,11 @@ YAML::Node read_study_file(const std::string& path, const char* kind, const char
                                   std::string("expected a mapping (") + first_keys + ", ...)");
   }
   std::vector<std::string> seen;
+  if (second) {
+    throw scenario::ScenarioError(
+        path + ":" + std::to_string(second->line + 1) + ":" + std::to_string(second->column + 1),
+        "", "a second YAML document (after '---'): a " + file + " is one document");
+  }
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {

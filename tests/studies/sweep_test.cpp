@@ -165,6 +165,30 @@ TEST(Sweep, ARepeatedKeyIsRefusedNotIgnored) {
             "s.yaml:5:1: parameters: duplicate key");
 }
 
+// The loader's rule for study files too (found writing the fuzz targets' seeds: two_documents.yaml
+// was accepted): YAML::Load reads the first document, so a second one's keys went unread.
+TEST(Sweep, ASecondYamlDocumentInASweepOrTuneFileIsAnError) {
+  const std::string sweep =
+      "base: short_paper.yaml\nparameters:\n  - key: duration\n    values: [1]\n";
+  EXPECT_EQ(sweep_error(sweep + "---\nsamples: 2\n"),
+            "s.yaml:5:1: a second YAML document (after '---'): a sweep file is one document");
+  EXPECT_EQ(sweep_error(sweep + "...\n"), "(no error)");  // an end marker alone is no document
+  const fs::path dir = scratch("sweep", "two_documents");
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml",
+                dir / "short_paper.yaml");
+  std::ofstream(dir / "t.yaml") << "base: short_paper.yaml\nfree:\n"
+                                   "  controller.beta: {min: [1, 1, 1], max: [2, 2, 2]}\n---\n";
+  try {
+    studies::load_tune((dir / "t.yaml").string());
+    ADD_FAILURE() << "a tune file of two documents loaded";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "t.yaml").string() +
+                                         ":4:1: a second YAML document (after '---'): a tune file "
+                                         "is one document");
+  }
+}
+
 // A sweep or tune file that is a FIFO (or a folder) is refused at once, not read: the reader
 // opens without waiting for a writer and finds it is not a regular file. The test finishing at
 // all is the bound on its time.
