@@ -194,9 +194,11 @@ SweepParameter read_parameter(const std::string& path, const YAML::Node& p, cons
   }
   SweepParameter param;
   param.key = p["key"].Scalar();
-  int kinds = 0;
+  int kinds = 0, keys = 0;
   for (const auto& kv : p) {
     const std::string k = kv.first.Scalar();
+    // yaml-cpp keeps a repeated key and p["key"] finds the first: the second would be ignored.
+    if (k == "key" && ++keys > 1) fail(path, kv.first, at + ".key", "duplicate key");
     if (k == "key") continue;
     ++kinds;
     if (k == "values") {

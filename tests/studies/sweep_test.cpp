@@ -158,11 +158,15 @@ TEST(Sweep, BadSweepFilesSayWhere) {
 }
 
 // yaml-cpp keeps a mapping's repeated keys and finds the first: a second `parameters` was
-// ignored, its grid never run (found reading the reader while fuzzing it; no fuzz check sees it).
+// ignored, its grid never run, and so was a parameter's second `key` (found reading the reader
+// while fuzzing it; no fuzz check sees it).
 TEST(Sweep, ARepeatedKeyIsRefusedNotIgnored) {
   EXPECT_EQ(sweep_error("base: short_paper.yaml\nparameters:\n  - key: duration\n"
                         "    values: [1]\nparameters:\n  - key: duration\n    values: [2]\n"),
             "s.yaml:5:1: parameters: duplicate key");
+  EXPECT_EQ(sweep_error("base: short_paper.yaml\nparameters:\n  - key: duration\n"
+                        "    key: metrics.settle_time\n    values: [1]\n"),
+            "s.yaml:4:5: parameters[0].key: duplicate key");
 }
 
 // The loader's rule for study files too (found writing the fuzz targets' seeds: two_documents.yaml
