@@ -25,7 +25,8 @@
 // path reaches a Cartesian path (it needs a URDF model for the controller and the trajectory, two
 // keys), and a long duration is refused by the budget's cost check before any work. So that a
 // timeout (-timeout=10, tools/fuzz_loader.sh) means unbounded work and not a long grid, an input
-// that asks for more than kMaxCompiles compiles is skipped (about 0.2 s at most).
+// that asks for more than kMaxCompiles compiles is skipped (64: 0.2 s of numbers, about 2 s if
+// every value switches a model to the URDF's, under 30 ms a compile here).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -45,7 +46,7 @@ constexpr const char* kTarget = "sweep_file_fuzz";
 constexpr std::size_t kMaxCompiles = 64;
 
 // The compiles load_sweep would do for the input: the base, one a grid value, one a random
-// parameter (0 when the input is not YAML: the reader refuses it first).
+// parameter (the base alone when the input is not a sweep's YAML: the reader refuses it).
 std::size_t compiles(const YAML::Node& root) {
   if (!root.IsMap() || !root["parameters"] || !root["parameters"].IsSequence()) return 1;
   std::size_t n = 1;
