@@ -173,7 +173,7 @@ TEST(Sweep, ARepeatedKeyIsRefusedNotIgnored) {
 // was accepted): YAML::Load reads the first document, so a second one's keys went unread.
 TEST(Sweep, ASecondYamlDocumentInASweepOrTuneFileIsAnError) {
   const std::string sweep =
-      "base: short_paper.yaml\nparameters:\n  - key: duration\n    values: [1]\n";
+      "base: short_paper.yaml\nparameters:\n  - key: duration\n    values: [2]\n";
   EXPECT_EQ(sweep_error(sweep + "---\nsamples: 2\n"),
             "s.yaml:5:1: a second YAML document (after '---'): a sweep file is one document");
   EXPECT_EQ(sweep_error(sweep + "...\n"), "(no error)");  // an end marker alone is no document
