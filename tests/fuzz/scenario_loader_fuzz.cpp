@@ -132,6 +132,29 @@ void check_consistent(const pera::scenario::Scenario& s) {
   if (s.output.decimation < 1) finding("an accepted scenario records never", s.resolved_yaml);
 }
 
+// The parse, resolve and validate stages alone (parse_spec), for inputs too costly to compile:
+// their errors well formed, and the scenario as read (resolved_yaml) reads again to itself.
+void check_spec_only(const std::string& text, const std::vector<Override>& overrides) {
+  pera::scenario::Scenario s;
+  try {
+    s = pera::scenario::parse_spec(text, kSource, overrides, read_urdf);
+  } catch (const pera::scenario::ScenarioError& e) {
+    check_message(e);
+    return;
+  }
+  try {
+    const pera::scenario::Scenario again =
+        pera::scenario::parse_spec(s.resolved_yaml, kSource, {}, read_urdf);
+    if (again.resolved_yaml != s.resolved_yaml) {
+      finding("the scenario as read loads to another scenario",
+              s.resolved_yaml + "---- loads as ----\n" + again.resolved_yaml);
+    }
+  } catch (const pera::scenario::ScenarioError& e) {
+    finding("the scenario as read does not load again",
+            s.resolved_yaml + "---- error ----\n" + e.what());
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -158,6 +181,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // budget's own check is still exercised below that.
   if (text.find("cartesian_waypoints") != std::string::npos) {
     overrides.push_back({"budget.max_path_samples=2e4"});
+  }
+
+  // A Cartesian circle is 720 inverse-kinematics samples whatever the budget (planning's
+  // kCircleSamplesPerPeriod): 8 to 12 s a compile in this build, measured 2026-12-22 on the
+  // corpus's cartesian_circle.yaml with its override commented out (24 s for the input, a false
+  // timeout; 0.16 s for `pera check` on it in Release). Such an input is parsed and validated
+  // only: its messages and the reload of the scenario as run are still checked.
+  if (text.find("cartesian_circle") != std::string::npos) {
+    check_spec_only(text, overrides);
+    return 0;
   }
 
   // Loaded and compiled (the trajectory's inverse kinematics, the gain design): both stages'
