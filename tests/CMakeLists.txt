@@ -184,6 +184,14 @@ add_test(NAME doc_examples
                  ${PERA_DOC_EXAMPLES_ARGS})
 set_tests_properties(doc_examples PROPERTIES TIMEOUT 900 ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
 
+# The figures show their data (tests/figures/figure_axes_test.py): a run's error panels scaled to
+# each joint's errors with the threshold band where it is in range; a sweep's figures one per
+# parameter and headline, coloured by the other parameter. Needs /usr/bin/python3 with matplotlib.
+add_test(NAME figure_axes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures/figure_axes_test.py
+                 --pera $<TARGET_FILE:pera> --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(figure_axes PROPERTIES TIMEOUT 900 ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
+
 # The scale-out scripts (tests/scale_out/scale_out_test.sh): a sweep as a 4-task Slurm job array
 # on a one-node loopback cluster, and as 4 GNU parallel shards, each merged and compared with one
 # process's bytes. Slurm, munge and parallel are test-only extras (.ci/run installs them): without

@@ -4,14 +4,18 @@
     plot_run.py RUN_DIR [--width PX --height PX --dpi DPI]
 
 Reads RUN_DIR/trajectory.csv (and the torque limits from RUN_DIR/summary.yaml) and writes
-RUN_DIR/figures/joints.png (q solid, q_d dashed), errors.png (e with the 0.05 rad band) and
-torques.png (applied torque, motor limits as grey dashed lines). Needs matplotlib; Debian's
+RUN_DIR/figures/joints.png (q solid, q_d dashed), errors.png (e per joint on axes scaled to
+its data, the metrics.error_threshold band (0.05 rad by default) where it is in range, and a
+last panel of |e| on a log scale with the threshold) and torques.png (applied torque, motor
+limits as grey dashed lines). --report-axes prints each error panel's y limits (the tests read
+them). Needs matplotlib; Debian's
 python3-matplotlib works with /usr/bin/python3 (the pera command finds a python that has it).
 Each file is written to a temporary name and renamed, like every run file.
 """
 
 import argparse
 import csv
+import math
 import os
 import re
 import sys
@@ -22,8 +26,10 @@ matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
 
 # The tracking bound the paper's experiments are judged by [rad] (docs/pera_models.md: 0.05 rad is a
-# robust bound on the physical chain).
+# robust bound on the physical chain): metrics.error_threshold's default.
 ERROR_BAND_RAD = 0.05
+# The linear panels' half-height over the largest |e| of the joint: the data fills 90 % of it.
+HEADROOM = 1.1
 
 
 def read_columns(path):
@@ -63,6 +69,54 @@ def scenario_name(run_dir):
     return os.path.basename(os.path.normpath(run_dir))
 
 
+def error_threshold(run_dir):
+    """metrics.error_threshold from the run's scenario.yaml (pera writes it there when the
+    scenario sets it), else the default."""
+    try:
+        with open(os.path.join(run_dir, "scenario.yaml")) as f:
+            for line in f:
+                m = re.match(r"\s+error_threshold:\s*([^\s#]+)", line)
+                if m:
+                    return float(m.group(1))
+    except (OSError, ValueError):
+        pass
+    return ERROR_BAND_RAD
+
+
+def error_figure(t, cols, n, threshold, size, title):
+    """The error panels: e_i on its own scale, the band only where it is in range (a 1e-5 rad
+    error on +-0.05 rad axes is a flat line), then |e| of every joint on a log scale."""
+    fig, axes = panels(n + 1, *size, title)
+    report = []
+    for i, ax in enumerate(axes[:n], start=1):
+        e = cols[f"e{i}_rad"]
+        ax.plot(t, e, "-", color="C0", lw=1.2, label=f"$e_{i} = q_{i} - q_{{d{i}}}$")
+        half = HEADROOM * max((abs(x) for x in e if math.isfinite(x)), default=0.0)
+        half = half if half > 0 else threshold
+        band = threshold <= half
+        if band:
+            for sign in (1, -1):
+                ax.axhline(sign * threshold, color="0.5", ls="--", lw=1.0)
+        ax.set_ylim(-half, half)
+        ax.set_ylabel(f"$e_{i}$ [rad]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize="small")
+        report.append(("e%d" % i, ax.get_ylim(), band))
+    log_ax = axes[n]
+    for i in range(1, n + 1):
+        log_ax.plot(t, [abs(x) for x in cols[f"e{i}_rad"]], "-", lw=1.0, label=f"$|e_{i}|$")
+    log_ax.axhline(threshold, color="0.5", ls="--", lw=1.0)
+    log_ax.set_yscale("log", nonpositive="mask")
+    log_ax.set_ylabel("|e| [rad]")
+    log_ax.grid(True, which="both", alpha=0.3)
+    log_ax.legend(loc="upper right", fontsize="small", ncol=min(n, 4))
+    report.append(("|e|", log_ax.get_ylim(), True))
+    axes[0].set_title(f"dashed: $\\pm${threshold:g} rad (metrics.error_threshold), where in range",
+                      fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    return fig, report
+
+
 def joint_count(cols):
     n = 0
     while f"q{n + 1}_rad" in cols:
@@ -92,6 +146,7 @@ def main():
     ap.add_argument("--width", type=int, default=1200, help="pixels")
     ap.add_argument("--height", type=int, default=900, help="pixels")
     ap.add_argument("--dpi", type=int, default=100)
+    ap.add_argument("--report-axes", action="store_true", help="print the error panels' y limits")
     args = ap.parse_args()
 
     csv_path = os.path.join(args.run_dir, "trajectory.csv")
@@ -121,17 +176,12 @@ def main():
     axes[-1].set_xlabel("t [s]")
     save(fig, os.path.join(out_dir, "joints.png"), args.dpi)
 
-    fig, axes = panels(n, *size, f"{name}: position errors")
-    for i, ax in enumerate(axes, start=1):
-        ax.plot(t, cols[f"e{i}_rad"], "-", color="C0", lw=1.2, label=f"$e_{i} = q_{i} - q_{{d{i}}}$")
-        for sign in (1, -1):
-            ax.axhline(sign * ERROR_BAND_RAD, color="0.5", ls="--", lw=1.0)
-        ax.set_ylabel(f"$e_{i}$ [rad]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize="small")
-    axes[0].set_title(f"dashed: $\\pm${ERROR_BAND_RAD} rad", fontsize="small")
-    axes[-1].set_xlabel("t [s]")
+    fig, report = error_figure(t, cols, n, error_threshold(args.run_dir), size,
+                               f"{name}: position errors")
     save(fig, os.path.join(out_dir, "errors.png"), args.dpi)
+    if args.report_axes:
+        for panel, (lo, hi), band in report:
+            print("errors.png %s: ylim %r %r band %s" % (panel, lo, hi, "yes" if band else "no"))
 
     limits = torque_limits(args.run_dir)
     fig, axes = panels(n, *size, f"{name}: control torques")

@@ -45,7 +45,7 @@ EXEMPT = {
         "a timing yardstick, built only with the optional benchmarks",
     ("docs/benchmarks.md", "tools/bench_whole_run.sh [BUILD_DIR] [N]    # defaults: build 10"):
         "times ten whole runs (a benchmark, minutes)",
-    ("docs/fuzzing.md", "tools/fuzz_loader.sh                      # 30 s, as CI"):
+    ("docs/fuzzing.md", "tools/fuzz_loader.sh                                   # each target 30 s, as CI"):
         "builds a separate clang fuzzing tree and fuzzes for minutes: .ci/run runs it",
     ("docs/install.md", "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"):
         "builds and installs into /opt: the install tests (tests/consumer) do it into the build tree",

@@ -121,7 +121,11 @@ TEST(Sweep, AFolderOfSomethingElseIsRefused) {
 }
 
 std::string sweep_error(const std::string& text) {
-  const fs::path dir = scratch("sweep", "bad");
+  // A folder of the running test's own: ctest runs the tests of this file as parallel
+  // processes, and two tests that use this helper must not rewrite each other's files.
+  const fs::path dir =
+      scratch("sweep", std::string("bad_") +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   fs::copy_file(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml",
                 dir / "short_paper.yaml");

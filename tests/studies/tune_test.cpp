@@ -161,7 +161,10 @@ TEST(Tune, AStopBeforeTheFirstEvaluationWritesAnEmptyHistory) {
 }
 
 std::string tune_error(const std::string& text) {
-  const fs::path dir = testing::scratch("tune", "bad");
+  // A folder of the running test's own (ctest runs this file's tests as parallel processes).
+  const fs::path dir =
+      testing::scratch("tune", std::string("bad_") +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   fs::copy_file(fs::path(PERA_SOURCE_DIR) / "tests/sweeps/short_paper.yaml",
                 dir / "short_paper.yaml");
