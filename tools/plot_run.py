@@ -24,6 +24,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
+from figure_file import save_png  # noqa: E402  (next to this script)
 
 # The tracking bound the paper's experiments are judged by [rad] (docs/pera_models.md: 0.05 rad is a
 # robust bound on the physical chain): metrics.error_threshold's default.
@@ -125,11 +126,8 @@ def joint_count(cols):
 
 
 def save(fig, path, dpi):
-    # Metadata pinned so that the same run gives the same bytes.
-    tmp = path + ".tmp"
-    fig.savefig(tmp, dpi=dpi, format="png", metadata={"Software": None})
+    save_png(fig, path, dpi)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def panels(n, width, height, dpi, title):

@@ -26,6 +26,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
+from figure_file import save_png  # noqa: E402  (next to this script)
 
 ERROR_BOUND_RAD = 0.05
 HEADLINES = ("tracking_error.max_abs_after_settle_rad", "torque.max_command_to_limit")
@@ -43,10 +44,8 @@ def numbers(text):
 
 
 def save(fig, path):
-    tmp = path + ".tmp"
-    fig.savefig(tmp, dpi=100, format="png", metadata={"Software": None})
+    save_png(fig, path, 100)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def safe(name):

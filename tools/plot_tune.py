@@ -16,6 +16,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
+from figure_file import save_png  # noqa: E402  (next to this script)
 
 
 def main():
@@ -44,9 +45,8 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    tmp = os.path.join(folder, "history.png.tmp")
-    fig.savefig(tmp, dpi=100, format="png", metadata={"Software": None})
-    os.replace(tmp, os.path.join(folder, "history.png"))
+    save_png(fig, os.path.join(folder, "history.png"), 100)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

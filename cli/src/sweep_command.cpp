@@ -41,8 +41,8 @@ Options:
 DIR holds runs.csv (a row a run: parameters, status, the summary's metrics), summary.yaml (runs
 that passed, the worst run), worst.yaml (a scenario that reruns the worst run) and plots/.
 
-Exit codes: 0 done, 1 bad sweep file or folder, 3 outputs not written, 130/143 interrupted (the
-runs done are kept: rerun to resume).
+Exit codes: 0 done, 1 bad sweep file or folder (a bad record included), 3 outputs not written,
+130/143 interrupted (the runs done are kept: rerun to resume).
 )";
 
 bool parse_count(const std::string& s, long& out) {
@@ -74,8 +74,7 @@ int merge_command(const std::vector<std::string>& args) {
   std::optional<io::StudyFolder> folder;
   try {
     spec = studies::load_sweep(studies::sweep_file_of(shards.front()));
-    folder.emplace(studies::claim_sweep_folder(spec, *out, 0, 1));
-    studies::merge_records(spec, shards, *folder);
+    folder.emplace(studies::merge_records(spec, shards, *out));
   } catch (const common::OutputError& e) {
     print_error("sweep merge: the records could not be copied: ", e.what());
     return kOutputError;
@@ -174,6 +173,10 @@ int write_outputs(const studies::SweepSpec& spec, const studies::SweepProgress& 
       std::cout << "\n";
       for (const std::string& l : lines) std::cout << l << "\n";
     }
+  } catch (const studies::SweepError& e) {
+    // A record that is missing or bad: the folder, not the disk (the message says the way out).
+    print_error("sweep: ", e.what());
+    return kBadInput;
   } catch (const std::exception& e) {
     print_error("sweep: the outputs could not be written: ", e.what());
     return kOutputError;

@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/bounded_file.hpp"
@@ -49,7 +51,8 @@ int try_lock(const fs::path& dir, const std::string& kind, std::string& why) {
   const fs::path p = dir / kStudyLockFile;
   const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd < 0) {
-    why = "cannot open " + p.string() + ": " + std::strerror(errno);
+    why = errno == ELOOP ? p.string() + " is a symlink (remove it)"
+                         : "cannot open " + p.string() + ": " + std::strerror(errno);
     return -1;
   }
   while (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -66,35 +69,76 @@ int try_lock(const fs::path& dir, const std::string& kind, std::string& why) {
 
 }  // namespace
 
+namespace {
+
+// Makes `dir` and any missing parent, returning the folders this call made (outermost first):
+// mkdir is atomic, so a folder another process made at the same moment is never counted as
+// ours (and never removed by us).
+std::vector<fs::path> make_folders(const fs::path& dir, std::error_code& ec) {
+  std::vector<fs::path> missing;
+  for (fs::path p = dir; !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  std::vector<fs::path> made;
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0777) == 0) {
+      made.push_back(*it);
+    } else if (errno != EEXIST) {
+      ec = std::error_code(errno, std::generic_category());
+      return made;
+    }
+  }
+  ec.clear();
+  return made;
+}
+
+}  // namespace
+
 StudyFolder StudyFolder::claim(const std::string& dir, const std::string& kind,
-                               const std::string& marker, const MarkerCheck& check) {
+                               const std::string& marker, const MarkerCheck& check,
+                               const std::vector<std::string>& real_subfolders) {
   if (dir.empty()) throw StudyFolderError("the " + kind + " folder path is empty");
   const fs::path d(dir);
   std::error_code ec;
-  const bool existed = fs::exists(fs::symlink_status(d, ec));
-  if (!existed) {
-    fs::create_directories(d, ec);
-    if (ec) throw StudyFolderError(dir + ": cannot create the folder: " + ec.message());
-  }
-  // A refused folder made here is removed again; one that was there is left as it was.
+  const std::vector<fs::path> made = make_folders(d, ec);
+  // A refusal removes the folders this call made, innermost first, and nothing else: a folder
+  // that was there, or that another process made, is left as it was.
   auto refuse = [&](const std::string& why, int fd = -1) {
     if (fd >= 0) ::close(fd);
-    if (!existed) fs::remove_all(d, ec);
+    for (auto it = made.rbegin(); it != made.rend(); ++it) fs::remove_all(*it, ec);
     return StudyFolderError(dir + ": " + why);
   };
+  if (ec) throw refuse("cannot create the folder: " + ec.message());
   if (!fs::is_directory(d, ec)) throw refuse("not a folder");
-  if (std::string why = refusal(d, kind, check); !why.empty())
-    throw refuse(why + "; use another --out");
+  auto judge = [&]() -> std::string {
+    std::string why = refusal(d, kind, check);
+    for (const std::string& name : real_subfolders) {
+      if (!why.empty()) break;
+      const fs::path p = d / name;
+      if (fs::symlink_status(p, ec).type() != fs::file_type::not_found &&
+          !common::is_directory_no_follow(p)) {
+        why = name +
+              " is a symlink or not a folder: pera writes only into real folders inside "
+              "the study folder (remove it)";
+      }
+    }
+    return why.empty() ? why : why + "; use another --out";
+  };
+  if (std::string why = judge(); !why.empty()) throw refuse(why);
   if (::access(d.c_str(), W_OK | X_OK) != 0) {
     throw refuse(std::string("not writable: ") + std::strerror(errno));
   }
   std::string why;
   const int fd = try_lock(d, kind, why);
-  if (fd < 0) throw refuse(why);
-  // Under the lock: another study may have claimed the folder since the first look.
-  if (std::string again = refusal(d, kind, check); !again.empty()) {
-    throw refuse(again + "; use another --out", fd);
+  if (fd < 0) {
+    // Another study holds the folder (it may even be one that made it at the same moment as
+    // this call): it is theirs now, so nothing of it is removed.
+    throw StudyFolderError(dir + ": " + why);
   }
+  // Under the lock: another study may have claimed the folder since the first look.
+  if (std::string again = judge(); !again.empty()) throw refuse(again, fd);
   const fs::path mark = d / marker_name(kind);
   std::string have;
   if (!common::is_regular_no_follow(mark) ||
@@ -134,19 +178,6 @@ void StudyFolder::release() noexcept {
 
 fs::path StudyFolder::subfolder(const std::string& name) const {
   return common::real_subfolder(dir_, name);
-}
-
-void StudyFolder::refuse_linked(const std::vector<std::string>& names) const {
-  for (const std::string& name : names) {
-    const fs::path p = dir_ / name;
-    std::error_code ec;
-    if (fs::symlink_status(p, ec).type() == fs::file_type::not_found) continue;
-    if (!common::is_directory_no_follow(p)) {
-      throw StudyFolderError(p.string() +
-                             " is a symlink or not a folder: pera writes only into real folders "
-                             "inside the study folder (remove it)");
-    }
-  }
 }
 
 }  // namespace pera::io

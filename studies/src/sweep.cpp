@@ -42,11 +42,22 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-// The sweep's identity: a hash of its file's bytes, in the folder's marker and in every record.
+// The sweep's identity, in the folder's marker and in every record: a hash of its file's bytes
+// and of the base scenario as resolved (a base edited between two calls is another sweep: its
+// records must not be mixed). The files the base names (URDFs) are not in it.
 std::string sweep_hash(const SweepSpec& spec) {
+  std::string identity = spec.text;
+  identity += '\0';
+  if (spec.base_setup) identity += spec.base_setup->scenario().resolved_yaml;
   char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(spec.text)));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(identity)));
   return buf;
+}
+
+// The marker without its sweep_file line: the same sweep reached by another path (a copied
+// folder, a symlinked checkout) is still this sweep.
+std::string marker_identity(const std::string& marker) {
+  return marker.substr(0, marker.find("sweep_file: "));
 }
 
 std::string marker_text(const SweepSpec& spec, long shard, long shards) {
@@ -138,7 +149,10 @@ std::optional<ParsedRecord> parse_record(const std::string& text) {
       if (k != "sweep") return std::nullopt;
       p.hash = v;
     } else if (n == 2) {
-      if (k != "status") return std::nullopt;
+      // The statuses a record is written with; anything else is not one of pera's records.
+      if (k != "status" || (v != "completed" && v != "failed" && v != "invalid")) {
+        return std::nullopt;
+      }
       p.record.status = v;
     } else {
       p.record.metrics.emplace_back(k, v);
@@ -155,14 +169,16 @@ io::StudyFolder claim_sweep_folder(const SweepSpec& spec, const std::string& dir
                                    long shards) {
   const std::string want = marker_text(spec, shard, shards);
   try {
-    io::StudyFolder folder =
-        io::StudyFolder::claim(dir, "sweep", want, [&](const std::string& have) {
-          return have == want ? std::string()
-                              : "it holds another sweep or another shard of it (" +
-                                    io::StudyFolder::marker_name("sweep") + " differs)";
-        });
+    io::StudyFolder folder = io::StudyFolder::claim(
+        dir, "sweep", want,
+        [&](const std::string& have) {
+          if (marker_identity(have) == marker_identity(want)) return std::string();
+          return "it holds another sweep, another version of its file or base, or another "
+                 "shard of it (" +
+                 io::StudyFolder::marker_name("sweep") + " differs)";
+        },
+        {"records", "plots"});
     folder.subfolder("records");
-    folder.refuse_linked({"plots"});
     return folder;
   } catch (const io::StudyFolderError& e) {
     throw SweepError(e.what());
@@ -345,15 +361,18 @@ std::string sweep_file_of(const std::string& dir) {
   throw SweepError(marker.string() + ": names no sweep file");
 }
 
-void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
-                   const io::StudyFolder& out) {
+io::StudyFolder merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
+                              const std::string& out_dir) {
+  // The shards first: a bad shard refuses the merge before its folder is made or touched.
   const std::vector<SweepRecord> records = collect_records(spec, shard_dirs);
+  io::StudyFolder out = claim_sweep_folder(spec, out_dir, 0, 1);
   const fs::path records_dir = out.subfolder("records");
   const std::string hash = sweep_hash(spec);
   for (const SweepRecord& r : records) {
     common::write_file_atomically((records_dir / record_name(r.run)).string(),
                                   format_record(r, hash));
   }
+  return out;
 }
 
 std::vector<std::pair<std::string, std::string>> flatten_summary(const std::string& yaml) {
@@ -470,6 +489,7 @@ std::vector<SweepRecord> collect_records(const SweepSpec& spec,
   std::vector<std::optional<SweepRecord>> by_run(static_cast<std::size_t>(spec.runs()));
   const std::string hash = sweep_hash(spec);
   const std::string hash_line = "sweep_hash: " + hash + "\n";
+  std::vector<std::pair<std::string, std::string>> bad;  // record file, what is wrong
   for (const std::string& d : dirs) {
     const fs::path dir(d);
     if (!fs::exists(dir / kMarker))
@@ -482,20 +502,22 @@ std::vector<SweepRecord> collect_records(const SweepSpec& spec,
       const std::string name = e.path().filename().string();
       const long named = run_of_record_name(name);
       if (named < 0) continue;
-      // Each way a record can be wrong names its file and how to get out: a rerun runs every
-      // run whose record is missing, so deleting a bad one is always the way.
-      const std::string remedy = ": delete it and rerun the sweep to run that run again";
       const std::optional<ParsedRecord> p = parse_record(read_small(e.path()));
+      std::string why;
       if (!p || named >= spec.runs()) {
-        throw SweepError(e.path().string() + ": not a record of this sweep" + remedy);
+        why =
+            "not a record of this sweep (damaged, or from a pera older than records with the "
+            "sweep's hash)";
+      } else if (p->hash != hash) {
+        why = "a record of another sweep (its sweep hash " + common::printable(p->hash) +
+              " is not " + hash + ")";
+      } else if (p->record.run != named) {
+        why = "holds run " + std::to_string(p->record.run) + "'s record, not run " +
+              std::to_string(named) + "'s";
       }
-      if (p->hash != hash) {
-        throw SweepError(e.path().string() + ": a record of another sweep (its sweep hash " +
-                         common::printable(p->hash) + " is not " + hash + ")" + remedy);
-      }
-      if (p->record.run != named) {
-        throw SweepError(e.path().string() + ": holds run " + std::to_string(p->record.run) +
-                         "'s record, not run " + std::to_string(named) + "'s" + remedy);
+      if (!why.empty()) {
+        bad.emplace_back(e.path().string(), why);
+        continue;
       }
       auto& slot = by_run[static_cast<std::size_t>(named)];
       if (slot && format_record(*slot, hash) != format_record(p->record, hash)) {
@@ -503,6 +525,18 @@ std::vector<SweepRecord> collect_records(const SweepSpec& spec,
       }
       slot = p->record;
     }
+  }
+  // Every bad record at once, each way out the same: a rerun runs every run whose record is
+  // missing, so deleting the bad ones always gets the sweep going again.
+  if (!bad.empty()) {
+    std::sort(bad.begin(), bad.end());
+    if (bad.size() == 1) {
+      throw SweepError(bad[0].first + ": " + bad[0].second +
+                       ": delete it and rerun the sweep to run that run again");
+    }
+    throw SweepError(std::to_string(bad.size()) + " record files are bad (the first, " +
+                     bad[0].first + ": " + bad[0].second +
+                     "): delete them and rerun the sweep to run those runs again");
   }
   std::vector<SweepRecord> out;
   long missing = 0, first_missing = -1;
@@ -602,6 +636,7 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
                                              const std::vector<SweepRecord>& records,
                                              const std::string& dir_text) {
   const fs::path dir(dir_text);
+  const std::string shown = common::without_control_characters(dir_text);  // as printed
   common::write_file_atomically((dir / "runs.csv").string(), format_runs_csv(spec, records));
   common::write_file_atomically((dir / "summary.yaml").string(),
                                 format_sweep_summary(spec, records));
@@ -622,12 +657,12 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
   std::string line = std::to_string(records.size()) + " runs, " + std::to_string(passed_count) +
                      " passed (below " + common::format_number(threshold_of(spec)) +
                      " rad after settle, no clamping); ";
-  line += worst >= 0 ? "worst: run " + std::to_string(worst) + " (" + dir_text + "/worst.yaml)"
+  line += worst >= 0 ? "worst: run " + std::to_string(worst) + " (" + shown + "/worst.yaml)"
                      : std::string("no run completed");
   std::vector<std::string> lines{line};
   if (failed >= 0) {
     lines.push_back(std::to_string(failed_count) + " failed; the first, run " +
-                    std::to_string(failed) + ", reruns with " + dir_text + "/failed.yaml");
+                    std::to_string(failed) + ", reruns with " + shown + "/failed.yaml");
   }
   if (invalid >= 0) {
     lines.push_back(std::to_string(invalid_count) + " invalid (values that make no scenario); " +
@@ -636,7 +671,7 @@ std::vector<std::string> write_sweep_outputs(const SweepSpec& spec,
                         metric_of(records[static_cast<std::size_t>(invalid)], "failure")));
   }
   const io::FiguresOutcome plots = io::make_sweep_plots(dir_text);
-  lines.push_back(plots.message);
+  lines.push_back(common::without_control_characters(plots.message));
   return lines;
 }
 

@@ -17,6 +17,7 @@
 #include "gain_override.hpp"
 #include "pera/common/atomic_file.hpp"
 #include "pera/common/number_text.hpp"
+#include "pera/common/printable_text.hpp"
 #include "pera/common/resource_paths.hpp"
 #include "pera/io/run_figures.hpp"
 #include "pera/io/run_output.hpp"
@@ -532,11 +533,9 @@ std::string gain_line(const TuneOutcome& o, const TuneEvaluation& before,
 io::StudyFolder claim_tune_folder(const TuneSpec& spec, const std::string& dir) {
   // Any tune's folder is taken: a tune does not resume, it replaces the previous tune's outputs
   // (the marker then names the new tune file).
-  io::StudyFolder folder = io::StudyFolder::claim(
+  return io::StudyFolder::claim(
       dir, "tune", "tune_file: " + fs::absolute(spec.source).lexically_normal().string() + "\n",
-      [](const std::string&) { return std::string(); });
-  folder.refuse_linked({"before", "after"});
-  return folder;
+      [](const std::string&) { return std::string(); }, {"before", "after"});
 }
 
 std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutcome& o,
@@ -549,6 +548,8 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
                                             const io::StudyFolder& folder) {
   const fs::path& dir = folder.path();
   const std::string dir_text = dir.string();
+  // The folder as printed: a name with control characters in it is escaped, never echoed raw.
+  const std::string shown = common::without_control_characters(dir_text);
   std::vector<std::string> lines;
   common::write_file_atomically((dir / "history.csv").string(), history_csv(spec, o));
   common::write_file_atomically((dir / "summary.yaml").string(), summary_yaml(spec, o));
@@ -562,7 +563,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   }
   if (o.interrupted) {
     lines.push_back("interrupted after " + std::to_string(o.history.size()) +
-                    " evaluations: they are in " + (dir / "history.csv").string() +
+                    " evaluations: they are in " + shown + "/history.csv" +
                     " and summary.yaml; no tuned.yaml, no before/after runs (pera tune starts "
                     "afresh when run again)");
     return lines;
@@ -571,7 +572,7 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
     lines.push_back(
         "no evaluation met the constraints (no clamping, certificate, no failed run): "
         "no tuned.yaml; see " +
-        (dir / "history.csv").string());
+        shown + "/history.csv");
     return lines;
   }
   const TuneEvaluation& before = o.history.front();
@@ -586,8 +587,8 @@ std::vector<std::string> write_tune_outputs(const TuneSpec& spec, const TuneOutc
   write_run(spec, after, folder.subfolder("after"));
   (void)io::run_plot_script_for(common::tools_dir() + "/plot_tune.py", dir_text);
   lines.push_back(gain_line(o, before, after));
-  lines.push_back("tuned gains in " + (dir / "tuned.yaml").string() +
-                  "; before/ and after/ runs, " + "history.csv, summary.yaml");
+  lines.push_back("tuned gains in " + shown + "/tuned.yaml" + "; before/ and after/ runs, " +
+                  "history.csv, summary.yaml");
   return lines;
 }
 

@@ -10,7 +10,7 @@ in the docs work as written:
   sh       the block as a bash script (set -e), after the block's setup commands (below)
   yaml     a sweep file (base + parameters): `pera sweep` checks every grid point, then runs
            run 0 only (--shard 0/N with N above the run count) so that a long sweep is tested
-           in seconds; a scenario fragment (top-level scenario sections only): merged into
+           in seconds, and that run must complete; a scenario fragment (top-level scenario sections only): merged into
            configs/paper_simulation.yaml and checked with `pera check`
   python   the file's python blocks in order, as one program (a later block continues an
            earlier one, as a reader types them), with the module of this build
@@ -127,9 +127,17 @@ def yaml_example(f, line, text, mirror, pera, env):
     if "base" in doc and "parameters" in doc:
         path = os.path.join(folder, name + ".yaml")
         open(path, "w", encoding="utf-8").write(text)
-        return run([pera, "sweep", path, "--quiet", "--shard", "0/100000000", "--out",
-                    os.path.join(mirror, "sweeps", name)], mirror, env,
-                   "%s:%d: pera sweep (run 0 only)" % (f, line))
+        out = os.path.join(mirror, "sweeps", name)
+        err = run([pera, "sweep", path, "--quiet", "--shard", "0/100000000", "--out", out],
+                  mirror, env, "%s:%d: pera sweep (run 0 only)" % (f, line))
+        if err:
+            return err
+        # The exit code says the sweep ran; the example must also make a run that completes
+        # (a draw outside a key's range is an invalid run, and exit 0 all the same).
+        record = open(os.path.join(out, "records", "run_0000000.txt"), encoding="utf-8").read()
+        if "\nstatus\tcompleted\n" not in record:
+            return "%s:%d: the sweep's run 0 did not complete:\n%s" % (f, line, record[:2000])
+        return None
     sections = scenario_sections(pera, env)
     unknown = [k for k in doc if k not in sections]
     if unknown:

@@ -78,6 +78,18 @@ def check_run_figures(args, work):
     if not (lo <= smallest and hi >= max(largest)):
         fail("the log panel %r..%r does not span the data %.3g..%.3g" % (lo, hi, smallest,
                                                                          max(largest)))
+    # A symlink planted where a figure's temporary file once went: never written through (the
+    # figures go to fresh exclusive names), and nothing is left behind.
+    victim = os.path.join(work, "victim")
+    with open(victim, "w") as f:
+        f.write("precious")
+    os.symlink(victim, os.path.join(small, "figures", "errors.png.tmp"))
+    axes_report(args.python, args.source, small)
+    if open(victim).read() != "precious":
+        fail("a figure was written through a symlink in figures/")
+    left = [f for f in os.listdir(os.path.join(small, "figures")) if f.startswith(".pera-tmp.")]
+    if left:
+        fail("temporary files left in figures/: %s" % left)
     # A threshold inside the data's range: drawn, where it is.
     threshold = 0.5 * max(largest)
     banded = os.path.join(work, "threshold_in_range")

@@ -116,7 +116,7 @@ TEST(SweepFolder, ARecordThatLiesIsNamedAndDeletingItIsTheWayOut) {
   fs::copy_file(dir / "records/run_0000000.txt", dir / "records/run_0000003.txt",
                 fs::copy_options::overwrite_existing);
   const Ended bad = run_pera(streams("tampered"), args);
-  EXPECT_EQ(bad.exit_code, 3) << bad.err;
+  EXPECT_EQ(bad.exit_code, 1) << bad.err;  // a bad sweep folder, not a disk that failed
   EXPECT_NE(bad.err.find("run_0000003.txt: holds run 0's record, not run 3's: delete it"),
             std::string::npos)
       << bad.err;
@@ -124,6 +124,68 @@ TEST(SweepFolder, ARecordThatLiesIsNamedAndDeletingItIsTheWayOut) {
   const Ended again = run_pera(streams("tampered"), args);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(slurp(dir / "runs.csv"), csv) << "the rerun of run 3 differs";
+}
+
+// A folder of records without the sweep's hash (a pera before today's format, or damaged): every
+// bad record is counted at once, the message says what to do, and doing it gets going again.
+TEST(SweepFolder, OldOrUnknownRecordsAreAllNamedAtOnce) {
+  const fs::path dir = scratch("study_folders", "old_records");
+  const std::vector<std::string> args{"sweep", kSweep, "--quiet", "--out", dir.string()};
+  ASSERT_EQ(run_pera(streams("old_records"), args).exit_code, 0);
+  for (int i = 0; i < 6; ++i) {
+    const fs::path f = dir / "records" / ("run_000000" + std::to_string(i) + ".txt");
+    std::string text = slurp(f);
+    const auto at = text.find("\nsweep\t");
+    text.erase(at, text.find('\n', at + 1) - at);
+    if (i == 5) text = "run\t5\nsweep\t0000000000000000\nstatus\tbogus\n";
+    std::ofstream(f) << text;
+  }
+  const Ended e = run_pera(streams("old_records"), args);
+  EXPECT_EQ(e.exit_code, 1) << e.err;
+  EXPECT_NE(e.err.find("6 record files are bad (the first, "), std::string::npos) << e.err;
+  EXPECT_NE(e.err.find("run_0000000.txt: not a record of this sweep"), std::string::npos) << e.err;
+  EXPECT_NE(e.err.find("delete them and rerun"), std::string::npos) << e.err;
+  fs::remove_all(dir / "records");
+  EXPECT_EQ(run_pera(streams("old_records"), args).exit_code, 0);
+}
+
+// The folder's identity is the sweep (its file's bytes and its base as resolved), not the
+// path the file was reached by: a copy of the sweep file resumes; an edited base does not.
+TEST(SweepFolder, TheSameSweepByAnotherPathResumesAnEditedBaseIsAnotherSweep) {
+  const fs::path dir = scratch("study_folders", "identity");
+  const fs::path copy =
+      sweep_file("identity_copy", slurp(kSweep).substr(slurp(kSweep).find("seed:")));
+  // The copy's bytes must be the original's for the hash to match: write them whole.
+  std::ofstream(copy) << slurp(kSweep);
+  ASSERT_EQ(
+      run_pera(streams("identity"), {"sweep", kSweep, "--quiet", "--out", dir.string()}).exit_code,
+      0);
+  fs::remove(dir / "records" / "run_0000004.txt");
+  const Ended resumed =
+      run_pera(streams("identity"), {"sweep", copy.string(), "--out", dir.string()});
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("5 found from before"), std::string::npos) << resumed.out;
+  std::string base = slurp(copy.parent_path() / "short_paper.yaml");
+  base.replace(base.find("duration: 2.0"), 13, "duration: 1.5");
+  std::ofstream(copy.parent_path() / "short_paper.yaml") << base;
+  const Ended edited =
+      run_pera(streams("identity"), {"sweep", copy.string(), "--quiet", "--out", dir.string()});
+  EXPECT_EQ(edited.exit_code, 1) << edited.err;
+  EXPECT_NE(edited.err.find("another version of its file or base"), std::string::npos)
+      << edited.err;
+}
+
+TEST(SweepFolder, AMergeOfABadShardLeavesNoOutputFolder) {
+  const fs::path shard = scratch("study_folders", "merge_shard");
+  ASSERT_EQ(run_pera(streams("merge"),
+                     {"sweep", kSweep, "--quiet", "--shard", "0/2", "--out", shard.string()})
+                .exit_code,
+            0);
+  const fs::path out = scratch("study_folders", "merge_out");
+  const Ended e =
+      run_pera(streams("merge"), {"sweep", "merge", shard.string(), "--out", out.string()});
+  EXPECT_EQ(e.exit_code, 1) << e.err;  // half the runs have no record
+  EXPECT_FALSE(fs::exists(out)) << "the refused merge made its folder";
 }
 
 // Draws of metrics.settle_time from a normal of mean 0.3 s, sd 0.5 s: a negative draw is not a
@@ -223,8 +285,13 @@ TEST(SweepFolder, TheResumeScanStopsOnTheStopFlag) {
   const studies::SweepSpec spec = studies::load_sweep(kSweep);
   const fs::path dir = scratch("study_folders", "scan");
   const io::StudyFolder folder = studies::claim_sweep_folder(spec, dir.string(), 0, 1);
-  // More entries than the scan reads between two looks at the flag (4096).
+  // More entries than the scan reads between two looks at the flag (4096), and a record file
+  // for each of the sweep's runs: a scan that did not look at the flag would find all six
+  // recorded, and the sweep would end done (6 of 6) and not interrupted.
   for (int i = 0; i < 5000; ++i) std::ofstream(dir / "records" / ("other_" + std::to_string(i)));
+  for (int i = 0; i < 6; ++i) {
+    std::ofstream(dir / "records" / ("run_000000" + std::to_string(i) + ".txt")) << "x";
+  }
   const std::atomic<bool> stop{true};
   studies::SweepOptions options;
   options.quiet = true;
@@ -270,8 +337,11 @@ TEST(TuneFolder, ASecondTuneOrASymlinkedRunFolderIsRefused) {
   const fs::path outside = scratch("study_folders", "tune_outside");
   fs::create_directories(outside);
   fs::create_directory_symlink(outside, dir / "before");
+  // Another tune's marker: a refused claim leaves it as it was (nothing is written first).
+  std::ofstream(dir / ".pera-tune") << "tune_file: /elsewhere/other.yaml\n";
   EXPECT_THROW(studies::claim_tune_folder(spec, dir.string()), io::StudyFolderError);
   EXPECT_TRUE(fs::is_empty(outside));
+  EXPECT_EQ(slurp(dir / ".pera-tune"), "tune_file: /elsewhere/other.yaml\n");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -92,7 +93,10 @@ inline Ended wait_for(const Child& c, std::chrono::seconds hang_after = std::chr
   for (;;) {
     const pid_t r = wait4(c.pid, &status, WNOHANG, &usage);
     if (r == c.pid) break;
-    if (r < 0 && errno != EINTR) break;
+    if (r < 0 && errno != EINTR) {
+      status = -1;  // no such child (ECHILD): never read as an exit code of 0
+      break;
+    }
     if (!hung && std::chrono::steady_clock::now() > give_up) {
       kill(c.pid, SIGKILL);
       hung = true;
@@ -100,7 +104,7 @@ inline Ended wait_for(const Child& c, std::chrono::seconds hang_after = std::chr
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   Ended e;
-  e.exit_code = !hung && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  e.exit_code = !hung && status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   e.hung = hung;
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   e.max_rss_kb = usage.ru_maxrss;

@@ -39,9 +39,13 @@ class StudyFolder {
 
   /// Claims `dir` (created if missing) for a study of `kind`, whose marker text is `marker`:
   /// an empty folder gets the marker; a folder with a marker of this kind is taken when `check`
-  /// accepts it (the marker is then rewritten to `marker`). Throws StudyFolderError.
+  /// accepts it (the marker is then rewritten to `marker`). Each of `real_subfolders` that is
+  /// there must be a real folder (not a symlink): the study writes into them. Every check comes
+  /// before anything is written; a refused folder is left as it was (folders this call made
+  /// are removed). Throws StudyFolderError.
   static StudyFolder claim(const std::string& dir, const std::string& kind,
-                           const std::string& marker, const MarkerCheck& check);
+                           const std::string& marker, const MarkerCheck& check,
+                           const std::vector<std::string>& real_subfolders = {});
 
   /// The marker's file name for a kind of study (.pera-sweep, .pera-tune).
   static std::string marker_name(const std::string& kind) { return ".pera-" + kind; }
@@ -58,10 +62,6 @@ class StudyFolder {
   /// path()/name as a real folder (made if missing; a symlink or a file there is refused).
   /// Throws common::OutputError.
   std::filesystem::path subfolder(const std::string& name) const;
-
-  /// Throws StudyFolderError if one of these subfolders is there and is not a real folder (a
-  /// symlink): the study's outputs are written there at its end, so it is refused at its start.
-  void refuse_linked(const std::vector<std::string>& names) const;
 
  private:
   StudyFolder(std::filesystem::path dir, int lock_fd) : dir_(std::move(dir)), lock_fd_(lock_fd) {}

@@ -95,10 +95,11 @@ std::string format_sweep_summary(const SweepSpec& spec, const std::vector<SweepR
 /// The sweep file a sweep or shard folder was made from (its marker says).
 std::string sweep_file_of(const std::string& dir);
 
-/// Copies the records of the shard folders (all the sweep's runs) into the sweep folder `out`
-/// (claimed as shard 0/1).
-void merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
-                   const io::StudyFolder& out);
+/// Checks the records of the shard folders (all the sweep's runs, SweepError otherwise), then
+/// claims `out` as the whole sweep's folder (shard 0/1) and copies them there. Returns the
+/// folder, held for the outputs.
+io::StudyFolder merge_records(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
+                              const std::string& out);
 
 /// Loads `base` with the overrides, compiles it against `previous` (its parts with equal inputs
 /// are shared: a sweep over gains solves the base's inverse kinematics once) and runs it in

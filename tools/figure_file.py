@@ -1,0 +1,34 @@
+"""Writing a figure the way pera writes every file of a run folder (docs/run_outputs.md).
+
+The PNG goes to a temporary file made next to its target under a fresh name (.pera-tmp.<name>.
+<random>, created exclusively and never through a symlink: tempfile.mkstemp opens it with
+O_CREAT | O_EXCL | O_NOFOLLOW), is synced, and is renamed onto the target (a rename replaces a
+symlink at the target, never what it points to). A fixed temporary name would be followed if a
+symlink were planted there. Shared by plot_run.py, plot_sweep.py and plot_tune.py.
+"""
+
+import os
+import tempfile
+
+
+def save_png(fig, path, dpi=100):
+    folder, name = os.path.split(path)
+    fd, tmp = tempfile.mkstemp(prefix=".pera-tmp.%s." % name, dir=folder or ".")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            # Metadata pinned so that the same data give the same bytes.
+            fig.savefig(f, dpi=dpi, format="png", metadata={"Software": None})
+            f.flush()
+            os.fsync(f.fileno())
+        # mkstemp makes it 0600; a figure is as readable as the run's other files (0666 less
+        # the umask, as pera's own files are).
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
