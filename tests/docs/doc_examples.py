@@ -186,6 +186,10 @@ def main():
             if err:
                 failures.append(err)
                 continue
+        if lang == "sh" and "build/python" in text and not args.python_module:
+            # A command that imports the module of this build: the sanitizer build has none.
+            print("not run %s:%d sh: this build has no python module" % (f, line))
+            continue
         if lang == "sh":
             err = run(["bash", "-e", "-o", "pipefail", "-c", text], work, env, "%s:%d: sh" % (f, line))
         else:
