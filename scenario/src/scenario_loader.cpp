@@ -228,6 +228,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   Draft d = parse_stage(root, ctx);
   d.opens_files = !read_urdf;
   resolve_stage(d, ctx, read_urdf);
+  if (ctx.too_many_joints) throw *ctx.too_many_joints;  // the robots' joint counts came first
   validate_stage(d, ctx);
   YAML::Emitter out;
   out << root;
@@ -244,7 +245,7 @@ using loader::parse_with_context;
 
 Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
                     const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
-  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides, read_urdf);
+  return parse_with_context(yaml_text, Context{source_name, {}, {}, {}}, overrides, read_urdf);
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,

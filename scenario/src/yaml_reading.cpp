@@ -128,13 +128,17 @@ Vector read_numbers(const YAML::Node& node, const std::string& path, const Conte
   if (!node.IsSequence()) {
     ctx.fail(path, node, "expected a list of numbers (one per joint), got " + describe(node));
   }
-  if (node.size() > static_cast<std::size_t>(kMaxDof)) {
-    ctx.fail(path, node,
-             "expected a list of at most " + std::to_string(kMaxDof) +
-                 " numbers (one per joint), got " + std::to_string(node.size()));
+  std::size_t size = node.size();
+  if (size > static_cast<std::size_t>(kMaxDof)) {
+    if (!ctx.too_many_joints) {
+      ctx.too_many_joints.emplace(ctx.where(path, node), path,
+                                  "expected a list of at most " + std::to_string(kMaxDof) +
+                                      " numbers (one per joint), got " + std::to_string(size));
+    }
+    size = static_cast<std::size_t>(kMaxDof);  // read on: the error above is raised later
   }
-  Vector v(static_cast<Eigen::Index>(node.size()));
-  for (std::size_t i = 0; i < node.size(); ++i) {
+  Vector v(static_cast<Eigen::Index>(size));
+  for (std::size_t i = 0; i < size; ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
     const YAML::Node item = node[i];
     v(static_cast<Eigen::Index>(i)) = read_number(item, p, ctx);

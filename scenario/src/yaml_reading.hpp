@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,11 @@ struct Context {
   // Where each key that was read came from, for the checks of the validate stage, which run
   // on the final values (written or default) after the YAML nodes have been read.
   mutable std::map<std::string, std::string> locations;
+  // The first joint list longer than kMaxDof, raised once the robots are loaded
+  // (parse_with_context): for a robot with too many joints, the robot's own error ("the robot
+  // has 8 moving joints, at most 7 are supported") is the real one, and comes first; a list too
+  // long for a robot that fits is raised then.
+  mutable std::optional<ScenarioError> too_many_joints;
 
   void record(const std::string& path, const YAML::Node& node) const {
     locations[path] = where(path, node);
