@@ -90,8 +90,9 @@ bool stop_requested(const std::atomic<bool>* stop) {
 
 class Search {
  public:
-  Search(const model::RobotModel& model, int joint, const JointRegion& region)
-      : model_(model), joint_(joint), region_(region), n_(model.dof()) {
+  Search(const model::RobotModel& model, int joint, const JointRegion& region,
+         std::atomic<long>* progress)
+      : model_(model), joint_(joint), region_(region), n_(model.dof()), progress_(progress) {
     if (joint < 0 || joint >= n_) {
       throw std::invalid_argument("gravity torque bound: joint " + std::to_string(joint) +
                                   " out of range for a model of " + std::to_string(n_) + " joints");
@@ -124,6 +125,7 @@ class Search {
   /// level below which the caller drops a box anyway).
   bool evaluate(const Vector& centre, const Vector& half_width, double level, Box& box) {
     ++boxes_;
+    if (progress_ != nullptr) progress_->fetch_add(1, std::memory_order_relaxed);
     if (!region_.meets(centre, half_width, witness_)) return false;
     const AutoDiffVector g = model_.potential_gradient_autodiff(seed_autodiff(centre));
     const double f = g(joint_).value();
@@ -250,6 +252,7 @@ class Search {
   int joint_;
   const JointRegion& region_;
   int n_;
+  std::atomic<long>* progress_;
   Matrix k3_;               ///< K_ijk for this joint i
   std::vector<double> k4_;  ///< K_ijkl
   Vector witness_;
@@ -263,7 +266,7 @@ class Search {
 GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int joint,
                                         const JointRegion& region,
                                         const GravityTorqueBoundOptions& options) {
-  Search search(model, joint, region);
+  Search search(model, joint, region, options.progress);
   std::priority_queue<Box, std::vector<Box>, LowerBound> heap;
   Box box;
   if (search.start(0.0, box)) heap.push(box);
@@ -274,7 +277,8 @@ GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int join
     const Box& top = heap.top();
     // The top bound is the largest left: it bounds the sup over every box not yet pruned.
     if (top.upper - search.best() <= options.tolerance) break;
-    if (search.boxes() >= options.max_boxes || top.split < 0) {
+    // A split evaluates two boxes: never more than max_boxes in all (the budget's promise).
+    if (search.boxes() + 2 > options.max_boxes || top.split < 0) {
       out.converged = false;
       break;
     }
@@ -301,11 +305,10 @@ GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int join
   return out;
 }
 
-BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
-                                          const JointRegion& region, double threshold,
-                                          long max_boxes, const std::atomic<bool>* stop) {
-  Search search(model, joint, region);
-  std::priority_queue<Box, std::vector<Box>, LowerBound> heap;
+namespace {
+
+BoundDecision decide(Search& search, std::priority_queue<Box, std::vector<Box>, LowerBound>& heap,
+                     double threshold, const GravityTorqueBoundOptions& options) {
   Box box;
   if (search.start(threshold, box) && box.upper > threshold) heap.push(box);
   Vector low, high, half;
@@ -314,8 +317,9 @@ BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int jo
     if (heap.empty()) return BoundDecision::kBelow;
     const Box& top = heap.top();
     if (top.upper <= threshold) return BoundDecision::kBelow;
-    if (search.boxes() >= max_boxes || top.split < 0) return BoundDecision::kUndecided;
-    if (stop_requested(stop)) return BoundDecision::kStopped;
+    if (search.boxes() + 2 > options.max_boxes) return BoundDecision::kBudgetReached;
+    if (top.split < 0) return BoundDecision::kUndecided;
+    if (stop_requested(options.stop)) return BoundDecision::kStopped;
     const Box parent = top;
     heap.pop();
     search.halves(parent, low, high, half);
@@ -324,6 +328,27 @@ BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int jo
       if (search.evaluate(*centre, half, threshold, box) && box.upper > threshold) heap.push(box);
     }
   }
+}
+
+}  // namespace
+
+BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
+                                          const JointRegion& region, double threshold,
+                                          const GravityTorqueBoundOptions& options, long* boxes) {
+  Search search(model, joint, region, options.progress);
+  std::priority_queue<Box, std::vector<Box>, LowerBound> heap;
+  const BoundDecision d = decide(search, heap, threshold, options);
+  if (boxes != nullptr) *boxes = search.boxes();
+  return d;
+}
+
+BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
+                                          const JointRegion& region, double threshold,
+                                          long max_boxes, const std::atomic<bool>* stop) {
+  GravityTorqueBoundOptions options;
+  options.max_boxes = max_boxes;
+  options.stop = stop;
+  return decide_gravity_torque_bound(model, joint, region, threshold, options);
 }
 
 }  // namespace pera::analysis

@@ -40,14 +40,19 @@ struct GravityTorqueBoundOptions {
   /// Read (relaxed) before each split: once true, the search ends with `stopped`. The caller owns
   /// the flag (a signal handler sets it); null: never stopped.
   const std::atomic<bool>* stop = nullptr;
+  /// Incremented (relaxed) at every box evaluated, for a progress display on another thread;
+  /// null: not counted. Only read for display: nothing computed depends on it.
+  std::atomic<long>* progress = nullptr;
 };
 
 struct GravityTorqueBound {
-  double upper = 0.0;      ///< >= sup over the region of |dV/dq_i| [N m] (rigorous)
-  double best = 0.0;       ///< |dV/dq_i(best_q)|, best_q a point of the region: <= the sup [N m]
-  Vector best_q;           ///< [rad]
-  long boxes = 0;          ///< boxes evaluated
-  bool converged = false;  ///< upper - best <= tolerance (else the box budget ran out)
+  double upper = 0.0;  ///< >= sup over the region of |dV/dq_i| [N m] (rigorous)
+  double best = 0.0;   ///< |dV/dq_i(best_q)|, best_q a point of the region: <= the sup [N m]
+  Vector best_q;       ///< [rad]
+  long boxes = 0;      ///< boxes evaluated
+  /// upper - best <= tolerance. Else max_boxes ran out (or a box narrowed to round-off): upper
+  /// is then the largest bound of the boxes left unsplit, rigorous but not tight.
+  bool converged = false;
   /// The stop flag ended the search: upper is then no bound (nothing here is a result).
   bool stopped = false;
 };
@@ -60,16 +65,24 @@ GravityTorqueBound gravity_torque_bound(const model::RobotModel& model, int join
                                         const GravityTorqueBoundOptions& options = {});
 
 enum class BoundDecision {
-  kBelow,      ///< proved: |dV/dq_joint| <= threshold everywhere in the region
-  kAbove,      ///< a point of the region has |dV/dq_joint| > threshold
-  kUndecided,  ///< the box budget ran out, or the sup equals the threshold to round-off
-  kStopped,    ///< the stop flag ended the search first: nothing was decided
+  kBelow,          ///< proved: |dV/dq_joint| <= threshold everywhere in the region
+  kAbove,          ///< a point of the region has |dV/dq_joint| > threshold
+  kUndecided,      ///< the sup equals the threshold to round-off (a box too narrow to split)
+  kBudgetReached,  ///< max_boxes ran out first: nothing was decided
+  kStopped,        ///< the stop flag ended the search first: nothing was decided
 };
 
 /// Whether sup over `region` of |dV/dq_joint| <= threshold: the same search, which stops as soon
 /// as every box is below the threshold or a point is above it (much faster than the sup when
-/// the two are apart). `stop` as GravityTorqueBoundOptions::stop. Throws as
+/// the two are apart). options.max_boxes, stop and progress as for gravity_torque_bound (the
+/// tolerance is not used); `boxes`, when given, receives the boxes evaluated. Throws as
 /// gravity_torque_bound.
+BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
+                                          const JointRegion& region, double threshold,
+                                          const GravityTorqueBoundOptions& options,
+                                          long* boxes = nullptr);
+
+/// The same with a box budget and a stop flag only.
 BoundDecision decide_gravity_torque_bound(const model::RobotModel& model, int joint,
                                           const JointRegion& region, double threshold,
                                           long max_boxes = 5'000'000,

@@ -35,6 +35,12 @@
 
 namespace pera::analysis {
 
+/// budget.certificate_boxes's default: every 3-joint config's certificate, with its bounds,
+/// within it unchanged (docs/torque_certificate.md has the counts).
+inline constexpr long kDefaultCertificateBoxes = 10'000'000;
+/// The least budget: at least one box for each of the searches (19 per joint at most).
+inline constexpr long kMinCertificateBoxes = 1000;
+
 struct TorqueCertificateSettings {
   Vector alpha;                     ///< the saturated law's alpha [N m] (> 0)
   Vector torque_limit;              ///< [N m] (> 0)
@@ -42,7 +48,12 @@ struct TorqueCertificateSettings {
   long periods = 0;                 ///< k = 0..periods
   double tolerance = 1e-6;          ///< of the gravity torque bounds [N m]
   double radius_resolution = 1e-4;  ///< of the tube radii [rad]
-  long max_boxes = 5'000'000;       ///< per branch and bound (see GravityTorqueBoundOptions)
+  /// The boxes all the branch and bounds together may evaluate (budget.certificate_boxes),
+  /// shared out over the searches as they run (box_budget.hpp): a count, never a time, so the
+  /// certificate is the same on any machine. At least kMinCertificateBoxes. A search its share
+  /// cuts short gives a rigorous but looser result (`exact` false).
+  long box_budget = kDefaultCertificateBoxes;
+  long max_boxes = 5'000'000;  ///< per branch and bound, at most (its heap is held in memory)
   /// Also bound each sup to the tolerance (global_gravity, tube_gravity); without them the
   /// certificate holds the radii and the decisions only.
   bool bounds = true;
@@ -50,6 +61,9 @@ struct TorqueCertificateSettings {
   /// bounds: once true, the certificate ends with `interrupted`. The caller owns the flag (a
   /// signal handler sets it); null: never stopped.
   const std::atomic<bool>* stop = nullptr;
+  /// Incremented (relaxed) at every box evaluated, for a progress display on another thread
+  /// (against box_budget, the most there can be); null: not counted.
+  std::atomic<long>* progress = nullptr;
 };
 
 struct JointTorqueCertificate {
@@ -72,6 +86,11 @@ struct JointTorqueCertificate {
   /// the tube of |dV/dq_i| and the bound it gives. The global ones when that radius is pi.
   std::optional<GravityTorqueBound> tube_gravity;
   std::optional<double> tube_bound;  ///< [N m]
+  /// Every search of this joint finished within its share of the budget. False: a decision left
+  /// open counts as not certified (the radius is still proved, but may be smaller than the
+  /// largest) and a sup cut short reports the largest bound of its unsplit boxes (an upper bound
+  /// still, looser than the tolerance).
+  bool exact = true;
 };
 
 struct TorqueCertificate {
@@ -82,6 +101,9 @@ struct TorqueCertificate {
   bool tube_certified = false;        ///< every joint's tube_certified
   Vector global_lower, global_upper;  ///< the global region [rad]
   long ticks = 0;                     ///< the ticks the trajectory was evaluated at
+  long box_budget = 0;                ///< settings.box_budget
+  long boxes = 0;                     ///< boxes evaluated, all searches: <= box_budget
+  bool exact = true;                  ///< every joint's exact: the budget was not reached
   /// settings.stop ended the computation: no certificate. Nothing else here is a figure (joints
   /// is empty, tube_certified false), and no caller may keep it in place of one.
   bool interrupted = false;
