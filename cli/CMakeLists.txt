@@ -6,6 +6,7 @@
 # look), next to the renderer module it loads.
 add_library(pera_cli
   src/certificate_command.cpp
+  src/certificate_progress.cpp
   src/check_report.cpp
   src/gain_check.cpp
   src/key_listing.cpp

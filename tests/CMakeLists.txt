@@ -86,6 +86,7 @@ pera_test(scenario_tests
   scenario/trajectory_types_test.cpp
 )
 pera_test(io_tests
+  io/certificate_budget_test.cpp
   io/certificate_report_test.cpp
   io/golden_outputs_test.cpp
   io/run_folder_test.cpp

@@ -83,8 +83,8 @@ void check_loops(const scenario::Setup& setup, GainCheck& out) {
 }
 
 void check_certificate(const scenario::Setup& setup, bool bounds, const std::atomic<bool>* stop,
-                       GainCheck& out) {
-  const auto c = setup.certificate(bounds, stop);
+                       const scenario::CertificateProgress& progress, GainCheck& out) {
+  const auto c = scenario::CertificateTask(setup, bounds).wait(stop, progress);
   if (c->interrupted) {
     out.lines.push_back("certificate:    not computed (interrupted)");
     out.interrupted = true;
@@ -118,7 +118,7 @@ void check_certificate(const scenario::Setup& setup, bool bounds, const std::ato
 }  // namespace
 
 GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool certificate_bounds,
-                     const std::atomic<bool>* stop) {
+                     const std::atomic<bool>* stop, const scenario::CertificateProgress& progress) {
   const scenario::Scenario& s = setup.scenario();
   GainCheck out;
   const scenario::ControllerSpec& c = s.controller;
@@ -137,7 +137,7 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool c
   }
   if (with_certificate && setup.has_certificate()) {
     try {
-      check_certificate(setup, certificate_bounds, stop, out);
+      check_certificate(setup, certificate_bounds, stop, progress, out);
     } catch (const std::exception& e) {
       out.lines.push_back(std::string("certificate:    not computed (") + e.what() + ")");
     }

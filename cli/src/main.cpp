@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "certificate_progress.hpp"
 #include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/cli/certificate_command.hpp"
 #include "pera/cli/check_report.hpp"
 #include "pera/cli/gain_check.hpp"
 #include "pera/cli/key_listing.hpp"
+#include "pera/common/atomic_file.hpp"
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
@@ -221,10 +223,21 @@ int check_command(const pera::scenario::Setup& setup,
   // With --certificate, the gain check reads the certificate with bounds, whose table follows:
   // one computation, and the line agrees with the table.
   std::cout << pera::cli::check_report(setup);
-  const pera::cli::GainCheck gains =
-      pera::cli::gain_check(setup, /*with_certificate=*/true,
-                            /*certificate_bounds=*/certificate.has_value(), &g_stop);
+  std::cout.flush();  // before the certificate's progress on stderr
+  // metrics.certificate off: none for the plain check either (the line says so); asked for
+  // with --certificate, computed all the same.
+  const bool with_certificate =
+      certificate.has_value() ||
+      setup.scenario().certificate != pera::scenario::CertificateMode::kOff;
+  pera::cli::CertificateProgressDisplay progress(/*quiet=*/false);
+  const pera::cli::GainCheck gains = pera::cli::gain_check(
+      setup, with_certificate,
+      /*certificate_bounds=*/certificate.has_value(), &g_stop, progress.callback());
+  progress.finish();
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
+  if (!with_certificate && setup.has_certificate()) {
+    std::cout << "  certificate:    not computed (metrics.certificate is off)\n";
+  }
   for (const std::string& w : gains.warnings) print_error("warning: ", w);
   if (certificate) {
     // Stopped in the gain check's certificate: this one stops at once and says what of FILE.
@@ -259,10 +272,10 @@ void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet)
 
 // After the loop: the recording, the summary and the pictures go into the folder, then its
 // manifest; the exit code says how the run ended.
-int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
-                  pera::io::RunFolder& folder, pera::io::TrajectoryCsvWriter& writer,
-                  const pera::sim::Result& result,
+int write_outputs(const Args& args, const pera::scenario::Setup& setup, pera::io::RunFolder& folder,
+                  pera::io::TrajectoryCsvWriter& writer, const pera::sim::Result& result,
                   const pera::scenario::PictureRows* picture_rows) {
+  const pera::scenario::Scenario& scenario = setup.scenario();
   const std::string& dir = scenario.output.dir;
   std::vector<std::string> files;
   pera::render::RunPicturesReport pictures;
@@ -270,6 +283,16 @@ int write_outputs(const Args& args, const pera::scenario::Scenario& scenario,
   try {
     files = pera::io::commit_run_files(folder, scenario, result, &writer.finish());
     renamed = true;
+    // metrics.certificate full: the certificate with its bounds, as `pera check --certificate`
+    // writes it. The Setup keeps the one the run computed (a certificate that was interrupted
+    // or failed has no radius in the summary, and no file).
+    if (scenario.certificate == pera::scenario::CertificateMode::kFull && result.certificate &&
+        result.certificate->tube_radius) {
+      pera::common::write_file_atomically(
+          (folder.path() / "certificate.yaml").string(),
+          pera::io::format_certificate_yaml(setup, *setup.certificate(true)));
+      files.push_back("certificate.yaml");
+    }
     if (!args.quiet) print_summary(scenario, result, dir);
     if (!result.status.interrupted && !g_stop.load()) {
       pictures = pera::render::make_run_pictures(
@@ -361,13 +384,16 @@ int run_command(const Args& args) {
     both.emplace(std::vector<pera::sim::RowSink*>{&*writer, &*picture_rows});
     settings.rows = &*both;
   }
-  pera::sim::Result result = pera::scenario::run_scenario(*setup, parts, settings);
+  pera::cli::CertificateProgressDisplay progress(args.quiet);
+  pera::sim::Result result =
+      pera::scenario::run_scenario(*setup, parts, settings, progress.callback());
+  progress.finish();
   if (result.status.interrupted) {
     result.status.message =
         std::string("interrupted by ") + signal_name(g_signal) +
         (result.status.interrupted_after_loop ? " in the torque certificate, after the loop" : "");
   }
-  return write_outputs(args, scenario, *folder, *writer, result,
+  return write_outputs(args, *setup, *folder, *writer, result,
                        picture_rows ? &*picture_rows : nullptr);
 }
 

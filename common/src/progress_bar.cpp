@@ -16,8 +16,17 @@ ProgressBar::ProgressBar(std::string label, std::string unit, long total, long a
       tty_(::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {}
 
+void ProgressBar::finish(long done) {
+  if (quiet_ || total_ <= 0 || !shown_) return;
+  if (done >= total_) return update(total_);  // its last line ends the bar
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::fprintf(stderr, "%s%s: finished at %ld of at most %ld %s, %.1f s\n", tty_ ? "\n" : "",
+               label_.c_str(), done, total_, unit_.c_str(), s);
+}
+
 void ProgressBar::update(long done) {
   if (quiet_ || total_ <= 0) return;
+  shown_ = true;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = s > 0.0 ? static_cast<double>(done - already_) / s : 0.0;
   const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;

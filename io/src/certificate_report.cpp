@@ -86,7 +86,12 @@ std::string format_certificate_table(const scenario::Setup& setup,
   } else {
     s += "  no tube certifies every joint: the trajectory itself needs more than a limit\n";
   }
-  s += "  computed in " + fixed(seconds, "%.2f") + " s\n";
+  if (!c.exact) {
+    s += "  budget reached (budget.certificate_boxes): the bounds are rigorous but not tight, the "
+         "radii proved but maybe not the largest\n";
+  }
+  s += "  " + std::to_string(c.boxes) + " boxes of a budget of " + std::to_string(c.box_budget) +
+       ", computed in " + fixed(seconds, "%.2f") + " s\n";
   return s;
 }
 
@@ -105,6 +110,11 @@ std::string format_certificate_yaml(const scenario::Setup& setup,
   s += "ticks: " + std::to_string(c.ticks) + "\n";
   s += "tube_radius_rad: " + common::format_number(c.tube_radius) + "\n";
   s += "tube_certified: " + yes_no(c.tube_certified) + "\n";
+  // false: the budget was reached, the bounds are rigorous but not tight (the radii proved,
+  // maybe not the largest).
+  s += "bound_exact: " + yes_no(c.exact) + "\n";
+  s += "boxes: " + std::to_string(c.boxes) + "\n";
+  s += "box_budget: " + std::to_string(c.box_budget) + "\n";
   s += "joints:\n";
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
     const analysis::JointTorqueCertificate& j = c.joints[i];
@@ -116,6 +126,7 @@ std::string format_certificate_yaml(const scenario::Setup& setup,
     s += "    global_certified: " + yes_no(j.global_certified) + "\n";
     s += "    tube_radius_rad: " + common::format_number(j.tube_radius) + "\n";
     s += "    tube_certified: " + yes_no(j.tube_certified) + "\n";
+    s += "    bound_exact: " + yes_no(j.exact) + "\n";
     s += "    terms:\n";
     s += "      gravity_global_Nm: " + common::format_number(g.upper) + "\n";
     s += "      gravity_global_attained_Nm: " + common::format_number(g.best) + "\n";

@@ -151,6 +151,9 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
     s.push_back(scalar("certificate.stayed_in_tube",
                        cert->stayed_in_tube ? SummaryValue::boolean(*cert->stayed_in_tube)
                                             : SummaryValue::null()));
+    // Only when the budget was reached: the summaries of exact certificates keep their bytes.
+    if (cert->exact)
+      s.push_back(scalar("certificate.bound_exact", SummaryValue::boolean(*cert->exact)));
     if (!cert->note.empty())
       s.push_back(scalar("certificate.note", SummaryValue::of_text(cert->note)));
   }

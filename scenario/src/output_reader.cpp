@@ -136,7 +136,8 @@ void read_budget(const YAML::Node& node, const Context& ctx, BudgetSpec& budget)
       {"max_output_bytes", &budget.max_output_bytes, kCeilingOutputBytes, too_many},
       {"max_pictures", &budget.max_pictures, kCeilingPictures, too_many},
       {"max_path_samples", &budget.max_path_samples, kCeilingPathSamples,
-       "the most a Cartesian path may have (1000 s of path at 2.5 ms)"}};
+       "the most a Cartesian path may have (1000 s of path at 2.5 ms)"},
+      {"certificate_boxes", &budget.certificate_boxes, kCeilingCertificateBoxes, too_many}};
   for (const auto& [key, value, ceiling, why] : limits) {
     if (!b.has(key)) continue;
     const YAML::Node n = b.node()[key];

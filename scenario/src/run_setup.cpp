@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace pera::scenario {
@@ -17,16 +18,34 @@ sim::RunSettings run_settings(const Scenario& scenario) {
   return settings;
 }
 
-sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings) {
+sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings,
+                         const CertificateProgress& progress) {
   const Scenario& scenario = setup.scenario();
+  // The certificate beside the loop (certificate_task.hpp): it needs nothing of the run.
+  std::optional<CertificateTask> task;
+  if (scenario.certificate != CertificateMode::kOff && setup.has_certificate()) {
+    task.emplace(setup, scenario.certificate == CertificateMode::kFull);
+  }
   sim::Result r = sim::simulate(*parts.plant, *parts.controller, *setup.trajectory(), scenario.q0,
                                 scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
   // The certificate reads the loop's stop flag too: a stop during it ends the run as a stop
   // during the loop would (status interrupted, the recording kept), not with a certificate
-  // made up of a cut-short search, and not after minutes of it.
-  r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error, settings.stop);
+  // made up of a cut-short search, and not after minutes of it. A loop stopped by the flag
+  // cancels it at once (its note: not computed, interrupted).
+  if (task && r.status.interrupted) {
+    // A stopped loop does not wait for its certificate: whatever it reached, it is dropped.
+    task->cancel();
+    sim::CertificateRunSummary s;
+    s.max_error = r.metrics.max_measured_error;
+    s.interrupted = true;
+    s.note = "not computed: interrupted";
+    r.certificate = s;
+  } else {
+    r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error, settings.stop,
+                                            task ? &*task : nullptr, progress);
+  }
   if (r.certificate->interrupted && r.status.completed) {
     // Every tick ran: interrupted at the last one, and the recording is whole.
     r.status.completed = false;
@@ -46,15 +65,24 @@ sim::Result run_scenario(const Setup& setup) {
 sim::Result run_scenario(const Scenario& scenario) { return run_scenario(*compile(scenario)); }
 
 sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error,
-                                                   const std::atomic<bool>* stop) {
+                                                   const std::atomic<bool>* stop,
+                                                   CertificateTask* task,
+                                                   const CertificateProgress& progress) {
   sim::CertificateRunSummary s;
   s.max_error = max_error;
   if (!setup.has_certificate()) {
     s.note = "the unsaturated law has no torque bound";
     return s;
   }
+  const CertificateMode mode = setup.scenario().certificate;
+  if (mode == CertificateMode::kOff) {
+    s.note = "not computed: metrics.certificate is off";
+    return s;
+  }
   try {
-    const auto c = setup.certificate(false, stop);
+    std::optional<CertificateTask> own;
+    if (task == nullptr) task = &own.emplace(setup, mode == CertificateMode::kFull);
+    const auto c = task->wait(stop, progress);
     if (c->interrupted) {
       s.interrupted = true;
       s.note = "not computed: interrupted";
@@ -63,7 +91,16 @@ sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double ma
     s.tube_radius = c->tube_radius;
     // A radius of pi: every global bound holds, whatever the error.
     s.stayed_in_tube = c->tube_radius >= std::numbers::pi || max_error <= c->tube_radius;
-    if (!c->tube_certified) s.note = "not even the trajectory itself keeps every torque bound";
+    if (!c->exact) {
+      s.exact = false;
+      s.note =
+          "budget reached (budget.certificate_boxes): the radius is proved but may be "
+          "smaller than the largest";
+    }
+    if (!c->tube_certified) {
+      s.note = (s.note.empty() ? "" : s.note + "; ") +
+               "not even the trajectory itself keeps every torque bound";
+    }
   } catch (const std::exception& e) {
     s.note = std::string("the certificate could not be computed: ") + e.what();
   }

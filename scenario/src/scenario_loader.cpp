@@ -115,6 +115,10 @@ Draft parse_stage(const YAML::Node& root, const Context& ctx) {
   }
   if (top.has("metrics")) {
     MapReader m(root["metrics"], "metrics", ctx);
+    if (m.has("certificate")) {
+      s.certificate = *kind_of<CertificateMode>(
+          read_key_word(m.node()["certificate"], "metrics.certificate", ctx));
+    }
     if (m.has("settle_time")) {
       s.settle_time = read_key_number(m.node()["settle_time"], "metrics.settle_time", ctx);
     }

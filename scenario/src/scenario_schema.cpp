@@ -130,6 +130,7 @@ std::vector<ScenarioKey> output_keys([[maybe_unused]] const Scenario& s) {
   return {
       {"torque_limits", ValueType::kJointVector, "", "the URDF's efforts, or the PERA's [18.77, 3.32, 7.72]", positive(), "N m", "", "per-joint motor limits [N m]; the command is clamped to them; a URDF robot's may be lowered, never raised"},
       {"metrics", ValueType::kSection, "", "", {}, "", "", "what the summary measures"},
+      {"metrics.certificate", ValueType::kWord, word_of(s.certificate), "", {}, "", kind_words<CertificateMode>(), "the saturated law's torque certificate ([docs/torque_certificate.md](docs/torque_certificate.md)), computed beside the loop: `radius` the summary's tube radius, `full` also the global bounds (the run folder's `certificate.yaml`, as `pera check --certificate`), `off` none (the summary's figures null)"},
       {"metrics.settle_time", ValueType::kNumber, number(s.settle_time), "", {}, "s", "", "\"after settle\" metrics start here [s]"},
       {"output", ValueType::kSection, "", "", {}, "", "", "where and what a run writes"},
       {"output.dir", ValueType::kPath, "", "`runs/<name>`", {}, "", "", "run folder"},
@@ -144,6 +145,7 @@ std::vector<ScenarioKey> output_keys([[maybe_unused]] const Scenario& s) {
       {"budget.max_output_bytes", ValueType::kNumber, number(s.budget.max_output_bytes), "", positive(), "", "", "the largest `trajectory.csv` the run may write, counting 25 bytes a value (at most 1e15)"},
       {"budget.max_pictures", ValueType::kNumber, number(s.budget.max_pictures), "", positive(), "", "", "snapshots a run draws, every view and time counted (at most 1e9)"},
       {"budget.max_path_samples", ValueType::kNumber, number(s.budget.max_path_samples), "", positive(), "", "", "`cartesian_waypoints`: the path's inverse-kinematics samples, one per 2.5 ms of path (at most 4e5: 1000 s of path, 4.4 s to build)"},
+      {"budget.certificate_boxes", ValueType::kNumber, number(s.budget.certificate_boxes), "", closed(1000, 1e15), "", "", "boxes the torque certificate's branch and bounds may evaluate in all (a count, so the same certificate on any machine); beyond it the bounds are rigorous but not tight, and the summary and `certificate.yaml` say so"},
   };
 }
 // clang-format on

@@ -43,6 +43,14 @@ Setup::~Setup() = default;
 
 namespace {
 
+// budget.certificate_boxes as the count the certificate takes (the loader keeps it in
+// [1000, 1e15]: a long holds it).
+long certificate_boxes(const Scenario& s) {
+  static_assert(BudgetSpec{}.certificate_boxes ==
+                static_cast<double>(analysis::kDefaultCertificateBoxes));
+  return static_cast<long>(s.budget.certificate_boxes);
+}
+
 // Exact text of a double (hexadecimal: two keys are equal only for the same bits).
 std::string exact(double x) {
   char buf[40];
@@ -310,7 +318,8 @@ std::shared_ptr<const Setup> compile(const Scenario& spec, const Setup* previous
   if (c.gains.shaping == control::PotentialShaping::kSaturated) {
     parts->certificate_key = parts->trajectory_key + " alpha " + exact(c.gains.alpha) + " limits " +
                              exact(s.torque_limits) + " ticks " + exact(s.control_period) + " " +
-                             std::to_string(s.periods());
+                             std::to_string(s.periods()) + " boxes " +
+                             std::to_string(certificate_boxes(s));
     parts->certificate = before && before->certificate_key == parts->certificate_key
                              ? before->certificate
                              : shared_certificate(parts->certificate_key);
@@ -341,7 +350,7 @@ RunParts Setup::make_parts() const {
 bool Setup::has_certificate() const { return !parts_->certificate_key.empty(); }
 
 std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(
-    bool bounds, const std::atomic<bool>* stop) const {
+    bool bounds, const std::atomic<bool>* stop, std::atomic<long>* progress) const {
   if (!has_certificate()) {
     throw std::invalid_argument(
         "the unsaturated law (Proposition 1, K_I z) has no torque bound: its feedback grows with "
@@ -361,8 +370,10 @@ std::shared_ptr<const analysis::TorqueCertificate> Setup::certificate(
   settings.torque_limit = scenario_.torque_limits;
   settings.control_period = scenario_.control_period;
   settings.periods = scenario_.periods();
+  settings.box_budget = certificate_boxes(scenario_);
   settings.bounds = bounds;
   settings.stop = stop;
+  settings.progress = progress;
   ++build_counts().certificates;
   const auto start = std::chrono::steady_clock::now();
   auto certificate =

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/scenario/certificate_task.hpp"
 #include "pera/scenario/setup.hpp"
 
 namespace pera::cli {
@@ -23,9 +24,11 @@ struct GainCheck {
 /// `certificate_bounds`: read the certificate with its bounds (`pera check --certificate`, which
 /// prints its table next), so that one certificate is computed and the line and the table agree.
 /// `stop`: read while the certificate is computed (Setup::certificate); once set, the line says
-/// it was interrupted and the caller, which owns the flag, decides what follows.
+/// it was interrupted and the caller, which owns the flag, decides what follows. `progress`:
+/// called while the certificate is computed (scenario::CertificateTask::wait).
 GainCheck gain_check(const scenario::Setup& setup, bool with_certificate,
-                     bool certificate_bounds = false, const std::atomic<bool>* stop = nullptr);
+                     bool certificate_bounds = false, const std::atomic<bool>* stop = nullptr,
+                     const scenario::CertificateProgress& progress = {});
 
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.

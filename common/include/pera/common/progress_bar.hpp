@@ -16,6 +16,10 @@ class ProgressBar {
   ProgressBar(std::string label, std::string unit, long total, long already, bool quiet);
   /// `done` of the total are done now. Not thread-safe: callers serialise.
   void update(long done);
+  /// The job ended at `done`, which may be short of the total (a total that is only a bound,
+  /// as the torque certificate's box budget): once anything was shown, a last line (on a
+  /// terminal the bar's line ended). Nothing when nothing was shown.
+  void finish(long done);
 
  private:
   std::string label_, unit_;
@@ -23,6 +27,7 @@ class ProgressBar {
   bool quiet_, tty_;
   std::chrono::steady_clock::time_point start_;
   long last_tenth_ = 0;
+  bool shown_ = false;
 };
 
 }  // namespace pera::common

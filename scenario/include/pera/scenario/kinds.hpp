@@ -43,6 +43,13 @@ enum class LawKind {
   kComputedTorque,     ///< "computed_torque": inverse dynamics plus PD (a baseline)
 };
 
+/// metrics.certificate: what a run computes of the torque certificate (docs/torque_certificate.md).
+enum class CertificateMode {
+  kOff,     ///< "off": none (the summary's certificate figures are null)
+  kRadius,  ///< "radius": the tube radius the summary reports (decisions only)
+  kFull,    ///< "full": with the global bounds too, written to the run folder's certificate.yaml
+};
+
 /// The words of a kind, in the order messages list them: KindWords<Kind>::table.
 template <class Kind>
 struct KindWords;
@@ -78,6 +85,14 @@ struct KindWords<LawKind> {
        {LawKind::kPdGravity, "pd_gravity"},
        {LawKind::kPdGravityFiltered, "pd_gravity_filtered"},
        {LawKind::kComputedTorque, "computed_torque"}}};
+};
+
+template <>
+struct KindWords<CertificateMode> {
+  static constexpr std::array<std::pair<CertificateMode, const char*>, 3> table{
+      {{CertificateMode::kOff, "off"},
+       {CertificateMode::kRadius, "radius"},
+       {CertificateMode::kFull, "full"}}};
 };
 
 /// The word a scenario file writes for `kind`.

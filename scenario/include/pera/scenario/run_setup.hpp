@@ -4,6 +4,7 @@
 
 #include <atomic>
 
+#include "pera/scenario/certificate_task.hpp"
 #include "pera/scenario/scenario.hpp"
 #include "pera/scenario/setup.hpp"
 #include "pera/sim/certificate_run_summary.hpp"
@@ -18,8 +19,12 @@ sim::RunSettings run_settings(const Scenario& scenario);
 /// (from run_settings(setup.scenario()), plus a stop flag or a row sink). The summary's
 /// certificate section comes from the Setup's certificate (computed on first use, then kept),
 /// which reads settings.stop too: a stop during it makes a run whose loop completed
-/// interrupted (RunStatus::interrupted_after_loop, at its last tick), its recording whole.
-sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings);
+/// interrupted (RunStatus::interrupted_after_loop, at its last tick), its recording whole. The
+/// certificate (metrics.certificate: none when `off`, with its bounds when `full`) is computed
+/// beside the loop (certificate_task.hpp); `progress` is called while the run waits for it
+/// after the loop (a second on).
+sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings,
+                         const CertificateProgress& progress = {});
 
 /// Makes the parts of a Setup and runs it, keeping the rows in memory.
 sim::Result run_scenario(const Setup& setup);
@@ -30,8 +35,12 @@ sim::Result run_scenario(const Scenario& scenario);
 
 /// The summary of a run that reached `max_error`: never throws (a certificate that cannot be
 /// computed leaves the radius empty, with the reason in note). `stop` set while it is computed
-/// (Setup::certificate): no radius, `interrupted` and a note that says so.
+/// (Setup::certificate): no radius, `interrupted` and a note that says so. The certificate is
+/// `task`'s when given (started before the loop), else computed here; none with
+/// metrics.certificate `off` (null radius, the note says so).
 sim::CertificateRunSummary certificate_run_summary(const Setup& setup, double max_error,
-                                                   const std::atomic<bool>* stop = nullptr);
+                                                   const std::atomic<bool>* stop = nullptr,
+                                                   CertificateTask* task = nullptr,
+                                                   const CertificateProgress& progress = {});
 
 }  // namespace pera::scenario

@@ -122,6 +122,9 @@ struct BudgetSpec {
   /// cartesian_waypoints: inverse-kinematics samples of the path (one per 2.5 ms; 1.1e-5 s of
   /// CPU and 0.4 kB each: 4e5, the most, is 1000 s of path, 4.4 s and 165 MB to build)
   double max_path_samples = 4e5;
+  /// The torque certificate's boxes, all its branch and bounds together
+  /// (analysis::TorqueCertificateSettings::box_budget): a count, so the same on any machine.
+  double certificate_boxes = 1e7;
 };
 
 /// Where the keys of a scenario were written (file:line:col, or the --set that brought them), so
@@ -150,7 +153,9 @@ struct Scenario {
   Vector q_dot0;  ///< initial joint velocities [rad/s]
   TrajectorySpec trajectory;
   ControllerSpec controller;
-  Vector torque_limits;      ///< [N m], per joint; default: the URDF efforts or the PERA motors
+  Vector torque_limits;  ///< [N m], per joint; default: the URDF efforts or the PERA motors
+  /// metrics.certificate: what a run computes of the torque certificate
+  CertificateMode certificate = CertificateMode::kRadius;
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
   OutputSpec output;         ///< what the run writes, and where
   BudgetSpec budget;         ///< the limits the run is checked against

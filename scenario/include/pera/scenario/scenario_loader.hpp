@@ -49,6 +49,7 @@ inline constexpr double kCeilingPlantStepsPerTick = 1e9;
 inline constexpr double kCeilingOutputBytes = 1e15;
 inline constexpr double kCeilingPictures = 1e9;
 inline constexpr double kCeilingPathSamples = 4e5;  // planning::kMaxCartesianPathSamples
+inline constexpr double kCeilingCertificateBoxes = 1e15;
 /// A scenario file is a few kB; reading stops past this.
 inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 

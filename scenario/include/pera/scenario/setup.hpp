@@ -77,10 +77,13 @@ class Setup {
   /// its own stop flag meanwhile). `stop`: read while computing (analysis::
   /// TorqueCertificateSettings::stop); once it is set the result is marked interrupted and is
   /// not kept, so that a later call computes the certificate anew; one already kept is returned
-  /// whatever the flag. Throws std::invalid_argument without a certificate, and what
-  /// analysis::certify_torque_limits throws.
+  /// whatever the flag. Its work is budget.certificate_boxes; `progress`, when given, counts the
+  /// boxes evaluated (analysis::TorqueCertificateSettings::progress). Throws
+  /// std::invalid_argument without a certificate, and what analysis::certify_torque_limits
+  /// throws.
   std::shared_ptr<const analysis::TorqueCertificate> certificate(
-      bool bounds, const std::atomic<bool>* stop = nullptr) const;
+      bool bounds, const std::atomic<bool>* stop = nullptr,
+      std::atomic<long>* progress = nullptr) const;
   /// How long the certificate with bounds took to compute [s] (0 until it is), for the table.
   double certificate_seconds() const;
 

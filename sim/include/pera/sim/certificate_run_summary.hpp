@@ -16,6 +16,9 @@ struct CertificateRunSummary {
   std::string note;  ///< why there is no radius (the law, or the certificate's failure)
   /// The run's stop flag ended the certificate's computation: no radius (note says so).
   bool interrupted = false;
+  /// The certificate's budget (budget.certificate_boxes) was reached: the radius is proved, but
+  /// may be smaller than the largest. Only ever false; none when it was not reached.
+  std::optional<bool> exact;
 };
 
 }  // namespace pera::sim
