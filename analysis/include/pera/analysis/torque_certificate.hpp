@@ -37,7 +37,7 @@ namespace pera::analysis {
 
 /// budget.certificate_boxes's default: every 3-joint config's certificate, with its bounds,
 /// within it unchanged (docs/torque_certificate.md has the counts).
-inline constexpr long kDefaultCertificateBoxes = 10'000'000;
+inline constexpr long kDefaultCertificateBoxes = 3'000'000;
 /// The least budget: at least one box for each of the searches (19 per joint at most).
 inline constexpr long kMinCertificateBoxes = 1000;
 

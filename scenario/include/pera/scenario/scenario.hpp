@@ -124,7 +124,7 @@ struct BudgetSpec {
   double max_path_samples = 4e5;
   /// The torque certificate's boxes, all its branch and bounds together
   /// (analysis::TorqueCertificateSettings::box_budget): a count, so the same on any machine.
-  double certificate_boxes = 1e7;
+  double certificate_boxes = 3e6;
 };
 
 /// Where the keys of a scenario were written (file:line:col, or the --set that brought them), so
