@@ -115,6 +115,10 @@ Draft parse_stage(const YAML::Node& root, const Context& ctx) {
   }
   if (top.has("metrics")) {
     MapReader m(root["metrics"], "metrics", ctx);
+    if (m.has("certificate")) {
+      s.certificate = *kind_of<CertificateMode>(
+          read_key_word(m.node()["certificate"], "metrics.certificate", ctx));
+    }
     if (m.has("settle_time")) {
       s.settle_time = read_key_number(m.node()["settle_time"], "metrics.settle_time", ctx);
     }
@@ -200,6 +204,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   Draft d = parse_stage(root, ctx);
   d.opens_files = !read_urdf;
   resolve_stage(d, ctx, read_urdf);
+  if (ctx.too_many_joints) throw *ctx.too_many_joints;  // the robots' joint counts came first
   validate_stage(d, ctx);
   YAML::Emitter out;
   out << root;
@@ -216,7 +221,7 @@ using loader::parse_with_context;
 
 Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
                     const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
-  return parse_with_context(yaml_text, Context{source_name, {}, {}}, overrides, read_urdf);
+  return parse_with_context(yaml_text, Context{source_name, {}, {}, {}}, overrides, read_urdf);
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
