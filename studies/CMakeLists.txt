@@ -4,6 +4,8 @@
 # scenario and its files (io/); their command lines are the command's (app/).
 add_library(pera_studies
   src/sweep.cpp
+  src/sweep_outputs.cpp
+  src/sweep_records.cpp
   src/study_file.cpp
   src/sweep_spec.cpp
   src/tune.cpp
