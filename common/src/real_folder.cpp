@@ -21,6 +21,16 @@ bool is_directory_no_follow(const fs::path& p) {
   return ::lstat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+std::string first_unreal_subfolder(const fs::path& dir, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    const fs::path p = dir / name;
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 && errno == ENOENT) continue;
+    if (!is_directory_no_follow(p)) return name;
+  }
+  return "";
+}
+
 fs::path real_subfolder(const fs::path& dir, const fs::path& relative) {
   if (relative.empty() || relative.is_absolute()) {
     throw OutputError("'" + relative.string() + "' is not a subfolder name");

@@ -60,15 +60,11 @@ bool has_foreign_entries(const fs::path& dir, bool temporaries_too) {
 // symlink there would put a run's pictures outside its folder). Checked when the folder is
 // opened, before the run or the rendering (common/real_folder.hpp makes them when written).
 void refuse_linked_subfolders(const fs::path& dir) {
-  for (const char* name : {"snapshots", "frames", "figures"}) {
-    const fs::path p = dir / name;
-    std::error_code ec;
-    if (fs::symlink_status(p, ec).type() == fs::file_type::not_found) continue;
-    if (!is_directory_no_follow(p)) {
-      throw RunFolderError(p.string() +
-                           " is a symlink or not a folder: pera writes only into real folders "
-                           "inside the run folder (remove it)");
-    }
+  const std::string name = common::first_unreal_subfolder(dir, {"snapshots", "frames", "figures"});
+  if (!name.empty()) {
+    throw RunFolderError((dir / name).string() +
+                         " is a symlink or not a folder: pera writes only into real folders "
+                         "inside the run folder (remove it)");
   }
 }
 

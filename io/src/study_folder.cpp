@@ -114,11 +114,9 @@ StudyFolder StudyFolder::claim(const std::string& dir, const std::string& kind,
   if (!fs::is_directory(d, ec)) throw refuse("not a folder");
   auto judge = [&]() -> std::string {
     std::string why = refusal(d, kind, check);
-    for (const std::string& name : real_subfolders) {
-      if (!why.empty()) break;
-      const fs::path p = d / name;
-      if (fs::symlink_status(p, ec).type() != fs::file_type::not_found &&
-          !common::is_directory_no_follow(p)) {
+    if (why.empty()) {
+      if (const std::string name = common::first_unreal_subfolder(d, real_subfolders);
+          !name.empty()) {
         why = name +
               " is a symlink or not a folder: pera writes only into real folders inside "
               "the study folder (remove it)";

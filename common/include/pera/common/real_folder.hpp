@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace pera::common {
 
@@ -17,6 +18,12 @@ bool is_regular_no_follow(const std::filesystem::path& p);
 
 /// True if `p` itself is a folder (lstat: a symlink to one is not).
 bool is_directory_no_follow(const std::filesystem::path& p);
+
+/// The first of `names` that is present in `dir` but not a real folder (a symlink, a file), or
+/// an empty string when each is absent or a real folder: what a folder's owner checks before it
+/// writes into those subfolders.
+std::string first_unreal_subfolder(const std::filesystem::path& dir,
+                                   const std::vector<std::string>& names);
 
 /// `dir / relative` as a real folder: each component of `relative` is made if missing and
 /// refused if it is a symlink or not a folder. `relative` must stay inside `dir` (no `..`, not
