@@ -4,10 +4,12 @@ The PNG goes to a temporary file made next to its target under a fresh name (.pe
 <random>, created exclusively and never through a symlink: tempfile.mkstemp opens it with
 O_CREAT | O_EXCL | O_NOFOLLOW), is synced, and is renamed onto the target (a rename replaces a
 symlink at the target, never what it points to). A fixed temporary name would be followed if a
-symlink were planted there. Shared by plot_run.py, plot_sweep.py and plot_tune.py.
+symlink were planted there. Shared by plot_run.py, plot_sweep.py and plot_tune.py, with the one
+reader of a value from a YAML file pera wrote (first_match).
 """
 
 import os
+import re
 import tempfile
 
 
@@ -32,3 +34,19 @@ def save_png(fig, path, dpi=100):
         except OSError:
             pass
         raise
+
+
+def first_match(path, pattern, convert, default):
+    """convert(group 1) of the first line of the file that matches the regular expression, or
+    `default` when the file is missing, no line matches or the value does not convert. The files
+    read are pera's own (summary.yaml, scenario.yaml: one value a line, lists in flow style), so
+    a line pattern is enough and the scripts need no YAML module beside matplotlib."""
+    try:
+        with open(path) as f:
+            for line in f:
+                m = re.match(pattern, line)
+                if m:
+                    return convert(m.group(1))
+    except (OSError, ValueError):
+        pass
+    return default

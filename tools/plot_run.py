@@ -17,14 +17,13 @@ import argparse
 import csv
 import math
 import os
-import re
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
-from figure_file import save_png  # noqa: E402  (next to this script)
+from figure_file import first_match, save_png  # noqa: E402  (next to this script)
 
 # The tracking bound the paper's experiments are judged by [rad] (docs/pera_models.md: 0.05 rad is a
 # robust bound on the physical chain): metrics.error_threshold's default.
@@ -46,42 +45,21 @@ def read_columns(path):
 
 def torque_limits(run_dir):
     """limit_Nm from summary.yaml, or None (the file is ours: one flow list on one line)."""
-    try:
-        with open(os.path.join(run_dir, "summary.yaml")) as f:
-            for line in f:
-                m = re.match(r"\s*limit_Nm:\s*\[(.*)\]", line)
-                if m:
-                    return [float(x) for x in m.group(1).split(",")]
-    except OSError:
-        pass
-    return None
+    return first_match(os.path.join(run_dir, "summary.yaml"), r"\s*limit_Nm:\s*\[(.*)\]",
+                       lambda v: [float(x) for x in v.split(",")], None)
 
 
 def scenario_name(run_dir):
     """The scenario's name from summary.yaml, else the folder's name."""
-    try:
-        with open(os.path.join(run_dir, "summary.yaml")) as f:
-            for line in f:
-                m = re.match(r'scenario:\s*"(.*)"', line)
-                if m:
-                    return m.group(1)
-    except OSError:
-        pass
-    return os.path.basename(os.path.normpath(run_dir))
+    return first_match(os.path.join(run_dir, "summary.yaml"), r'scenario:\s*"(.*)"', str,
+                       os.path.basename(os.path.normpath(run_dir)))
 
 
 def error_threshold(run_dir):
     """metrics.error_threshold from the run's scenario.yaml (pera writes it there when the
     scenario sets it), else the default."""
-    try:
-        with open(os.path.join(run_dir, "scenario.yaml")) as f:
-            for line in f:
-                m = re.match(r"\s+error_threshold:\s*([^\s#]+)", line)
-                if m:
-                    return float(m.group(1))
-    except (OSError, ValueError):
-        pass
-    return ERROR_BAND_RAD
+    return first_match(os.path.join(run_dir, "scenario.yaml"), r"\s+error_threshold:\s*([^\s#]+)",
+                       float, ERROR_BAND_RAD)
 
 
 def error_figure(t, cols, n, threshold, size, title):

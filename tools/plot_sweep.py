@@ -26,7 +26,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display
 import matplotlib.pyplot as plt  # noqa: E402
-from figure_file import save_png  # noqa: E402  (next to this script)
+from figure_file import first_match, save_png  # noqa: E402  (next to this script)
 
 ERROR_BOUND_RAD = 0.05
 HEADLINES = ("tracking_error.max_abs_after_settle_rad", "torque.max_command_to_limit")
@@ -54,15 +54,8 @@ def safe(name):
 
 def error_threshold(folder):
     """The sweep's pass bound, as its summary.yaml says (error_threshold_rad), else 0.05."""
-    try:
-        with open(os.path.join(folder, "summary.yaml")) as f:
-            for line in f:
-                m = re.match(r"error_threshold_rad:\s*([^\s#]+)", line)
-                if m:
-                    return float(m.group(1))
-    except (OSError, ValueError):
-        pass
-    return ERROR_BOUND_RAD
+    return first_match(os.path.join(folder, "summary.yaml"), r"error_threshold_rad:\s*([^\s#]+)",
+                       float, ERROR_BOUND_RAD)
 
 
 def cell(text):
