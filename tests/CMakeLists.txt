@@ -46,6 +46,7 @@ pera_test(analysis_tests
 )
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
+  model/potential_gradient_enclosure_test.cpp
   model/mass_changes_test.cpp
   model/rigid_chain_inverse_dynamics_test.cpp
   model/robot_description_test.cpp

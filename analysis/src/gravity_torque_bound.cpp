@@ -127,6 +127,24 @@ class Search {
     ++boxes_;
     if (progress_ != nullptr) progress_->fetch_add(1, std::memory_order_relaxed);
     if (!region_.meets(centre, half_width, witness_)) return false;
+    // The model's enclosure over the whole box, where it has one (a rigid chain's: O(n), a
+    // twentieth of the Taylor bounds' cost, and tighter than them in large boxes). A box it
+    // proves at or below `level` is dropped by the caller whatever the Taylor bounds say, and
+    // no point of it can raise the best value (each is at most the enclosure): its Taylor
+    // bounds are not worked out. Not before a first point is known (the search reports one).
+    double enclosure = std::numeric_limits<double>::infinity();
+    if (model_.potential_gradient_enclosure(centre, half_width, enclosure_value_,
+                                            enclosure_spread_)) {
+      enclosure = (std::abs(enclosure_value_(joint_)) + enclosure_spread_(joint_)) *
+                  (1.0 + kRoundingAllowance);
+      if (enclosure <= level && best_q_.size() > 0) {
+        box.upper = enclosure;
+        box.split = -1;
+        box.centre = centre;
+        box.half_width = half_width;
+        return true;
+      }
+    }
     const AutoDiffVector g = model_.potential_gradient_autodiff(seed_autodiff(centre));
     const double f = g(joint_).value();
     const Vector h = hessian_row(g);
@@ -157,7 +175,7 @@ class Search {
     if (upper > level && std::abs(f) + cubic_remainder(half_width) < upper) {
       upper = std::min(upper, second_order_bound(centre, half_width, f, h));
     }
-    box.upper = upper * (1.0 + kRoundingAllowance);
+    box.upper = std::min(upper * (1.0 + kRoundingAllowance), enclosure);
     box.centre = centre;
     box.half_width = half_width;
     return true;
@@ -256,6 +274,7 @@ class Search {
   Matrix k3_;               ///< K_ijk for this joint i
   std::vector<double> k4_;  ///< K_ijkl
   Vector witness_;
+  Vector enclosure_value_, enclosure_spread_;
   double best_ = 0.0;
   Vector best_q_;
   long boxes_ = 0;

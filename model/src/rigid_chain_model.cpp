@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -130,6 +131,61 @@ bool RigidChainModel::fast_inverse_dynamics(const Vector& q, const Vector& v, co
     torque(i) = k.axis[u].dot(m);
   }
   return true;
+}
+
+namespace {
+
+// A joint turning by up to r (r >= 0) moves a vector v by at most chord(r) |v_perp|.
+double chord(double r) { return 2.0 * std::sin(0.5 * std::min(r, std::numbers::pi)); }
+
+double perpendicular_norm(const Eigen::Vector3d& v, const Eigen::Vector3d& axis) {
+  return (v - axis.dot(v) * axis).norm();
+}
+
+}  // namespace
+
+bool RigidChainModel::potential_gradient_enclosure(const Vector& centre, const Vector& half_width,
+                                                   Vector& value, Vector& spread) const noexcept {
+  const int n = dof();
+  if (centre.size() != n || half_width.size() != n) return false;
+  value.resize(n);  // within kMaxDof: no allocation
+  spread.resize(n);
+  // W_i (body i's frame): centre w[i], radius wr[i]; the mass beyond joint i.
+  std::array<Eigen::Vector3d, kMaxDof> w;
+  std::array<double, kMaxDof> wr{};
+  Eigen::Vector3d next = Eigen::Vector3d::Zero();  // J_{i+1} Rot(a_{i+1}, q_{i+1}) W_{i+1}
+  double next_r = 0.0, beyond = 0.0;
+  for (int i = n - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    const RigidBody& b = p_.bodies[u];
+    w[u] = b.mass * b.com + next;
+    wr[u] = next_r;
+    if (i + 1 < n) w[u] += beyond * p_.bodies[u + 1].joint_translation;
+    beyond += b.mass;
+    // Into body i-1's frame: turn by joint i (about its axis, by q_i +- r_i), then its origin.
+    const Eigen::AngleAxisd turn(centre(i), b.axis);
+    next_r = wr[u] + chord(std::abs(half_width(i))) * perpendicular_norm(w[u], b.axis);
+    next = b.joint_rotation * (turn * w[u]);
+  }
+  // G_i = Rot(a_i, q_i)^T J_i^T G_{i-1}, from the base's gravity (exact) out.
+  Eigen::Vector3d g = p_.gravity;
+  double gr = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const RigidBody& b = p_.bodies[u];
+    const Eigen::Vector3d h = b.joint_rotation.transpose() * g;
+    gr += chord(std::abs(half_width(i))) * perpendicular_norm(h, b.axis);
+    g = Eigen::AngleAxisd(-centre(i), b.axis) * h;
+    // -G.(a x W) = -(G0 + e_g).(a x (W0 + e_w)): the centre's value, then the three cross
+    // terms bounded by |e_w| |G0 x a| + |e_g| |a x W0| + |e_g| |e_w|.
+    const Eigen::Vector3d aw = b.axis.cross(w[u]);
+    value(i) = -g.dot(aw);
+    const double terms = wr[u] * g.cross(b.axis).norm() + gr * aw.norm() + gr * wr[u];
+    // Round-off of these few dozen operations a joint: far below 1e-12 of the largest product
+    // they could form (thousands of ulps).
+    spread(i) = terms + 1e-12 * (g.norm() + gr) * (w[u].norm() + wr[u]);
+  }
+  return std::isfinite(value.sum()) && std::isfinite(spread.sum());
 }
 
 double RigidChainModel::potential_derivative_bound(std::span<const int> joints) const {

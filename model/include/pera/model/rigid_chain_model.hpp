@@ -59,6 +59,15 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// |axis_m x t_m+1| + |t_m+2| + ... + |t_b| + |com_b| (t the joint translations; the first term
   /// is exact since t_m+1 turns with joint m's axis).
   double potential_derivative_bound(std::span<const int> joints) const override;
+  /// Ball arithmetic over the chain, in each body's own frame (docs/torque_certificate.md,
+  /// "The enclosure"): W_i = sum_{k >= i} m_k (c_k - o_i) from the tip in, and gravity G_i from
+  /// the base out, each a centre and a radius, so that dV/dq_i = -G_i . (a_i x W_i) depends on
+  /// two balls of independent joints. A joint turning by up to r moves a vector v by at most
+  /// 2 sin(min(r, pi) / 2) |v perpendicular to its axis| (the chord), and a constant rotation
+  /// keeps a ball a ball: no wrapping. Exact where the torque cannot change (a vertical base
+  /// axis gives spread 0).
+  bool potential_gradient_enclosure(const Vector& centre, const Vector& half_width, Vector& value,
+                                    Vector& spread) const noexcept override;
   /// Recursive Newton-Euler in the base frame: a forward pass carries each body's angular
   /// velocity and acceleration and its joint origin's linear acceleration out from the base
   /// (which accelerates at -g when gravity is included: the weights as inertial forces), a

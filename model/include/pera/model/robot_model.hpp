@@ -49,6 +49,18 @@ class RobotModel {
   /// general V need not be bounded).
   virtual double potential_derivative_bound(std::span<const int> joints) const = 0;
 
+  /// A rigorous enclosure of the gravity torque over a box of joint space, for models that are
+  /// rigid chains: `value` = dV/dq(centre) and, for every joint i and every q with
+  /// |q_j - centre_j| <= half_width_j, |dV/dq_i(q) - value_i| <= spread_i. O(n) for all the
+  /// joints at once; first order in the box's size (the Taylor bounds of the torque certificate
+  /// are tighter in small boxes, this one in large ones). Returns false, outputs untouched, when
+  /// the model provides none (the default). Never allocates or throws.
+  virtual bool potential_gradient_enclosure(const Vector& centre, const Vector& half_width,
+                                            Vector& value, Vector& spread) const noexcept {
+    (void)centre, (void)half_width, (void)value, (void)spread;
+    return false;
+  }
+
   /// Inverse dynamics in O(n), for models that are rigid chains: `torque` = M(q) a + C(q, v) v
   /// (+ dV/dq(q) with WithGravity::kYes), e.g. by recursive Newton-Euler, without forming M or
   /// its derivatives. Returns false, `torque` untouched, when the model provides none (the
