@@ -67,6 +67,17 @@ RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move
     f.skew2 = f.skew * f.skew;
     frames_.push_back(f);
   }
+  // The leading joints that never change gravity's direction in their body: each turns about
+  // gravity's own direction, exactly (a vertical base axis, a SCARA's first joints). V does not
+  // depend on their angles at all, so its derivatives by them are 0. An axis off the vertical by
+  // round-off is not counted: its derivatives are small, not 0.
+  Eigen::Vector3d down = p_.gravity;
+  for (const RigidBody& b : p_.bodies) {
+    const Eigen::Vector3d h = b.joint_rotation.transpose() * down;
+    if (h.norm() == 0.0 || b.axis.cross(h) != Eigen::Vector3d::Zero()) break;
+    down = h;
+    ++gravity_free_joints_;
+  }
   // The header derives the bound: sum over the bodies b at or beyond m of m_b rho_bm.
   const double g = p_.gravity.norm();
   for (std::size_t m = 0; m < p_.bodies.size(); ++m) {
@@ -192,6 +203,7 @@ double RigidChainModel::potential_derivative_bound(std::span<const int> joints) 
   if (joints.empty()) return std::numeric_limits<double>::infinity();  // V itself: not needed
   const int m = *std::max_element(joints.begin(), joints.end());
   if (m < 0 || m >= dof()) throw std::out_of_range("rigid chain model: joint out of range");
+  if (*std::min_element(joints.begin(), joints.end()) < gravity_free_joints_) return 0.0;
   return derivative_bound_[static_cast<std::size_t>(m)];
 }
 

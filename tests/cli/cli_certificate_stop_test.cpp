@@ -2,8 +2,9 @@
 // "time bounds"): `pera run` keeps the whole recording with status interrupted and exits
 // 128 + the signal; `pera check --certificate FILE` exits 130 / 143 and leaves no FILE. Both on
 // a 7-joint chain (tests/scenarios/chain7_hold.yaml) whose loop takes a fraction of a second
-// and whose certificate takes minutes, so that a signal sent a second after the loop could
-// start lands in the certificate.
+// and whose certificate with its bounds (`metrics.certificate: full`, `--certificate`) takes a
+// minute or more (its radii alone take about a second since the enclosure of the gravity
+// torque), so that a signal sent a second after the loop could start lands in the certificate.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -73,10 +74,11 @@ std::vector<std::string> temporaries(const fs::path& dir) {
 // would (status interrupted, exit 143, one line on stderr), with the whole recording committed.
 TEST(CliCertificateStop, ASignalInARunsCertificateKeepsTheWholeRecording) {
   const fs::path out = pera::tests::testing::scratch("cli_certificate_stop", "run");
-  const Child c = start_pera(out, {"run", kScenario, "--out", out.string(), "--quiet"});
+  const Child c = start_pera(out, {"run", kScenario, "--out", out.string(), "--quiet", "--set",
+                                   "metrics.certificate=full"});
   // The handler is installed once the run folder is open, just before the loop: 200 ticks of
   // a 7-joint Bullet chain take milliseconds (tenths of a second under the sanitizers), so a
-  // second later the run is in its certificate, which takes minutes.
+  // second later the run is in its full certificate, which takes a minute or more.
   ASSERT_TRUE(signal_once_handled(c, SIGTERM, std::chrono::milliseconds(1000)));
   const Ended e = wait_bounded(c);
   ASSERT_FALSE(e.hung) << "pera run did not end within " << kHangBound.count()

@@ -1,5 +1,6 @@
 # A 7-joint chain (tests/data/urdf/chain7.urdf) holding a pose on Bullet with designed gains:
-# a loop of a fraction of a second, then a torque certificate that takes minutes (issue 17). The
+# a loop of a fraction of a second, then a torque certificate whose bounds (metrics.certificate:
+# full, --certificate) take a minute or more at the default budget (its radii about a second). The
 # certificate-stop tests signal it there (tests/cli/cli_certificate_stop_test.cpp), and
 # benchmarks/certificate_stop_latency.cpp times how soon the certificate stops.
 name: chain7_hold

@@ -2,7 +2,8 @@
 <!-- A 7-joint revolute chain for the certificate's stop tests (tests/cli/cli_certificate_stop_test.cpp,
      benchmarks/certificate_stop_latency.cpp): joints alternating z and y axes, link masses 3.5 to
      0.5 kg, lengths 0.1 to 0.3 m, efforts 87 N m on the first four and 12 N m on the wrist. Its
-     torque certificate takes minutes (issue 17), which is what those tests need: a long phase
+     torque certificate with the bounds takes a minute or more (its radii alone about a second):
+     what those tests need, a long phase
      after the loop to be signalled in. Solid-rod inertias (m l^2 / 12 across, small along). -->
 <robot name="chain7">
   <link name="base"/>

@@ -57,7 +57,8 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// axis to c_b, and |d^r V| <= |g| sum_{b >= m} m_b rho_bm. rho_bm is bounded by the triangle
   /// inequality over the fixed offsets: |axis_m x com_m| for b = m, else
   /// |axis_m x t_m+1| + |t_m+2| + ... + |t_b| + |com_b| (t the joint translations; the first term
-  /// is exact since t_m+1 turns with joint m's axis).
+  /// is exact since t_m+1 turns with joint m's axis). 0 when a joint differentiated is one of
+  /// the leading joints that turn about gravity's direction exactly (V does not depend on them).
   double potential_derivative_bound(std::span<const int> joints) const override;
   /// Ball arithmetic over the chain, in each body's own frame (docs/torque_certificate.md,
   /// "The enclosure"): W_i = sum_{k >= i} m_k (c_k - o_i) from the tip in, and gravity G_i from
@@ -232,6 +233,8 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   std::vector<Frame> frames_;
   /// potential_derivative_bound by the most distal joint m differentiated.
   std::array<double, kMaxDof> derivative_bound_{};
+  /// How many leading joints turn about gravity's direction (exactly, in every configuration).
+  int gravity_free_joints_ = 0;
 };
 
 }  // namespace pera::model
