@@ -1,6 +1,6 @@
 # cli/: the pera command. pera_cli holds its commands over the libraries below it (pera check's
-# reports: check_report, gain_check, certificate_command, key_listing; pera sweep and pera tune), the one
-# table of exit codes (src/exit_codes.hpp) and the one handler of SIGINT and SIGTERM
+# reports: check_report, gain_check, certificate_command, key_listing; pera sweep, pera tune and
+# pera compare), the one table of exit codes (src/exit_codes.hpp) and the one handler of SIGINT and SIGTERM
 # (src/stop_signal.hpp), so that tests call the same code; the executable adds main and
 # pera render. It is built into PERA_EXE_DIR (build/app/pera, where the scripts and the docs
 # look), next to the renderer module it loads.
@@ -8,6 +8,7 @@ add_library(pera_cli
   src/certificate_command.cpp
   src/certificate_progress.cpp
   src/check_report.cpp
+  src/compare_command.cpp
   src/gain_check.cpp
   src/key_listing.cpp
   src/stop_signal.cpp

@@ -6,8 +6,8 @@
 #   include/pera/{common,model,urdf,planning,control,analysis,plant}/
 #   lib/libpera_*.a, lib/cmake/pera/
 #   share/pera/assets/pera/   the PERA's URDF and meshes
-#   share/pera/tools/plot_run.py, plot_sweep.py, plot_tune.py (and figure_file.py, which they
-#   import), slurm_sweep.sh, parallel_sweep.sh
+#   share/pera/tools/plot_run.py, plot_sweep.py, plot_tune.py, plot_compare.py (and
+#   figure_file.py, which they import), slurm_sweep.sh, parallel_sweep.sh
 #   share/pera/configs/       the example scenarios
 #
 # The libraries are static with position-independent code (BUILD_SHARED_LIBS=ON gives shared
@@ -70,7 +70,8 @@ install(TARGETS pera RUNTIME DESTINATION bin)
 install(TARGETS pera_render_plugin LIBRARY DESTINATION lib/pera)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/pera DESTINATION share/pera/assets)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
-  ${PROJECT_SOURCE_DIR}/tools/plot_tune.py ${PROJECT_SOURCE_DIR}/tools/figure_file.py
+  ${PROJECT_SOURCE_DIR}/tools/plot_tune.py ${PROJECT_SOURCE_DIR}/tools/plot_compare.py
+  ${PROJECT_SOURCE_DIR}/tools/figure_file.py
   ${PROJECT_SOURCE_DIR}/tools/slurm_sweep.sh ${PROJECT_SOURCE_DIR}/tools/parallel_sweep.sh
   DESTINATION share/pera/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/pera/configs

@@ -1,8 +1,11 @@
 # studies/: many runs of one scenario. Sweeps over a grid or random draws of its parameters
 # (sweep_spec.hpp, sweep.hpp: runs in parallel threads, runs.csv, merging shards) and the gain
-# tuning (tune.hpp: NLopt's COBYLA under the limits, the torque certificate holding). On the
+# tuning (tune.hpp: NLopt's COBYLA under the limits, the torque certificate holding); two runs'
+# folders compared joint by joint (run_comparison.hpp, compare_report.hpp: pera compare). On the
 # scenario and its files (io/); their command lines are the command's (app/).
 add_library(pera_studies
+  src/compare_report.cpp
+  src/run_comparison.cpp
   src/sweep.cpp
   src/study_file.cpp
   src/sweep_spec.cpp

@@ -96,12 +96,14 @@ pera_test(io_tests
   io/trajectory_fit_test.cpp
 )
 pera_test(studies_tests
+  studies/run_comparison_test.cpp
   studies/study_folders_test.cpp
   studies/sweep_test.cpp
   studies/tune_test.cpp
 )
 pera_test(cli_tests
   cli/cli_certificate_stop_test.cpp
+  cli/cli_compare_test.cpp
   cli/cli_outputs_test.cpp
   cli/cli_render_test.cpp
   cli/cli_test.cpp

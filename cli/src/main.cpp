@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "certificate_progress.hpp"
+#include "compare_command.hpp"
 #include "error_line.hpp"
 #include "exit_codes.hpp"
 #include "pera/cli/certificate_command.hpp"
@@ -59,8 +60,9 @@ Usage:
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
   pera sweep merge SHARD_DIR... --out DIR
   pera tune TUNE.yaml --out DIR [--threads N] [--quiet]
+  pera compare RUN_A RUN_B [--out DIR] [--tolerance RAD]
   pera help | --help | -h
-  pera run --help | pera render --help | pera sweep --help
+  pera run --help | pera render --help | pera sweep --help | pera compare --help
 
 Commands:
   run     simulate the scenario and write its run folder (trajectory.csv, summary.yaml,
@@ -73,6 +75,8 @@ Commands:
           under KEY, e.g. controller): type, range, unit, default and meaning
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
   tune    optimise gains under the limits (no clamping, the torque certificate holding)
+  compare two run folders of the same robot joint by joint: the largest |q_A - q_B|, when, and
+          the two summaries side by side; exit 4 when they differ beyond --tolerance
 
 Exit codes:
   0    success
@@ -82,6 +86,7 @@ Exit codes:
   2    the run failed after it started (NaN, divergence, an exception, out of memory): what was
        recorded is kept, summary.yaml says status: failed and why
   3    the outputs could not be written (e.g. disk full): the previous outputs are intact
+  4    pera compare: the two runs differ (beyond the tolerance, or one stopped before the other)
   130  interrupted by SIGINT (143: SIGTERM): what was recorded is kept, status: interrupted
 )";
 
@@ -403,6 +408,9 @@ int dispatch(int argc, char** argv) {
   }
   if (argc > 1 && std::string(argv[1]) == "tune") {
     return pera::cli::tune_command(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  if (argc > 1 && std::string(argv[1]) == "compare") {
+    return pera::cli::compare_command(std::vector<std::string>(argv + 2, argv + argc));
   }
   if (argc > 1 && std::string(argv[1]) == "sweep") {
     return pera::cli::sweep_command(std::vector<std::string>(argv + 2, argv + argc));

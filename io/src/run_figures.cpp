@@ -61,6 +61,11 @@ std::optional<std::string> find_matplotlib_python() {
 
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
                                    const std::string& produced) {
+  return run_plot_script(script, {dir}, produced);
+}
+
+FiguresOutcome run_plot_script(const std::string& script, const std::vector<std::string>& args,
+                               const std::string& produced) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
     return {false, "no figures: the plotting script " + script + " is missing"};
@@ -71,7 +76,9 @@ FiguresOutcome run_plot_script_for(const std::string& script, const std::string&
             "no figures: no python with matplotlib (tried $PERA_PYTHON, /usr/bin/python3, python3 "
             "on PATH); install python3-matplotlib (tools/bootstrap.sh does)"};
   }
-  if (!run({*python, script, dir}, false)) {
+  std::vector<std::string> command{*python, script};
+  command.insert(command.end(), args.begin(), args.end());
+  if (!run(command, false)) {
     return {false, "no figures: " + *python + " " + script + " failed"};
   }
   return {true, produced};

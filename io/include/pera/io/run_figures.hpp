@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pera::io {
 
@@ -27,6 +28,11 @@ FiguresOutcome make_run_figures(const std::string& run_dir);
 /// Runs a plotting script on a folder; `produced` is the message when it succeeds.
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
                                    const std::string& produced = "plots written");
+
+/// Runs a plotting script with these arguments (no shell); `produced` is the message when it
+/// succeeds. A missing script or matplotlib is an outcome, not an error.
+FiguresOutcome run_plot_script(const std::string& script, const std::vector<std::string>& args,
+                               const std::string& produced);
 
 /// The sweep's plots (tools/plot_sweep.py) into <sweep folder>/plots.
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir);
