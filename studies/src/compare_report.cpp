@@ -137,8 +137,8 @@ std::vector<std::string> compare_report_lines(const ComparedRun& a, const Compar
   lines.push_back("A: " + a.dir + " (" + (a.stop_note.empty() ? a.status : a.stop_note) + ")");
   lines.push_back("B: " + b.dir + " (" + (b.stop_note.empty() ? b.status : b.stop_note) + ")");
   lines.push_back("robot " + a.robot.text() + "; " + std::to_string(c.rows_compared) +
-                  " rows compared, t = " + common::format_number(c.from_s) + ".." +
-                  common::format_number(c.until_s) + " s");
+                  (c.rows_compared == 1 ? " row" : " rows") + " compared, t = " +
+                  common::format_number(c.from_s) + ".." + common::format_number(c.until_s) + " s");
   lines.push_back(
       "max |q_A - q_B|:       " +
       readable_per_joint(

@@ -251,6 +251,38 @@ TEST(CliCompare, ARunThatStoppedEarlyIsComparedUpToWhereItStopped) {
   EXPECT_EQ(y["stopped"][1].as<std::string>(), "failed at t = 1 s: diverged");
 }
 
+// A run that really failed (the divergent set-up of cli_test.cpp: enormous gains, 50 ms ticks)
+// against the same grid with the paper's gains: its recording is read up to where it stopped.
+TEST(CliCompare, ARunThatDivergedIsComparedUpToWhereItStopped) {
+  const std::vector<std::string> grid{"control_period=0.05", "plant.substep=0.05",
+                                      "torque_limits=[1e9,1e9,1e9]"};
+  const fs::path a = make_run("diverged_a", grid);
+  const fs::path dir = scratch("cli_compare", "diverged_b");
+  std::vector<std::string> args{"run",
+                                kPaper,
+                                "--quiet",
+                                "--out",
+                                dir.string(),
+                                "--set",
+                                "duration=2",
+                                "--set",
+                                "metrics.settle_time=1",
+                                "--set",
+                                "output.snapshots=false",
+                                "--set",
+                                "output.figures=false",
+                                "--set",
+                                "controller.alpha=[1e6,1e6,1e6]",
+                                "--set",
+                                "controller.beta=[1e3,1e3,1e3]"};
+  for (const std::string& s : grid) args.insert(args.end(), {"--set", s});
+  ASSERT_EQ(pera(args).exit_code, 2);
+  const Ended e = pera({"compare", a.string(), dir.string()});
+  EXPECT_EQ(e.exit_code, 4) << e.out << e.err;
+  EXPECT_NE(e.out.find("B stopped before the other (failed at t = "), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("status:\n    A completed\n    B failed"), std::string::npos) << e.out;
+}
+
 TEST(CliCompare, BadArgumentsAreOneLineAndWriteNothing) {
   const fs::path a = make_run("bad_a");
   const fs::path out = scratch("cli_compare", "bad_out");
