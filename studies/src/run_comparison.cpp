@@ -81,11 +81,14 @@ const RunFigure* find(const std::vector<RunFigure>& figures, const std::string& 
   return nullptr;
 }
 
-std::string unquoted(const std::string& text) {
-  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
-    return text.substr(1, text.size() - 2);
+// A figure's YAML text as the text it stands for ("\"diverged\"" -> diverged).
+std::string plain(const std::string& yaml) {
+  try {
+    const YAML::Node node = YAML::Load(yaml);
+    if (node.IsScalar()) return node.Scalar();
+  } catch (const YAML::Exception&) {
   }
-  return text;
+  return yaml;
 }
 
 // A stopped run's reason and time, from its summary ("failed at t = 1.2 s: ...").
@@ -95,7 +98,7 @@ std::string stop_note(const std::vector<RunFigure>& summary, const std::string& 
   const RunFigure* when = find(summary, failed ? "failure_time_s" : "interrupted_at_s");
   std::string note = status;
   if (when) note += " at t = " + when->text + " s";
-  if (why) note += ": " + unquoted(why->text);
+  if (why) note += ": " + plain(why->text);
   return note;
 }
 
@@ -222,7 +225,7 @@ bool RunComparison::agree() const {
 
 RunComparison compare_runs(const ComparedRun& a, const ComparedRun& b, double tolerance_rad) {
   if (!std::isfinite(tolerance_rad) || tolerance_rad < 0.0) {
-    throw ComparisonError("--tolerance must be a finite number >= 0 (not " +
+    throw ComparisonError("the tolerance must be a finite number >= 0 rad (not " +
                           common::format_number(tolerance_rad) + ")");
   }
   if (a.joints() != b.joints()) {
