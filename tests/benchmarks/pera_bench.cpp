@@ -5,6 +5,9 @@
 //   build/tests/pera_bench --benchmark_filter=Tick
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -21,6 +24,7 @@
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/scenario_setup.hpp"
+#include "pera/studies/run_comparison.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
 namespace {
@@ -152,6 +156,35 @@ void BM_CsvFormatting(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CsvFormatting)->Unit(benchmark::kMillisecond);
+
+// pera compare on 30 s at 1 kHz (30001 rows of 31 numbers, 16.8 MB of trajectory.csv): reading
+// one run folder (its YAML files, its scenario as a spec, the CSV parsed), and the difference
+// of two read runs. The folder is the 30 s paper simulation, written once into a temporary
+// folder.
+const std::string& compare_run_folder() {
+  static const std::string dir = [] {
+    const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                    ("pera_bench_compare_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    const pera::scenario::Scenario s = paper_scenario();
+    pera::io::write_run_folder(d.string(), s, pera::scenario::run_scenario(s));
+    return d.string();
+  }();
+  return dir;
+}
+void BM_CompareReadRunFolder(benchmark::State& state) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pera::studies::read_compared_run(compare_run_folder()).rows());
+  }
+}
+BENCHMARK(BM_CompareReadRunFolder)->Unit(benchmark::kMillisecond);
+void BM_CompareDifference(benchmark::State& state) {
+  const pera::studies::ComparedRun a = pera::studies::read_compared_run(compare_run_folder());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pera::studies::compare_runs(a, a, 1e-9).joints.data());
+  }
+}
+BENCHMARK(BM_CompareDifference)->Unit(benchmark::kMillisecond);
 
 // Whole runs of a scenario, the loop only (not setup or file output), and their real-time factor.
 void measure_whole_runs(benchmark::State& state, const pera::scenario::Scenario& s) {
