@@ -7,7 +7,7 @@ Reads RUN_A/trajectory.csv and RUN_B/trajectory.csv (their first N rows: the row
 compared) and writes OUT_DIR/figures/compare_errors.png: a row per joint, on the left e_i of A
 (solid) and of B (dashed), on the right |q_A,i - q_B,i| on a log scale with the tolerance
 (dashed); a difference of exactly 0 has no point on a log scale, and a panel whose difference
-is 0 throughout says so. Needs matplotlib (Debian's python3-matplotlib works with
+is 0 throughout is linear and says so. Needs matplotlib (Debian's python3-matplotlib works with
 /usr/bin/python3; pera compare finds a python that has it). The file is written to a temporary
 name and renamed, like every file pera writes (figure_file.py).
 """
@@ -16,6 +16,7 @@ import argparse
 import csv
 import os
 import sys
+import warnings
 
 import matplotlib
 
@@ -55,6 +56,8 @@ def main():
     ap.add_argument("--tolerance", type=float, default=1e-9, help="rad")
     ap.add_argument("--dpi", type=int, default=100)
     args = ap.parse_args()
+    # A run that stopped at its first row has one time: matplotlib widens the empty range itself.
+    warnings.filterwarnings("ignore", message="Attempting to set identical")
 
     runs = []
     for run in (args.run_a, args.run_b):
@@ -89,9 +92,10 @@ def main():
         d = [abs(a - b) for a, b in zip(qa[j][:rows], qb[j][:rows])]
         right.plot(t, d, "-", color="C2", lw=1.0, label="$|q_A - q_B|$")
         right.axhline(args.tolerance, color="0.4", ls="--", lw=1.0, label="tolerance")
-        right.set_yscale("log", nonpositive="mask")
-        if max(d) == 0.0:
-            right.text(0.5, 0.5, "q_A = q_B at every compared row", transform=right.transAxes,
+        if max(d) > 0.0:
+            right.set_yscale("log", nonpositive="mask")
+        else:
+            right.text(0.5, 0.7, "q_A = q_B at every compared row", transform=right.transAxes,
                        ha="center", va="center")
         right.set_ylabel("$|q_{A,%d} - q_{B,%d}|$ [rad]" % (j + 1, j + 1))
         right.grid(True, which="both", alpha=0.3)
