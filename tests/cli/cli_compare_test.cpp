@@ -334,6 +334,19 @@ TEST(CliCompare, RunsThatCannotBeComparedAreRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The paper's model is the PERA (its joints named as in pera.urdf): a model-plant run of it and
+// the PERA URDF on Bullet are one robot, compared (their model mismatch: exit 4), not refused.
+TEST(CliCompare, ThePaperModelAndThePeraUrdfAreOneRobot) {
+  const fs::path paper = make_run("one_robot_paper");
+  const fs::path bullet = make_run(
+      "one_robot_bullet", {}, std::string(PERA_SOURCE_DIR) + "/configs/bullet_paper_model.yaml");
+  const Ended e = pera({"compare", paper.string(), bullet.string()});
+  EXPECT_EQ(e.exit_code, 4) << e.out << e.err;
+  EXPECT_NE(e.out.find("robot pera (shoulder_pitch, shoulder_yaw, elbow_pitch); 2001 rows"),
+            std::string::npos)
+      << e.out;
+}
+
 TEST(CliCompare, AnOutThatCannotBeWrittenIsExit3) {
   const fs::path a = make_run("out_a");
   const fs::path file = scratch("cli_compare", "out_file");
