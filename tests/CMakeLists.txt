@@ -112,20 +112,11 @@ if(PERA_BUILD_BENCHMARKS)
   add_executable(pera_bench benchmarks/pera_bench.cpp)
   target_link_libraries(pera_bench PRIVATE pera_cli benchmark::benchmark pera_warnings)
   target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # MuJoCo as a speed yardstick (docs/benchmarks.md): optional, nothing else needs it. Found by
-  # header and library, not by its CMake package: Debian's 2.2.2 package names an include
-  # folder it does not install (/usr/include/libqhull_r), which is an error at generation time.
-  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-  find_library(MUJOCO_LIBRARY mujoco)
-  if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-    message(STATUS "MuJoCo found (${MUJOCO_LIBRARY}): building the mujoco_yardstick benchmark")
-    add_executable(mujoco_yardstick benchmarks/mujoco_yardstick.cpp)
-    target_include_directories(mujoco_yardstick SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-    target_link_libraries(mujoco_yardstick PRIVATE pera_plant ${MUJOCO_LIBRARY} pera_warnings)
-    target_compile_definitions(mujoco_yardstick PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  else()
-    message(STATUS "MuJoCo not found (libmujoco-dev): the mujoco_yardstick benchmark is not built")
-  endif()
+  # MuJoCo as a speed yardstick (docs/benchmarks.md). MuJoCo is a required dependency of the
+  # plant library (MuJoCo::MuJoCo, plant/CMakeLists.txt), so the yardstick is always built.
+  add_executable(mujoco_yardstick benchmarks/mujoco_yardstick.cpp)
+  target_link_libraries(mujoco_yardstick PRIVATE pera_plant MuJoCo::MuJoCo pera_warnings)
+  target_compile_definitions(mujoco_yardstick PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Worst-case and tail latency of one controller update: a plain program (percentiles of
   # individually timed calls, which Google Benchmark's averages do not give).
   add_executable(controller_latency benchmarks/controller_latency.cpp)

@@ -6,8 +6,8 @@
 #
 #   tools/bench_whole_run.sh [BUILD_DIR] [N]     defaults: build 10
 #
-# Needs BUILD_DIR/app/pera and BUILD_DIR/tests/mujoco_yardstick (Release build; the yardstick is
-# built when MuJoCo is found). docs/benchmarks.md says what the figures mean.
+# Needs BUILD_DIR/app/pera and BUILD_DIR/tests/mujoco_yardstick (Release build with the
+# benchmarks, PERA_BUILD_BENCHMARKS). docs/benchmarks.md says what the figures mean.
 set -euo pipefail
 export LC_ALL=C  # a decimal point in EPOCHREALTIME and awk, whatever the user's locale
 

@@ -9,8 +9,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${BUILD_DIR:-"$here/build"}
 
-# One package a line, with what needs it. The Bullet, rendering and plotting packages are for the
-# physics plant, the off-screen renderer and the figures.
+# One package a line, with what needs it. The Bullet and MuJoCo, rendering and plotting packages
+# are for the physics plants, the off-screen renderer and the figures.
 packages=(
   build-essential cmake pkg-config git  # toolchain
   libeigen3-dev                         # controller: linear algebra, AutoDiff
@@ -19,6 +19,7 @@ packages=(
   libgtest-dev googletest               # tests
   libbenchmark-dev                      # benchmarks
   libbullet-dev                         # plant: Bullet multibody (double precision build)
+  libmujoco-dev                         # plant: MuJoCo 2.2.2, the second engine (docs/engines.md)
   libassimp-dev liburdfdom-dev          # plant: robot description, meshes
   libosmesa6-dev libpng-dev             # app: off-screen rendering, PNG output
   libavcodec-dev libavformat-dev libswscale-dev  # app: MP4 videos (H.264 through libx264)

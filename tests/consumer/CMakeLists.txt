@@ -14,7 +14,7 @@ find_package(pera 0.1 CONFIG REQUIRED)
 
 # Nothing beyond the default components may have been loaded (not even the analysis library).
 foreach(target pera::analysis pera::urdf pera::urdf_meshes pera::plant PkgConfig::URDFDOM
-               PkgConfig::BULLET
+               PkgConfig::BULLET MuJoCo::MuJoCo
                assimp::assimp yaml-cpp)
   if(TARGET ${target})
     message(FATAL_ERROR "find_package(pera) without components defined ${target}")
