@@ -27,6 +27,8 @@ add_library(pera_plant
   src/joint_friction.cpp
   src/joint_stops.cpp
   src/model_plant.cpp
+  src/mujoco_plant.cpp
+  src/mujoco_urdf.cpp
   src/sensed_plant.cpp
 )
 add_library(pera::plant ALIAS pera_plant)

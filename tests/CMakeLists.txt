@@ -62,6 +62,7 @@ pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/bullet_plant_test.cpp
   plant/joint_stops_test.cpp
+  plant/mujoco_plant_test.cpp
   plant/sensed_plant_test.cpp
 )
 # The layers above plant (tests/<layer>/: sim, scenario with the regression runs, io with the

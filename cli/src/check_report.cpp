@@ -44,8 +44,10 @@ std::string check_report(const scenario::Setup& setup) {
       << " s over " << common::format_number(s.duration) << " s (budget.max_ticks "
       << count(b.max_ticks) << ")\n";
   out << "  plant:          " << count(c.plant_steps) << " "
-      << (s.plant.kind == scenario::PlantKind::kBullet ? "Bullet" : "RK4") << " steps, "
-      << count(c.plant_steps_per_tick) << " a tick (budget.max_plant_steps_per_tick "
+      << (s.plant.kind == scenario::PlantKind::kBullet   ? "Bullet"
+          : s.plant.kind == scenario::PlantKind::kMuJoCo ? "MuJoCo"
+                                                         : "RK4")
+      << " steps, " << count(c.plant_steps_per_tick) << " a tick (budget.max_plant_steps_per_tick "
       << count(b.max_plant_steps_per_tick) << ")\n";
   const std::string xc = x_c_cost(setup);
   if (!xc.empty()) out << "  controller:     " << xc << "\n";

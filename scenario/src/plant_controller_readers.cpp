@@ -104,11 +104,13 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
   PlantSpec& spec = d.s.plant;
   MapReader p(node, "plant", ctx);
   spec.kind = read_kind<PlantKind>(p.at("type"), "plant.type", ctx);
-  if (spec.kind == PlantKind::kBullet) {
-    // Bullet simulates the physical arm: a URDF robot, never the paper's analytic model.
+  if (is_physics_engine(spec.kind)) {
+    // An engine simulates the physical arm: a URDF robot, never the paper's analytic model.
     spec.model.kind = ModelKind::kUrdf;
     read_model(p, ctx, spec.model, d.plant_urdf, {ModelKind::kUrdf}, /*required=*/false);
-    p.forbid("substep", "belongs to plant type 'model' (the Bullet plant has physics_step)");
+    p.forbid("substep", spec.kind == PlantKind::kBullet
+                            ? "belongs to plant type 'model' (the Bullet plant has physics_step)"
+                            : "belongs to plant type 'model' (the MuJoCo plant has physics_step)");
     if (p.has("physics_step")) {
       spec.bullet.physics_step =
           read_key_number(p.node()["physics_step"], "plant.physics_step", ctx);
@@ -128,7 +130,7 @@ void read_plant(const YAML::Node& node, const Context& ctx, Draft& d) {
     read_model(p, ctx, spec.model, d.plant_urdf, {}, /*required=*/true);
     if (p.has("substep")) spec.substep = read_key_number(p.node()["substep"], "plant.substep", ctx);
     for (const char* key : {"physics_step", "integrator", "collision_shapes", "friction"}) {
-      p.forbid(key, "belongs to plant type 'bullet'");
+      p.forbid(key, "belongs to plant types 'bullet' and 'mujoco'");
     }
   }
   if (p.has("joint_limits")) {

@@ -12,7 +12,7 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   ScenarioCost c;
   const double periods = std::round(s.duration / s.control_period);
   c.ticks = periods + 1.0;
-  c.plant_steps_per_tick = s.plant.kind == PlantKind::kBullet
+  c.plant_steps_per_tick = is_physics_engine(s.plant.kind)
                                ? std::round(s.control_period / s.plant.bullet.physics_step)
                                : std::max(1.0, std::ceil(s.control_period / s.plant.substep));
   c.plant_steps = periods * c.plant_steps_per_tick;

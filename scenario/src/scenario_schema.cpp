@@ -45,14 +45,14 @@ std::vector<ScenarioKey> plant_keys([[maybe_unused]] const Scenario& s) {
   const PlantSpec& p = s.plant;
   return {
       {"plant", ValueType::kSection, "", "required", {}, "", "", "the simulated arm"},
-      {"plant.type", ValueType::kWord, "", "required", {}, "", kind_words<PlantKind>(), "`model`: integrate a robot model's equations of motion with RK4; `bullet`: the Bullet multibody of a URDF robot"},
-      {"plant.model", ValueType::kWord, "", "required for `model`", {}, "", kind_words<ModelKind>(), "`paper` (the paper's analytic PERA model) or `urdf` (the rigid-body model of a URDF); a `bullet` plant is always `urdf`"},
+      {"plant.type", ValueType::kWord, "", "required", {}, "", kind_words<PlantKind>(), "`model`: integrate a robot model's equations of motion with RK4; `bullet`: the Bullet multibody of a URDF robot; `mujoco`: MuJoCo's model of the same URDF (docs/engines.md)"},
+      {"plant.model", ValueType::kWord, "", "required for `model`", {}, "", kind_words<ModelKind>(), "`paper` (the paper's analytic PERA model) or `urdf` (the rigid-body model of a URDF); a `bullet` or `mujoco` plant is always `urdf`"},
       {"plant.urdf", ValueType::kPath, kDefaultUrdf, "", {}, "", "", "the plant's URDF, relative to the scenario's folder or a parent of it, or the working directory"},
       {"plant.parameters", ValueType::kParameters, "", "Table 1", {}, "", "", "paper model parameters to change: `g L1 L2 m1 m2 I1 I2 I3`"},
       {"plant.substep", ValueType::kNumber, number(p.substep), "", positive(), "s", "", "`model` plant: largest RK4 step [s]; a period takes ceil(period / substep) steps"},
-      {"plant.physics_step", ValueType::kNumber, number(p.bullet.physics_step), "", positive(), "s", "", "`bullet` plant: Bullet step [s]; must divide the control period"},
-      {"plant.integrator", ValueType::kWord, p.bullet.integrator == plant::BulletIntegrator::kRk4 ? "rk4" : "euler", "", {}, "", "rk4, euler", "`bullet` plant: `rk4` or `euler` (semi-implicit, Bullet's default)"},
-      {"plant.collision_shapes", ValueType::kBool, boolean(p.bullet.collision_shapes), "", {}, "", "", "`bullet` plant: convex-hull colliders from the collision meshes (no self-collision)"},
+      {"plant.physics_step", ValueType::kNumber, number(p.bullet.physics_step), "", positive(), "s", "", "`bullet` and `mujoco` plants: the engine's step [s]; must divide the control period"},
+      {"plant.integrator", ValueType::kWord, p.bullet.integrator == plant::BulletIntegrator::kRk4 ? "rk4" : "euler", "", {}, "", "rk4, euler", "`bullet` and `mujoco` plants: `rk4` or `euler` (semi-implicit, Bullet's default)"},
+      {"plant.collision_shapes", ValueType::kBool, boolean(p.bullet.collision_shapes), "", {}, "", "", "`bullet`: convex-hull colliders from the collision meshes (no self-collision); `mujoco`: the collision geoms MuJoCo compiles from them (contacts off)"},
       {"plant.joint_limits", ValueType::kBool, boolean(p.joint_limits), "", {}, "", "", "URDF plants: enforce the URDF's joint position limits with a stiff, damped stop"},
   };
 }
@@ -61,7 +61,7 @@ std::vector<ScenarioKey> plant_keys([[maybe_unused]] const Scenario& s) {
 std::vector<ScenarioKey> plant_effect_keys([[maybe_unused]] const Scenario& s) {
   const PlantSpec& p = s.plant;
   return {
-      {"plant.friction", ValueType::kSection, "", "off", {}, "", "", "`bullet` plant: joint friction -(b q_dot + F_c tanh(q_dot / v_s))"},
+      {"plant.friction", ValueType::kSection, "", "off", {}, "", "", "`bullet` and `mujoco` plants: joint friction -(b q_dot + F_c tanh(q_dot / v_s))"},
       {"plant.friction.viscous", ValueType::kJointVector, "", "off", non_negative(), "N m s/rad", "", "b per joint [N m s/rad]"},
       {"plant.friction.coulomb", ValueType::kJointVector, "", "off", non_negative(), "N m", "", "F_c per joint [N m]"},
       {"plant.friction.coulomb_velocity", ValueType::kNumber, number(p.friction.coulomb_velocity), "", positive(), "rad/s", "", "v_s [rad/s]"},

@@ -18,6 +18,7 @@
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/joint_stops.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/plant/mujoco_plant.hpp"
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 #include "pera/urdf/urdf_tool_kinematics.hpp"
@@ -129,6 +130,19 @@ std::unique_ptr<plant::Plant> make_plant(const Scenario& scenario,
     o.friction = spec.friction;
     o.joint_limits = spec.joint_limits;
     p = std::make_unique<plant::BulletPlant>(*spec.model.description, o);
+  } else if (spec.kind == PlantKind::kMuJoCo) {
+    // The same settings with the same meaning as Bullet's (docs/engines.md).
+    plant::MuJoCoPlantOptions o;
+    o.physics_step = spec.bullet.physics_step;
+    o.integrator = spec.bullet.integrator == plant::BulletIntegrator::kRk4
+                       ? plant::MuJoCoIntegrator::kRk4
+                       : plant::MuJoCoIntegrator::kSemiImplicitEuler;
+    o.collision_shapes = spec.bullet.collision_shapes;
+    o.gravity = Eigen::Vector3d(0.0, 0.0, -spec.model.paper.g);
+    o.effort_limits = scenario.torque_limits;
+    o.friction = spec.friction;
+    o.joint_limits = spec.joint_limits;
+    p = std::make_unique<plant::MuJoCoPlant>(*spec.model.description, o);
   } else {
     auto dynamics = std::make_shared<model::EquationsOfMotion>(std::move(plant_model));
     // A URDF robot's stops, designed for the largest RK4 step (stable at any smaller one).

@@ -59,11 +59,11 @@ void validate_ticks(const Scenario& s, const Context& ctx) {
   }
 }
 
-// The plant's steps per control period: Bullet's a whole number of physics steps, the model's
+// The plant's steps per control period: an engine's a whole number of physics steps, the model's
 // RK4 substeps; either within the budget.
 void validate_plant_steps(const Scenario& s, const Context& ctx) {
   const BudgetSpec& budget = s.budget;
-  if (s.plant.kind == PlantKind::kBullet) {
+  if (is_physics_engine(s.plant.kind)) {
     const double h = s.plant.bullet.physics_step;
     const double steps = s.control_period / h;
     if (!(std::round(steps) >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9 * steps) {

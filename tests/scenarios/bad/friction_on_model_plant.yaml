@@ -1,4 +1,4 @@
-# expect: bad/friction_on_model_plant.yaml:7:13: plant.friction: belongs to plant type 'bullet'
+# expect: bad/friction_on_model_plant.yaml:7:13: plant.friction: belongs to plant types 'bullet' and 'mujoco'
 duration: 1.0
 control_period: 1.0e-3
 plant:

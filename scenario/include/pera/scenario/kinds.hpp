@@ -16,6 +16,7 @@ namespace pera::scenario {
 enum class PlantKind {
   kModel,   ///< "model": a robot model's equations of motion, integrated with RK4
   kBullet,  ///< "bullet": the Bullet multibody of a URDF robot
+  kMuJoCo,  ///< "mujoco": MuJoCo's model of a URDF robot (docs/engines.md)
 };
 
 /// plant.model, controller.model: which robot model.
@@ -56,8 +57,10 @@ struct KindWords;
 
 template <>
 struct KindWords<PlantKind> {
-  static constexpr std::array<std::pair<PlantKind, const char*>, 2> table{
-      {{PlantKind::kModel, "model"}, {PlantKind::kBullet, "bullet"}}};
+  static constexpr std::array<std::pair<PlantKind, const char*>, 3> table{
+      {{PlantKind::kModel, "model"},
+       {PlantKind::kBullet, "bullet"},
+       {PlantKind::kMuJoCo, "mujoco"}}};
 };
 
 template <>
@@ -122,6 +125,12 @@ std::string kind_words() {
     out += entry.second;
   }
   return out;
+}
+
+/// The physics engines (Bullet, MuJoCo): a URDF robot stepped at plant.physics_step, with the
+/// same keys (physics_step, integrator, collision_shapes, friction), as against the model plant.
+constexpr bool is_physics_engine(PlantKind kind) {
+  return kind == PlantKind::kBullet || kind == PlantKind::kMuJoCo;
 }
 
 /// The baselines (baseline_controllers.hpp), as against the paper's two laws.

@@ -33,7 +33,7 @@ struct ModelSpec {
   std::shared_ptr<const urdf::RobotDescription> description;  ///< kUrdf: the file, loaded
 };
 
-/// The Bullet plant's settings (plant type bullet).
+/// The physics engines' settings (plant types bullet and mujoco: is_physics_engine).
 struct BulletSpec {
   double physics_step = 1e-3;  ///< [s]; a whole number of them per control period
   plant::BulletIntegrator integrator = plant::BulletIntegrator::kRk4;
@@ -45,7 +45,7 @@ struct PlantSpec {
   ModelSpec model;
   double substep = 1e-3;  ///< largest RK4 step [s]; a control period takes ceil(period / substep)
   BulletSpec bullet;
-  plant::JointFriction friction;  ///< kBullet only; off by default
+  plant::JointFriction friction;  ///< the physics engines only; off by default
   plant::SensorOptions sensors;   ///< encoder effects on the measured angles; off by default
   /// URDF plants: enforce the URDF's joint position limits (a stiff, damped stop)
   bool joint_limits = true;
