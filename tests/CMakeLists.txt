@@ -76,6 +76,7 @@ pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
   scenario/bullet_scenario_test.cpp
   scenario/compile_once_test.cpp
+  scenario/engine_agreement_test.cpp
   scenario/lyapunov_switch_test.cpp
   scenario/other_arms_test.cpp
   scenario/paper_regression_test.cpp
