@@ -25,6 +25,7 @@
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
 #include "pera/urdf/mass_changes.hpp"
+#include "pera/urdf/robot_meshes.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
 
 namespace pera::plant {
@@ -268,6 +269,30 @@ TEST(MuJoCoPlant, CollisionShapesAreCompiledAndChangeNoMotion) {
   MuJoCoPlant without(pera(), mujoco_without_limits());
   EXPECT_EQ(with.geom_count(), 4);  // base_link, shoulder_housing, upper_arm, forearm
   EXPECT_EQ(max_difference(with, without, sine_torques, 0.5), 0.0);
+}
+
+// Where MuJoCo cannot: a collision mesh in a format MuJoCo 2.2.2 does not read (PLY, which
+// assimp and so the Bullet plant read) is MuJoCo's one-line error naming the URDF; without
+// collision shapes the same robot compiles.
+TEST(MuJoCoPlant, ACollisionMeshMuJoCoCannotReadIsItsOneLineError) {
+  const std::string path = kSource + "/tests/data/urdf/ply_collision.urdf";
+  const RobotDescription d = urdf::load_meshes(RobotDescription::load(path));
+  BulletPlantOptions bo;
+  bo.collision_shapes = true;
+  BulletPlant bullet(d, bo);
+  MuJoCoPlantOptions mo;
+  mo.collision_shapes = true;
+  try {
+    MuJoCoPlant plant(d, mo);
+    FAIL() << "MuJoCo read a PLY mesh";
+  } catch (const urdf::DescriptionError& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_EQ(what.find(path + ": MuJoCo: "), 0u) << what;
+    EXPECT_NE(what.find("tetra.ply"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  EXPECT_EQ(MuJoCoPlant(d).geom_count(), 0);
 }
 
 }  // namespace
