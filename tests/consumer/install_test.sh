@@ -84,11 +84,11 @@ consumer | plant_consumer)
     { cat "$work/configure.log"; fail "the consumer does not configure"; }
   cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
   link="$work/build/CMakeFiles/pera_consumer.dir/link.txt"
-  if grep -Eio 'bullet|mujoco|yaml|assimp|urdfdom|pera_urdf|pera_plant|pera_analysis|pera_app' "$link"; then
+  if grep -Eio 'bullet|libmujoco|-lmujoco|yaml|assimp|urdfdom|pera_urdf|pera_plant|pera_analysis|pera_app' "$link"; then
     fail "the consumer's link line has more than pera_model, pera_planning and pera_control:" \
       "$(cat "$link")"
   fi
-  if ldd "$work/build/pera_consumer" | grep -Ei 'bullet|mujoco|yaml|assimp|urdf'; then
+  if ldd "$work/build/pera_consumer" | grep -Ei 'bullet|libmujoco|yaml|assimp|urdf'; then
     fail "the consumer loads a library it does not use"
   fi
   "$work/build/pera_consumer" || fail "the consumer's closed loop"

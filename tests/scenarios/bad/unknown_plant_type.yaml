@@ -1,4 +1,4 @@
-# expect: bad/unknown_plant_type.yaml:5:9: plant.type: unknown value 'magic' (expected one of: model, bullet)
+# expect: bad/unknown_plant_type.yaml:5:9: plant.type: unknown value 'magic' (expected one of: model, bullet, mujoco)
 duration: 1.0
 control_period: 1.0e-3
 plant:
