@@ -71,6 +71,9 @@ CASES = {
                           {"duration": 1.0, "metrics.settle_time": 0.5,
                            "plant.sensors.noise_std": np.array([1e-4, 1e-4, 2e-4]),
                            "plant.sensors.seed": 7}),
+    # The same URDF plant on the second engine (docs/engines.md).
+    "bullet_urdf_model": ({"duration": "1", "metrics.settle_time": "0.5", "plant.type": "mujoco"},
+                          {"duration": 1.0, "metrics.settle_time": 0.5, "plant.type": "mujoco"}),
 }
 
 
@@ -105,6 +108,20 @@ def assert_same_runs(a, b):
     for column in a.trajectory:
         np.testing.assert_array_equal(a.trajectory[column], b.trajectory[column], err_msg=column)
     assert a.summary_yaml == b.summary_yaml
+
+
+def test_the_engines_agree_through_the_module():
+    # Bullet and MuJoCo on the same scenario: the same joint angles to 1e-9 rad (the engines'
+    # closed-loop agreement, tests/scenario/engine_agreement_test.cpp; measured ~1e-15 here).
+    scenarios = {engine: pera.load_scenario(config("bullet_urdf_model"), {
+        "duration": 1.0, "metrics.settle_time": 0.5, "plant.type": engine})
+        for engine in ("bullet", "mujoco")}
+    assert yaml.load(scenarios["mujoco"].yaml, Loader=SummaryLoader)["plant"]["type"] == "mujoco"
+    runs = {engine: pera.run(s) for engine, s in scenarios.items()}
+    for i in (1, 2, 3):
+        q = f"q{i}_rad"
+        np.testing.assert_allclose(runs["mujoco"].trajectory[q], runs["bullet"].trajectory[q],
+                                   rtol=0, atol=1e-9, err_msg=q)
 
 
 def test_threads_give_the_numbers_of_sequential_runs():

@@ -109,6 +109,37 @@ TEST(Sweep, OutputsDoNotDependOnThreadsShardsOrResuming) {
   EXPECT_EQ(slurp(two / "runs.csv"), csv);
 }
 
+// A sweep over the engine: `key: plant.type, values: [bullet, mujoco]` runs the same scenario on
+// both, one row each, side by side in runs.csv; their error metrics agree to the engines'
+// closed-loop agreement (1e-9 rad, tests/scenario/engine_agreement_test.cpp), and the MuJoCo row
+// is the single MuJoCo run's.
+TEST(Sweep, AnEngineSweepGivesBulletAndMuJoCoSideBySide) {
+  const std::string file = std::string(PERA_SOURCE_DIR) + "/tests/sweeps/engines.yaml";
+  const studies::SweepSpec spec = studies::load_sweep(file);
+  ASSERT_EQ(spec.runs(), 2);
+  const fs::path dir = scratch("sweep", "engines");
+  ASSERT_EQ(pera("sweep " + file + " --quiet --out " + dir.string()), 0);
+  const std::string csv = slurp(dir / "runs.csv");
+  EXPECT_EQ(csv.rfind("run,plant.type,status,", 0), 0u) << csv.substr(0, 200);
+  EXPECT_NE(csv.find("\n0,bullet,completed,"), std::string::npos) << csv.substr(0, 400);
+  EXPECT_NE(csv.find("\n1,mujoco,completed,"), std::string::npos) << csv.substr(0, 400);
+
+  const std::vector<studies::SweepRecord> records = studies::collect_records(spec, {dir.string()});
+  ASSERT_EQ(records.size(), 2u);
+  int compared = 0;
+  for (std::size_t k = 0; k < records[0].metrics.size(); ++k) {
+    const auto& [key, bullet] = records[0].metrics[k];
+    ASSERT_EQ(records[1].metrics[k].first, key);
+    if (key.rfind("tracking_error.", 0) != 0) continue;  // max and rms, per joint
+    EXPECT_NEAR(std::stod(bullet), std::stod(records[1].metrics[k].second), 1e-9) << key;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 9) << "the per-joint error metrics (max, rms, whole run) were not found";
+  const scenario::Scenario s = scenario::load_scenario(spec.base, {{"plant.type=mujoco"}});
+  EXPECT_EQ(records[1].metrics,
+            studies::flatten_summary(io::format_summary_yaml(s, scenario::run_scenario(s))));
+}
+
 TEST(Sweep, AFolderOfSomethingElseIsRefused) {
   const fs::path dir = scratch("sweep", "foreign");
   fs::create_directories(dir);

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A pendulum whose collision mesh is a PLY file: assimp (the description, Bullet's colliders,
-     the renderer) reads it, MuJoCo 2.2.2 does not (it reads STL, OBJ and its MSH). -->
+     the renderer) reads it, MuJoCo 2.2.2 does not ("Unknown mesh file type"). -->
 <robot name="ply_collision">
   <link name="base"/>
   <joint name="hinge" type="revolute">
