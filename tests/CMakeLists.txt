@@ -119,6 +119,11 @@ if(PERA_BUILD_BENCHMARKS)
   add_executable(mujoco_yardstick benchmarks/mujoco_yardstick.cpp)
   target_link_libraries(mujoco_yardstick PRIVATE pera_plant MuJoCo::MuJoCo pera_warnings)
   target_compile_definitions(mujoco_yardstick PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The Bullet and MuJoCo plants' ticks against a bare MuJoCo RK4 step (docs/engines.md).
+  add_executable(engine_bench benchmarks/engine_bench.cpp)
+  target_link_libraries(engine_bench PRIVATE pera_plant MuJoCo::MuJoCo benchmark::benchmark
+                        pera_warnings)
+  target_compile_definitions(engine_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Worst-case and tail latency of one controller update: a plain program (percentiles of
   # individually timed calls, which Google Benchmark's averages do not give).
   add_executable(controller_latency benchmarks/controller_latency.cpp)

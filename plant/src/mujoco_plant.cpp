@@ -81,6 +81,17 @@ void add_collision_meshes(const urdf::RobotDescription& d, mjVFS* vfs) {
   }
 }
 
+// MuJoCo's default warning handler prints to stdout and appends to MUJOCO_LOG.TXT in the working
+// directory (measured: a diverging run left one there). The plant reads the warning counters
+// instead (step()), so its warnings go nowhere, unless the program set a handler of its own.
+void silent_warning(const char*) {}
+void quiet_mujoco_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (mju_user_warning == nullptr) mju_user_warning = silent_warning;
+  });
+}
+
 // mj_loadXML is not documented as thread-safe (its parser keeps state): one compile at a time.
 std::mutex& compile_mutex() {
   static std::mutex m;
@@ -222,6 +233,7 @@ MuJoCoPlant::MuJoCoPlant(const urdf::RobotDescription& description,
     stops_->validate(n_);
   }
 
+  quiet_mujoco_warnings();
   MuJoCo& mj = *mujoco_;
   mj.model = compile(description, options_.collision_shapes);
   mjModel* m = mj.model;
