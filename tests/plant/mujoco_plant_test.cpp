@@ -250,6 +250,22 @@ TEST(MuJoCoPlant, RejectsWhatTheBulletPlantRejects) {
                std::invalid_argument);
 }
 
+// A state MuJoCo finds bad (it checks qpos, qvel and qacc for NaN and |x| > 1e10) it resets to
+// the model's reference and only counts a warning: the plant reports it as NaN instead, so that
+// the runner sees a divergence and a rerun from the reference is never mistaken for motion.
+// A joint speed of 2e10 rad/s (finite, so reset() takes it) trips MuJoCo's check at once.
+TEST(MuJoCoPlant, AStateMuJoCoFindsBadIsReportedAsNaN) {
+  MuJoCoPlant plant(pera(), mujoco_without_limits());
+  plant.reset(swing_start(3), Vector::Constant(3, 2e10));
+  plant.step(Vector::Zero(3), 1e-3);
+  EXPECT_FALSE(plant.positions().allFinite());
+  EXPECT_FALSE(plant.velocities().allFinite());
+  // A fresh start is a fresh start: the plant steps normally again.
+  plant.reset(swing_start(3), Vector::Zero(3));
+  plant.step(Vector::Zero(3), 1e-3);
+  EXPECT_TRUE(plant.positions().allFinite());
+}
+
 // The torque clamp: a command beyond the effort limits is applied at the limit, and counted.
 TEST(MuJoCoPlant, ClampsToTheEffortLimits) {
   MuJoCoPlant plant(pera());
