@@ -63,6 +63,7 @@ pera_test(plant_tests
   plant/model_plant_test.cpp
   plant/bullet_plant_test.cpp
   plant/joint_stops_test.cpp
+  plant/mujoco_plant_test.cpp
   plant/sensed_plant_test.cpp
 )
 # The layers above plant (tests/<layer>/: sim, scenario with the regression runs, io with the
@@ -76,6 +77,7 @@ pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
   scenario/bullet_scenario_test.cpp
   scenario/compile_once_test.cpp
+  scenario/engine_agreement_test.cpp
   scenario/lyapunov_switch_test.cpp
   scenario/other_arms_test.cpp
   scenario/paper_regression_test.cpp
@@ -115,20 +117,16 @@ if(PERA_BUILD_BENCHMARKS)
   add_executable(pera_bench benchmarks/pera_bench.cpp)
   target_link_libraries(pera_bench PRIVATE pera_cli benchmark::benchmark pera_warnings)
   target_compile_definitions(pera_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # MuJoCo as a speed yardstick (docs/benchmarks.md): optional, nothing else needs it. Found by
-  # header and library, not by its CMake package: Debian's 2.2.2 package names an include
-  # folder it does not install (/usr/include/libqhull_r), which is an error at generation time.
-  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-  find_library(MUJOCO_LIBRARY mujoco)
-  if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-    message(STATUS "MuJoCo found (${MUJOCO_LIBRARY}): building the mujoco_yardstick benchmark")
-    add_executable(mujoco_yardstick benchmarks/mujoco_yardstick.cpp)
-    target_include_directories(mujoco_yardstick SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-    target_link_libraries(mujoco_yardstick PRIVATE pera_plant ${MUJOCO_LIBRARY} pera_warnings)
-    target_compile_definitions(mujoco_yardstick PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  else()
-    message(STATUS "MuJoCo not found (libmujoco-dev): the mujoco_yardstick benchmark is not built")
-  endif()
+  # MuJoCo as a speed yardstick (docs/benchmarks.md). MuJoCo is a required dependency of the
+  # plant library (MuJoCo::MuJoCo, plant/CMakeLists.txt), so the yardstick is always built.
+  add_executable(mujoco_yardstick benchmarks/mujoco_yardstick.cpp)
+  target_link_libraries(mujoco_yardstick PRIVATE pera_plant MuJoCo::MuJoCo pera_warnings)
+  target_compile_definitions(mujoco_yardstick PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The Bullet and MuJoCo plants' ticks against a bare MuJoCo RK4 step (docs/engines.md).
+  add_executable(engine_bench benchmarks/engine_bench.cpp)
+  target_link_libraries(engine_bench PRIVATE pera_plant MuJoCo::MuJoCo benchmark::benchmark
+                        pera_warnings)
+  target_compile_definitions(engine_bench PRIVATE PERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Worst-case and tail latency of one controller update: a plain program (percentiles of
   # individually timed calls, which Google Benchmark's averages do not give).
   add_executable(controller_latency benchmarks/controller_latency.cpp)
