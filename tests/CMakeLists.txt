@@ -70,6 +70,7 @@ pera_test(plant_tests
 pera_test(sim_tests
   sim/determinism_test.cpp
   sim/runner_test.cpp
+  sim/threaded_row_sink_test.cpp
 )
 pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
@@ -77,6 +78,7 @@ pera_test(scenario_tests
   scenario/compile_once_test.cpp
   scenario/lyapunov_switch_test.cpp
   scenario/other_arms_test.cpp
+  scenario/output_columns_test.cpp
   scenario/paper_regression_test.cpp
   scenario/picture_rows_test.cpp
   scenario/readme_keys_test.cpp
@@ -94,6 +96,7 @@ pera_test(io_tests
   io/study_folder_test.cpp
   io/trajectory_csv_test.cpp
   io/trajectory_fit_test.cpp
+  io/trajectory_npy_test.cpp
 )
 pera_test(studies_tests
   studies/study_folders_test.cpp

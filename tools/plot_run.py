@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Figures of a pera run folder, like the seed paper's Figs. 3-5.
 
-    plot_run.py RUN_DIR [--width PX --height PX --dpi DPI]
+    plot_run.py RUN_DIR [--trajectory FILE] [--width PX --height PX --dpi DPI]
 
-Reads RUN_DIR/trajectory.csv (and the torque limits from RUN_DIR/summary.yaml) and writes
+Reads RUN_DIR/trajectory.csv, or the file --trajectory names in RUN_DIR (trajectory.npy for a
+run with output.format: npy; pera passes it), and the torque limits from RUN_DIR/summary.yaml,
+and writes
 RUN_DIR/figures/joints.png (q solid, q_d dashed), errors.png (e per joint on axes scaled to
 its data, the metrics.error_threshold band (0.05 rad by default) where it is in range, and a
 last panel of |e| on a log scale with the threshold) and torques.png (applied torque, motor
@@ -34,6 +36,13 @@ HEADROOM = 1.1
 
 
 def read_columns(path):
+    if path.endswith(".npy"):
+        import numpy  # matplotlib's own dependency
+
+        table = numpy.load(path, allow_pickle=False)
+        if table.dtype.names is None:
+            raise ValueError("not a structured array (pera writes one field a column)")
+        return {name: table[name].tolist() for name in table.dtype.names}
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
@@ -141,13 +150,17 @@ def panels(n, width, height, dpi, title):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir")
+    ap.add_argument("--trajectory", default="trajectory.csv",
+                    help="the recorded rows' file in RUN_DIR (trajectory.csv or trajectory.npy)")
     ap.add_argument("--width", type=int, default=1200, help="pixels")
     ap.add_argument("--height", type=int, default=900, help="pixels")
     ap.add_argument("--dpi", type=int, default=100)
     ap.add_argument("--report-axes", action="store_true", help="print the error panels' y limits")
     args = ap.parse_args()
 
-    csv_path = os.path.join(args.run_dir, "trajectory.csv")
+    if os.path.basename(args.trajectory) != args.trajectory:
+        sys.exit(f"plot_run.py: --trajectory names a file in RUN_DIR, not {args.trajectory}")
+    csv_path = os.path.join(args.run_dir, args.trajectory)
     try:
         cols = read_columns(csv_path)
     except (OSError, StopIteration, ValueError) as e:
@@ -155,6 +168,11 @@ def main():
     n = joint_count(cols)
     if n == 0 or not cols["t_s"]:
         sys.exit(f"plot_run.py: {csv_path} has no joint columns or no rows")
+    missing = [f"{stem}{i}_{unit}" for stem, unit in (("q_d", "rad"), ("e", "rad"), ("u", "Nm"))
+               for i in range(1, n + 1) if f"{stem}{i}_{unit}" not in cols]
+    if missing:
+        sys.exit(f"plot_run.py: {csv_path} has no {', '.join(missing)} (output.columns left them "
+                 "out; the figures plot q, q_d, e and u)")
     t = cols["t_s"]
     out_dir = os.path.join(args.run_dir, "figures")
     os.makedirs(out_dir, exist_ok=True)

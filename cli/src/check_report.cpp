@@ -51,7 +51,9 @@ std::string check_report(const scenario::Setup& setup) {
   if (!xc.empty()) out << "  controller:     " << xc << "\n";
   out << "  recorded:       " << count(c.rows) << " rows of " << c.columns << " values, every "
       << s.output.decimation << (s.output.decimation == 1 ? " tick" : " ticks") << "\n";
-  out << "  trajectory.csv: about " << common::format_bytes(c.csv_bytes_typical) << ", at most "
+  const bool npy = s.output.format == scenario::TrajectoryFormat::kNpy;
+  out << (npy ? "  trajectory.npy: " : "  trajectory.csv: about ")
+      << (npy ? "" : common::format_bytes(c.csv_bytes_typical) + ", at most ")
       << common::format_bytes(c.csv_bytes_at_most) << " (budget.max_output_bytes "
       << common::format_bytes(b.max_output_bytes) << ")\n";
   if (c.pictures > 0.0) {

@@ -21,7 +21,7 @@
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
-#include "pera/io/trajectory_csv_writer.hpp"
+#include "pera/io/trajectory_stream.hpp"
 #include "pera/render/run_pictures.hpp"
 #include "pera/scenario/picture_rows.hpp"
 #include "pera/scenario/run_setup.hpp"
@@ -273,7 +273,7 @@ void print_pictures(const pera::render::RunPicturesReport& pictures, bool quiet)
 // After the loop: the recording, the summary and the pictures go into the folder, then its
 // manifest; the exit code says how the run ended.
 int write_outputs(const Args& args, const pera::scenario::Setup& setup, pera::io::RunFolder& folder,
-                  pera::io::TrajectoryCsvWriter& writer, const pera::sim::Result& result,
+                  pera::io::TrajectoryStream& stream, const pera::sim::Result& result,
                   const pera::scenario::PictureRows* picture_rows) {
   const pera::scenario::Scenario& scenario = setup.scenario();
   const std::string& dir = scenario.output.dir;
@@ -281,7 +281,8 @@ int write_outputs(const Args& args, const pera::scenario::Setup& setup, pera::io
   pera::render::RunPicturesReport pictures;
   bool renamed = false;  // the run's four files replaced the previous ones
   try {
-    files = pera::io::commit_run_files(folder, scenario, result, &writer.finish());
+    pera::common::TempFile& trajectory = stream.finish();
+    files = pera::io::commit_run_files(folder, scenario, result, &trajectory, &stream.timing());
     renamed = true;
     // metrics.certificate full: the certificate with its bounds, as `pera check --certificate`
     // writes it. The Setup keeps the one the run computed (a certificate that was interrupted
@@ -353,37 +354,35 @@ int run_command(const Args& args) {
   if (args.command == "check") return check_command(*setup, args.certificate);
   const pera::scenario::Scenario& scenario = setup->scenario();
 
+  const std::vector<std::string> columns =
+      pera::sim::trajectory_columns(scenario.dof(), scenario.output.columns);
+  // The snapshots, which trace the whole run, keep a bounded selection of the rows
+  // (picture_rows.hpp); the figures' script reads the file. So memory does not grow with the
+  // duration. Declared before the stream, whose writer thread feeds it: it outlives the thread.
+  std::optional<pera::scenario::PictureRows> picture_rows;
   pera::scenario::RunParts parts;
   std::optional<pera::io::RunFolder> folder;
-  std::optional<pera::io::TrajectoryCsvWriter> writer;
+  std::optional<pera::io::TrajectoryStream> stream;
   try {
     parts = setup->make_parts();
     folder.emplace(pera::io::RunFolder::open_for_run(scenario.output.dir));
-    writer.emplace(pera::common::TempFile(folder->path() / "trajectory.csv"),
-                   pera::sim::trajectory_columns(scenario.dof()));
+    if (pera::scenario::pictures_asked(scenario)) {
+      picture_rows.emplace(columns, scenario.dof(), pera::scenario::kPictureRowSpacing,
+                           pera::scenario::picture_times(scenario));
+    }
+    stream.emplace(folder->path(), scenario, columns, picture_rows ? &*picture_rows : nullptr);
   } catch (const std::exception& e) {
     print_error(scenario.source, ": cannot run: ", e.what());
     return kBadInput;
   }
 
-  // The run: simulate() turns whatever goes wrong in the loop into a failed status.
+  // The run: simulate() turns whatever goes wrong in the loop into a failed status. The rows
+  // go as raw doubles to the stream's writer thread, which formats and writes them.
   install_stop_handlers();
   pera::sim::RunSettings settings = pera::scenario::run_settings(scenario);
   settings.stop = &g_stop;
-  // The rows go to trajectory.csv as they are recorded; the snapshots, which trace the whole
-  // run, keep a bounded selection of them (picture_rows.hpp); the figures' script reads the
-  // file. So memory does not grow with the duration.
   settings.keep_rows = false;
-  std::optional<pera::scenario::PictureRows> picture_rows;
-  std::optional<pera::sim::RowFanOut> both;
-  settings.rows = &*writer;
-  if (pera::scenario::pictures_asked(scenario)) {
-    picture_rows.emplace(pera::sim::trajectory_columns(scenario.dof()), scenario.dof(),
-                         pera::scenario::kPictureRowSpacing,
-                         pera::scenario::picture_times(scenario));
-    both.emplace(std::vector<pera::sim::RowSink*>{&*writer, &*picture_rows});
-    settings.rows = &*both;
-  }
+  settings.rows = &stream->sink();
   pera::cli::CertificateProgressDisplay progress(args.quiet);
   pera::sim::Result result =
       pera::scenario::run_scenario(*setup, parts, settings, progress.callback());
@@ -393,7 +392,7 @@ int run_command(const Args& args) {
         std::string("interrupted by ") + signal_name(g_signal) +
         (result.status.interrupted_after_loop ? " in the torque certificate, after the loop" : "");
   }
-  return write_outputs(args, *setup, *folder, *writer, result,
+  return write_outputs(args, *setup, *folder, *stream, result,
                        picture_rows ? &*picture_rows : nullptr);
 }
 

@@ -17,8 +17,9 @@
 #include "pera/common/number_text.hpp"
 #include "pera/common/progress_bar.hpp"
 #include "pera/io/run_folder.hpp"
-#include "pera/io/trajectory_csv.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/io/trajectory_fit.hpp"
+#include "pera/io/trajectory_npy.hpp"
 #include "pera/render/picture_choices.hpp"
 #include "pera/render/renderer_loader.hpp"
 #include "pera/scenario/frame_sequence.hpp"
@@ -32,7 +33,8 @@ namespace {
 
 const char* const kHelp = R"(pera render RUN_DIR [options]
 
-Renders pictures of a finished run from RUN_DIR/trajectory.csv and RUN_DIR/scenario.yaml,
+Renders pictures of a finished run from RUN_DIR/trajectory.csv (trajectory.npy when the run's
+output.format is npy) and RUN_DIR/scenario.yaml,
 without simulating again. Off-screen (OSMesa): no display or GPU needed.
 
 Without options it writes the snapshots the scenario's output.snapshots asks for (default: a
@@ -57,7 +59,7 @@ Options:
                    anything is drawn
   -h, --help       this text
 
-RUN_DIR/trajectory.csv is checked before drawing: at most 1 GiB, a t_s column in strictly
+RUN_DIR/trajectory.csv (or .npy) is checked before drawing: at most 1 GiB, a t_s column in strictly
 increasing time within the scenario's duration, finite numbers (H_J may be nan), distinct
 column names, and q{i}_rad, q_d{i}_rad, e{i}_rad for each of the robot's joints and no other
 q{i}_rad; an error names the file and line.
@@ -214,14 +216,15 @@ struct RecordedRun {
 // Reads and checks the run folder into run; false (said on stderr) when it is not usable.
 bool read_run(const std::string& run_dir, RecordedRun& run) {
   const std::filesystem::path dir(run_dir);
-  const std::string csv = (dir / "trajectory.csv").string();
   try {
     run.folder.emplace(io::RunFolder::open_existing(run_dir));
     run.scenario =
         scenario::load_spec((dir / "scenario.yaml").string());  // pictures need nothing built
-    run.table = io::read_trajectory_csv(csv);
+    // The file the run wrote: its scenario's output.format says which.
+    const std::string file = (dir / io::trajectory_file_name(run.scenario.output.format)).string();
+    run.table = io::read_trajectory_file(file);
     run.robot = render::robot_to_draw(run.scenario);
-    io::check_trajectory_fits(run.table, csv,
+    io::check_trajectory_fits(run.table, file,
                               {run.robot->dof(), run.robot->name(), run.scenario.duration});
   } catch (const std::exception& e) {
     print_error("render: ", e.what());

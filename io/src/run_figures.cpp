@@ -60,7 +60,8 @@ std::optional<std::string> find_matplotlib_python() {
 }
 
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
-                                   const std::string& produced) {
+                                   const std::string& produced,
+                                   const std::vector<std::string>& arguments) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
     return {false, "no figures: the plotting script " + script + " is missing"};
@@ -71,7 +72,9 @@ FiguresOutcome run_plot_script_for(const std::string& script, const std::string&
             "no figures: no python with matplotlib (tried $PERA_PYTHON, /usr/bin/python3, python3 "
             "on PATH); install python3-matplotlib (tools/bootstrap.sh does)"};
   }
-  if (!run({*python, script, dir}, false)) {
+  std::vector<std::string> command{*python, script, dir};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  if (!run(command, false)) {
     return {false, "no figures: " + *python + " " + script + " failed"};
   }
   return {true, produced};
@@ -92,11 +95,12 @@ std::optional<FiguresOutcome> refused_subfolder(const std::string& dir, const ch
 
 }  // namespace
 
-FiguresOutcome make_run_figures(const std::string& run_dir) {
+FiguresOutcome make_run_figures(const std::string& run_dir, const std::string& trajectory_file) {
   if (auto refused = refused_subfolder(run_dir, "figures")) return *refused;
   return run_plot_script_for(plot_script_path(), run_dir,
                              "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
-                                 "/ (joints.png, errors.png, torques.png)");
+                                 "/ (joints.png, errors.png, torques.png)",
+                             {"--trajectory", trajectory_file});
 }
 
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {

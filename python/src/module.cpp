@@ -16,6 +16,7 @@
 
 #include "pera/control/passivity_controller.hpp"
 #include "pera/io/run_output.hpp"
+#include "pera/io/trajectory_npy.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/scenario_setup.hpp"
@@ -294,8 +295,10 @@ void bind_scenario(py::module_& m) {
           })
       .def_property_readonly(
           "columns",
-          [](const PyScenario& s) { return pera::sim::trajectory_columns(s.scenario->dof()); },
-          "trajectory.csv's column names, in order")
+          [](const PyScenario& s) {
+            return pera::sim::trajectory_columns(s.scenario->dof(), s.scenario->output.columns);
+          },
+          "trajectory.csv's column names, in order (the groups output.columns chooses)")
       .def_property_readonly(
           "yaml", [](const PyScenario& s) { return s.scenario->resolved_yaml; },
           "the scenario as run (scenario.yaml of a run folder)")
@@ -318,6 +321,21 @@ void bind_run(py::module_& m) {
       .def_readonly("wall_time_s", &PyRun::wall_time_s, "the closed loop's wall time [s]")
       .def("__repr__", [](const PyRun& r) { return "<pera.Run " + r.status + ">"; });
 
+  m.def(
+      "read_trajectory",
+      [](const std::string& path) {
+        sim::RecordedTable table;
+        try {
+          table = io::read_trajectory_file(path);
+        } catch (const std::runtime_error& e) {
+          throw py::value_error(e.what());
+        }
+        return columns_of(std::move(table));
+      },
+      py::arg("path"),
+      "Reads a run folder's trajectory.csv or trajectory.npy (by the extension) into the dict "
+      "pera.run's trajectory is: column name -> numpy array. ValueError naming the file for one "
+      "pera could not have written.");
   m.def("run", &run, py::arg("scenario"),
         "Runs the scenario in memory, the GIL released (threads run in parallel). Writes no "
         "file. Ctrl-C in the main thread stops the run and raises KeyboardInterrupt.");

@@ -10,6 +10,7 @@
 
 #include "pera/common/progress_bar.hpp"
 #include "pera/io/run_figures.hpp"
+#include "pera/io/run_output.hpp"
 #include "pera/render/picture_choices.hpp"
 #include "pera/render/renderer_loader.hpp"
 
@@ -101,7 +102,8 @@ RunPicturesReport make_run_pictures(const std::string& run_dir, const scenario::
     }
   }
   if (scenario.output.figures && !(stop && stop->load())) {
-    report.lines.push_back(io::make_run_figures(run_dir).message);
+    report.lines.push_back(
+        io::make_run_figures(run_dir, io::trajectory_file_name(scenario.output.format)).message);
     // tools/plot_run.py's files, those it wrote now even if it failed later: an older one is
     // left out, so that committing the manifest removes it.
     for (const char* name : {"joints.png", "errors.png", "torques.png"}) {

@@ -104,6 +104,29 @@ SnapshotSpec read_snapshots(const YAML::Node& node, const std::string& path, con
   return spec;
 }
 
+// output.columns (a list of the groups, each at most once) and output.lyapunov say the same of
+// H_J: leaving it out is output.lyapunov: false. Both written and contradicting each other is
+// an error rather than one silently winning.
+void read_columns(MapReader& o, const Context& ctx, bool lyapunov_written, OutputSpec& out) {
+  if (!o.has("columns")) {
+    if (!out.lyapunov) out.columns = out.columns.without(sim::ColumnGroup::kHJ);
+    return;
+  }
+  const YAML::Node node = o.node()["columns"];
+  sim::ColumnGroups groups = sim::ColumnGroups::none();
+  for (const std::string& word : read_key_words(node, "output.columns", ctx)) {
+    groups = groups.with(*sim::column_group(word));
+  }
+  const bool hj = groups.has(sim::ColumnGroup::kHJ);
+  if (lyapunov_written && out.lyapunov != hj) {
+    ctx.fail("output.columns", node,
+             hj ? "lists H_J, which output.lyapunov: false leaves out (drop one of the two)"
+                : "leaves out H_J, which output.lyapunov: true asks for (drop one of the two)");
+  }
+  out.columns = groups;
+  out.lyapunov = hj;
+}
+
 }  // namespace
 
 void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
@@ -117,10 +140,15 @@ void read_output(const YAML::Node& node, const Context& ctx, Draft& d) {
     d.s.output.snapshots = read_snapshots(o.node()["snapshots"], "output.snapshots", ctx);
   }
   if (o.has("figures")) d.s.output.figures = read_bool(o.node()["figures"], "output.figures", ctx);
-  if (o.has("lyapunov")) {
+  const bool lyapunov_written = o.has("lyapunov");
+  if (lyapunov_written) {
     d.s.output.lyapunov = read_bool(o.node()["lyapunov"], "output.lyapunov", ctx);
   }
   if (o.has("video")) d.s.output.video = read_bool(o.node()["video"], "output.video", ctx);
+  if (o.has("format")) {
+    d.s.output.format = read_kind<TrajectoryFormat>(o.node()["format"], "output.format", ctx);
+  }
+  read_columns(o, ctx, lyapunov_written, d.s.output);
   o.finish();
 }
 

@@ -15,6 +15,7 @@ sim::RunSettings run_settings(const Scenario& scenario) {
   settings.decimation = scenario.output.decimation;
   settings.torque_limits = scenario.torque_limits;
   settings.lyapunov = scenario.output.lyapunov;
+  settings.columns = scenario.output.columns;
   return settings;
 }
 

@@ -18,11 +18,16 @@ ScenarioCost scenario_cost(const Scenario& s, int dof, bool keeps_rows) {
   c.plant_steps = periods * c.plant_steps_per_tick;
   // The runner records tick k when k % decimation == 0: k = 0, d, 2d, ... <= periods.
   c.rows = std::floor(periods / s.output.decimation) + 1.0;
-  c.columns = static_cast<int>(sim::trajectory_columns(dof).size());
+  c.columns = static_cast<int>(sim::trajectory_columns(dof, s.output.columns).size());
   const double values = c.rows * c.columns;
   const double header = 24.0 * c.columns;  // column names are at most ~20 characters
-  c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;
-  c.csv_bytes_at_most = header + values * kCsvBytesPerValueAtMost;
+  if (s.output.format == TrajectoryFormat::kNpy) {
+    // 8 bytes a value exactly, and a header of a little more than the names (64-byte padded).
+    c.csv_bytes_typical = c.csv_bytes_at_most = header + 64.0 + values * 8.0;
+  } else {
+    c.csv_bytes_typical = header + values * kCsvBytesPerValueTypical;
+    c.csv_bytes_at_most = header + values * kCsvBytesPerValueAtMost;
+  }
   const SnapshotSpec& snap = s.output.snapshots;
   c.pictures = static_cast<double>(snap.views.size()) *
                (static_cast<double>(snap.times.size()) +

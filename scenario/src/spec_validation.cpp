@@ -103,11 +103,44 @@ void validate_recording(const Scenario& s, const Context& ctx, const ScenarioCos
     ctx.fail_at(
         ctx.blame({"duration", "control_period", "output.decimation", "budget.max_output_bytes"},
                   ctx.written("output.decimation") ? "output.decimation" : "duration"),
-        "trajectory.csv would take up to " + common::format_bytes(cost.csv_bytes_at_most) + " (" +
+        std::string(s.output.format == TrajectoryFormat::kNpy ? "trajectory.npy"
+                                                              : "trajectory.csv") +
+            " would take up to " + common::format_bytes(cost.csv_bytes_at_most) + " (" +
             format_short(cost.rows) + " rows of " + std::to_string(cost.columns) +
             " values), more than budget.max_output_bytes (" +
             common::format_bytes(s.budget.max_output_bytes) +
             "): record less often (output.decimation) or raise the budget on purpose");
+  }
+}
+
+// What the pictures read of the recording must be in it: the snapshots and the video draw the
+// arm at q and q_d and colour the path by e; the figures plot q, q_d, e and u. A choice of
+// columns that leaves one out is refused here, before the run, rather than drawn wrong or
+// failing after it (`pera render` of such a folder would refuse it too).
+void validate_columns(const Scenario& s, const Context& ctx) {
+  using sim::ColumnGroup;
+  const sim::ColumnGroups chosen = s.output.columns;
+  auto missing = [&](std::initializer_list<ColumnGroup> needed) {
+    sim::ColumnGroups left_out = sim::ColumnGroups::none();
+    for (ColumnGroup g : needed) {
+      if (!chosen.has(g)) left_out = left_out.with(g);
+    }
+    return left_out;
+  };
+  const sim::ColumnGroups for_pictures =
+      missing({ColumnGroup::kQ, ColumnGroup::kQD, ColumnGroup::kE});
+  if ((snapshots_asked(s) || s.output.video) && !(for_pictures == sim::ColumnGroups::none())) {
+    ctx.fail_at("output.columns",
+                "leaves out " + sim::column_group_words(for_pictures) +
+                    ", which the snapshots and the video draw (keep q, q_d and e, or "
+                    "output.snapshots: false and output.video: false)");
+  }
+  const sim::ColumnGroups for_figures =
+      missing({ColumnGroup::kQ, ColumnGroup::kQD, ColumnGroup::kE, ColumnGroup::kU});
+  if (s.output.figures && !(for_figures == sim::ColumnGroups::none())) {
+    ctx.fail_at("output.columns", "leaves out " + sim::column_group_words(for_figures) +
+                                      ", which the figures plot (keep q, q_d, e and u, or "
+                                      "output.figures: false)");
   }
 }
 
@@ -173,6 +206,7 @@ void validate_timing(Scenario& s, const Context& ctx, int n) {
   // every snapshot, which must wait for the pictures' count check.
   const ScenarioCost cost = scenario_cost(s, n, /*keeps_rows=*/false);
   validate_recording(s, ctx, cost);
+  validate_columns(s, ctx);
   validate_pictures(s, ctx, cost);
 }
 

@@ -1,29 +1,12 @@
 #include "pera/sim/runner.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 namespace pera::sim {
-
-std::vector<std::string> trajectory_columns(int n) {
-  std::vector<std::string> c{"t_s"};
-  auto group = [&](const char* stem, const char* unit) {
-    for (int i = 1; i <= n; ++i) c.push_back(std::string(stem) + std::to_string(i) + "_" + unit);
-  };
-  group("q", "rad");       // ground truth
-  group("q_meas", "rad");  // what the controller read
-  group("q_d", "rad");
-  group("e", "rad");        // q - q_d (ground truth)
-  group("q_dot", "rad_s");  // ground truth
-  group("q_d_dot", "rad_s");
-  group("u_cmd", "Nm");  // the law's torque before clamping
-  group("u", "Nm");      // applied
-  group("x_c", "rad");
-  group("clamped", "flag");
-  c.push_back("H_J");  // the controller's Lyapunov function (NaN if it has none)
-  return c;
-}
 
 namespace {
 
@@ -47,6 +30,43 @@ std::string format_state_problem(const Vector& q, const Vector& v, double limit)
   return "state check failed";
 }
 
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Writes the recorded groups of one row from `row` on (trajectory_columns' order).
+struct RowValues {
+  double t;
+  const Vector &q, &q_measured, &q_d, &error, &v, &q_d_dot, &command, &torque;
+  const control::Controller& controller;
+  unsigned clamped;
+  std::optional<double> lyapunov;
+};
+
+void fill_row(double* row, const RowValues& x, ColumnGroups groups, int n) {
+  *row++ = x.t;
+  auto put = [&row, &groups](ColumnGroup g, const Vector& values) {
+    if (!groups.has(g)) return;
+    for (Eigen::Index i = 0; i < values.size(); ++i) *row++ = values(i);
+  };
+  put(ColumnGroup::kQ, x.q);
+  put(ColumnGroup::kQMeas, x.q_measured);
+  put(ColumnGroup::kQD, x.q_d);
+  put(ColumnGroup::kE, x.error);
+  put(ColumnGroup::kQDot, x.v);
+  put(ColumnGroup::kQDDot, x.q_d_dot);
+  put(ColumnGroup::kUCmd, x.command);
+  put(ColumnGroup::kU, x.torque);
+  // Vector has a fixed largest size (model/types.hpp): this copy allocates nothing.
+  if (groups.has(ColumnGroup::kXC)) put(ColumnGroup::kXC, x.controller.internal_state());
+  if (groups.has(ColumnGroup::kClamped)) {
+    for (int i = 0; i < n; ++i) *row++ = (x.clamped >> i) & 1u ? 1.0 : 0.0;
+  }
+  if (groups.has(ColumnGroup::kHJ)) *row = x.lyapunov ? *x.lyapunov : std::nan("");
+}
+
 }  // namespace
 
 Result simulate(plant::Plant& plant, control::Controller& controller,
@@ -54,13 +74,14 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
                 const RunSettings& settings) {
   const int n = plant.dof();
   Result result;
-  result.trajectory = RecordedTable(trajectory_columns(n));
+  result.trajectory = RecordedTable(trajectory_columns(n, settings.columns));
   const std::size_t cols = result.trajectory.cols();
   MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
   // The row being recorded when the rows are not kept (one allocation for the run).
   std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;
   auto start = std::chrono::steady_clock::now();
+  double cpu_start = thread_cpu_seconds();
   double t = 0.0;
 
   try {
@@ -71,6 +92,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
     plant.reset(q0, q_dot0);
     controller.reset();
     start = std::chrono::steady_clock::now();
+    cpu_start = thread_cpu_seconds();
     for (long k = 0; k <= settings.periods; ++k) {
       // k * h rather than a running sum: tick times stay exact multiples of the period.
       t = static_cast<double>(k) * h;
@@ -95,25 +117,12 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       metrics.add_measured_error(out.error);
 
       if (k % settings.decimation == 0) {
-        const Vector x_c = controller.internal_state();
         double* const first =
             settings.keep_rows ? result.trajectory.append_row() : row_buffer.data();
-        double* row = first;
-        *row++ = t;
-        auto put = [&row](const Vector& x) {
-          for (Eigen::Index i = 0; i < x.size(); ++i) *row++ = x(i);
-        };
-        put(q);
-        put(q_measured);
-        put(desired.q);
-        put(error);
-        put(v);
-        put(desired.q_dot);
-        put(out.command);
-        put(out.torque);
-        put(x_c);
-        for (int i = 0; i < n; ++i) *row++ = (out.clamped_joints >> i) & 1u ? 1.0 : 0.0;
-        *row = lyapunov ? *lyapunov : std::nan("");
+        fill_row(first,
+                 {t, q, q_measured, desired.q, error, v, desired.q_dot, out.command, out.torque,
+                  controller, out.clamped_joints, lyapunov},
+                 settings.columns, n);
         if (settings.rows && !settings.rows->add_row(first, cols)) {
           result.status = {false, false, "the recording could not be written", t};
           break;
@@ -143,6 +152,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
 
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.loop_cpu_time_s = thread_cpu_seconds() - cpu_start;
   result.metrics = metrics.result();
   result.metrics.lyapunov_recorded = settings.lyapunov;
   return result;

@@ -431,7 +431,8 @@ void write_run(const TuneSpec& spec, const TuneEvaluation& e, const fs::path& di
       scenario::load_setup(spec.base, gain_overrides(spec, e.gains), spec.base_setup.get());
   const sim::Result r = scenario::run_scenario(*setup);
   io::write_run_folder(dir.string(), setup->scenario(), r);
-  (void)io::make_run_figures(dir.string());
+  (void)io::make_run_figures(dir.string(),
+                             io::trajectory_file_name(setup->scenario().output.format));
 }
 
 // history.csv: a row an evaluation, its gains last (one column per free entry).

@@ -185,6 +185,40 @@ TEST(CliOutputs, AFullDiskExits3AndKeepsThePreviousOutputs) {
   EXPECT_TRUE(temporaries(out).empty());
 }
 
+// The same with trajectory.npy (output.format: npy), whose header is written again at the end:
+// a disk that fills in the middle of the rows, and one that fills at the end (RLIMIT_FSIZE just
+// below the file's size), both exit 3 with the previous run's files as they were, the writer
+// thread's error reported as the file's.
+TEST(CliOutputs, AFullDiskExits3AndKeepsThePreviousOutputsWithNpy) {
+  const fs::path out = scratch("full_disk_npy");
+  const std::vector<std::string> npy{"--set", "output.format=npy"};
+  ASSERT_EQ(run_pera(out, with(with({"--set", "duration=1"}, npy), kNoPictures)).exit_code, 0);
+  const std::string previous = slurp(out / "trajectory.npy"), summary = slurp(out / "summary.yaml");
+  // 1 s is 1001 rows of 32 doubles: 256 kB and its header.
+  ASSERT_GT(previous.size(), 1001u * 32u * 8u);
+  for (const rlim_t limit : {rlim_t{100 * 1024}, static_cast<rlim_t>(previous.size() - 1)}) {
+    const Ended e = run_pera(out, with(with({"--set", "duration=1"}, npy), kNoPictures), limit);
+    EXPECT_EQ(e.exit_code, 3) << limit << ": " << e.err;
+    EXPECT_NE(e.err.find("the outputs could not be written"), std::string::npos) << e.err;
+    EXPECT_TRUE(slurp(out / "trajectory.npy") == previous) << limit;
+    EXPECT_TRUE(slurp(out / "summary.yaml") == summary) << limit;
+    EXPECT_TRUE(temporaries(out).empty()) << limit;
+  }
+}
+
+// timing.yaml gives the loop's and the writer thread's time apart: every row went through the
+// writer, and each figure is a time (not negative, CPU time within what the process could use).
+TEST(CliOutputs, TimingGivesTheLoopAndTheWriterApart) {
+  const fs::path out = scratch("timing_sections");
+  ASSERT_EQ(run_pera(out, with({"--set", "duration=1"}, kNoPictures)).exit_code, 0);
+  const std::string timing = slurp(out / "timing.yaml");
+  for (const char* key :
+       {"\nloop:\n  wall_s: ", "\n  cpu_s: ", "\n  waited_for_writer_s: ",
+        "\nwriter:\n  format: csv\n  rows: 1001\n  wall_s: ", "\n  after_loop_s: "}) {
+    EXPECT_NE(timing.find(key), std::string::npos) << key << " in\n" << timing;
+  }
+}
+
 // SIGINT / SIGTERM during a 300 s run, once its trajectory is being written: the run stops at
 // the next tick, its recording and summary are kept and say interrupted, before the settle time
 // (290 s) the after-settle errors are null, and the exit code is 128 + the signal.

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -139,8 +140,8 @@ void expect_edit_refused(const std::string& name, const std::function<void(Lines
   expect_refused(folder, args, (folder / "trajectory.csv").string() + expected);
 }
 
-// A run with output.lyapunov: false has H_J = nan in every row: the renderer draws it like any
-// other run (only the time, q, q_d and e columns are drawn).
+// A run with output.lyapunov: false has no H_J column: the renderer draws it like any other run
+// (only the time, q, q_d and e columns are drawn).
 TEST(CliRender, ARunWithoutTheLyapunovFunctionRenders) {
   const fs::path out = scratch("no_lyapunov");
   const Outcome run = run_pera("run configs/paper_simulation.yaml --out " + out.string() +
@@ -151,7 +152,8 @@ TEST(CliRender, ARunWithoutTheLyapunovFunctionRenders) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Lines lines = read_lines(out / "trajectory.csv");
   ASSERT_EQ(lines.size(), 2002u);
-  EXPECT_EQ(split(lines[1]).back(), "nan");
+  EXPECT_EQ(split(lines[0]).back(), "clamped3_flag");
+  EXPECT_EQ(split(lines[1]).size(), split(lines[0]).size());
   EXPECT_NE(slurp(out / "summary.yaml").find("\nlyapunov: null"), std::string::npos);
   const Outcome render = run_pera("render " + out.string() + " --at 1");
   EXPECT_EQ(render.exit_code, 0) << render.err;
@@ -160,6 +162,38 @@ TEST(CliRender, ARunWithoutTheLyapunovFunctionRenders) {
     drawn = drawn || e.path().extension() == ".png";
   }
   EXPECT_TRUE(drawn);
+}
+
+// The same run recorded as trajectory.csv and as trajectory.npy (output.format): `pera render`
+// draws the same pictures from either, byte for byte; and with only the columns the pictures
+// read (output.columns: [q, q_d, e]) the same again.
+TEST(CliRender, TheSamePicturesFromCsvAndFromNpy) {
+  std::map<std::string, std::string> first;  // picture -> bytes, of the CSV run
+  for (const char* variant : {"csv", "npy", "npy_columns"}) {
+    const fs::path out = scratch(std::string("format_") + variant);
+    std::string set = std::string(" --set output.format=") + (variant[0] == 'c' ? "csv" : "npy");
+    if (std::string(variant) == "npy_columns") set += " --set output.columns=[q,q_d,e]";
+    const Outcome run =
+        run_pera("run configs/paper_simulation.yaml --out " + out.string() +
+                 " --set duration=2 --set metrics.settle_time=1 --quiet" + set +
+                 " --set output.snapshots.final=false --set output.figures=false"
+                 " --set output.snapshots.width=64 --set output.snapshots.height=48");
+    ASSERT_EQ(run.exit_code, 0) << variant << ": " << run.err;
+    EXPECT_EQ(fs::exists(out / "trajectory.npy"), variant[0] == 'n') << variant;
+    EXPECT_EQ(fs::exists(out / "trajectory.csv"), variant[0] == 'c') << variant;
+    const Outcome render = run_pera("render " + out.string() + " --at 1.5");
+    ASSERT_EQ(render.exit_code, 0) << variant << ": " << render.err;
+    std::map<std::string, std::string> pictures;
+    for (const auto& e : fs::directory_iterator(out / "snapshots")) {
+      pictures[e.path().filename().string()] = slurp(e.path());
+    }
+    ASSERT_FALSE(pictures.empty()) << variant;
+    if (first.empty()) {
+      first = pictures;
+    } else {
+      EXPECT_TRUE(pictures == first) << variant << ": other pictures than from trajectory.csv";
+    }
+  }
 }
 
 // Was exit 3 ("pictures not written") with the table's own message; the renderer needs each

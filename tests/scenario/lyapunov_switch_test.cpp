@@ -1,9 +1,11 @@
 // output.lyapunov: false skips the per-tick Lyapunov function H_J and changes nothing else. The
-// run with it off must be the run with it on, bit for bit, except the H_J column (NaN) and the
-// summary's lyapunov section (null); a bad value is a one-line error naming the key.
+// run with it off must be the run with it on, bit for bit, except the H_J column (left out, as
+// output.columns without H_J) and the summary's lyapunov section (null); a bad value is a
+// one-line error naming the key.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,17 +46,19 @@ TEST(LyapunovSwitch, OffIsTheSameRunWithoutHJ) {
     const sim::Result on = scenario::run_scenario(on_s), off = scenario::run_scenario(off_s);
     ASSERT_TRUE(on.status.completed && off.status.completed) << config;
     ASSERT_EQ(on.trajectory.rows(), off.trajectory.rows());
-    ASSERT_EQ(on.trajectory.columns(), off.trajectory.columns());
+    // H_J is the last column: without it, the same columns in the same order.
     const std::size_t h = on.trajectory.column_index("H_J");
+    ASSERT_EQ(h + 1, on.trajectory.cols());
+    ASSERT_EQ(off.trajectory.cols(), h);
+    EXPECT_THROW(off.trajectory.column_index("H_J"), std::out_of_range);
     for (std::size_t r = 0; r < on.trajectory.rows(); ++r) {
-      for (std::size_t c = 0; c < on.trajectory.cols(); ++c) {
-        if (c == h) continue;
+      for (std::size_t c = 0; c < off.trajectory.cols(); ++c) {
+        ASSERT_EQ(on.trajectory.columns()[c], off.trajectory.columns()[c]);
         // Bit for bit: H_J is a diagnostic outside the loop, so nothing else may depend on it.
         ASSERT_EQ(on.trajectory.at(r, c), off.trajectory.at(r, c))
             << config << " row " << r << " " << on.trajectory.columns()[c];
       }
       ASSERT_TRUE(std::isfinite(on.trajectory.at(r, h))) << config << " row " << r;
-      ASSERT_TRUE(std::isnan(off.trajectory.at(r, h))) << config << " row " << r;
     }
     EXPECT_TRUE(on.metrics.lyapunov_recorded);
     EXPECT_FALSE(off.metrics.lyapunov_recorded);

@@ -387,7 +387,7 @@ TEST(ScenarioLoader, OverrideKeyPathsAreEchoedEscaped) {
   // An unknown key such a --set brings is blamed on the --set, not on the file.
   EXPECT_EQ(load_error(kPaper, {{"output.\x01=1"}}),
             "--set output.\\x01=1: output.\\x01: unknown key (expected one of: dir, decimation, "
-            "snapshots, figures, lyapunov, video)");
+            "snapshots, figures, lyapunov, video, format, columns)");
 }
 
 // A number out of its range was echoed whole: 1000 digits made a 1000-character message.

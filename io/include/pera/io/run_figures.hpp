@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pera::io {
 
@@ -21,12 +22,16 @@ struct FiguresOutcome {
   std::string message;  ///< what was written, or why nothing was
 };
 
-/// Runs the script on `run_dir` (its output goes to this process's stderr).
-FiguresOutcome make_run_figures(const std::string& run_dir);
+/// Runs the script on `run_dir` (its output goes to this process's stderr), from the run's
+/// trajectory file there (trajectory.csv, or trajectory.npy: output.format).
+FiguresOutcome make_run_figures(const std::string& run_dir,
+                                const std::string& trajectory_file = "trajectory.csv");
 
 /// Runs a plotting script on a folder; `produced` is the message when it succeeds.
+/// `arguments` go after the folder.
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
-                                   const std::string& produced = "plots written");
+                                   const std::string& produced = "plots written",
+                                   const std::vector<std::string>& arguments = {});
 
 /// The sweep's plots (tools/plot_sweep.py) into <sweep folder>/plots.
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir);

@@ -1,7 +1,8 @@
 // The kinds a scenario chooses between (plant.type, plant.model and controller.model,
-// trajectory.type, controller.type), as enums, with the one table per kind of the words a
-// scenario file writes for them. The loader reads a word through the table, messages and outputs
-// write it back through it, so that the code compares enums and a word is spelt in one place.
+// trajectory.type, controller.type, metrics.certificate, output.format), as enums, with the one
+// table per kind of the words a scenario file writes for them. The loader reads a word through the
+// table, messages and outputs write it back through it, so that the code compares enums and a word
+// is spelt in one place.
 #pragma once
 
 #include <array>
@@ -50,6 +51,12 @@ enum class CertificateMode {
   kFull,    ///< "full": with the global bounds too, written to the run folder's certificate.yaml
 };
 
+/// output.format: the file the recorded rows go to (docs/run_outputs.md).
+enum class TrajectoryFormat {
+  kCsv,  ///< "csv": trajectory.csv, shortest round-trip text
+  kNpy,  ///< "npy": trajectory.npy, a NumPy structured array of float64
+};
+
 /// The words of a kind, in the order messages list them: KindWords<Kind>::table.
 template <class Kind>
 struct KindWords;
@@ -93,6 +100,12 @@ struct KindWords<CertificateMode> {
       {{CertificateMode::kOff, "off"},
        {CertificateMode::kRadius, "radius"},
        {CertificateMode::kFull, "full"}}};
+};
+
+template <>
+struct KindWords<TrajectoryFormat> {
+  static constexpr std::array<std::pair<TrajectoryFormat, const char*>, 2> table{
+      {{TrajectoryFormat::kCsv, "csv"}, {TrajectoryFormat::kNpy, "npy"}}};
 };
 
 /// The word a scenario file writes for `kind`.

@@ -20,6 +20,7 @@
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/scenario/kinds.hpp"
 #include "pera/scenario/picture_settings.hpp"
+#include "pera/sim/trajectory_columns.hpp"
 #include "pera/urdf/mass_changes.hpp"
 #include "pera/urdf/robot_description.hpp"
 
@@ -112,6 +113,10 @@ struct OutputSpec {
   /// null.
   bool lyapunov = true;
   bool video = false;  ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
+  /// The column groups recorded (output.columns; t_s always). The loader keeps it and
+  /// `lyapunov` consistent: H_J is in it exactly when lyapunov is true.
+  sim::ColumnGroups columns = sim::ColumnGroups::all();
+  TrajectoryFormat format = TrajectoryFormat::kCsv;  ///< output.format
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key
@@ -164,8 +169,8 @@ struct Scenario {
   /// The tracking bound a run passes below [rad]: the paper's 0.05 rad by default; the
   /// figures' band and a sweep's pass rule (the summary's numbers do not depend on it).
   double error_threshold = 0.05;
-  OutputSpec output;         ///< what the run writes, and where
-  BudgetSpec budget;         ///< the limits the run is checked against
+  OutputSpec output;  ///< what the run writes, and where
+  BudgetSpec budget;  ///< the limits the run is checked against
 
   /// Where each key was written; null for a scenario built in code.
   std::shared_ptr<const SpecLocations> locations;

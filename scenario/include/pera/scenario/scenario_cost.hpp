@@ -16,7 +16,7 @@ struct ScenarioCost {
   int columns = 0;                    ///< columns of trajectory.csv
   /// trajectory.csv's size: typical (18 bytes a value, as measured on the configs' runs) and at
   /// most (25 bytes a value: the longest shortest-round-trip text of a double, 24 characters,
-  /// plus its separator).
+  /// plus its separator). With output.format npy, trajectory.npy's (8 bytes a value), both.
   double csv_bytes_typical = 0.0;
   double csv_bytes_at_most = 0.0;
   /// Snapshots the run draws, at most (every view at every time, the final one included).

@@ -17,6 +17,7 @@
 #include "pera/sim/recorded_table.hpp"
 #include "pera/sim/row_sink.hpp"
 #include "pera/sim/run_metrics.hpp"
+#include "pera/sim/trajectory_columns.hpp"
 
 namespace pera::sim {
 
@@ -44,6 +45,9 @@ struct RunSettings {
   /// Off: it is never called, the H_J column holds NaN and RunMetrics::lyapunov_recorded is
   /// false.
   bool lyapunov = true;
+  /// The column groups each row records (trajectory_columns.hpp); t_s always. H_J recorded
+  /// with lyapunov off holds NaN.
+  ColumnGroups columns = ColumnGroups::all();
 };
 
 struct RunStatus {
@@ -63,14 +67,12 @@ struct Result {
   RecordedTable trajectory;  ///< the recorded rows (every `decimation` ticks) if keep_rows
   /// The plant's joint-limit contacts (empty when it enforces no limits).
   plant::LimitContacts limit_contacts;
-  double wall_time_s = 0.0;  ///< the closed loop only, not setup or file output
+  double wall_time_s = 0.0;      ///< the closed loop only, not setup or file output
+  double loop_cpu_time_s = 0.0;  ///< the loop thread's CPU time over the same span
   /// The torque certificate's tube against the run's error (run_scenario fills it; sim computes no
   /// certificate).
   std::optional<CertificateRunSummary> certificate;
 };
-
-/// The column names of the trajectory table for n joints (SI units in the names).
-std::vector<std::string> trajectory_columns(int dof);
 
 /// Runs the loop on given parts. The plant is reset to (q0, q_dot0) and the controller reset.
 /// Does not throw for what happens in the loop: an exception thrown by the plant, the
