@@ -30,11 +30,30 @@ std::string format_state_problem(const Vector& q, const Vector& v, double limit)
   return "state check failed";
 }
 
+// Empty when the controller's output may go to the plant.
+std::string command_problem(const control::ControlOutput& out) {
+  if (control::is_fault(out.status)) {
+    return std::string("controller fault: ") + control::to_string(out.status);
+  }
+  if (!out.command.allFinite()) return "the controller's command is not finite";
+  return {};
+}
+
 double thread_cpu_seconds() {
   timespec t{};
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+// The loop's wall and thread CPU time, from when it is made to stop().
+struct LoopClock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  double cpu = thread_cpu_seconds();
+  void stop(Result& r) const {
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    r.loop_cpu_time_s = thread_cpu_seconds() - cpu;
+  }
+};
 
 // Writes the recorded groups of one row from `row` on (trajectory_columns' order).
 struct RowValues {
@@ -80,8 +99,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   // The row being recorded when the rows are not kept (one allocation for the run).
   std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;
-  auto start = std::chrono::steady_clock::now();
-  double cpu_start = thread_cpu_seconds();
+  LoopClock clock;
   double t = 0.0;
 
   try {
@@ -91,20 +109,14 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
     }
     plant.reset(q0, q_dot0);
     controller.reset();
-    start = std::chrono::steady_clock::now();
-    cpu_start = thread_cpu_seconds();
+    clock = LoopClock();  // the loop only, not the reset
     for (long k = 0; k <= settings.periods; ++k) {
       // k * h rather than a running sum: tick times stay exact multiples of the period.
       t = static_cast<double>(k) * h;
       const Vector q_measured = plant.measured_positions();
       const control::ControlOutput& out = controller.update(t, q_measured);
-      if (control::is_fault(out.status)) {
-        result.status = {false, false,
-                         std::string("controller fault: ") + control::to_string(out.status), t};
-        break;
-      }
-      if (!out.command.allFinite()) {
-        result.status = {false, false, "the controller's command is not finite", t};
+      if (std::string problem = command_problem(out); !problem.empty()) {
+        result.status = {false, false, std::move(problem), t};
         break;
       }
       const Vector& q = plant.positions();
@@ -150,9 +162,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
     result.status = {false, false, "an unknown exception", t};
   }
 
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.loop_cpu_time_s = thread_cpu_seconds() - cpu_start;
+  clock.stop(result);
   result.metrics = metrics.result();
   result.metrics.lyapunov_recorded = settings.lyapunov;
   return result;
