@@ -109,8 +109,8 @@ struct OutputSpec {
   SnapshotSpec snapshots;  ///< pictures of the run (output.snapshots)
   bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
   /// Evaluate the law's Lyapunov function H_J at every tick (output.lyapunov): the H_J column
-  /// and the summary's lyapunov section. Off, neither costs anything: H_J is NaN, the section
-  /// null.
+  /// and the summary's lyapunov section. Off, neither costs anything: no H_J column (columns
+  /// leaves it out), the section null.
   bool lyapunov = true;
   bool video = false;  ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
   /// The column groups recorded (output.columns; t_s always). The loader keeps it and

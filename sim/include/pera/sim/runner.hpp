@@ -42,8 +42,8 @@ struct RunSettings {
   /// run's memory does not grow with its duration.
   bool keep_rows = true;
   /// Evaluate the controller's Lyapunov function at every tick (Scenario's output.lyapunov).
-  /// Off: it is never called, the H_J column holds NaN and RunMetrics::lyapunov_recorded is
-  /// false.
+  /// Off: it is never called and RunMetrics::lyapunov_recorded is false (a scenario then leaves
+  /// the H_J column out; a caller that keeps it gets NaN there).
   bool lyapunov = true;
   /// The column groups each row records (trajectory_columns.hpp); t_s always. H_J recorded
   /// with lyapunov off holds NaN.
