@@ -40,6 +40,10 @@ pera_test(control_tests
 pera_test(control_fault_tests
   control/controller_faults_test.cpp
 )
+# The same for the closed loop with its rows streamed through the writer thread.
+pera_test(loop_allocation_tests
+  sim/loop_allocation_test.cpp
+)
 pera_test(analysis_tests
   analysis/joint_loop_stability_test.cpp
   analysis/torque_certificate_test.cpp
