@@ -40,6 +40,10 @@ pera_test(control_tests
 pera_test(control_fault_tests
   control/controller_faults_test.cpp
 )
+# The same for the closed loop with its rows streamed through the writer thread.
+pera_test(loop_allocation_tests
+  sim/loop_allocation_test.cpp
+)
 pera_test(analysis_tests
   analysis/joint_loop_stability_test.cpp
   analysis/torque_certificate_test.cpp
@@ -72,6 +76,7 @@ pera_test(plant_tests
 pera_test(sim_tests
   sim/determinism_test.cpp
   sim/runner_test.cpp
+  sim/threaded_row_sink_test.cpp
 )
 pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
@@ -80,6 +85,7 @@ pera_test(scenario_tests
   scenario/engine_agreement_test.cpp
   scenario/lyapunov_switch_test.cpp
   scenario/other_arms_test.cpp
+  scenario/output_columns_test.cpp
   scenario/paper_regression_test.cpp
   scenario/picture_rows_test.cpp
   scenario/readme_keys_test.cpp
@@ -97,6 +103,7 @@ pera_test(io_tests
   io/study_folder_test.cpp
   io/trajectory_csv_test.cpp
   io/trajectory_fit_test.cpp
+  io/trajectory_npy_test.cpp
 )
 pera_test(studies_tests
   studies/run_comparison_test.cpp

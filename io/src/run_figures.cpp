@@ -60,8 +60,11 @@ std::optional<std::string> find_matplotlib_python() {
 }
 
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
-                                   const std::string& produced) {
-  return run_plot_script(script, {dir}, produced);
+                                   const std::string& produced,
+                                   const std::vector<std::string>& arguments) {
+  std::vector<std::string> args{dir};
+  args.insert(args.end(), arguments.begin(), arguments.end());
+  return run_plot_script(script, args, produced);
 }
 
 FiguresOutcome run_plot_script(const std::string& script, const std::vector<std::string>& args,
@@ -99,11 +102,12 @@ std::optional<FiguresOutcome> refused_subfolder(const std::string& dir, const ch
 
 }  // namespace
 
-FiguresOutcome make_run_figures(const std::string& run_dir) {
+FiguresOutcome make_run_figures(const std::string& run_dir, const std::string& trajectory_file) {
   if (auto refused = refused_subfolder(run_dir, "figures")) return *refused;
   return run_plot_script_for(plot_script_path(), run_dir,
                              "figures in " + (std::filesystem::path(run_dir) / "figures").string() +
-                                 "/ (joints.png, errors.png, torques.png)");
+                                 "/ (joints.png, errors.png, torques.png)",
+                             {"--trajectory", trajectory_file});
 }
 
 FiguresOutcome make_sweep_plots(const std::string& sweep_dir) {

@@ -22,12 +22,16 @@ struct FiguresOutcome {
   std::string message;  ///< what was written, or why nothing was
 };
 
-/// Runs the script on `run_dir` (its output goes to this process's stderr).
-FiguresOutcome make_run_figures(const std::string& run_dir);
+/// Runs the script on `run_dir` (its output goes to this process's stderr), from the run's
+/// trajectory file there (trajectory.csv, or trajectory.npy: output.format).
+FiguresOutcome make_run_figures(const std::string& run_dir,
+                                const std::string& trajectory_file = "trajectory.csv");
 
 /// Runs a plotting script on a folder; `produced` is the message when it succeeds.
+/// `arguments` go after the folder.
 FiguresOutcome run_plot_script_for(const std::string& script, const std::string& dir,
-                                   const std::string& produced = "plots written");
+                                   const std::string& produced = "plots written",
+                                   const std::vector<std::string>& arguments = {});
 
 /// Runs a plotting script with these arguments (no shell); `produced` is the message when it
 /// succeeds. A missing script or matplotlib is an outcome, not an error.

@@ -20,6 +20,7 @@
 #include "pera/plant/sensed_plant.hpp"
 #include "pera/scenario/kinds.hpp"
 #include "pera/scenario/picture_settings.hpp"
+#include "pera/sim/trajectory_columns.hpp"
 #include "pera/urdf/mass_changes.hpp"
 #include "pera/urdf/robot_description.hpp"
 
@@ -108,10 +109,14 @@ struct OutputSpec {
   SnapshotSpec snapshots;  ///< pictures of the run (output.snapshots)
   bool figures = true;     ///< the paper's plots into <run folder>/figures (output.figures)
   /// Evaluate the law's Lyapunov function H_J at every tick (output.lyapunov): the H_J column
-  /// and the summary's lyapunov section. Off, neither costs anything: H_J is NaN, the section
-  /// null.
+  /// and the summary's lyapunov section. Off, neither costs anything: no H_J column (columns
+  /// leaves it out), the section null.
   bool lyapunov = true;
   bool video = false;  ///< an MP4 of the 3d view at 30 fps, video_3d.mp4 (output.video)
+  /// The column groups recorded (output.columns; t_s always). The loader keeps it and
+  /// `lyapunov` consistent: H_J is in it exactly when lyapunov is true.
+  sim::ColumnGroups columns = sim::ColumnGroups::all();
+  TrajectoryFormat format = TrajectoryFormat::kCsv;  ///< output.format
 };
 
 /// The work budget (budget.*): a scenario beyond it is refused before it runs, naming the key
@@ -164,8 +169,8 @@ struct Scenario {
   /// The tracking bound a run passes below [rad]: the paper's 0.05 rad by default; the
   /// figures' band and a sweep's pass rule (the summary's numbers do not depend on it).
   double error_threshold = 0.05;
-  OutputSpec output;         ///< what the run writes, and where
-  BudgetSpec budget;         ///< the limits the run is checked against
+  OutputSpec output;  ///< what the run writes, and where
+  BudgetSpec budget;  ///< the limits the run is checked against
 
   /// Where each key was written; null for a scenario built in code.
   std::shared_ptr<const SpecLocations> locations;
