@@ -7,6 +7,7 @@ add_library(pera_analysis
   src/gravity_torque_bound.cpp
   src/joint_loop_stability.cpp
   src/joint_region.cpp
+  src/loop_analysis.cpp
   src/starting_gains.cpp
   src/torque_certificate.cpp
   src/trajectory_tube.cpp

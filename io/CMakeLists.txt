@@ -9,6 +9,7 @@ add_library(pera_io
   src/run_figures.cpp
   src/run_folder.cpp
   src/run_output.cpp
+  src/run_purpose.cpp
   src/run_summary.cpp
   src/study_folder.cpp
   src/trajectory_csv.cpp

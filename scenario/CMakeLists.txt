@@ -17,6 +17,7 @@ target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen)
 add_library(pera_scenario
   src/picture_rows.cpp
   src/certificate_task.cpp
+  src/loop_check.cpp
   src/run_setup.cpp
   src/scenario_cost.cpp
   src/scenario_loader.cpp

@@ -11,6 +11,7 @@ target_link_libraries(pera_recorded_table PRIVATE pera_warnings)
 set_target_properties(pera_recorded_table PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(pera_sim
+  src/error_spectrum.cpp
   src/run_metrics.cpp
   src/runner.cpp
 )

@@ -69,13 +69,16 @@ pera_test(plant_tests
 # their shared helper.
 pera_test(sim_tests
   sim/determinism_test.cpp
+  sim/error_spectrum_test.cpp
   sim/runner_test.cpp
 )
 pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
   scenario/bullet_scenario_test.cpp
   scenario/compile_once_test.cpp
+  scenario/loop_analysis_test.cpp
   scenario/lyapunov_switch_test.cpp
+  scenario/oscillation_test.cpp
   scenario/other_arms_test.cpp
   scenario/paper_regression_test.cpp
   scenario/picture_rows_test.cpp

@@ -84,7 +84,27 @@ def error_threshold(run_dir):
     return ERROR_BAND_RAD
 
 
-def error_figure(t, cols, n, threshold, size, title):
+def oscillations(run_dir):
+    """Per joint, the frequency [Hz] of an oscillation summary.yaml names (its oscillation
+    section: `oscillates` true), else None; [] without that section."""
+    flags, freqs = None, None
+    try:
+        with open(os.path.join(run_dir, "summary.yaml")) as f:
+            for line in f:
+                m = re.match(r"\s+oscillates:\s*\[(.*)\]", line)
+                if m:
+                    flags = [x.strip() == "true" for x in m.group(1).split(",")]
+                m = re.match(r"\s+frequency_Hz:\s*\[(.*)\]", line)
+                if m:
+                    freqs = [float(x) for x in m.group(1).split(",")]
+    except (OSError, ValueError):
+        return []
+    if flags is None or freqs is None or len(flags) != len(freqs):
+        return []
+    return [fr if on else None for on, fr in zip(flags, freqs)]
+
+
+def error_figure(t, cols, n, threshold, size, title, oscillating=()):
     """The error panels: e_i on its own scale, the band only where it is in range (a 1e-5 rad
     error on +-0.05 rad axes is a flat line), then |e| of every joint on a log scale."""
     fig, axes = panels(n + 1, *size, title)
@@ -102,6 +122,11 @@ def error_figure(t, cols, n, threshold, size, title):
         ax.set_ylabel(f"$e_{i}$ [rad]")
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize="small")
+        if i <= len(oscillating) and oscillating[i - 1] is not None:
+            # A band filled by a limit cycle is not tracking error: say what it is.
+            ax.text(0.01, 0.95, f"oscillates at {oscillating[i - 1]:.3g} Hz after the settle time",
+                    transform=ax.transAxes, va="top", color="C3", fontsize="small",
+                    bbox=dict(facecolor="white", edgecolor="C3", alpha=0.8))
         report.append(("e%d" % i, ax.get_ylim(), band))
     log_ax = axes[n]
     for i in range(1, n + 1):
@@ -175,7 +200,7 @@ def main():
     save(fig, os.path.join(out_dir, "joints.png"), args.dpi)
 
     fig, report = error_figure(t, cols, n, error_threshold(args.run_dir), size,
-                               f"{name}: position errors")
+                               f"{name}: position errors", oscillations(args.run_dir))
     save(fig, os.path.join(out_dir, "errors.png"), args.dpi)
     if args.report_axes:
         for panel, (lo, hi), band in report:

@@ -10,7 +10,7 @@ JointLoopStability sampled_loop_stability(const JointLoop& l) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!positive(l.stiffness) || !positive(l.inertia) || !positive(l.k_c) || !positive(l.r_c) ||
       !positive(l.period) || !(std::isfinite(l.viscous) && l.viscous >= 0.0) || l.delay_ticks < 0 ||
-      l.delay_ticks > kMaxAnalysedDelayTicks) {
+      l.delay_ticks > kMaxAnalysedDelayTicks || l.x_c_substeps < 0) {
     throw std::invalid_argument(
         "joint loop: gains, inertia and period must be positive and finite");
   }
@@ -23,9 +23,19 @@ JointLoopStability sampled_loop_stability(const JointLoop& l) {
   const double e_decay = std::exp(-ch);
   const double g1 = ch > 1e-8 ? -std::expm1(-ch) / c : h * (1.0 - ch / 2.0);
   const double g2 = ch > 1e-8 ? (h - g1) / c : h * h * (0.5 - ch / 6.0);
-  // x_c over one period with the error held: x' = a x + b e.
-  const double a = std::exp(-l.r_c * (k + l.k_c) * h);
-  const double b = std::expm1(-l.r_c * (k + l.k_c) * h) * k / (k + l.k_c);
+  // x_c over one period with the error held: x' = a x + b e. On x_c' = lambda (x_c + e k/(k +
+  // K_c)), lambda = -R_c (k + K_c), RK4 multiplies x_c + e k/(k + K_c) by its stability
+  // polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 a substep, as the exponential does by e^z.
+  const double z = -l.r_c * (k + l.k_c) * h;
+  double a = std::exp(z);
+  double a_minus_1 = std::expm1(z);
+  if (l.x_c_substeps > 0) {
+    const double zs = z / l.x_c_substeps;
+    const double r = 1.0 + zs * (1.0 + zs * (0.5 + zs * (1.0 / 6.0 + zs / 24.0)));
+    a = std::pow(r, l.x_c_substeps);
+    a_minus_1 = a - 1.0;
+  }
+  const double b = a_minus_1 * k / (k + l.k_c);
   // State: e, v, x_c, then the d older errors e_{k-1} .. e_{k-d}; the law uses the oldest.
   const int d = l.delay_ticks;
   const int n = 3 + d;

@@ -1,11 +1,13 @@
 #include "pera/cli/gain_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
 #include "pera/analysis/joint_loop_stability.hpp"
 #include "pera/io/certificate_report.hpp"
+#include "pera/scenario/loop_check.hpp"
 
 namespace pera::cli {
 namespace {
@@ -22,59 +24,102 @@ std::string list(const Vector& v, const char* format = "%.4g") {
   return s + "]";
 }
 
-// The loop of joint i at inertia m, with the plant's sensor delay (the analysis stops at
-// kMaxAnalysedDelayTicks: beyond it, the loop is taken at that delay, which is optimistic, and
-// the line says so).
 // Joint i's stiffness at zero error: alpha beta for the saturated law, K_I for the linear one.
 double stiffness(const control::PassivityGains& g, int i) {
   return g.shaping == control::PotentialShaping::kSaturated ? g.alpha(i) * g.beta(i) : g.k_i(i);
 }
 
-analysis::JointLoopStability loop_at(const scenario::Scenario& s, int i, double m) {
+// "[0.995-0.998, 1.003]": each joint's range of radii along the trajectory. (Built with +=:
+// GCC 12 warns falsely on "literal" + std::string chains.)
+std::string ranges(const std::vector<analysis::JointLoopRange>& r) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (i) s += ", ";
+    const std::string lo = num(r[i].radius_min, "%.7g"), hi = num(r[i].radius_max, "%.7g");
+    s += lo;
+    if (hi != lo) {
+      s += '-';
+      s += hi;
+    }
+  }
+  return s + "]";
+}
+
+std::string margins(const analysis::LoopAnalysis& a) {
+  std::string delay = "[", factors = "[";
+  for (std::size_t i = 0; i < a.delay_margin_ticks.size(); ++i) {
+    if (i) {
+      delay += ", ";
+      factors += ", ";
+    }
+    const auto& d = a.delay_margin_ticks[i];
+    if (!d) {
+      delay += "none";
+    } else {
+      delay += std::to_string(*d);
+      if (*d == analysis::kMaxAnalysedDelayTicks) delay += '+';
+    }
+    const auto &lo = a.inertia_factor_low[i], &hi = a.inertia_factor_high[i];
+    if (lo && hi) {
+      factors += num(*lo, "%.3g");
+      factors += '-';
+      factors += num(*hi, "%.3g");
+    } else {
+      factors += "none";
+    }
+  }
+  std::string s = "delay margin ";
+  s += delay;
+  s += "] ticks, inertia factors ";
+  s += factors;
+  return s + "]";
+}
+
+void warn_unstable(const scenario::Scenario& s, const analysis::LoopAnalysis& a, int i,
+                   GainCheck& out) {
+  const auto j = static_cast<std::size_t>(i);
   const control::PassivityGains& g = s.controller.gains;
-  analysis::JointLoop l;
-  l.stiffness = stiffness(g, i);
-  l.inertia = m;
-  l.k_c = g.k_c(i);
-  l.r_c = g.r_c(i);
-  l.period = s.control_period;
-  l.delay_ticks = std::min(s.plant.sensors.delay_ticks, analysis::kMaxAnalysedDelayTicks);
-  return analysis::sampled_loop_stability(l);
+  const double k = stiffness(g, i);
+  const bool at_model = a.model[j].radius_max >= 1.0;
+  const analysis::JointLoopRange& r = at_model ? a.model[j] : a.plant[j];
+  std::string w = "joint " + std::to_string(i + 1) + ": its loop, linearised at zero error, is ";
+  w += at_model ? "unstable at this control period (it grows up to "
+                : "stable at the controller model's inertia but unstable at the plant's (it "
+                  "grows up to ";
+  w += num(r.radius_max, "%.6g") + " times a tick, M_ii " + num(r.inertia_min) + "-" +
+       num(r.inertia_max) + " kg m^2, omega h up to " +
+       num(std::sqrt(k / r.inertia_min) * s.control_period, "%.3g") +
+       "; x_c's damping R_c (alpha beta + K_c) h = " +
+       num(g.r_c(i) * (k + g.k_c(i)) * s.control_period, "%.3g") +
+       "): the error can only stay small through tanh's saturation or the plant's friction; "
+       "controller.gains: auto designs a damped loop";
+  out.warnings.push_back(w);
 }
 
 void check_loops(const scenario::Setup& setup, GainCheck& out) {
   const scenario::Scenario& s = setup.scenario();
+  const std::optional<analysis::LoopAnalysis> a = scenario::loop_analysis(setup);
+  if (!a) return;
   const int n = s.dof();
-  const analysis::TrajectoryLoads loads =
-      s.controller.starting_gains
-          ? s.controller.starting_gains->loads
-          : analysis::trajectory_loads(*setup.controller_model(), *setup.trajectory(), s.duration);
-  Vector rho(n), omega_h(n);
+  Vector omega_h(n);
   for (int i = 0; i < n; ++i) {
-    // The smallest M_ii gives the fastest loop; the largest can be the less damped one.
-    const analysis::JointLoopStability fast = loop_at(s, i, loads.inertia_min(i));
-    const analysis::JointLoopStability slow = loop_at(s, i, loads.inertia_max(i));
-    const bool fast_worse = fast.spectral_radius >= slow.spectral_radius;
-    const analysis::JointLoopStability& worst = fast_worse ? fast : slow;
-    rho(i) = worst.spectral_radius;
-    omega_h(i) = fast.omega_h;
-    if (!worst.stable()) {
-      const control::PassivityGains& g = s.controller.gains;
-      const double k = stiffness(g, i);
-      out.warnings.push_back(
-          "joint " + std::to_string(i + 1) +
-          ": its loop, linearised at zero error, is unstable at this control period (it grows " +
-          num(worst.spectral_radius, "%.5g") + " times a tick at M_ii = " +
-          num(fast_worse ? loads.inertia_min(i) : loads.inertia_max(i)) + " kg m^2, omega h = " +
-          num(worst.omega_h, "%.3g") + "; x_c's damping R_c (alpha beta + K_c) h = " +
-          num(g.r_c(i) * (k + g.k_c(i)) * s.control_period, "%.3g") +
-          "): the error can only stay small through tanh's saturation or the plant's friction; "
-          "controller.gains: auto designs a damped loop");
+    const auto j = static_cast<std::size_t>(i);
+    omega_h(i) =
+        std::sqrt(stiffness(s.controller.gains, i) / a->model[j].inertia_min) * s.control_period;
+    if (a->model[j].radius_max >= 1.0 || a->plant[j].radius_max >= 1.0) {
+      warn_unstable(s, *a, i, out);
     }
   }
   out.lines.push_back("joint loops:    omega h " + list(omega_h, "%.3g") +
-                      ", spectral radius a tick " + list(rho, "%.5g") +
-                      " (linearised and sampled; < 1 is stable)");
+                      " (linearised and sampled; a spectral radius < 1 a tick is stable)");
+  out.lines.push_back("  at the model: spectral radius " + ranges(a->model) +
+                      " along the trajectory");
+  out.lines.push_back(
+      "  at the plant: spectral radius " + ranges(a->plant) +
+      (s.plant.kind == scenario::PlantKind::kBullet && s.plant.friction.viscous.size() > 0
+           ? " (its inertia and viscous friction)"
+           : " (its inertia)"));
+  out.lines.push_back("  at the plant: " + margins(*a));
   if (s.plant.sensors.delay_ticks > analysis::kMaxAnalysedDelayTicks) {
     out.lines.push_back("                (analysed with " +
                         std::to_string(analysis::kMaxAnalysedDelayTicks) + " ticks of delay, not " +

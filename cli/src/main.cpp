@@ -21,6 +21,7 @@
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
+#include "pera/io/run_purpose.hpp"
 #include "pera/io/trajectory_csv_writer.hpp"
 #include "pera/render/run_pictures.hpp"
 #include "pera/scenario/picture_rows.hpp"
@@ -207,6 +208,8 @@ void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r
   for (int i = 0; i < s.dof(); ++i) clamps += m.clamp_count[static_cast<std::size_t>(i)];
   std::printf("  clamped ticks:           %ld\n", clamps);
   std::printf("  outputs:                 %s/\n", dir.c_str());
+  std::fflush(stdout);  // the warnings on stderr after the summary they qualify
+  for (const std::string& w : pera::io::run_purpose(s, r).warnings) print_error("warning: ", w);
 }
 
 int check_command(const pera::scenario::Setup& setup,

@@ -1,6 +1,9 @@
 #include "pera/io/run_summary.hpp"
 
+#include <type_traits>
+
 #include "pera/common/number_text.hpp"
+#include "pera/io/run_purpose.hpp"
 
 namespace pera::io {
 
@@ -52,6 +55,80 @@ SummaryField count_list(std::string path, const Vector& v) {
 
 SummaryValue optional_number(const std::optional<double>& x) {
   return x ? SummaryValue::of(*x) : SummaryValue::null();
+}
+
+template <class T>
+SummaryField optional_list(std::string path, const std::vector<std::optional<T>>& v) {
+  SummaryField f{std::move(path), {}, true, {}};
+  for (const std::optional<T>& x : v) {
+    if (!x) {
+      f.values.push_back(SummaryValue::null());
+    } else if constexpr (std::is_integral_v<T>) {
+      f.values.push_back(SummaryValue::count(static_cast<long>(*x)));
+    } else {
+      f.values.push_back(SummaryValue::of(*x));
+    }
+  }
+  return f;
+}
+
+// The error's oscillation after the settle time (sim/error_spectrum.hpp).
+void add_oscillation(const scenario::Scenario& scenario, const sim::RunMetrics& m, RunSummary& s) {
+  if (m.oscillation.empty()) {
+    s.push_back(scalar("oscillation", SummaryValue::null(),
+                       "# too few ticks after the settle time for a spectrum"));
+    return;
+  }
+  const auto n = static_cast<Eigen::Index>(m.oscillation.size());
+  Vector f(n), a(n), share(n);
+  SummaryField oscillates{"oscillation.oscillates", {}, true, {}};
+  const std::vector<bool> oscillating = oscillating_joints(scenario, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const sim::JointOscillation& o = m.oscillation[static_cast<std::size_t>(i)];
+    f(i) = o.frequency;
+    a(i) = o.amplitude;
+    share(i) = o.share;
+    oscillates.values.push_back(SummaryValue::boolean(oscillating[static_cast<std::size_t>(i)]));
+  }
+  s.push_back(scalar("oscillation.band_above_Hz", SummaryValue::of(m.oscillation_cut)));
+  s.push_back(scalar("oscillation.floor_rms_rad", SummaryValue::of(oscillation_floor(scenario))));
+  s.push_back(list("oscillation.frequency_Hz", f));
+  s.push_back(list("oscillation.amplitude_rms_rad", a));
+  s.push_back(list("oscillation.variance_share", share));
+  s.push_back(std::move(oscillates));
+}
+
+// Whether the run did what it was for (run_purpose.hpp).
+void add_purpose(const scenario::Scenario& scenario, const sim::Result& result, RunSummary& s) {
+  const RunPurpose p = run_purpose(scenario, result);
+  s.push_back(scalar("purpose.met", SummaryValue::boolean(p.met)));
+  s.push_back(scalar("purpose.error_threshold_rad", SummaryValue::of(scenario.error_threshold)));
+  if (p.error_above_threshold.empty()) {
+    s.push_back(scalar("purpose.error_above_threshold", SummaryValue::null()));
+  } else {
+    SummaryField f{"purpose.error_above_threshold", {}, true, {}};
+    for (bool b : p.error_above_threshold) f.values.push_back(SummaryValue::boolean(b));
+    s.push_back(std::move(f));
+  }
+  s.push_back(scalar("purpose.lyapunov_bound_J", optional_number(p.lyapunov_bound)));
+  s.push_back(scalar("purpose.lyapunov_above_bound",
+                     p.lyapunov_above_bound ? SummaryValue::boolean(*p.lyapunov_above_bound)
+                                            : SummaryValue::null()));
+}
+
+// The law's per-joint loops (docs/loop_analysis.md).
+void add_loop(const sim::LoopRunSummary& l, RunSummary& s) {
+  if (!l.note.empty()) {
+    s.push_back(scalar("loop_analysis", SummaryValue::null(), "# " + l.note));
+    return;
+  }
+  s.push_back(list("loop_analysis.model_spectral_radius_max", l.model_radius_max));
+  s.push_back(list("loop_analysis.model_spectral_radius_min", l.model_radius_min));
+  s.push_back(list("loop_analysis.plant_spectral_radius_max", l.plant_radius_max));
+  s.push_back(list("loop_analysis.plant_spectral_radius_min", l.plant_radius_min));
+  s.push_back(optional_list("loop_analysis.delay_margin_ticks", l.delay_margin_ticks));
+  s.push_back(optional_list("loop_analysis.inertia_factor_low", l.inertia_factor_low));
+  s.push_back(optional_list("loop_analysis.inertia_factor_high", l.inertia_factor_high));
 }
 
 std::string yaml_text(const SummaryValue& v) {
@@ -121,6 +198,8 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   s.push_back(list("torque.max_command_to_limit", ratio));
   s.push_back(count_list("torque.clamp_count", clamps));
   s.push_back(scalar("torque.first_clamp_time_s", optional_number(m.first_clamp_time)));
+  s.push_back(list("torque.sign_flips_per_s_after_settle", m.sign_flips_per_second));
+  add_oscillation(scenario, m, s);
   if (!m.lyapunov_recorded) {
     // Not evaluated (output.lyapunov: false): no figures rather than zeros.
     s.push_back(
@@ -157,6 +236,8 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
     if (!cert->note.empty())
       s.push_back(scalar("certificate.note", SummaryValue::of_text(cert->note)));
   }
+  if (result.loop) add_loop(*result.loop, s);
+  add_purpose(scenario, result, s);
   return s;
 }
 

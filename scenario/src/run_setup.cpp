@@ -1,5 +1,7 @@
 #include "pera/scenario/run_setup.hpp"
 
+#include "pera/scenario/loop_check.hpp"
+
 #include <exception>
 #include <numbers>
 #include <optional>
@@ -15,6 +17,10 @@ sim::RunSettings run_settings(const Scenario& scenario) {
   settings.decimation = scenario.output.decimation;
   settings.torque_limits = scenario.torque_limits;
   settings.lyapunov = scenario.output.lyapunov;
+  const TrajectoryKind kind = scenario.trajectory.kind;
+  if (kind == TrajectoryKind::kCircle || kind == TrajectoryKind::kCartesianCircle) {
+    settings.trajectory_frequency = 1.0 / scenario.trajectory.period;
+  }
   return settings;
 }
 
@@ -30,6 +36,7 @@ sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSett
                                 scenario.q_dot0, settings);
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
+  r.loop = loop_run_summary(setup);
   // The certificate reads the loop's stop flag too: a stop during it ends the run as a stop
   // during the loop would (status interrupted, the recording kept), not with a certificate
   // made up of a cut-short search, and not after minutes of it. A loop stopped by the flag

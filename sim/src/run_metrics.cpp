@@ -17,6 +17,12 @@ MetricsAccumulator::MetricsAccumulator(int dof, double settle_time, const Vector
   sum_sq_error_ = Vector::Zero(n_);
 }
 
+void MetricsAccumulator::measure_spectrum(long expected_ticks_after_settle, double period,
+                                          double cut) {
+  spectrum_.emplace(n_, expected_ticks_after_settle, period);
+  cut_ = cut;
+}
+
 void MetricsAccumulator::add_tick(double t, const Vector& error, const Vector& command,
                                   const Vector& torque, std::uint32_t clamped_joints,
                                   std::optional<double> lyapunov) {
@@ -24,7 +30,12 @@ void MetricsAccumulator::add_tick(double t, const Vector& error, const Vector& c
   m_.simulated_time = t;
   // Tick times are k * h; the tolerance keeps a tick that lands on the settle time inside.
   const bool settled = t >= m_.settle_time - 1e-9;
-  if (settled) ++m_.ticks_after_settle;
+  if (settled) {
+    ++m_.ticks_after_settle;
+    if (first_settled_t_ < 0.0) first_settled_t_ = t;
+    if (spectrum_) spectrum_->add(error);
+    count_sign_flips(command);
+  }
   for (int i = 0; i < n_; ++i) {
     const double e = std::abs(error(i));
     m_.max_abs_error(i) = std::max(m_.max_abs_error(i), e);
@@ -50,7 +61,22 @@ void MetricsAccumulator::add_tick(double t, const Vector& error, const Vector& c
       }
     }
     last_lyapunov_ = lyapunov;
+    if (settled && !(m_.lyapunov_max_after_settle >= *lyapunov)) {
+      m_.lyapunov_max_after_settle = lyapunov;
+    }
     m_.lyapunov_final = lyapunov;
+  }
+}
+
+void MetricsAccumulator::count_sign_flips(const Vector& command) {
+  for (int i = 0; i < n_; ++i) {
+    const double limit = m_.torque_limit(i);
+    const double floor = std::isfinite(limit) ? 0.01 * limit : 0.0;
+    if (!(std::abs(command(i)) > floor)) continue;
+    const int sign = command(i) > 0.0 ? 1 : -1;
+    int& last = last_sign_[static_cast<std::size_t>(i)];
+    if (last != 0 && sign != last) ++sign_flips_[static_cast<std::size_t>(i)];
+    last = sign;
   }
 }
 
@@ -67,6 +93,18 @@ RunMetrics MetricsAccumulator::result() const {
         m_.ticks_after_settle > 0
             ? std::sqrt(sum_sq_error_(i) / static_cast<double>(m_.ticks_after_settle))
             : 0.0;
+  }
+  const double settled_time = m_.simulated_time - first_settled_t_;
+  r.sign_flips_per_second = Vector::Zero(n_);
+  for (int i = 0; i < n_; ++i) {
+    if (settled_time > 0.0) {
+      r.sign_flips_per_second(i) =
+          static_cast<double>(sign_flips_[static_cast<std::size_t>(i)]) / settled_time;
+    }
+  }
+  if (spectrum_) {
+    r.oscillation = spectrum_->result(cut_);
+    r.oscillation_cut = std::max(cut_, 4.0 * spectrum_->bin_width());
   }
   return r;
 }

@@ -1,5 +1,6 @@
 #include "pera/sim/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -57,6 +58,14 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   result.trajectory = RecordedTable(trajectory_columns(n));
   const std::size_t cols = result.trajectory.cols();
   MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
+  {
+    // Ticks k = 0..periods at k h; those at or after the settle time (the metrics' tolerance).
+    const double first =
+        std::max(0.0, std::ceil((settings.settle_time - 1e-9) / settings.control_period));
+    const double after = static_cast<double>(settings.periods) + 1.0 - first;
+    metrics.measure_spectrum(after > 0.0 ? static_cast<long>(std::min(after, 1e15)) : 0,
+                             settings.control_period, 2.0 * settings.trajectory_frequency);
+  }
   // The row being recorded when the rows are not kept (one allocation for the run).
   std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;

@@ -18,6 +18,7 @@
 #include "pera/planning/circle_trajectory.hpp"
 #include "pera/plant/bullet_plant.hpp"
 #include "pera/plant/model_plant.hpp"
+#include "pera/scenario/loop_check.hpp"
 #include "pera/scenario/run_setup.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 #include "pera/scenario/scenario_setup.hpp"
@@ -293,6 +294,19 @@ void BM_CheckBuilds(benchmark::State& state) {
   state.SetLabel(kCheckConfigs[state.range(0)]);
 }
 BENCHMARK(BM_CheckBuilds)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+// The per-joint loop analysis `pera check` prints and every run's summary carries
+// (docs/loop_analysis.md): 3 joints (the experiment on Bullet: its plant's URDF model is built
+// each time) and 7 (the chain7 hold, gains: auto).
+const char* const kLoopConfigs[] = {"configs/bullet_experiment.yaml",
+                                    "tests/scenarios/chain7_hold.yaml"};
+void BM_LoopAnalysis(benchmark::State& state) {
+  const auto setup =
+      pera::scenario::load_setup(std::string(PERA_SOURCE_DIR) + "/" + kLoopConfigs[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(pera::scenario::loop_analysis(*setup));
+  state.SetLabel(kLoopConfigs[state.range(0)]);
+}
+BENCHMARK(BM_LoopAnalysis)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -4,13 +4,13 @@
 //   M e_dd = -b e_d - k (e + x_c),      x_c_dot = -R_c ((k + K_c) x_c + k e),
 //
 // sampled as the controller runs it: at tick k it reads e_k (d ticks old with sensor delay),
-// advances x_c over the period with the previous tick's error held (exact for this linear ODE:
-// a = exp(-R_c (k + K_c) h)), commands u_k = -k (e_k + x_c,k) and holds it over the period
-// (zero-order hold on the plant: exact for the damped double integrator). The loop is stable
-// when every eigenvalue of the one-tick map is inside the unit circle. In continuous time this
-// loop is stable for every positive gain (its cubic s^3 + R_c (k+K_c) s^2 + (k/M) s +
-// (k/M) R_c K_c passes Hurwitz whenever R_c k > 0); sampling is what can break it:
-// docs/starting_gains.md has the derivation and the figures.
+// advances x_c over the period with the previous tick's error held (exactly for this linear ODE,
+// a = exp(-R_c (k + K_c) h), or as the controller does, by its RK4 substeps), commands u_k = -k
+// (e_k + x_c,k) and holds it over the period (zero-order hold on the plant: exact for the damped
+// double integrator). The loop is stable when every eigenvalue of the one-tick map is inside the
+// unit circle. In continuous time this loop is stable for every positive gain (its cubic s^3 + R_c
+// (k+K_c) s^2 + (k/M) s + (k/M) R_c K_c passes Hurwitz whenever R_c k > 0); sampling is what can
+// break it: docs/starting_gains.md has the derivation and the figures.
 //
 // What it leaves out: the coupling between joints, the tanh beyond its linear zone (which caps an
 // unstable loop's growth into a bounded oscillation), Coulomb friction, quantisation.
@@ -26,6 +26,9 @@ struct JointLoop {
   double viscous = 0.0;    ///< the plant's b [N m s/rad], >= 0 (the controller does not rely on it)
   double period = 0.0;     ///< control period h [s], > 0
   int delay_ticks = 0;     ///< the measured angle is this many ticks old, 0..kMaxDelayTicks
+  /// How x_c is advanced over a period: 0, exactly (the matrix exponential); s > 0, by s RK4
+  /// substeps, as control::PassivityController::x_c_substeps says the controller does.
+  int x_c_substeps = 0;
 };
 
 inline constexpr int kMaxAnalysedDelayTicks = 50;

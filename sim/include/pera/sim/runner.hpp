@@ -14,6 +14,7 @@
 #include "pera/planning/trajectory.hpp"
 #include "pera/plant/plant.hpp"
 #include "pera/sim/certificate_run_summary.hpp"
+#include "pera/sim/loop_run_summary.hpp"
 #include "pera/sim/recorded_table.hpp"
 #include "pera/sim/row_sink.hpp"
 #include "pera/sim/run_metrics.hpp"
@@ -26,6 +27,9 @@ struct RunSettings {
   double settle_time = 0.0;      ///< [s]
   int decimation = 1;            ///< record every N-th tick
   Vector torque_limits;          ///< for the metrics' ratios [N m]
+  /// The desired trajectory's fundamental frequency [Hz] (a circle's 1 / period; 0 for one that
+  /// does not repeat): the error's oscillation is measured above twice it (RunMetrics).
+  double trajectory_frequency = 0.0;
   /// A joint speed beyond this is taken as divergence [rad/s]: no arm of this class moves at
   /// 1000 rad/s (the PERA's motors reach a few rad/s), while a blown-up simulation gets there
   /// within a few ticks.
@@ -67,6 +71,8 @@ struct Result {
   /// The torque certificate's tube against the run's error (run_scenario fills it; sim computes no
   /// certificate).
   std::optional<CertificateRunSummary> certificate;
+  /// The law's per-joint loop analysis (run_scenario fills it; sim analyses nothing).
+  std::optional<LoopRunSummary> loop;
 };
 
 /// The column names of the trajectory table for n joints (SI units in the names).
