@@ -98,9 +98,30 @@ void add_oscillation(const scenario::Scenario& scenario, const sim::RunMetrics& 
   s.push_back(std::move(oscillates));
 }
 
+// The Lyapunov function's course, and its bound after the settle time (run_purpose.hpp).
+void add_lyapunov(const sim::RunMetrics& m, const RunPurpose& p, RunSummary& s) {
+  if (!m.lyapunov_recorded) {
+    // Not evaluated (output.lyapunov: false): no figures rather than zeros.
+    s.push_back(
+        scalar("lyapunov", SummaryValue::null(), "# not recorded (output.lyapunov: false)"));
+  } else {
+    s.push_back(scalar("lyapunov.initial_J", optional_number(m.lyapunov_initial)));
+    s.push_back(scalar("lyapunov.final_J", optional_number(m.lyapunov_final)));
+    s.push_back(scalar("lyapunov.max_rise_per_tick_J", SummaryValue::of(m.lyapunov_max_rise)));
+    s.push_back(scalar("lyapunov.max_rise_time_s", SummaryValue::of(m.lyapunov_max_rise_time)));
+    if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
+      s.push_back(scalar("lyapunov.max_rise_per_tick_relative",
+                         SummaryValue::of(m.lyapunov_max_rise / *m.lyapunov_initial)));
+    }
+    s.push_back(scalar("lyapunov.bound_after_settle_J", optional_number(p.lyapunov_bound)));
+    s.push_back(scalar("lyapunov.above_bound", p.lyapunov_above_bound
+                                                   ? SummaryValue::boolean(*p.lyapunov_above_bound)
+                                                   : SummaryValue::null()));
+  }
+}
+
 // Whether the run did what it was for (run_purpose.hpp).
-void add_purpose(const scenario::Scenario& scenario, const sim::Result& result, RunSummary& s) {
-  const RunPurpose p = run_purpose(scenario, result);
+void add_purpose(const scenario::Scenario& scenario, const RunPurpose& p, RunSummary& s) {
   s.push_back(scalar("purpose.met", SummaryValue::boolean(p.met)));
   s.push_back(scalar("purpose.error_threshold_rad", SummaryValue::of(scenario.error_threshold)));
   if (p.error_above_threshold.empty()) {
@@ -110,10 +131,6 @@ void add_purpose(const scenario::Scenario& scenario, const sim::Result& result, 
     for (bool b : p.error_above_threshold) f.values.push_back(SummaryValue::boolean(b));
     s.push_back(std::move(f));
   }
-  s.push_back(scalar("purpose.lyapunov_bound_J", optional_number(p.lyapunov_bound)));
-  s.push_back(scalar("purpose.lyapunov_above_bound",
-                     p.lyapunov_above_bound ? SummaryValue::boolean(*p.lyapunov_above_bound)
-                                            : SummaryValue::null()));
 }
 
 // The law's per-joint loops (docs/loop_analysis.md).
@@ -159,6 +176,7 @@ std::string yaml_quoted(const std::string& s) {
 
 RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& result) {
   const sim::RunMetrics& m = result.metrics;
+  const RunPurpose purpose = run_purpose(scenario, result);
   const int n = static_cast<int>(m.max_abs_error.size());
   Vector ratio(n);
   Vector clamps(n);
@@ -200,20 +218,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   s.push_back(scalar("torque.first_clamp_time_s", optional_number(m.first_clamp_time)));
   s.push_back(list("torque.sign_flips_per_s_after_settle", m.sign_flips_per_second));
   add_oscillation(scenario, m, s);
-  if (!m.lyapunov_recorded) {
-    // Not evaluated (output.lyapunov: false): no figures rather than zeros.
-    s.push_back(
-        scalar("lyapunov", SummaryValue::null(), "# not recorded (output.lyapunov: false)"));
-  } else {
-    s.push_back(scalar("lyapunov.initial_J", optional_number(m.lyapunov_initial)));
-    s.push_back(scalar("lyapunov.final_J", optional_number(m.lyapunov_final)));
-    s.push_back(scalar("lyapunov.max_rise_per_tick_J", SummaryValue::of(m.lyapunov_max_rise)));
-    s.push_back(scalar("lyapunov.max_rise_time_s", SummaryValue::of(m.lyapunov_max_rise_time)));
-    if (m.lyapunov_initial && *m.lyapunov_initial > 0.0) {
-      s.push_back(scalar("lyapunov.max_rise_per_tick_relative",
-                         SummaryValue::of(m.lyapunov_max_rise / *m.lyapunov_initial)));
-    }
-  }
+  add_lyapunov(m, purpose, s);
   // A URDF plant's end stops (plant.joint_limits): how often and how deep the arm hit them.
   const plant::LimitContacts& c = result.limit_contacts;
   if (!c.steps.empty()) {
@@ -237,7 +242,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
       s.push_back(scalar("certificate.note", SummaryValue::of_text(cert->note)));
   }
   if (result.loop) add_loop(*result.loop, s);
-  add_purpose(scenario, result, s);
+  add_purpose(scenario, purpose, s);
   return s;
 }
 
