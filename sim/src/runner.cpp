@@ -48,6 +48,18 @@ std::string format_state_problem(const Vector& q, const Vector& v, double limit)
   return "state check failed";
 }
 
+// The run's metrics, with the error's spectrum sized for the ticks k = 0..periods at k h that
+// come at or after the settle time (the metrics' tolerance).
+MetricsAccumulator metrics_for(int n, const RunSettings& settings) {
+  MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
+  const double first =
+      std::max(0.0, std::ceil((settings.settle_time - 1e-9) / settings.control_period));
+  const double after = static_cast<double>(settings.periods) + 1.0 - first;
+  metrics.measure_spectrum(after > 0.0 ? static_cast<long>(std::min(after, 1e15)) : 0,
+                           settings.control_period, 2.0 * settings.trajectory_frequency);
+  return metrics;
+}
+
 }  // namespace
 
 Result simulate(plant::Plant& plant, control::Controller& controller,
@@ -57,15 +69,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   Result result;
   result.trajectory = RecordedTable(trajectory_columns(n));
   const std::size_t cols = result.trajectory.cols();
-  MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
-  {
-    // Ticks k = 0..periods at k h; those at or after the settle time (the metrics' tolerance).
-    const double first =
-        std::max(0.0, std::ceil((settings.settle_time - 1e-9) / settings.control_period));
-    const double after = static_cast<double>(settings.periods) + 1.0 - first;
-    metrics.measure_spectrum(after > 0.0 ? static_cast<long>(std::min(after, 1e15)) : 0,
-                             settings.control_period, 2.0 * settings.trajectory_frequency);
-  }
+  MetricsAccumulator metrics = metrics_for(n, settings);
   // The row being recorded when the rows are not kept (one allocation for the run).
   std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;
