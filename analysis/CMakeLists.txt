@@ -4,6 +4,7 @@
 # it. Builds on pera_control, pera_planning and pera_model; nothing on the robot links it.
 add_library(pera_analysis
   src/box_budget.cpp
+  src/coupled_loop.cpp
   src/gravity_torque_bound.cpp
   src/joint_loop_stability.cpp
   src/joint_region.cpp

@@ -76,6 +76,7 @@ pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
   scenario/bullet_scenario_test.cpp
   scenario/compile_once_test.cpp
+  scenario/coupled_loop_test.cpp
   scenario/loop_analysis_test.cpp
   scenario/lyapunov_switch_test.cpp
   scenario/oscillation_test.cpp

@@ -162,6 +162,34 @@ void check_certificate(const scenario::Setup& setup, bool bounds, const std::ato
 
 }  // namespace
 
+std::string coupled_check(const scenario::Setup& setup) {
+  std::optional<analysis::CoupledLoop> c;
+  try {
+    c = scenario::coupled_loop(setup);
+  } catch (const std::exception& e) {
+    return std::string("coupled loop:   not analysed (") + e.what() + ")";
+  }
+  if (!c) return "coupled loop:   not analysed (a baseline's loop is not the paper's law)";
+  std::string s = "coupled loop:   growth ";
+  s += num(c->rho, "%.7g");
+  s += " a tick (";
+  s += c->rho < 1.0 ? "< 1: stable" : ">= 1: unstable";
+  s += "; the largest Floquet exponent ";
+  switch (c->window) {
+    case analysis::CoupledWindow::kPeriod:
+      s += "over one period of " + std::to_string(c->ticks) + " ticks at the run's end";
+      break;
+    case analysis::CoupledWindow::kFixedPoint:
+      s += "at the held point: the one-tick Jacobian's spectral radius";
+      break;
+    case analysis::CoupledWindow::kAfterSettle:
+      s += "over the " + std::to_string(c->ticks) +
+           " ticks after the settle time, a finite-time estimate";
+      break;
+  }
+  return s + ")";
+}
+
 GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool certificate_bounds,
                      const std::atomic<bool>* stop, const scenario::CertificateProgress& progress) {
   const scenario::Scenario& s = setup.scenario();

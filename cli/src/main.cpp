@@ -54,7 +54,7 @@ const char* const kMainHelp =
 
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
-  pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
+  pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE] [--coupled]
   pera check --keys [KEY]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS | --video [FPS]] [--max-frames N]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
@@ -70,7 +70,9 @@ Commands:
           trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
-          into FILE; docs/torque_certificate.md); with --keys, the scenario keys (or those
+          into FILE; docs/torque_certificate.md); with --coupled also the coupled closed
+          loop's growth a tick (Floquet, along the run's orbit: seconds of CPU;
+          docs/loop_analysis.md); with --keys, the scenario keys (or those
           under KEY, e.g. controller): type, range, unit, default and meaning
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
   tune    optimise gains under the limits (no clamping, the torque certificate holding)
@@ -118,6 +120,7 @@ struct Args {
   std::vector<pera::scenario::Override> overrides;
   std::optional<std::string> certificate;  ///< check: write the torque certificate here
   bool keys = false;                       ///< check --keys: list the scenario keys
+  bool coupled = false;                    ///< check --coupled: the coupled loop's figure
   bool quiet = false;
   bool help = false;
 };
@@ -156,6 +159,9 @@ std::string parse_args(int argc, char** argv, Args& a) {
       if (a.command != "check") return "--certificate is an option of pera check";
       a.certificate = s == "--certificate" ? value("--certificate") : s.substr(14);
       if (a.certificate->empty()) return "--certificate needs a file, not an empty string";
+    } else if (s == "--coupled") {
+      if (a.command != "check") return "--coupled is an option of pera check";
+      a.coupled = true;
     } else if (s == "--keys") {
       if (a.command != "check") return "--keys is an option of pera check";
       a.keys = true;
@@ -171,7 +177,7 @@ std::string parse_args(int argc, char** argv, Args& a) {
   }
   if (a.keys) {
     // The scenario argument, if any, is the key to list under.
-    if (!a.overrides.empty() || a.certificate || a.out_dir) {
+    if (!a.overrides.empty() || a.certificate || a.out_dir || a.coupled) {
       return "--keys lists the scenario keys: it takes a key, not a scenario's options";
     }
     return {};
@@ -212,8 +218,8 @@ void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r
   for (const std::string& w : pera::io::run_purpose(s, r).warnings) print_error("warning: ", w);
 }
 
-int check_command(const pera::scenario::Setup& setup,
-                  const std::optional<std::string>& certificate) {
+int check_command(const pera::scenario::Setup& setup, const std::optional<std::string>& certificate,
+                  bool coupled) {
   try {
     pera::scenario::check_builds(setup);
   } catch (const pera::scenario::ScenarioError& e) {
@@ -238,6 +244,7 @@ int check_command(const pera::scenario::Setup& setup,
       /*certificate_bounds=*/certificate.has_value(), &g_stop, progress.callback());
   progress.finish();
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
+  if (coupled) std::cout << "  " << pera::cli::coupled_check(setup) << "\n";
   if (!with_certificate && setup.has_certificate()) {
     std::cout << "  certificate:    not computed (metrics.certificate is off)\n";
   }
@@ -353,7 +360,7 @@ int run_command(const Args& args) {
     print_error(e.what());
     return kBadInput;
   }
-  if (args.command == "check") return check_command(*setup, args.certificate);
+  if (args.command == "check") return check_command(*setup, args.certificate, args.coupled);
   const pera::scenario::Scenario& scenario = setup->scenario();
 
   pera::scenario::RunParts parts;

@@ -10,19 +10,54 @@
 
 namespace pera::scenario {
 
+namespace {
+
+// A model plant's model is the Setup's; a Bullet plant simulates its URDF (masses changed by
+// the loader), whose model is built here.
+std::shared_ptr<const model::RobotModel> plant_of(const Setup& setup) {
+  return setup.plant_model() ? setup.plant_model() : make_robot_model(setup.scenario().plant.model);
+}
+
+Vector viscous_of(const Scenario& s) {
+  return s.plant.kind == PlantKind::kBullet ? s.plant.friction.viscous : Vector();
+}
+
+}  // namespace
+
+std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup) {
+  const Scenario& s = setup.scenario();
+  if (s.controller.is_baseline()) return std::nullopt;
+  analysis::CoupledLoopRequest r;
+  r.gains = s.controller.gains;
+  r.x_c0 = s.controller.x_c0.size() ? s.controller.x_c0 : Vector(Vector::Zero(s.dof()));
+  r.q0 = s.q0;
+  r.q_dot0 = s.q_dot0;
+  r.period = s.control_period;
+  r.duration = s.duration;
+  r.settle_time = s.settle_time;
+  r.plant_substep =
+      s.plant.kind == PlantKind::kBullet ? s.plant.bullet.physics_step : s.plant.substep;
+  r.viscous = viscous_of(s);
+  const TrajectoryKind kind = s.trajectory.kind;
+  if (kind == TrajectoryKind::kCircle || kind == TrajectoryKind::kCartesianCircle) {
+    r.window = analysis::CoupledWindow::kPeriod;
+    r.trajectory_period = s.trajectory.period;
+  } else if (kind == TrajectoryKind::kHold) {
+    r.window = analysis::CoupledWindow::kFixedPoint;
+  }
+  return analysis::coupled_loop(setup.controller_model(), plant_of(setup), setup.trajectory(), r);
+}
+
 std::optional<analysis::LoopAnalysis> loop_analysis(const Setup& setup) {
   const Scenario& s = setup.scenario();
   if (s.controller.is_baseline()) return std::nullopt;
-  // A model plant's model is the Setup's; a Bullet plant simulates its URDF (masses changed by
-  // the loader), whose model is built here.
-  const std::shared_ptr<const model::RobotModel> plant =
-      setup.plant_model() ? setup.plant_model() : make_robot_model(s.plant.model);
+  const std::shared_ptr<const model::RobotModel> plant = plant_of(setup);
   analysis::LoopAnalysisRequest r;
   r.gains = s.controller.gains;
   r.period = s.control_period;
   r.duration = s.duration;
   r.delay_ticks = std::min(s.plant.sensors.delay_ticks, analysis::kMaxAnalysedDelayTicks);
-  if (s.plant.kind == PlantKind::kBullet) r.viscous = s.plant.friction.viscous;
+  r.viscous = viscous_of(s);
   // The controller's own x_c integration: its RK4 substeps, or its implicit path (taken exact).
   const auto controller = setup.make_controller();
   if (const auto* law = dynamic_cast<const control::PassivityController*>(controller.get())) {

@@ -30,6 +30,11 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate,
                      bool certificate_bounds = false, const std::atomic<bool>* stop = nullptr,
                      const scenario::CertificateProgress& progress = {});
 
+/// `pera check --coupled`'s line: the coupled closed loop's growth a tick along the run's orbit
+/// (scenario::coupled_loop; docs/loop_analysis.md). Never throws: what cannot be computed is
+/// said in the line.
+std::string coupled_check(const scenario::Setup& setup);
+
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.
 inline constexpr double kCertificateWarningRadius = 0.05;

@@ -6,6 +6,7 @@
 
 #include <optional>
 
+#include "pera/analysis/coupled_loop.hpp"
 #include "pera/analysis/loop_analysis.hpp"
 #include "pera/scenario/setup.hpp"
 #include "pera/sim/loop_run_summary.hpp"
@@ -15,6 +16,12 @@ namespace pera::scenario {
 /// None for a baseline (its loop is not the paper's law). Throws what analyse_loops throws.
 /// A sensor delay beyond kMaxAnalysedDelayTicks is analysed at that delay (optimistic).
 std::optional<analysis::LoopAnalysis> loop_analysis(const Setup& setup);
+
+/// The coupled loop's growth a tick (analysis/coupled_loop.hpp) along the run's orbit: over one
+/// period for a circle, at the held point for a hold, after the settle time otherwise (a
+/// finite-time estimate). None for a baseline. Seconds of CPU for a 10 s circle: on demand
+/// (pera check --coupled). Throws what coupled_loop throws.
+std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup);
 
 /// The summary's figures; never throws (the note says why there are none).
 sim::LoopRunSummary loop_run_summary(const Setup& setup);
