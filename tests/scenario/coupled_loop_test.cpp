@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "child_process.hpp"
 #include "pera/scenario/loop_check.hpp"
 #include "pera/scenario/scenario_loader.hpp"
 
@@ -44,6 +45,24 @@ TEST(CoupledLoop, AgreesInSignWithThePerJointLoopsOnThePapersGains) {
                                                          {"controller.beta=[400, 100, 120]"},
                                                          {"controller.K_c=[30, 20, 200]"},
                                                          {"controller.R_c=[1e-4, 1e-5, 0.45]"}}));
+}
+
+// The command prints the figure the library computes, and only pera check takes the option.
+TEST(CoupledLoop, PeraCheckCoupledPrintsIt) {
+  const std::vector<std::string> check = {"check", "configs/paper_simulation.yaml", "--set",
+                                          "metrics.certificate=off", "--coupled"};
+  const testing::Ended e = testing::run_pera(testing::unique_streams("coupled_check"), check);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto c = scenario::coupled_loop(*scenario::load_setup("configs/paper_simulation.yaml"));
+  ASSERT_TRUE(c);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "coupled loop:   growth %.7g a tick", c->rho);
+  EXPECT_NE(e.out.find(expected), std::string::npos) << e.out;
+  const testing::Ended run =
+      testing::run_pera(testing::unique_streams("coupled_run"),
+                        {"run", "configs/paper_simulation.yaml", "--coupled"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("--coupled is an option of pera check"), std::string::npos) << run.err;
 }
 
 }  // namespace
