@@ -75,6 +75,7 @@ pera_test(plant_tests
 # their shared helper.
 pera_test(sim_tests
   sim/determinism_test.cpp
+  sim/error_spectrum_test.cpp
   sim/runner_test.cpp
   sim/threaded_row_sink_test.cpp
 )
@@ -82,8 +83,11 @@ pera_test(scenario_tests
   scenario/bullet_regression_test.cpp
   scenario/bullet_scenario_test.cpp
   scenario/compile_once_test.cpp
+  scenario/coupled_loop_test.cpp
   scenario/engine_agreement_test.cpp
+  scenario/loop_analysis_test.cpp
   scenario/lyapunov_switch_test.cpp
+  scenario/oscillation_test.cpp
   scenario/other_arms_test.cpp
   scenario/output_columns_test.cpp
   scenario/paper_regression_test.cpp

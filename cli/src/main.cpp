@@ -22,6 +22,7 @@
 #include "pera/io/certificate_report.hpp"
 #include "pera/io/run_folder.hpp"
 #include "pera/io/run_output.hpp"
+#include "pera/io/run_purpose.hpp"
 #include "pera/io/trajectory_stream.hpp"
 #include "pera/render/run_pictures.hpp"
 #include "pera/scenario/picture_rows.hpp"
@@ -54,7 +55,7 @@ const char* const kMainHelp =
 
 Usage:
   pera run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--quiet]
-  pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE]
+  pera check SCENARIO.yaml [--set key.path=value ...] [--certificate FILE] [--coupled]
   pera check --keys [KEY]
   pera render RUN_DIR [--view 3d|side] [--at t | --frames FPS | --video [FPS]] [--max-frames N]
   pera sweep SWEEP.yaml [--out DIR] [--threads N] [--shard K/N] [--quiet]
@@ -71,7 +72,9 @@ Commands:
           trajectory.csv
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
-          into FILE; docs/torque_certificate.md); with --keys, the scenario keys (or those
+          into FILE; docs/torque_certificate.md); with --coupled also the coupled closed
+          loop's growth a tick (Floquet, along the run's orbit: seconds of CPU;
+          docs/loop_analysis.md); with --keys, the scenario keys (or those
           under KEY, e.g. controller): type, range, unit, default and meaning
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
   tune    optimise gains under the limits (no clamping, the torque certificate holding)
@@ -122,6 +125,7 @@ struct Args {
   std::vector<pera::scenario::Override> overrides;
   std::optional<std::string> certificate;  ///< check: write the torque certificate here
   bool keys = false;                       ///< check --keys: list the scenario keys
+  bool coupled = false;                    ///< check --coupled: the coupled loop's figure
   bool quiet = false;
   bool help = false;
 };
@@ -160,6 +164,9 @@ std::string parse_args(int argc, char** argv, Args& a) {
       if (a.command != "check") return "--certificate is an option of pera check";
       a.certificate = s == "--certificate" ? value("--certificate") : s.substr(14);
       if (a.certificate->empty()) return "--certificate needs a file, not an empty string";
+    } else if (s == "--coupled") {
+      if (a.command != "check") return "--coupled is an option of pera check";
+      a.coupled = true;
     } else if (s == "--keys") {
       if (a.command != "check") return "--keys is an option of pera check";
       a.keys = true;
@@ -175,7 +182,7 @@ std::string parse_args(int argc, char** argv, Args& a) {
   }
   if (a.keys) {
     // The scenario argument, if any, is the key to list under.
-    if (!a.overrides.empty() || a.certificate || a.out_dir) {
+    if (!a.overrides.empty() || a.certificate || a.out_dir || a.coupled) {
       return "--keys lists the scenario keys: it takes a key, not a scenario's options";
     }
     return {};
@@ -212,10 +219,12 @@ void print_summary(const pera::scenario::Scenario& s, const pera::sim::Result& r
   for (int i = 0; i < s.dof(); ++i) clamps += m.clamp_count[static_cast<std::size_t>(i)];
   std::printf("  clamped ticks:           %ld\n", clamps);
   std::printf("  outputs:                 %s/\n", dir.c_str());
+  std::fflush(stdout);  // the warnings on stderr after the summary they qualify
+  for (const std::string& w : pera::io::run_purpose(s, r).warnings) print_error("warning: ", w);
 }
 
-int check_command(const pera::scenario::Setup& setup,
-                  const std::optional<std::string>& certificate) {
+int check_command(const pera::scenario::Setup& setup, const std::optional<std::string>& certificate,
+                  bool coupled) {
   try {
     pera::scenario::check_builds(setup);
   } catch (const pera::scenario::ScenarioError& e) {
@@ -240,6 +249,7 @@ int check_command(const pera::scenario::Setup& setup,
       /*certificate_bounds=*/certificate.has_value(), &g_stop, progress.callback());
   progress.finish();
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
+  if (coupled) std::cout << "  " << pera::cli::coupled_check(setup) << "\n";
   if (!with_certificate && setup.has_certificate()) {
     std::cout << "  certificate:    not computed (metrics.certificate is off)\n";
   }
@@ -356,7 +366,7 @@ int run_command(const Args& args) {
     print_error(e.what());
     return kBadInput;
   }
-  if (args.command == "check") return check_command(*setup, args.certificate);
+  if (args.command == "check") return check_command(*setup, args.certificate, args.coupled);
   const pera::scenario::Scenario& scenario = setup->scenario();
 
   const std::vector<std::string> columns =

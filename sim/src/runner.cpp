@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -86,6 +87,18 @@ void fill_row(double* row, const RowValues& x, ColumnGroups groups, int n) {
   if (groups.has(ColumnGroup::kHJ)) *row = x.lyapunov ? *x.lyapunov : std::nan("");
 }
 
+// The run's metrics, with the error's spectrum sized for the ticks k = 0..periods at k h that
+// come at or after the settle time (the metrics' tolerance).
+MetricsAccumulator metrics_for(int n, const RunSettings& settings) {
+  MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
+  const double first =
+      std::max(0.0, std::ceil((settings.settle_time - 1e-9) / settings.control_period));
+  const double after = static_cast<double>(settings.periods) + 1.0 - first;
+  metrics.measure_spectrum(after > 0.0 ? static_cast<long>(std::min(after, 1e15)) : 0,
+                           settings.control_period, 2.0 * settings.trajectory_frequency);
+  return metrics;
+}
+
 }  // namespace
 
 Result simulate(plant::Plant& plant, control::Controller& controller,
@@ -95,7 +108,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   Result result;
   result.trajectory = RecordedTable(trajectory_columns(n, settings.columns));
   const std::size_t cols = result.trajectory.cols();
-  MetricsAccumulator metrics(n, settings.settle_time, settings.torque_limits);
+  MetricsAccumulator metrics = metrics_for(n, settings);
   // The row being recorded when the rows are not kept (one allocation for the run).
   std::vector<double> row_buffer(settings.keep_rows ? 0 : cols);
   const double h = settings.control_period;

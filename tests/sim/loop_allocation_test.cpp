@@ -81,10 +81,14 @@ long run_allocations(double seconds, const std::string& format) {
 
 TEST(LoopAllocations, DoNotGrowWithTheRowsStreamed) {
   for (const char* format : {"csv", "npy"}) {
-    const long short_run = run_allocations(1.0, format);
-    const long long_run = run_allocations(3.0, format);
+    // Both runs have the same Welch segment for the error's spectrum (256 ticks: 601 and 1001
+    // ticks after the 0.5 s settle time, sim/error_spectrum.hpp), whose one-time set-up (its
+    // FFT plan) depends on the segment's length; the longer run has 400 more rows and three
+    // more segments, each of which would show here if it allocated.
+    const long short_run = run_allocations(1.1, format);
+    const long long_run = run_allocations(1.5, format);
     EXPECT_EQ(long_run, short_run)
-        << format << ": " << short_run << " allocations for 1001 rows, " << long_run << " for 3001";
+        << format << ": " << short_run << " allocations for 1101 rows, " << long_run << " for 1501";
   }
 }
 
