@@ -116,7 +116,7 @@ void check_loops(const scenario::Setup& setup, GainCheck& out) {
                       " along the trajectory");
   out.lines.push_back(
       "  at the plant: spectral radius " + ranges(a->plant) +
-      (s.plant.kind == scenario::PlantKind::kBullet && s.plant.friction.viscous.size() > 0
+      (scenario::is_physics_engine(s.plant.kind) && s.plant.friction.viscous.size() > 0
            ? " (its inertia and viscous friction)"
            : " (its inertia)"));
   out.lines.push_back("  at the plant: " + margins(*a));

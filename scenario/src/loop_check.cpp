@@ -12,14 +12,14 @@ namespace pera::scenario {
 
 namespace {
 
-// A model plant's model is the Setup's; a Bullet plant simulates its URDF (masses changed by
-// the loader), whose model is built here.
+// A model plant's model is the Setup's; a physics engine (Bullet, MuJoCo) simulates its URDF
+// (masses changed by the loader), whose model is built here.
 std::shared_ptr<const model::RobotModel> plant_of(const Setup& setup) {
   return setup.plant_model() ? setup.plant_model() : make_robot_model(setup.scenario().plant.model);
 }
 
 Vector viscous_of(const Scenario& s) {
-  return s.plant.kind == PlantKind::kBullet ? s.plant.friction.viscous : Vector();
+  return is_physics_engine(s.plant.kind) ? s.plant.friction.viscous : Vector();
 }
 
 }  // namespace
@@ -35,8 +35,7 @@ std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup) {
   r.period = s.control_period;
   r.duration = s.duration;
   r.settle_time = s.settle_time;
-  r.plant_substep =
-      s.plant.kind == PlantKind::kBullet ? s.plant.bullet.physics_step : s.plant.substep;
+  r.plant_substep = is_physics_engine(s.plant.kind) ? s.plant.bullet.physics_step : s.plant.substep;
   r.viscous = viscous_of(s);
   const TrajectoryKind kind = s.trajectory.kind;
   if (kind == TrajectoryKind::kCircle || kind == TrajectoryKind::kCartesianCircle) {

@@ -130,6 +130,27 @@ TEST(LoopAnalysis, PlantRadiiAlongTheTrajectoryAreTheIndependentOnes) {
   EXPECT_FALSE(a->inertia_factor_low[0]);
 }
 
+// Both physics engines simulate the same URDF with the same joint friction (as joint torques):
+// the analysis at the plant is the same on either, viscous friction included (MuJoCo's plant
+// was once analysed without its friction, as if it were a model plant).
+TEST(LoopAnalysis, ThePlantIsTheSameOnBothEngines) {
+  const auto bullet = scenario::load_setup("configs/bullet_experiment.yaml");
+  const auto mujoco =
+      scenario::load_setup("configs/bullet_experiment.yaml", {{"plant.type=mujoco"}});
+  const auto a = scenario::loop_analysis(*bullet);
+  const auto b = scenario::loop_analysis(*mujoco);
+  ASSERT_TRUE(a && b);
+  for (std::size_t j = 0; j < 3; ++j) {
+    // The same inputs to the same function: the same doubles.
+    EXPECT_EQ(a->plant[j].radius_min, b->plant[j].radius_min) << "joint " << j + 1;
+    EXPECT_EQ(a->plant[j].radius_max, b->plant[j].radius_max) << "joint " << j + 1;
+    EXPECT_EQ(a->delay_margin_ticks[j], b->delay_margin_ticks[j]) << "joint " << j + 1;
+  }
+  // The friction is in: joint 2 is held just inside the unit circle by b = 0.1 (1.0009 at
+  // least without it, the test above).
+  EXPECT_LT(b->plant[1].radius_max, 1.0);
+}
+
 // The margins hold their definition: stable at the margin (every delay up to it, every factor
 // inside the range), unstable one tick or 0.5% past it.
 TEST(LoopAnalysis, MarginsAreWhereTheLoopTurnsUnstable) {
