@@ -24,6 +24,7 @@ endif()
 
 add_library(pera_plant
   src/bullet_plant.cpp
+  src/engine_step.cpp
   src/joint_friction.cpp
   src/joint_stops.cpp
   src/model_plant.cpp

@@ -1,5 +1,6 @@
 #include "pera/plant/bullet_plant.hpp"
 
+#include "engine_step.hpp"
 #include "pera/urdf/robot_meshes.hpp"
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
@@ -239,16 +240,7 @@ void BulletPlant::reset(const Vector& q0, const Vector& v0) {
 }
 
 int BulletPlant::substeps_for(double dt) const {
-  const double ratio = dt / options_.physics_step;
-  const double whole = std::round(ratio);
-  // A control period that is not a whole number of physics steps would make the plant run
-  // slower or faster than the clock: refuse it rather than round it silently.
-  if (!(whole >= 1.0) || std::abs(ratio - whole) > 1e-9 * whole) {
-    throw std::invalid_argument("bullet plant: step " + std::to_string(dt) +
-                                " s is not a whole number of physics steps of " +
-                                std::to_string(options_.physics_step) + " s");
-  }
-  return static_cast<int>(whole);
+  return whole_physics_steps(dt, options_.physics_step, "bullet plant");
 }
 
 void BulletPlant::step(const Vector& u, double dt) {
@@ -258,12 +250,7 @@ void BulletPlant::step(const Vector& u, double dt) {
   }
   const int steps = substeps_for(dt);
   const double h = options_.physics_step;
-  bool clamped = false;
-  for (int i = 0; i < n_; ++i) {
-    applied_(i) = std::clamp(u(i), -effort_limits_(i), effort_limits_(i));
-    clamped = clamped || applied_(i) != u(i);
-  }
-  clamped_steps_ += clamped ? 1 : 0;
+  clamped_steps_ += clamp_torque(u, effort_limits_, applied_) ? 1 : 0;
   btMultiBody& body = *bullet_->body;
   const bool friction = options_.friction.active();
   contacts_.begin_step();
