@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine_step.hpp"
 #include "mujoco_urdf.hpp"
 #include "pera/common/bounded_file.hpp"
 
@@ -145,6 +146,13 @@ void set_inertial(mjModel* m, int body, const urdf::Inertial& in) {
   const double quat[4] = {q.w(), q.x(), q.y(), q.z()};
   for (int k = 0; k < 4; ++k) m->body_iquat[4 * body + k] = quat[k];
   for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] = moments(k);
+  // The compiler's "inertial frame is the body frame" flag, from its own diagonalisation, is
+  // not recomputed by mj_setConst: set from what was written, or MuJoCo's kinematics would
+  // ignore this iquat (an inertia whose tiny products of inertia the compiler rounded away).
+  m->body_sameframe[body] = in.com == Eigen::Vector3d::Zero() && quat[0] == 1.0 && quat[1] == 0.0 &&
+                                    quat[2] == 0.0 && quat[3] == 0.0
+                                ? 1
+                                : 0;
 }
 
 }  // namespace
@@ -277,15 +285,7 @@ void MuJoCoPlant::reset(const Vector& q0, const Vector& v0) {
 }
 
 int MuJoCoPlant::substeps_for(double dt) const {
-  const double ratio = dt / options_.physics_step;
-  const double whole = std::round(ratio);
-  // As the Bullet plant: a period that is not a whole number of steps is refused, not rounded.
-  if (!(whole >= 1.0) || std::abs(ratio - whole) > 1e-9 * whole) {
-    throw std::invalid_argument("mujoco plant: step " + std::to_string(dt) +
-                                " s is not a whole number of physics steps of " +
-                                std::to_string(options_.physics_step) + " s");
-  }
-  return static_cast<int>(whole);
+  return whole_physics_steps(dt, options_.physics_step, "mujoco plant");
 }
 
 void MuJoCoPlant::step(const Vector& u, double dt) {
@@ -295,12 +295,7 @@ void MuJoCoPlant::step(const Vector& u, double dt) {
   }
   const int steps = substeps_for(dt);
   const double h = options_.physics_step;
-  bool clamped = false;
-  for (int i = 0; i < n_; ++i) {
-    applied_(i) = std::clamp(u(i), -effort_limits_(i), effort_limits_(i));
-    clamped = clamped || applied_(i) != u(i);
-  }
-  clamped_steps_ += clamped ? 1 : 0;
+  clamped_steps_ += clamp_torque(u, effort_limits_, applied_) ? 1 : 0;
   MuJoCo& mj = *mujoco_;
   const bool friction = options_.friction.active();
   contacts_.begin_step();
