@@ -72,9 +72,12 @@ RigidChainModel::RigidChainModel(RigidChainParameters parameters) : p_(std::move
   // depend on their angles at all, so its derivatives by them are 0. An axis off the vertical by
   // round-off is not counted: its derivatives are small, not 0.
   Eigen::Vector3d down = p_.gravity;
-  for (const RigidBody& b : p_.bodies) {
-    const Eigen::Vector3d h = b.joint_rotation.transpose() * down;
-    if (h.norm() == 0.0 || b.axis.cross(h) != Eigen::Vector3d::Zero()) break;
+  for (std::size_t u = 0; u < p_.bodies.size(); ++u) {
+    const Eigen::Vector3d h = p_.bodies[u].joint_rotation.transpose() * down;
+    // Exactly along the axis, decided without rounding: a coordinate axis and gravity with no
+    // component across it (a general axis's cross product may round to 0 when it is not).
+    const int a = frames_[u].coordinate_axis;
+    if (a < 0 || h(a) == 0.0 || h((a + 1) % 3) != 0.0 || h((a + 2) % 3) != 0.0) break;
     down = h;
     ++gravity_free_joints_;
   }
@@ -194,16 +197,19 @@ bool RigidChainModel::potential_gradient_enclosure(const Vector& centre, const V
     const double terms = wr[u] * g.cross(b.axis).norm() + gr * aw.norm() + gr * wr[u];
     // Round-off of these few dozen operations a joint: far below 1e-12 of the largest product
     // they could form (thousands of ulps).
-    spread(i) = terms + 1e-12 * (g.norm() + gr) * (w[u].norm() + wr[u]);
+    // The sums W and G are formed from terms that may nearly cancel (a counterbalanced link):
+    // the allowance also scales with derivative_bound_[i] = |g| sum m rho, their magnitudes.
+    spread(i) = terms + 1e-12 * ((g.norm() + gr) * (w[u].norm() + wr[u]) + derivative_bound_[u]);
   }
   return std::isfinite(value.sum()) && std::isfinite(spread.sum());
 }
 
 double RigidChainModel::potential_derivative_bound(std::span<const int> joints) const {
   if (joints.empty()) return std::numeric_limits<double>::infinity();  // V itself: not needed
-  const int m = *std::max_element(joints.begin(), joints.end());
-  if (m < 0 || m >= dof()) throw std::out_of_range("rigid chain model: joint out of range");
-  if (*std::min_element(joints.begin(), joints.end()) < gravity_free_joints_) return 0.0;
+  const auto [lowest, highest] = std::minmax_element(joints.begin(), joints.end());
+  const int m = *highest;
+  if (*lowest < 0 || m >= dof()) throw std::out_of_range("rigid chain model: joint out of range");
+  if (*lowest < gravity_free_joints_) return 0.0;
   return derivative_bound_[static_cast<std::size_t>(m)];
 }
 

@@ -66,7 +66,7 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// two balls of independent joints. A joint turning by up to r moves a vector v by at most
   /// 2 sin(min(r, pi) / 2) |v perpendicular to its axis| (the chord), and a constant rotation
   /// keeps a ball a ball: no wrapping. Exact where the torque cannot change (a vertical base
-  /// axis gives spread 0).
+  /// axis: value 0, spread only the round-off allowance).
   bool potential_gradient_enclosure(const Vector& centre, const Vector& half_width, Vector& value,
                                     Vector& spread) const noexcept override;
   /// Recursive Newton-Euler in the base frame: a forward pass carries each body's angular

@@ -53,8 +53,9 @@ class RobotModel {
   /// rigid chains: `value` = dV/dq(centre) and, for every joint i and every q with
   /// |q_j - centre_j| <= half_width_j, |dV/dq_i(q) - value_i| <= spread_i. O(n) for all the
   /// joints at once; first order in the box's size (the Taylor bounds of the torque certificate
-  /// are tighter in small boxes, this one in large ones). Returns false, outputs untouched, when
-  /// the model provides none (the default). Never allocates or throws.
+  /// are tighter in small boxes, this one in large ones). Returns false when the model provides
+  /// none (the default: outputs untouched) or the result is not finite (outputs unspecified:
+  /// not to be used). Never allocates or throws.
   virtual bool potential_gradient_enclosure(const Vector& centre, const Vector& half_width,
                                             Vector& value, Vector& spread) const noexcept {
     (void)centre, (void)half_width, (void)value, (void)spread;
