@@ -6,7 +6,7 @@ scenario::CertificateProgress CertificateProgressDisplay::callback() {
   if (quiet_) return {};
   return [this](long done, long budget) {
     // The boxes before the first display (a second's worth) do not count in its rate.
-    if (!bar_) bar_.emplace("certificate", "boxes", budget, done, false);
+    if (!bar_) bar_.emplace(label_, unit_, budget, done, false);
     done_ = done;
     bar_->update(done);
   };

@@ -162,14 +162,16 @@ void check_certificate(const scenario::Setup& setup, bool bounds, const std::ato
 
 }  // namespace
 
-std::string coupled_check(const scenario::Setup& setup) {
+CoupledCheck coupled_check(const scenario::Setup& setup, const std::atomic<bool>* stop,
+                           const analysis::CoupledLoopProgress& progress) {
   std::optional<analysis::CoupledLoop> c;
   try {
-    c = scenario::coupled_loop(setup);
+    c = scenario::coupled_loop(setup, stop, progress);
   } catch (const std::exception& e) {
-    return std::string("coupled loop:   not analysed (") + e.what() + ")";
+    return {std::string("coupled loop:   not analysed (") + e.what() + ")"};
   }
-  if (!c) return "coupled loop:   not analysed (a baseline's loop is not the paper's law)";
+  if (!c) return {"coupled loop:   not analysed (a baseline's loop is not the paper's law)"};
+  if (c->interrupted) return {"coupled loop:   not computed (interrupted)", true};
   std::string s = "coupled loop:   growth ";
   s += num(c->rho, "%.7g");
   s += " a tick (";
@@ -185,9 +187,16 @@ std::string coupled_check(const scenario::Setup& setup) {
     case analysis::CoupledWindow::kAfterSettle:
       s += "over the " + std::to_string(c->ticks) +
            " ticks after the settle time, a finite-time estimate";
+      if (!c->hold_at_rest) {
+        s += ": the run does not come to rest at the held point (a limit cycle, or too slow a "
+             "loop; near 1 is the cycle's own direction)";
+      }
       break;
   }
-  return s + ")";
+  if (c->delay_ticks > 0) {
+    s += "; with the " + std::to_string(c->delay_ticks) + "-tick sensor delay in the state";
+  }
+  return {s + ")"};
 }
 
 GainCheck gain_check(const scenario::Setup& setup, bool with_certificate, bool certificate_bounds,

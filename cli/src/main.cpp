@@ -73,8 +73,9 @@ Commands:
   check   validate the scenario (with its overrides) and print what it will cost; with
           --certificate FILE also the saturated law's torque certificate (a table, and YAML
           into FILE; docs/torque_certificate.md); with --coupled also the coupled closed
-          loop's growth a tick (Floquet, along the run's orbit: seconds of CPU;
-          docs/loop_analysis.md); with --keys, the scenario keys (or those
+          loop's growth a tick (Floquet, along the run's orbit, sensor delay included:
+          seconds of CPU; also with metrics.coupled_loop: true; docs/loop_analysis.md);
+          with --keys, the scenario keys (or those
           under KEY, e.g. controller): type, range, unit, default and meaning
   sweep   run a scenario over a grid or random draws of its parameters, in parallel
   tune    optimise gains under the limits (no clamping, the torque certificate holding)
@@ -249,7 +250,15 @@ int check_command(const pera::scenario::Setup& setup, const std::optional<std::s
       /*certificate_bounds=*/certificate.has_value(), &g_stop, progress.callback());
   progress.finish();
   for (const std::string& line : gains.lines) std::cout << "  " << line << "\n";
-  if (coupled) std::cout << "  " << pera::cli::coupled_check(setup) << "\n";
+  bool coupled_interrupted = false;
+  if ((coupled || setup.scenario().coupled_loop) && !gains.interrupted) {
+    std::cout.flush();  // before the walk's progress on stderr
+    pera::cli::CertificateProgressDisplay walk(/*quiet=*/false, "coupled loop", "ticks");
+    const pera::cli::CoupledCheck c = pera::cli::coupled_check(setup, &g_stop, walk.callback());
+    walk.finish();
+    std::cout << "  " << c.line << "\n";
+    coupled_interrupted = c.interrupted;
+  }
   if (!with_certificate && setup.has_certificate()) {
     std::cout << "  certificate:    not computed (metrics.certificate is off)\n";
   }
@@ -259,10 +268,10 @@ int check_command(const pera::scenario::Setup& setup, const std::optional<std::s
     const int code =
         pera::cli::certificate_command(setup, *certificate, std::cout, std::cerr, &g_stop);
     if (code != kOk || g_signal == 0) return code;
-  } else if (gains.interrupted) {
+  } else if (gains.interrupted || coupled_interrupted) {
     const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
-    print_error(setup.scenario().source, ": ", signal_name(sig),
-                ": the check was stopped before its torque certificate finished");
+    print_error(setup.scenario().source, ": ", signal_name(sig), ": the check was stopped before ",
+                gains.interrupted ? "its torque certificate" : "its coupled loop", " finished");
     return kSignalBase + sig;
   }
   // The signal came after everything was computed: the report is whole, the exit code still
@@ -332,8 +341,8 @@ int write_outputs(const Args& args, const pera::scenario::Setup& setup, pera::io
   const pera::sim::RunStatus& st = result.status;
   if (g_signal != 0) {
     if (st.interrupted_after_loop) {
-      print_error(scenario.name, ": ", signal_name(g_signal),
-                  ": stopped in the torque certificate, after the loop (the whole recording "
+      print_error(scenario.name, ": ", signal_name(g_signal), ": stopped in ", st.after_loop_stage,
+                  ", after the loop (the whole recording "
                   "and its summary, status interrupted, are in ",
                   dir, "/)");
     } else if (st.interrupted) {
@@ -399,13 +408,16 @@ int run_command(const Args& args) {
   settings.keep_rows = false;
   settings.rows = &stream->sink();
   pera::cli::CertificateProgressDisplay progress(args.quiet);
-  pera::sim::Result result =
-      pera::scenario::run_scenario(*setup, parts, settings, progress.callback());
+  pera::cli::CertificateProgressDisplay coupled_progress(args.quiet, "coupled loop", "ticks");
+  pera::sim::Result result = pera::scenario::run_scenario(
+      *setup, parts, settings, progress.callback(), coupled_progress.callback());
   progress.finish();
+  coupled_progress.finish();
   if (result.status.interrupted) {
-    result.status.message =
-        std::string("interrupted by ") + signal_name(g_signal) +
-        (result.status.interrupted_after_loop ? " in the torque certificate, after the loop" : "");
+    result.status.message = std::string("interrupted by ") + signal_name(g_signal);
+    if (result.status.interrupted_after_loop) {
+      result.status.message += " in " + result.status.after_loop_stage + ", after the loop";
+    }
   }
   return write_outputs(args, *setup, *folder, *stream, result,
                        picture_rows ? &*picture_rows : nullptr);

@@ -148,6 +148,21 @@ void add_loop(const sim::LoopRunSummary& l, RunSummary& s) {
   s.push_back(optional_list("loop_analysis.inertia_factor_high", l.inertia_factor_high));
 }
 
+// The whole arm's closed loop, when metrics.coupled_loop asked for it (else nothing: the
+// summaries of the runs that did not ask keep their bytes).
+void add_coupled(const sim::CoupledRunSummary& c, RunSummary& s) {
+  if (!c.requested) return;
+  if (!c.growth_per_tick) {
+    s.push_back(scalar("coupled_loop", SummaryValue::null(), "# " + c.note));
+    return;
+  }
+  s.push_back(scalar("coupled_loop.growth_per_tick", SummaryValue::of(*c.growth_per_tick)));
+  s.push_back(scalar("coupled_loop.window", SummaryValue::word(c.window)));
+  s.push_back(scalar("coupled_loop.window_ticks", SummaryValue::count(c.ticks)));
+  s.push_back(scalar("coupled_loop.delay_ticks", SummaryValue::count(c.delay_ticks)));
+  if (c.at_rest) s.push_back(scalar("coupled_loop.at_rest", SummaryValue::boolean(*c.at_rest)));
+}
+
 std::string yaml_text(const SummaryValue& v) {
   if (v.kind == SummaryValue::Kind::kNull) return "null";
   return v.kind == SummaryValue::Kind::kText ? yaml_quoted(v.text) : v.cell();
@@ -241,7 +256,10 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
     if (!cert->note.empty())
       s.push_back(scalar("certificate.note", SummaryValue::of_text(cert->note)));
   }
-  if (result.loop) add_loop(*result.loop, s);
+  if (result.loop) {
+    add_loop(*result.loop, s);
+    add_coupled(result.loop->coupled, s);
+  }
   add_purpose(scenario, purpose, s);
   return s;
 }

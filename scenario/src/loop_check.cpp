@@ -24,7 +24,8 @@ Vector viscous_of(const Scenario& s) {
 
 }  // namespace
 
-std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup) {
+std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup, const std::atomic<bool>* stop,
+                                                  const analysis::CoupledLoopProgress& progress) {
   const Scenario& s = setup.scenario();
   if (s.controller.is_baseline()) return std::nullopt;
   analysis::CoupledLoopRequest r;
@@ -37,6 +38,9 @@ std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup) {
   r.settle_time = s.settle_time;
   r.plant_substep = is_physics_engine(s.plant.kind) ? s.plant.bullet.physics_step : s.plant.substep;
   r.viscous = viscous_of(s);
+  r.delay_ticks = std::min(s.plant.sensors.delay_ticks, analysis::kMaxAnalysedDelayTicks);
+  r.stop = stop;
+  r.progress = progress;
   const TrajectoryKind kind = s.trajectory.kind;
   if (kind == TrajectoryKind::kCircle || kind == TrajectoryKind::kCartesianCircle) {
     r.window = analysis::CoupledWindow::kPeriod;
@@ -95,6 +99,48 @@ sim::LoopRunSummary loop_run_summary(const Setup& setup) {
   out.delay_margin_ticks = a->delay_margin_ticks;
   out.inertia_factor_low = a->inertia_factor_low;
   out.inertia_factor_high = a->inertia_factor_high;
+  return out;
+}
+
+sim::CoupledRunSummary coupled_run_summary(const Setup& setup, const std::atomic<bool>* stop,
+                                           const analysis::CoupledLoopProgress& progress) {
+  sim::CoupledRunSummary out;
+  out.requested = setup.scenario().coupled_loop;
+  if (!out.requested) {
+    out.note = "not computed: metrics.coupled_loop is false";
+    return out;
+  }
+  std::optional<analysis::CoupledLoop> c;
+  try {
+    c = coupled_loop(setup, stop, progress);
+  } catch (const std::exception& e) {
+    out.note = std::string("not analysed: ") + e.what();
+    return out;
+  }
+  if (!c) {
+    out.note = "not analysed: a baseline's loop is not the paper's law";
+    return out;
+  }
+  if (c->interrupted) {
+    out.interrupted = true;
+    out.note = "not computed: interrupted";
+    return out;
+  }
+  out.growth_per_tick = c->rho;
+  out.ticks = c->ticks;
+  out.delay_ticks = c->delay_ticks;
+  if (setup.scenario().trajectory.kind == TrajectoryKind::kHold) out.at_rest = c->hold_at_rest;
+  switch (c->window) {
+    case analysis::CoupledWindow::kPeriod:
+      out.window = "period";
+      break;
+    case analysis::CoupledWindow::kFixedPoint:
+      out.window = "fixed_point";
+      break;
+    case analysis::CoupledWindow::kAfterSettle:
+      out.window = "after_settle";
+      break;
+  }
   return out;
 }
 

@@ -26,7 +26,8 @@ sim::RunSettings run_settings(const Scenario& scenario) {
 }
 
 sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings,
-                         const CertificateProgress& progress) {
+                         const CertificateProgress& progress,
+                         const analysis::CoupledLoopProgress& coupled_progress) {
   const Scenario& scenario = setup.scenario();
   // The certificate beside the loop (certificate_task.hpp): it needs nothing of the run.
   std::optional<CertificateTask> task;
@@ -38,11 +39,18 @@ sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSett
   r.scenario_name = scenario.name;
   r.limit_contacts = parts.plant->limit_contacts();
   r.loop = loop_run_summary(setup);
+  if (r.status.interrupted && scenario.coupled_loop) {
+    r.loop->coupled.requested = true;
+    r.loop->coupled.note = "not computed: interrupted";
+  } else {
+    // Beside the certificate's thread, if it is still at work.
+    r.loop->coupled = coupled_run_summary(setup, settings.stop, coupled_progress);
+  }
   // The certificate reads the loop's stop flag too: a stop during it ends the run as a stop
   // during the loop would (status interrupted, the recording kept), not with a certificate
   // made up of a cut-short search, and not after minutes of it. A loop stopped by the flag
   // cancels it at once (its note: not computed, interrupted).
-  if (task && r.status.interrupted) {
+  if (task && (r.status.interrupted || r.loop->coupled.interrupted)) {
     // A stopped loop does not wait for its certificate: whatever it reached, it is dropped.
     task->cancel();
     sim::CertificateRunSummary s;
@@ -54,12 +62,15 @@ sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSett
     r.certificate = certificate_run_summary(setup, r.metrics.max_measured_error, settings.stop,
                                             task ? &*task : nullptr, progress);
   }
-  if (r.certificate->interrupted && r.status.completed) {
+  const bool stopped_after_loop = r.loop->coupled.interrupted || r.certificate->interrupted;
+  if (stopped_after_loop && r.status.completed) {
     // Every tick ran: interrupted at the last one, and the recording is whole.
     r.status.completed = false;
     r.status.interrupted = true;
     r.status.interrupted_after_loop = true;
-    r.status.message = "interrupted in the torque certificate, after the loop";
+    r.status.after_loop_stage =
+        r.loop->coupled.interrupted ? "the coupled loop" : "the torque certificate";
+    r.status.message = "interrupted in " + r.status.after_loop_stage + ", after the loop";
     r.status.failure_time = r.metrics.simulated_time;
   }
   return r;

@@ -126,6 +126,9 @@ Draft parse_stage(const YAML::Node& root, const Context& ctx) {
       s.error_threshold =
           read_key_number(m.node()["error_threshold"], "metrics.error_threshold", ctx);
     }
+    if (m.has("coupled_loop")) {
+      s.coupled_loop = read_bool(m.node()["coupled_loop"], "metrics.coupled_loop", ctx);
+    }
     m.finish();
   }
   if (top.has("output")) read_output(root["output"], ctx, d);

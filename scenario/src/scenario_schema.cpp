@@ -134,6 +134,7 @@ std::vector<ScenarioKey> output_keys([[maybe_unused]] const Scenario& s) {
       {"metrics.certificate", ValueType::kWord, word_of(s.certificate), "", {}, "", kind_words<CertificateMode>(), "the saturated law's torque certificate ([docs/torque_certificate.md](docs/torque_certificate.md)), computed beside the loop: `radius` the summary's tube radius, `full` also the global bounds (the run folder's `certificate.yaml`, as `pera check --certificate`), `off` none (the summary's figures null)"},
       {"metrics.settle_time", ValueType::kNumber, number(s.settle_time), "", {}, "s", "", "\"after settle\" metrics start here [s]"},
       {"metrics.error_threshold", ValueType::kNumber, number(s.error_threshold), "", positive(), "rad", "", "the tracking bound a run passes below: the band of the error figures and a sweep's pass rule [rad]"},
+      {"metrics.coupled_loop", ValueType::kBool, boolean(s.coupled_loop), "", {}, "", "", "the summary's `coupled_loop` section: the whole arm's closed-loop growth a tick along the run's orbit, sensor delay included (`pera check --coupled`; [docs/loop_analysis.md](docs/loop_analysis.md)); seconds of CPU after a long run, hence off by default"},
       {"output", ValueType::kSection, "", "", {}, "", "", "where and what a run writes"},
       {"output.dir", ValueType::kPath, "", "`runs/<name>`", {}, "", "", "run folder"},
       {"output.decimation", ValueType::kWholeNumber, "", "the ticks in 1 ms (at least 1)", closed(1, 1000000), "", "", "record every N-th tick"},

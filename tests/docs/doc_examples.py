@@ -56,6 +56,9 @@ EXEMPT = {
         "needs a Slurm cluster: tests/scale_out runs the script on a loopback cluster",
     ("docs/sweep_scale_out.md", "tools/parallel_sweep.sh --tasks 4 my_sweep.yaml out/my_sweep"):
         "needs GNU parallel and ssh hosts: tests/scale_out runs the script with local shards",
+    ("docs/loop_analysis.md", "coupled_loop:"):
+        "an excerpt of the summary.yaml a run writes, not an input (tests/scenario/"
+        "coupled_loop_test.cpp checks those lines)",
     ("docs/torque_certificate.md", 'scenario: "paper_simulation"'):
         "an excerpt of a certificate file pera writes, with elisions ([...]), not an input",
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/analysis/coupled_loop.hpp"
 #include "pera/scenario/certificate_task.hpp"
 #include "pera/scenario/setup.hpp"
 
@@ -30,10 +31,17 @@ GainCheck gain_check(const scenario::Setup& setup, bool with_certificate,
                      bool certificate_bounds = false, const std::atomic<bool>* stop = nullptr,
                      const scenario::CertificateProgress& progress = {});
 
+struct CoupledCheck {
+  std::string line;
+  bool interrupted = false;  ///< `stop` was set during the walk: the line says so
+};
+
 /// `pera check --coupled`'s line: the coupled closed loop's growth a tick along the run's orbit
-/// (scenario::coupled_loop; docs/loop_analysis.md). Never throws: what cannot be computed is
-/// said in the line.
-std::string coupled_check(const scenario::Setup& setup);
+/// (scenario::coupled_loop; docs/loop_analysis.md), sensor delay included. Never throws: what
+/// cannot be computed is said in the line. `stop` and `progress` as the walk reads them
+/// (analysis::CoupledLoopRequest).
+CoupledCheck coupled_check(const scenario::Setup& setup, const std::atomic<bool>* stop = nullptr,
+                           const analysis::CoupledLoopProgress& progress = {});
 
 /// The certificate's radius below which a warning is given [rad]: the tracking bound the bench
 /// holds runs to, so that a run that meets it stays where the limits are proven.

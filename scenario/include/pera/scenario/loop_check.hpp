@@ -4,6 +4,7 @@
 // sensor delay, along the desired trajectory over the run's duration.
 #pragma once
 
+#include <atomic>
 #include <optional>
 
 #include "pera/analysis/coupled_loop.hpp"
@@ -19,11 +20,22 @@ std::optional<analysis::LoopAnalysis> loop_analysis(const Setup& setup);
 
 /// The coupled loop's growth a tick (analysis/coupled_loop.hpp) along the run's orbit: over one
 /// period for a circle, at the held point for a hold, after the settle time otherwise (a
-/// finite-time estimate). None for a baseline. Seconds of CPU for a 10 s circle: on demand
-/// (pera check --coupled). Throws what coupled_loop throws.
-std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup);
+/// finite-time estimate), with the plant's sensor delay in the state (up to
+/// kMaxAnalysedDelayTicks, as loop_analysis). None for a baseline. Seconds of CPU for a 10 s
+/// circle: on demand (pera check --coupled, metrics.coupled_loop). Throws what coupled_loop
+/// throws.
+std::optional<analysis::CoupledLoop> coupled_loop(
+    const Setup& setup, const std::atomic<bool>* stop = nullptr,
+    const analysis::CoupledLoopProgress& progress = {});
 
-/// The summary's figures; never throws (the note says why there are none).
+/// The summary's figures; never throws (the note says why there are none). Its `coupled`
+/// part is left empty: coupled_run_summary fills it.
 sim::LoopRunSummary loop_run_summary(const Setup& setup);
+
+/// The summary's coupled-loop figure when metrics.coupled_loop asks for it (else a note that
+/// it was not); never throws. `stop` set while it is computed: `interrupted`, no figure.
+sim::CoupledRunSummary coupled_run_summary(const Setup& setup,
+                                           const std::atomic<bool>* stop = nullptr,
+                                           const analysis::CoupledLoopProgress& progress = {});
 
 }  // namespace pera::scenario

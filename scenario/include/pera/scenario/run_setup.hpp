@@ -4,6 +4,7 @@
 
 #include <atomic>
 
+#include "pera/analysis/coupled_loop.hpp"
 #include "pera/scenario/certificate_task.hpp"
 #include "pera/scenario/scenario.hpp"
 #include "pera/scenario/setup.hpp"
@@ -22,9 +23,12 @@ sim::RunSettings run_settings(const Scenario& scenario);
 /// interrupted (RunStatus::interrupted_after_loop, at its last tick), its recording whole. The
 /// certificate (metrics.certificate: none when `off`, with its bounds when `full`) is computed
 /// beside the loop (certificate_task.hpp); `progress` is called while the run waits for it
-/// after the loop (a second on).
+/// after the loop (a second on). With metrics.coupled_loop, the coupled loop's figure
+/// (loop_check.hpp) is computed after the loop, beside the certificate, `coupled_progress`
+/// called a second on; a stop during it interrupts the run as a stop in the certificate does.
 sim::Result run_scenario(const Setup& setup, RunParts& parts, const sim::RunSettings& settings,
-                         const CertificateProgress& progress = {});
+                         const CertificateProgress& progress = {},
+                         const analysis::CoupledLoopProgress& coupled_progress = {});
 
 /// Makes the parts of a Setup and runs it, keeping the rows in memory.
 sim::Result run_scenario(const Setup& setup);

@@ -166,6 +166,8 @@ struct Scenario {
   /// metrics.certificate: what a run computes of the torque certificate
   CertificateMode certificate = CertificateMode::kRadius;
   double settle_time = 0.0;  ///< metrics "after settle" start here [s]
+  /// metrics.coupled_loop: the summary's coupled-loop figure (seconds of CPU for a long run)
+  bool coupled_loop = false;
   /// The tracking bound a run passes below [rad]: the paper's 0.05 rad by default; the
   /// figures' band and a sweep's pass rule (the summary's numbers do not depend on it).
   double error_threshold = 0.05;

@@ -11,6 +11,18 @@
 
 namespace pera::sim {
 
+/// The whole arm's closed loop (analysis/coupled_loop.hpp), when metrics.coupled_loop asks.
+struct CoupledRunSummary {
+  bool requested = false;                 ///< metrics.coupled_loop: else the summary omits it
+  std::optional<double> growth_per_tick;  ///< rho; none: not computed (the note says why)
+  std::string window;                     ///< "period", "fixed_point" or "after_settle"
+  long ticks = 0;                         ///< in the window
+  int delay_ticks = 0;                    ///< of sensor delay in the tick map's state
+  std::optional<bool> at_rest;            ///< a hold's: the run came to rest at its point
+  bool interrupted = false;               ///< the stop flag ended it
+  std::string note;                       ///< why there is no figure, else empty
+};
+
 struct LoopRunSummary {
   /// Spectral radius a tick of each joint's sampled loop along the trajectory, its largest and
   /// smallest, at the controller model's inertia and at the plant's (< 1: stable).
@@ -18,6 +30,7 @@ struct LoopRunSummary {
   std::vector<std::optional<int>> delay_margin_ticks;  ///< none: unstable without delay
   std::vector<std::optional<double>> inertia_factor_low, inertia_factor_high;
   std::string note;  ///< why there are no figures (a baseline, an error), else empty
+  CoupledRunSummary coupled;
 };
 
 }  // namespace pera::sim

@@ -60,8 +60,10 @@ struct RunStatus {
   std::string message;                 ///< why the run stopped early
   std::optional<double> failure_time;  ///< when [s]: the failing step's end, or the last tick
   /// Interrupted after the loop had run every tick: the stop came while the torque certificate
-  /// was computed for the summary (scenario::run_scenario sets it; the recording is whole).
+  /// or the coupled loop was computed for the summary (scenario::run_scenario sets it; the
+  /// recording is whole).
   bool interrupted_after_loop = false;
+  std::string after_loop_stage = {};  ///< with it: "the torque certificate" or "the coupled loop"
 };
 
 struct Result {
