@@ -61,6 +61,11 @@ TEST(CoupledLoop, AgreesInSignWithThePerJointLoopsOnThePapersGains) {
                                                          {"plant.sensors.delay_ticks=2"}}));
   EXPECT_TRUE(
       expect_same_sign("configs/paper_simulation.yaml", {{"plant.sensors.delay_ticks=12"}}));
+  // A 7-joint chain's hold with designed gains: both stable, the coupling makes the loop slower
+  // (0.988 against 0.975 a joint) but does not break it; no 7-joint hold whose per-joint loops
+  // are stable and whose coupled loop is not was found (docs/loop_analysis.md): the delayed
+  // circle of the next tests is where the coupled figure finds what the per-joint one misses.
+  EXPECT_TRUE(expect_same_sign("tests/scenarios/chain7_hold.yaml", {{"duration=20"}}));
 }
 
 // Where there is nothing to couple (one joint, turning about the vertical: no gravity, no other
