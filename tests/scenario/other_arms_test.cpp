@@ -72,5 +72,24 @@ TEST(OtherArms, SixJointArmDrawsACircle) { expect_tracks("arm6_circle.yaml", 6, 
 
 TEST(OtherArms, SixJointArmFollowsJointWaypoints) { expect_tracks("arm6_waypoints.yaml", 6, 4e-4); }
 
+// The 7-joint reference chain (tests/data/urdf/chain7.urdf, Panda-like) through joint waypoints
+// with designed gains: measured max |error| 1.8e-4 rad (joint 3), no clamped tick. The bound is
+// the paper's 0.05 rad and a regression bound about 3x the largest joint's, as above. The
+// certificate is off: its radius along this path costs seconds of CPU (docs/torque_certificate.md,
+// issue 17's open part), and it is not what this test is about.
+TEST(OtherArms, SevenJointChainFollowsJointWaypoints) {
+  const std::string config =
+      std::string(PERA_SOURCE_DIR) + "/tests/scenarios/chain7_waypoints.yaml";
+  const scenario::Scenario s = scenario::load_scenario(config, {{"metrics.certificate=off"}});
+  ASSERT_EQ(s.dof(), 7);
+  EXPECT_TRUE(cli::gain_check(*scenario::compile(s), false).warnings.empty());
+  const sim::Result r = scenario::run_scenario(s);
+  ASSERT_TRUE(r.status.completed) << r.status.message;
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_LT(r.metrics.max_abs_error_after_settle(i), 6e-4) << "joint " << i + 1;
+    EXPECT_EQ(r.metrics.clamp_count[static_cast<std::size_t>(i)], 0) << "joint " << i + 1;
+  }
+}
+
 }  // namespace
 }  // namespace pera::tests
