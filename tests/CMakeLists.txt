@@ -112,6 +112,7 @@ pera_test(io_tests
 pera_test(studies_tests
   studies/run_comparison_test.cpp
   studies/study_folders_test.cpp
+  studies/sweep_columns_test.cpp
   studies/sweep_test.cpp
   studies/tune_test.cpp
 )

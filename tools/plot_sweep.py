@@ -128,7 +128,10 @@ def main():
         header = next(reader)
         rows = [r for r in reader]
     status = header.index("status")
-    params = header[1:status]
+    # A vector parameter's column holds its flow text ("[1, 2, 3]"); the key[i] columns beside it
+    # are its entries, one a column, and no parameters of their own.
+    params = [(p, name) for p, name in enumerate(header[1:status], start=1)
+              if not (name.endswith("]") and name[:name.rfind("[")] in header[1:status])]
     ok = [r for r in rows if r[status] == "completed"]
     out = os.path.join(folder, "plots")
     os.makedirs(out, exist_ok=True)
@@ -138,7 +141,7 @@ def main():
 
     bound = error_threshold(folder)
     numeric = {}
-    for p, name in enumerate(params, start=1):
+    for p, name in params:
         values = [numbers(r[p]) for r in ok]
         if not values or any(v is None for v in values) or len({len(v) for v in values}) != 1:
             continue  # a word or a mapping: no axis to plot it on

@@ -4,6 +4,7 @@
 
 #include "pera/common/number_text.hpp"
 #include "pera/io/run_purpose.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 
 namespace pera::io {
 
@@ -186,6 +187,12 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   }
   RunSummary s;
   s.push_back(scalar("scenario", SummaryValue::of_text(scenario.name)));
+  // The joints in q order: what q1_rad.. of trajectory.csv and [0].. of these lists stand for.
+  SummaryField names{"joint_names", {}, true, {}};
+  for (std::string& name : scenario::joint_names(scenario)) {
+    names.values.push_back(SummaryValue::of_text(std::move(name)));
+  }
+  s.push_back(std::move(names));
   const sim::RunStatus& st = result.status;
   s.push_back(scalar("status", SummaryValue::word(st.completed     ? "completed"
                                                   : st.interrupted ? "interrupted"

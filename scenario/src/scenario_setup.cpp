@@ -32,6 +32,18 @@ std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec)
   return std::make_shared<model::PaperModel>(spec.paper);
 }
 
+std::vector<std::string> joint_names(const Scenario& scenario) {
+  for (const ModelSpec* m : {&scenario.plant.model, &scenario.controller.model}) {
+    if (m->kind != ModelKind::kUrdf || !m->description) continue;
+    std::vector<std::string> names;
+    for (const int j : m->description->moving_joints()) {
+      names.push_back(m->description->joints()[static_cast<std::size_t>(j)].name);
+    }
+    return names;
+  }
+  return {kPeraJointNames.begin(), kPeraJointNames.end()};
+}
+
 std::shared_ptr<const model::ToolKinematics> make_tool_kinematics(const ModelSpec& spec,
                                                                   const std::string& tool_frame) {
   if (spec.kind == ModelKind::kUrdf)

@@ -38,7 +38,8 @@ struct Setup::Parts {
   std::shared_ptr<Certificate> certificate = std::make_shared<Certificate>();
 };
 
-Setup::Setup(Scenario scenario) : scenario_(std::move(scenario)) {}
+Setup::Setup(Scenario scenario)
+    : scenario_(std::move(scenario)), joint_names_(scenario::joint_names(scenario_)) {}
 Setup::~Setup() = default;
 
 namespace {

@@ -240,17 +240,9 @@ void validate_sizes(const Scenario& s, const Context& ctx, int n) {
     require_size(ctx, "trajectory.q", s.trajectory.hold_q, n);
 }
 
-// The joint names of the robot: the plant's URDF (the arm that moves), else the controller's,
-// else the PERA's (the paper's model is the PERA: its joints are named as in pera.urdf).
-std::vector<std::string> robot_joint_names(const Scenario& s, int n) {
-  for (const ModelSpec* m : {&s.plant.model, &s.controller.model}) {
-    if (m->kind != ModelKind::kUrdf) continue;
-    std::vector<std::string> names;
-    for (int i = 0; i < n; ++i) names.push_back(joint_name(*m->description, i));
-    return names;
-  }
-  return {kPeraJointNames.begin(), kPeraJointNames.end()};
-}
+// The joint names of the robot (scenario_setup.hpp: the plant's URDF's, else the
+// controller's, else the PERA's).
+std::vector<std::string> robot_joint_names(const Scenario& s) { return joint_names(s); }
 
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
@@ -298,7 +290,7 @@ void validate_waypoints(const Scenario& s, const Context& ctx, int n) {
 
 // trajectory.file: its rows become the waypoints, each checked (waypoint_csv.hpp) and within
 // the URDF joint limits, errors at FILE:LINE.
-void read_trajectory_file(Draft& d, const Context& ctx, int n) {
+void read_trajectory_file(Draft& d, const Context& ctx) {
   TrajectorySpec& t = d.s.trajectory;
   if (!d.opens_files) {
     ctx.fail_at("trajectory.file", "file '" + shown(d.trajectory_file) +
@@ -307,7 +299,7 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
   t.file = resolve_input_path(d.trajectory_file, ctx);
   WaypointTable table;
   try {
-    table = read_waypoint_csv(t.file, t.file, robot_joint_names(d.s, n));
+    table = read_waypoint_csv(t.file, t.file, robot_joint_names(d.s));
   } catch (const WaypointCsvError& e) {
     throw ScenarioError(e.where(), "", e.message());
   }
@@ -323,7 +315,7 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
 void validate_trajectory(Draft& d, const Context& ctx, int n) {
   Scenario& s = d.s;
   TrajectorySpec& t = s.trajectory;
-  if (t.kind == TrajectoryKind::kCsv) read_trajectory_file(d, ctx, n);
+  if (t.kind == TrajectoryKind::kCsv) read_trajectory_file(d, ctx);
   if (t.kind == TrajectoryKind::kWaypoints || t.kind == TrajectoryKind::kCsv)
     validate_waypoints(s, ctx, n);
   if (t.kind == TrajectoryKind::kCartesianWaypoints && t.points.size() != t.times.size()) {
@@ -368,7 +360,7 @@ void validate_trajectory(Draft& d, const Context& ctx, int n) {
     return;  // the path's inverse kinematics is solved by compile()
   }
   if (t.kind != TrajectoryKind::kCircle) return;
-  const std::vector<std::string> names = robot_joint_names(s, n);
+  const std::vector<std::string> names = robot_joint_names(s);
   if (names != std::vector<std::string>(kPeraJointNames.begin(), kPeraJointNames.end())) {
     ctx.fail_at("trajectory.type",
                 "'circle' is the PERA's joint-space circle (joints " +

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -142,6 +143,43 @@ void write_rerun_file(const SweepSpec& spec, long run, const fs::path& dir, cons
                               "): pera run " + name + ".yaml"));
 }
 
+// A value's entries when it is a list ("[1, 2.5, 3]" -> 1, 2.5, 3; an entry that is not a scalar as
+// its flow text), none for a scalar.
+std::vector<std::string> list_entries(const std::string& yaml) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception&) {
+    return {};
+  }
+  std::vector<std::string> out;
+  if (!node.IsSequence()) return out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (node[i].IsScalar()) {
+      out.push_back(node[i].Scalar());
+    } else {
+      YAML::Emitter e;
+      e << YAML::Flow << node[i];
+      out.emplace_back(e.c_str());
+    }
+  }
+  return out;
+}
+
+// How many key[i] columns each parameter gets: the most entries its value has in any run (0 for
+// a scalar parameter).
+std::vector<std::size_t> entry_columns(const SweepSpec& spec,
+                                       const std::vector<SweepRecord>& records) {
+  std::vector<std::size_t> width(spec.parameters.size(), 0);
+  for (const SweepRecord& r : records) {
+    const std::vector<std::string> values = spec.values(r.run);
+    for (std::size_t k = 0; k < values.size() && k < width.size(); ++k) {
+      width[k] = std::max(width[k], list_entries(values[k]).size());
+    }
+  }
+  return width;
+}
+
 }  // namespace
 
 std::string format_runs_csv(const SweepSpec& spec, const std::vector<SweepRecord>& records) {
@@ -160,13 +198,30 @@ std::string format_runs_csv(const SweepSpec& spec, const std::vector<SweepRecord
     out += ',';
     out += csv_cell(text);
   };
-  for (const SweepParameter& p : spec.parameters) cell(p.key);
+  // A vector parameter: its flow text (the column runs.csv always had), then one column an
+  // entry, key[0].. (counted from 0, as the key paths and the metrics: docs/run_outputs.md).
+  const std::vector<std::size_t> width = entry_columns(spec, records);
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    cell(spec.parameters[k].key);
+    for (std::size_t i = 0; i < width[k]; ++i) {
+      std::string name = spec.parameters[k].key;
+      name += '[';
+      name += std::to_string(i);
+      name += ']';
+      cell(name);
+    }
+  }
   cell("status");
   for (const std::string& k : keys) cell(k);
   out += '\n';
   for (const SweepRecord& r : records) {
     out += std::to_string(r.run);
-    for (const std::string& v : spec.values(r.run)) cell(v);
+    const std::vector<std::string> values = spec.values(r.run);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      cell(values[k]);
+      const std::vector<std::string> entries = list_entries(values[k]);
+      for (std::size_t i = 0; i < width[k]; ++i) cell(i < entries.size() ? entries[i] : "");
+    }
     cell(r.status);
     std::vector<const std::string*> row(keys.size(), nullptr);
     for (const auto& kv : r.metrics) row[index[kv.first]] = &kv.second;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pera/analysis/starting_gains.hpp"
 #include "pera/control/controller.hpp"
@@ -23,6 +24,11 @@ std::shared_ptr<const model::RobotModel> make_robot_model(const ModelSpec& spec)
 /// The joints of the paper's model are the PERA's, named as in assets/pera/pera.urdf.
 inline constexpr std::array<const char*, 3> kPeraJointNames = {"shoulder_pitch", "shoulder_yaw",
                                                                "elbow_pitch"};
+
+/// The names of the robot's joints in q order, as summary.yaml's joint_names gives them: the
+/// plant's URDF's moving joints (the arm that moves), else the controller's URDF's, else the
+/// PERA's (kPeraJointNames: the paper's model is the PERA).
+std::vector<std::string> joint_names(const Scenario& scenario);
 
 /// The position of the tool frame of a model's robot: a URDF link (empty: the deepest link on
 /// the last moving body), or the paper's tip (tool_frame must then be empty).

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pera/analysis/starting_gains.hpp"
 #include "pera/analysis/torque_certificate.hpp"
@@ -48,6 +49,10 @@ class Setup {
   /// The scenario as compiled: the spec with q0 and the gains resolved.
   const Scenario& scenario() const { return scenario_; }
   int dof() const { return scenario_.dof(); }
+  /// The robot's joint names in q order (joint_names(scenario()), scenario_setup.hpp): the
+  /// URDF's moving joints, or the PERA's for the paper model; what summary.yaml's joint_names
+  /// and runs.csv's joint_names[i] columns hold.
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
 
   /// The controller's robot model; the plant's for a model plant (null for Bullet).
   const std::shared_ptr<const model::RobotModel>& controller_model() const {
@@ -94,6 +99,7 @@ class Setup {
  private:
   friend std::shared_ptr<const Setup> compile(const Scenario&, const Setup*);
   Scenario scenario_;
+  std::vector<std::string> joint_names_;
   std::shared_ptr<const model::RobotModel> controller_model_, plant_model_;
   std::shared_ptr<const planning::Trajectory> target_, trajectory_;
   std::shared_ptr<Parts> parts_;
