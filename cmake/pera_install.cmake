@@ -3,7 +3,7 @@
 #
 # Layout under the prefix (resource_paths.cpp finds the data relative to bin/pera):
 #   bin/pera
-#   include/pera/{common,model,urdf,planning,control,analysis,plant}/
+#   include/pera/{common,model,urdf,planning,control,analysis,plant,sim,scenario,io}/
 #   lib/libpera_*.a, lib/cmake/pera/
 #   share/pera/assets/pera/   the PERA's URDF and meshes
 #   share/pera/tools/plot_run.py, plot_sweep.py, plot_tune.py, plot_compare.py (and
@@ -22,22 +22,31 @@ include(CMakePackageConfigHelpers)
 set(PERA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pera)
 
 # One export set per component, so that a consumer loads (and finds the dependencies of) only
-# the components it asks for.
-set(_pera_components common model planning control analysis urdf urdf_meshes plant)
+# the components it asks for. sim, scenario and io are the bench's own layers (the closed loop,
+# the scenario and its Setup, the run folders: docs/cpp_api.md); each export set also holds the
+# helper libraries its component links that no earlier component has (_pera_helpers_<c>).
+set(_pera_components common model planning control analysis urdf urdf_meshes plant sim scenario
+    io)
+set(_pera_helpers_sim pera_recorded_table)
+set(_pera_helpers_scenario pera_common_files pera_picture_settings)
 foreach(component IN LISTS _pera_components)
-  set_target_properties(pera_${component} PROPERTIES EXPORT_NAME ${component})
-  get_target_property(_pera_type pera_${component} TYPE)
-  # pera_common is headers only (nothing compiled); -DCMAKE_POSITION_INDEPENDENT_CODE=OFF: none.
-  if(_pera_type STREQUAL "INTERFACE_LIBRARY")
-  elseif(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
-    set_target_properties(pera_${component} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-    # PIC code by default lets a shared object's global functions be replaced at load time
-    # (interposed), which costs GCC inlining and direct calls; a static library's never are.
-    if(NOT BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-      target_compile_options(pera_${component} PRIVATE -fno-semantic-interposition)
+  set(_pera_targets pera_${component} ${_pera_helpers_${component}})
+  foreach(target IN LISTS _pera_targets)
+    string(REGEX REPLACE "^pera_" "" _pera_export_name ${target})
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${_pera_export_name})
+    get_target_property(_pera_type ${target} TYPE)
+    # pera_common is headers only (nothing compiled); -DCMAKE_POSITION_INDEPENDENT_CODE=OFF: none.
+    if(_pera_type STREQUAL "INTERFACE_LIBRARY")
+    elseif(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      # PIC code by default lets a shared object's global functions be replaced at load time
+      # (interposed), which costs GCC inlining and direct calls; a static library's never are.
+      if(NOT BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+        target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+      endif()
     endif()
-  endif()
-  install(TARGETS pera_${component} EXPORT pera_${component}_targets
+  endforeach()
+  install(TARGETS ${_pera_targets} EXPORT pera_${component}_targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION bin)
@@ -48,8 +57,10 @@ foreach(component IN LISTS _pera_components)
 endforeach()
 
 # pera_urdf_meshes has no headers of its own: robot_meshes.hpp sits with the URDF reader's.
+# Every installed header includes installed headers only (install_test.sh checks): the loader's
+# private ones stay in scenario/src.
 foreach(dir common/include model/include model/urdf/include planning/include control/include
-            analysis/include plant/include)
+            analysis/include plant/include sim/include scenario/include io/include)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -18,8 +18,8 @@ add_library(pera_common_files
   src/real_folder.cpp
   src/resource_paths.cpp
 )
-target_include_directories(pera_common_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_common_files PRIVATE ${CMAKE_DL_LIBS} pera_warnings)
+target_include_directories(pera_common_files PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(pera_common_files PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 set_target_properties(pera_common_files PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The data (assets/, tools/plot_run.py) is found next to the installed binary; a binary of the
 # build tree falls back to this source tree (resource_paths.cpp only).

@@ -9,6 +9,7 @@ add_library(pera_io
   src/certificate_report.cpp
   src/run_figures.cpp
   src/run_folder.cpp
+  src/run_folder_reader.cpp
   src/run_output.cpp
   src/run_purpose.cpp
   src/run_summary.cpp
@@ -20,6 +21,6 @@ add_library(pera_io
   src/trajectory_npy_writer.cpp
   src/trajectory_stream.cpp
 )
-target_include_directories(pera_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pera_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_io PUBLIC pera_scenario pera_sim pera_common_files
-  PRIVATE pera_warnings)
+  PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

@@ -11,7 +11,7 @@
 #                          loader's fuzz target (tests/fuzz) builds without the run folders, the
 #                          outputs, the sweeps, tuning and the pictures.
 add_library(pera_picture_settings INTERFACE)
-target_include_directories(pera_picture_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pera_picture_settings INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_picture_settings INTERFACE Eigen3::Eigen)
 
 add_library(pera_scenario
@@ -31,6 +31,6 @@ add_library(pera_scenario
   src/setup.cpp
   src/waypoint_csv.cpp
 )
-target_include_directories(pera_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pera_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_scenario PUBLIC pera_sim pera_analysis pera_plant pera_urdf
-  pera_common_files pera_picture_settings yaml-cpp PRIVATE pera_warnings)
+  pera_common_files pera_picture_settings yaml-cpp PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

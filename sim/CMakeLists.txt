@@ -7,8 +7,8 @@
 #   pera_sim             the loop and its metrics, the ring and the writer thread the rows go
 #                        through (row_ring.hpp, threaded_row_sink.hpp).
 add_library(pera_recorded_table src/recorded_table.cpp src/trajectory_columns.cpp)
-target_include_directories(pera_recorded_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pera_recorded_table PRIVATE pera_warnings)
+target_include_directories(pera_recorded_table PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(pera_recorded_table PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)
 set_target_properties(pera_recorded_table PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(pera_sim
@@ -19,6 +19,6 @@ add_library(pera_sim
   src/threaded_row_sink.cpp
 )
 find_package(Threads REQUIRED)
-target_include_directories(pera_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pera_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pera_sim PUBLIC pera_recorded_table pera_control pera_planning pera_plant
-  pera_model pera_common Threads::Threads PRIVATE pera_warnings)
+  pera_model pera_common Threads::Threads PRIVATE $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:pera_warnings>>)

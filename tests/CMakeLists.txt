@@ -103,6 +103,7 @@ pera_test(io_tests
   io/certificate_budget_test.cpp
   io/certificate_report_test.cpp
   io/golden_outputs_test.cpp
+  io/run_folder_reader_test.cpp
   io/run_folder_test.cpp
   io/study_folder_test.cpp
   io/trajectory_csv_test.cpp
@@ -168,8 +169,14 @@ add_test(NAME install_plant_consumer
          COMMAND ${PERA_INSTALL_TEST} plant_consumer ${PERA_TEST_PREFIX}
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer/plant ${CMAKE_CXX_COMPILER} ${PERA_SANITIZE})
 add_test(NAME install_command COMMAND ${PERA_INSTALL_TEST} command ${PERA_TEST_PREFIX})
+# docs/cpp_api.md's examples (examples/own_simulator): a scenario's controller in loops of
+# their own (RK4 of the model, MuJoCo's mj_step) and a run folder read back.
+add_test(NAME install_examples
+         COMMAND ${PERA_INSTALL_TEST} examples ${PERA_TEST_PREFIX}
+                 ${PROJECT_SOURCE_DIR}/examples/own_simulator ${CMAKE_CXX_COMPILER} ${PERA_SANITIZE})
 # A consumer compiles Eigen code at -O2 (about 20 s here on a free core).
-set_tests_properties(install_consumer install_plant_consumer install_command PROPERTIES
+set_tests_properties(install_consumer install_plant_consumer install_command install_examples
+  PROPERTIES
   FIXTURES_REQUIRED pera_installed TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "${PERA_TEST_ENVIRONMENT}")
 if(PERA_BUILD_PYTHON)
@@ -182,7 +189,7 @@ if(PERA_BUILD_PYTHON)
 endif()
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   # ccache for the consumer too (CMake reads the variable from the environment).
-  set_property(TEST install_consumer install_plant_consumer APPEND PROPERTY
+  set_property(TEST install_consumer install_plant_consumer install_examples APPEND PROPERTY
     ENVIRONMENT "CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pera/common/bounded_file.hpp"
 #include "pera/common/number_text.hpp"
 #include "pera/io/run_folder.hpp"
+#include "pera/io/run_folder_reader.hpp"
 #include "pera/io/run_summary.hpp"
 #include "pera/io/trajectory_csv.hpp"
 #include "pera/io/trajectory_fit.hpp"
@@ -20,65 +20,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// summary.yaml and timing.yaml are a few kilobytes; a larger file is not pera's.
-constexpr std::size_t kMaxFigureFileBytes = std::size_t{1} << 20;
-
-// A value as YAML text: a quoted scalar stays quoted (yaml-cpp tags it "!"), a list is a flow
-// list of its entries.
-std::string yaml_text(const YAML::Node& node) {
-  if (node.IsNull()) return "null";
-  if (node.IsScalar()) {
-    return node.Tag() == "!" ? io::yaml_quoted(node.Scalar()) : node.Scalar();
-  }
-  if (node.IsSequence()) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < node.size(); ++i) s += (i ? ", " : "") + yaml_text(node[i]);
-    return s + "]";
-  }
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
-void flatten_into(const YAML::Node& map, const std::string& prefix, std::vector<RunFigure>& out) {
-  for (const auto& kv : map) {
-    const std::string key = prefix + kv.first.as<std::string>();
-    if (kv.second.IsMap()) {
-      flatten_into(kv.second, key + ".", out);
-    } else {
-      out.push_back({key, yaml_text(kv.second)});
-    }
-  }
-}
-
 // The figures of a pera YAML file (summary.yaml, timing.yaml), in the file's order.
 std::vector<RunFigure> read_figures(const fs::path& file) {
-  std::string text;
-  const common::BoundedRead r = common::read_bounded_file(file.string(), kMaxFigureFileBytes, text);
-  if (r == common::BoundedRead::kCannotOpen) {
-    throw ComparisonError(file.string() + ": cannot be read (is it a pera run folder?)");
-  }
-  if (r != common::BoundedRead::kOk) {
-    throw ComparisonError(file.string() + ": not a regular file of at most 1 MiB");
-  }
-  YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ComparisonError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                          ": not pera's YAML (" + e.msg + ")");
+    return io::read_yaml_figures(file.string());
+  } catch (const std::runtime_error& e) {
+    throw ComparisonError(e.what());
   }
-  if (!root.IsMap()) throw ComparisonError(file.string() + ": not a mapping of figures");
-  std::vector<RunFigure> figures;
-  flatten_into(root, "", figures);
-  return figures;
 }
 
 const RunFigure* find(const std::vector<RunFigure>& figures, const std::string& key) {
-  for (const RunFigure& f : figures) {
-    if (f.key == key) return &f;
-  }
-  return nullptr;
+  return io::find_figure(figures, key);
 }
 
 // A figure's YAML text as the text it stands for ("\"diverged\"" -> diverged).
@@ -105,11 +57,7 @@ std::string stop_note(const std::vector<RunFigure>& summary, const std::string& 
 RobotIdentity robot_of(const scenario::Scenario& s) {
   const scenario::ModelSpec& m = s.plant.model;
   if (m.kind == scenario::ModelKind::kUrdf && m.description) {
-    RobotIdentity id{m.description->name(), {}};
-    for (const int j : m.description->moving_joints()) {
-      id.joints.push_back(m.description->joints()[static_cast<std::size_t>(j)].name);
-    }
-    return id;
+    return {m.description->name(), scenario::joint_names(s)};
   }
   return {"pera", {scenario::kPeraJointNames.begin(), scenario::kPeraJointNames.end()}};
 }

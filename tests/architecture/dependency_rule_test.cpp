@@ -62,6 +62,9 @@ const std::vector<LayerRule>& layer_rules() {
       {"studies", std::set<std::string>{"common", "model", "urdf", "planning", "control",
                                         "analysis", "plant", "sim", "scenario", "io", "studies"}},
       {"cli", std::nullopt},
+      // Programs outside the bench (docs/cpp_api.md): the installed layers only.
+      {"examples", std::set<std::string>{"common", "model", "urdf", "planning", "control",
+                                         "analysis", "plant", "sim", "scenario", "io"}},
       {"python", std::nullopt},
       {"tests", std::nullopt},
   };

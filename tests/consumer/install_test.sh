@@ -10,6 +10,11 @@
 #   install_test.sh plant_consumer PREFIX CONSUMER_SRC CXX [SANITIZE]
 #       the same for tests/consumer/plant (COMPONENTS plant: the static libraries' private
 #       dependencies, MuJoCo's included, found by the package), run on the installed PERA's URDF
+#   install_test.sh examples PREFIX EXAMPLES_SRC CXX [SANITIZE]
+#       examples/own_simulator (docs/cpp_api.md: COMPONENTS scenario io) against PREFIX: the
+#       installed scenario's controller in its own RK4 loop and in a MuJoCo loop of its own must
+#       track within 0.05 rad after the settle time, and a run folder of the installed pera must
+#       read back with the summary's figure
 #   install_test.sh command  PREFIX
 #       the installed pera, run from a folder outside any source tree, finds its data
 #   install_test.sh python   PREFIX PYTHON SITE_DIR
@@ -50,6 +55,16 @@ install)
     share/pera/configs/paper_simulation.yaml; do
     [ -f "$prefix/$f" ] || fail "not installed: $f"
   done
+  # Nothing private leaks: every header installed includes (in quotes) installed headers only.
+  headers=$(mktemp)
+  find "$prefix/include" -name '*.hpp' | sort >"$headers"
+  while read -r header; do
+    for inc in $(sed -n 's/^#include "\(.*\)".*/\1/p' "$header"); do
+      [ -f "$prefix/include/$inc" ] || [ -f "$(dirname "$header")/$inc" ] ||
+        fail "${header#"$prefix"/} includes $inc, which is not installed"
+    done
+  done <"$headers"
+  rm -f "$headers"
   echo "installed into $prefix"
   ;;
 
@@ -92,6 +107,68 @@ consumer | plant_consumer)
     fail "the consumer loads a library it does not use"
   fi
   "$work/build/pera_consumer" || fail "the consumer's closed loop"
+  ;;
+
+examples)
+  prefix=${1:?prefix} src=${2:?examples source} cxx=${3:?compiler} sanitize=${4:-OFF}
+  case "$sanitize" in ON | on | TRUE | true | 1)
+    echo "skipped: sanitizer build (flags not passed to the outside project)"
+    exit 77
+    ;;
+  esac
+  work=$(scratch)
+  trap 'rm -rf "$work"' EXIT
+  env -u CMAKE_PREFIX_PATH cmake -S "$src" -B "$work/build" -DCMAKE_CXX_COMPILER="$cxx" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/configure.log" 2>&1 ||
+    { cat "$work/configure.log"; fail "the examples do not configure"; }
+  cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
+  configs="$prefix/share/pera/configs"
+  # The error after the settle time, below the bound (0.05 rad: docs/cpp_api.md has the
+  # measured values, about a tenth of it).
+  check_error() {
+    local what=$1 output=$2 error
+    echo "$what: $output"
+    error=$(sed -n 's/^max_error_after_settle_rad: \([^ ]*\).*/\1/p' <<<"$output")
+    [ -n "$error" ] || fail "$what printed no max_error_after_settle_rad"
+    awk -v e="$error" 'BEGIN { exit !(e == e + 0 && e < 0.05) }' ||
+      fail "$what: max |q - q_d| after settle $error rad, not below 0.05 rad"
+  }
+  short=(duration=15 metrics.settle_time=5)
+  out=$("$work/build/own_loop" "$configs/paper_simulation.yaml" "${short[@]}") || fail "own_loop"
+  check_error own_loop "$out"
+  # The bench's model plant beside it: the same equations, RK4 at another step.
+  diff=$(sed -n 's/^max_difference_to_bench_plant_rad: //p' <<<"$out")
+  awk -v d="$diff" 'BEGIN { exit !(d == d + 0 && d < 1e-6) }' ||
+    fail "own_loop: its RK4 and the bench's model plant differ by $diff rad"
+  out=$("$work/build/mujoco_loop" "$configs/bullet_urdf_model.yaml" "${short[@]}") ||
+    fail "mujoco_loop"
+  check_error mujoco_loop "$out"
+  grep -q '^robot: pera, MuJoCo ' <<<"$out" || fail "mujoco_loop: not the PERA's URDF in MuJoCo"
+  # The bench's MuJoCo plant on the same scenario, a second method (its own URDF preparation,
+  # RK4 at 1 ms where the loop steps 0.1 ms): the same largest error to 1e-6 rad (measured
+  # 0.0188923 rad in both).
+  own=$(sed -n 's/^max_error_after_settle_rad: //p' <<<"$out")
+  (cd "$work" && "$prefix/bin/pera" run "$configs/bullet_urdf_model.yaml" --out mujoco \
+    --set plant.type=mujoco --set duration=15 --set metrics.settle_time=5 \
+    --set output.snapshots.final=false --set output.figures=false --quiet) ||
+    fail "pera run on the bench's MuJoCo plant"
+  bench=$(sed -n 's/^  max_abs_after_settle_rad: \[\(.*\)\]/\1/p' "$work/mujoco/summary.yaml" |
+    tr ',' '\n' | sort -g | tail -1)
+  awk -v a="$own" -v b="$bench" 'BEGIN { d = a - b; exit !(d < 1e-6 && d > -1e-6) }' ||
+    fail "mujoco_loop: $own rad, the bench's MuJoCo plant $bench rad"
+  # A run folder of the installed pera, read back: its joints, and the summary's figure equal
+  # to the one computed from its rows.
+  (cd "$work" && "$prefix/bin/pera" run "$configs/paper_simulation.yaml" --out run \
+    --set duration=2 --set metrics.settle_time=1 --set output.snapshots.final=false \
+    --set output.figures=false --quiet) || fail "pera run"
+  out=$("$work/build/read_run" "$work/run") || fail "read_run"
+  echo "read_run: $out"
+  grep -q '^joints: shoulder_pitch shoulder_yaw elbow_pitch$' <<<"$out" ||
+    fail "read_run: not the PERA's joints"
+  read -r rows summary < <(sed -n 's/^max_error_after_settle_rad: \(.*\) (rows) \(.*\) (summary)/\1 \2/p' <<<"$out")
+  [ -n "$rows" ] && [ "$rows" = "$summary" ] ||
+    fail "read_run: the rows give $rows rad, the summary ${summary:-nothing}"
   ;;
 
 command)

@@ -47,6 +47,9 @@ EXEMPT = {
         "times ten whole runs (a benchmark, minutes)",
     ("docs/fuzzing.md", "tools/fuzz_loader.sh                                   # each target 30 s, as CI"):
         "builds a separate clang fuzzing tree and fuzzes for minutes: .ci/run runs it",
+    ("docs/cpp_api.md", "cmake --install build --prefix /opt/pera"):
+        "installs into /opt and builds the examples against it: install_examples "
+        "(tests/consumer/install_test.sh examples) does exactly this in a scratch prefix",
     ("docs/install.md", "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"):
         "builds and installs into /opt: the install tests (tests/consumer) do it into the build tree",
     ("docs/rendering.md", "build/app/pera render runs/paper_simulation                 # the snapshots the scenario asks for"):

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "pera/io/run_folder_reader.hpp"
 #include "pera/sim/recorded_table.hpp"
 
 namespace pera::studies {
@@ -34,10 +35,7 @@ class ComparisonError : public std::runtime_error {
 
 /// One figure of a run's summary.yaml or timing.yaml: its key path, sections joined by '.'
 /// ("torque.clamp_count"), and its value as YAML text ("[0, 0, 0]", "null", "completed").
-struct RunFigure {
-  std::string key;
-  std::string text;
-};
+using RunFigure = io::YamlFigure;
 
 /// The robot a run moved: its name and its moving joints' names, in q order.
 struct RobotIdentity {
