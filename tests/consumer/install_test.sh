@@ -134,6 +134,13 @@ examples)
     awk -v e="$error" 'BEGIN { exit !(e == e + 0 && e < 0.05) }' ||
       fail "$what: max |q - q_d| after settle $error rad, not below 0.05 rad"
   }
+  # A bad override is the loader's one-line error naming the key, exit 1.
+  if "$work/build/own_loop" "$configs/paper_simulation.yaml" controller.alpha=[1,2] \
+    >/dev/null 2>"$work/bad.err"; then
+    fail "own_loop ran a scenario with a 2-entry alpha on a 3-joint arm"
+  fi
+  [ "$(wc -l <"$work/bad.err")" -eq 1 ] && grep -q 'controller.alpha' "$work/bad.err" ||
+    fail "own_loop's error is not one line naming controller.alpha: $(cat "$work/bad.err")"
   short=(duration=15 metrics.settle_time=5)
   out=$("$work/build/own_loop" "$configs/paper_simulation.yaml" "${short[@]}") || fail "own_loop"
   check_error own_loop "$out"
