@@ -149,6 +149,15 @@ void add_loop(const sim::LoopRunSummary& l, RunSummary& s) {
   s.push_back(optional_list("loop_analysis.inertia_factor_high", l.inertia_factor_high));
 }
 
+// The joints in q order: what q1_rad.. of trajectory.csv and [0].. of the lists stand for.
+SummaryField joint_names_field(const scenario::Scenario& scenario) {
+  SummaryField names{"joint_names", {}, true, {}};
+  for (std::string& name : scenario::joint_names(scenario)) {
+    names.values.push_back(SummaryValue::of_text(std::move(name)));
+  }
+  return names;
+}
+
 std::string yaml_text(const SummaryValue& v) {
   if (v.kind == SummaryValue::Kind::kNull) return "null";
   return v.kind == SummaryValue::Kind::kText ? yaml_quoted(v.text) : v.cell();
@@ -187,12 +196,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   }
   RunSummary s;
   s.push_back(scalar("scenario", SummaryValue::of_text(scenario.name)));
-  // The joints in q order: what q1_rad.. of trajectory.csv and [0].. of these lists stand for.
-  SummaryField names{"joint_names", {}, true, {}};
-  for (std::string& name : scenario::joint_names(scenario)) {
-    names.values.push_back(SummaryValue::of_text(std::move(name)));
-  }
-  s.push_back(std::move(names));
+  s.push_back(joint_names_field(scenario));
   const sim::RunStatus& st = result.status;
   s.push_back(scalar("status", SummaryValue::word(st.completed     ? "completed"
                                                   : st.interrupted ? "interrupted"
