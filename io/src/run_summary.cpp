@@ -4,6 +4,7 @@
 
 #include "pera/common/number_text.hpp"
 #include "pera/io/run_purpose.hpp"
+#include "pera/scenario/scenario_setup.hpp"
 
 namespace pera::io {
 
@@ -163,6 +164,15 @@ void add_coupled(const sim::CoupledRunSummary& c, RunSummary& s) {
   if (c.at_rest) s.push_back(scalar("coupled_loop.at_rest", SummaryValue::boolean(*c.at_rest)));
 }
 
+// The joints in q order: what q1_rad.. of trajectory.csv and [0].. of the lists stand for.
+SummaryField joint_names_field(const scenario::Scenario& scenario) {
+  SummaryField names{"joint_names", {}, true, {}};
+  for (std::string& name : scenario::joint_names(scenario)) {
+    names.values.push_back(SummaryValue::of_text(std::move(name)));
+  }
+  return names;
+}
+
 std::string yaml_text(const SummaryValue& v) {
   if (v.kind == SummaryValue::Kind::kNull) return "null";
   return v.kind == SummaryValue::Kind::kText ? yaml_quoted(v.text) : v.cell();
@@ -201,6 +211,7 @@ RunSummary run_summary(const scenario::Scenario& scenario, const sim::Result& re
   }
   RunSummary s;
   s.push_back(scalar("scenario", SummaryValue::of_text(scenario.name)));
+  s.push_back(joint_names_field(scenario));
   const sim::RunStatus& st = result.status;
   s.push_back(scalar("status", SummaryValue::word(st.completed     ? "completed"
                                                   : st.interrupted ? "interrupted"
