@@ -141,7 +141,8 @@ std::string parse_args(int argc, char** argv, Args& a) {
     return {};
   }
   if (a.command != "run" && a.command != "check") {
-    return "unknown command '" + a.command + "' (expected run, check or render; see pera --help)";
+    return "unknown command '" + a.command +
+           "' (expected run, check, render, sweep, tune or compare; see pera --help)";
   }
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& s = args[i];

@@ -169,8 +169,8 @@ TEST(Cli, CheckKeysListsTheSchema) {
 TEST(Cli, EveryErrorIsOnePrintableLine) {
   const std::pair<std::string, std::string> cases[] = {
       {"'ru\nn'",
-       "pera: unknown command 'ru\\x0an' (expected run, check or render; see pera "
-       "--help)\n"},
+       "pera: unknown command 'ru\\x0an' (expected run, check, render, sweep, tune or "
+       "compare; see pera --help)\n"},
       {"run 'a\nb\x1b[2J.yaml'", "pera: a\\x0ab\\x1b[2J.yaml: cannot open the scenario file\n"},
       {"sweep x.yaml --shard '1\n/2'",
        "pera: sweep: --shard needs K/N with 0 <= K < N (not "
