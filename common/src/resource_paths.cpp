@@ -40,11 +40,13 @@ std::string data_dir() {
     const fs::path installed = fs::path(exe_dir) / kInstalledDataDir;
     if (fs::is_directory(installed / "assets", ec)) return installed.lexically_normal().string();
   }
-  // A module: <prefix>/share/pera is a few levels above it (lib/python3/dist-packages/).
+  // A module: <prefix>/share/pera is a few levels above it (the package pera in
+  // lib/python3/dist-packages/: its folder is level 0, the prefix level 4); a package that pip
+  // installed carries its data inside it (pera/share/pera, level 0; setup.py).
   if (const fs::path object = loaded_object(); !object.empty()) {
     std::error_code ec;
     fs::path dir = object.parent_path();
-    for (int level = 0; level < 4 && !dir.empty(); ++level, dir = dir.parent_path()) {
+    for (int level = 0; level < 5 && !dir.empty(); ++level, dir = dir.parent_path()) {
       const fs::path installed = dir / "share" / "pera";
       if (fs::is_directory(installed / "assets", ec)) return installed.string();
       if (dir == dir.root_path()) break;

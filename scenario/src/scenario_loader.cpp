@@ -175,12 +175,20 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
 
 void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
   DescriptionCache cache;
+  // A variation reads no URDF its earlier spec read: the same resolved path is the same file.
+  if (d.previous != nullptr) {
+    for (const ModelSpec* m : {&d.previous->plant.model, &d.previous->controller.model}) {
+      if (m->kind == ModelKind::kUrdf && m->description)
+        cache.emplace_back(m->urdf, m->description);
+    }
+  }
   resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, read_urdf, cache);
   resolve_model(d.s.controller.model, d.controller_urdf, "controller.urdf", ctx, read_urdf, cache);
 }
 
 Scenario parse_with_context(const std::string& text, Context ctx,
-                            const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
+                            const std::vector<Override>& overrides, const UrdfReader& read_urdf,
+                            const Scenario* previous = nullptr) {
   YAML::Node root;
   std::optional<YAML::Mark> second;
   try {
@@ -203,6 +211,7 @@ Scenario parse_with_context(const std::string& text, Context ctx,
   for (const auto& o : overrides) apply_override(root, o, ctx);
   Draft d = parse_stage(root, ctx);
   d.opens_files = !read_urdf;
+  d.previous = previous;
   resolve_stage(d, ctx, read_urdf);
   if (ctx.too_many_joints) throw *ctx.too_many_joints;  // the robots' joint counts came first
   validate_stage(d, ctx);
@@ -222,6 +231,11 @@ using loader::parse_with_context;
 Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
                     const std::vector<Override>& overrides, const UrdfReader& read_urdf) {
   return parse_with_context(yaml_text, Context{source_name, {}, {}, {}}, overrides, read_urdf);
+}
+
+Scenario parse_variation(const std::string& yaml_text, const std::string& source_name,
+                         const std::vector<Override>& overrides, const Scenario& previous) {
+  return parse_with_context(yaml_text, Context{source_name, {}, {}, {}}, overrides, {}, &previous);
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,

@@ -23,6 +23,8 @@ struct Draft {
   std::optional<Vector> q, q_offset;  // initial_state: exactly one of them
   std::string trajectory_file;        // trajectory.file as written
   bool opens_files = true;            // false with the caller's UrdfReader: no file is opened
+  // A variation's earlier spec (parse_variation): its URDFs and csv rows are taken, not read.
+  const Scenario* previous = nullptr;
 };
 
 // Stage 1, one reader a section.

@@ -305,6 +305,15 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
                                        "' not read (this caller's loader opens no files)");
   }
   t.file = resolve_input_path(d.trajectory_file, ctx);
+  // A variation (parse_variation) of a scenario that read this file: its rows were checked
+  // against the same plant URDF (the same description object), so they are taken as they are.
+  if (const Scenario* p = d.previous;
+      p != nullptr && p->trajectory.kind == TrajectoryKind::kCsv && p->trajectory.file == t.file &&
+      p->plant.model.description == d.s.plant.model.description && p->dof() == n) {
+    t.times = p->trajectory.times;
+    t.waypoints = p->trajectory.waypoints;
+    return;
+  }
   WaypointTable table;
   try {
     table = read_waypoint_csv(t.file, t.file, robot_joint_names(d.s, n));

@@ -90,6 +90,13 @@ using UrdfReader = std::function<std::shared_ptr<const urdf::RobotDescription>(
 Scenario parse_spec(const std::string& yaml_text, const std::string& source_name,
                     const std::vector<Override>& overrides = {}, const UrdfReader& read_urdf = {});
 
+/// parse_spec for a variation of `previous`, a scenario parsed (and maybe compiled) from the same
+/// text with other overrides: the URDFs it read (by resolved path) and its `csv` trajectory's
+/// rows (the same file, checked against the same plant URDF) are taken from it, not read again;
+/// a file the variation names anew is read. Python's Scenario.with_overrides (docs/python.md).
+Scenario parse_variation(const std::string& yaml_text, const std::string& source_name,
+                         const std::vector<Override>& overrides, const Scenario& previous);
+
 /// parse_spec, compiled (as load_scenario).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
                         const std::vector<Override>& overrides = {},
