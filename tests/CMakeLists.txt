@@ -190,7 +190,7 @@ endif()
 set(PERA_DOC_EXAMPLES_ARGS --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
     --pera $<TARGET_FILE:pera>)
 if(PERA_BUILD_PYTHON)
-  list(APPEND PERA_DOC_EXAMPLES_ARGS --python-module $<TARGET_FILE_DIR:pera_python>)
+  list(APPEND PERA_DOC_EXAMPLES_ARGS --python-module ${PROJECT_BINARY_DIR}/python)
 endif()
 add_test(NAME doc_examples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_examples.py

@@ -28,6 +28,8 @@ packages=(
   pybind11-dev python3-dev              # python/: the module pera
   python3-numpy                         # python/: its arrays
   python3-pytest python3-yaml           # python/: its tests
+  python3-pandas                        # python/: run.to_pandas(), the sweep's table
+  python3-venv python3-setuptools python3-wheel python3-pip  # python/: pip install . (docs/python.md)
   clang-format                          # formatting check
 )
 

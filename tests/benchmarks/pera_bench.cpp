@@ -202,6 +202,19 @@ void measure_whole_runs(benchmark::State& state, const pera::scenario::Scenario&
 void BM_PaperSimulationRun(benchmark::State& state) { measure_whole_runs(state, paper_scenario()); }
 BENCHMARK(BM_PaperSimulationRun)->Unit(benchmark::kMillisecond);
 
+// The same run on a Setup compiled once, as pera.run(s) runs a pera.Scenario (docs/python.md,
+// the overhead's measurement): the parts, the loop, the rows kept, the summary's certificate
+// kept from the warm-up run. CPU time of the whole process, as Python's time.process_time.
+void BM_PaperSimulationSetupRun(benchmark::State& state) {
+  const auto setup = pera::scenario::compile(paper_scenario());
+  benchmark::DoNotOptimize(pera::scenario::run_scenario(*setup).metrics.ticks);  // the warm-up
+  for (auto _ : state) {
+    const auto r = pera::scenario::run_scenario(*setup);
+    benchmark::DoNotOptimize(r.metrics.ticks);
+  }
+}
+BENCHMARK(BM_PaperSimulationSetupRun)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
 // One bare 1 ms Bullet physics step of the PERA multibody (torques added, one internal step,
 // state read back), semi-implicit Euler (arg 0) and RK4 (arg 1).
 void BM_BulletStep(benchmark::State& state) {

@@ -124,7 +124,11 @@ command)
 
 python)
   prefix=${1:?prefix} python=${2:?python} site=${3:?site dir}
-  ls "$prefix/$site"/pera.cpython-*.so >/dev/null 2>&1 || fail "not installed: $site/pera.*.so"
+  ls "$prefix/$site"/pera/_pera.cpython-*.so >/dev/null 2>&1 ||
+    fail "not installed: $site/pera/_pera.*.so"
+  for f in __init__.py __init__.pyi py.typed; do
+    [ -f "$prefix/$site/pera/$f" ] || fail "not installed: $site/pera/$f"
+  done
   work=$(scratch)
   trap 'rm -rf "$work"' EXIT
   cd "$work"

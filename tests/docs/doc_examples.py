@@ -49,6 +49,9 @@ EXEMPT = {
         "builds a separate clang fuzzing tree and fuzzes for minutes: .ci/run runs it",
     ("docs/install.md", "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"):
         "builds and installs into /opt: the install tests (tests/consumer) do it into the build tree",
+    ("docs/python.md", "/usr/bin/python3 -m venv --system-site-packages ~/venvs/pera   # sees Debian's numpy, pandas"):
+        "makes a venv in the home folder and pip-installs into it: the python_venv_install test "
+        "(python/tests/venv_install_test.sh) does exactly this in a temporary folder",
     ("docs/rendering.md", "build/app/pera render runs/paper_simulation                 # the snapshots the scenario asks for"):
         "renders 900-frame sequences and videos (minutes under the sanitizers): the render "
         "tests (tests/render/video_cli_test.cpp) cover each form",
