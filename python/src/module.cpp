@@ -144,6 +144,10 @@ PYBIND11_MODULE(_pera, m) {
   using namespace pera::python;
   m.doc() = "The PERA tracking bench's compiled part; import it as `pera` (docs/python.md)";
   m.attr("__version__") = PERA_VERSION;
+  // numpy now, with the module: pybind11 imports it on the first array it makes, which was
+  // inside the first pera.run's hand-over (about 100 ms of CPU here, five times the run's own
+  // hand-over and summary; docs/python.md, the overhead's measurement).
+  py::module_::import("numpy");
 
   // The loader's one-line messages (file:line:col or the --set override, the key path, what was
   // expected) become ValueError.
