@@ -95,6 +95,7 @@ pera_test(scenario_tests
   scenario/readme_keys_test.cpp
   scenario/scenario_cost_test.cpp
   scenario/scenario_loader_test.cpp
+  scenario/scenario_variation_test.cpp
   scenario/task_axes_test.cpp
   scenario/starting_gains_scenario_test.cpp
   scenario/trajectory_types_test.cpp
