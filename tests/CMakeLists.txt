@@ -95,6 +95,7 @@ pera_test(scenario_tests
   scenario/readme_keys_test.cpp
   scenario/scenario_cost_test.cpp
   scenario/scenario_loader_test.cpp
+  scenario/scenario_variation_test.cpp
   scenario/task_axes_test.cpp
   scenario/starting_gains_scenario_test.cpp
   scenario/trajectory_types_test.cpp
@@ -198,7 +199,7 @@ endif()
 set(PERA_DOC_EXAMPLES_ARGS --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
     --pera $<TARGET_FILE:pera>)
 if(PERA_BUILD_PYTHON)
-  list(APPEND PERA_DOC_EXAMPLES_ARGS --python-module $<TARGET_FILE_DIR:pera_python>)
+  list(APPEND PERA_DOC_EXAMPLES_ARGS --python-module ${PROJECT_BINARY_DIR}/python)
 endif()
 add_test(NAME doc_examples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_examples.py
