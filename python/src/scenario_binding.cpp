@@ -44,15 +44,7 @@ bool in_main_thread() {
 }
 
 std::vector<std::string> joint_names(const scenario::Scenario& s) {
-  for (const scenario::ModelSpec* m : {&s.plant.model, &s.controller.model}) {
-    if (m->kind != scenario::ModelKind::kUrdf || !m->description) continue;
-    std::vector<std::string> names;
-    const urdf::RobotDescription& d = *m->description;
-    for (const int j : d.moving_joints())
-      names.push_back(d.joints()[static_cast<std::size_t>(j)].name);
-    return names;
-  }
-  return {scenario::kPeraJointNames.begin(), scenario::kPeraJointNames.end()};
+  return scenario::joint_names(s);  // summary.yaml's rule (scenario_setup.hpp)
 }
 
 PyScenario make_scenario(std::string text, const std::string& source,
