@@ -85,7 +85,7 @@ PyRun run(const PyScenario& ps) {
                : result.status.interrupted ? "interrupted"
                                            : "failed";
   out.wall_time_s = result.wall_time_s;
-  out.joint_names = joint_names(s);
+  out.joint_names = python::joint_names(s);
   return out;
 }
 

@@ -136,7 +136,7 @@ void bind_properties(py::class_<PyScenario>& c) {
                              [](S s) { return to_numpy(s.scenario->torque_limits); })
       .def_property_readonly("q0", [](S s) { return to_numpy(s.scenario->q0); })
       .def_property_readonly(
-          "joint_names", [](S s) { return joint_names(*s.scenario); },
+          "joint_names", [](S s) { return python::joint_names(*s.scenario); },
           "the robot's joint names, joint 0 first (the URDF's; the PERA's "
           "for the paper's model)")
       .def_property_readonly(

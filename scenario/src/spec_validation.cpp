@@ -290,7 +290,7 @@ void validate_waypoints(const Scenario& s, const Context& ctx, int n) {
 
 // trajectory.file: its rows become the waypoints, each checked (waypoint_csv.hpp) and within
 // the URDF joint limits, errors at FILE:LINE.
-void read_trajectory_file(Draft& d, const Context& ctx) {
+void read_trajectory_file(Draft& d, const Context& ctx, int n) {
   TrajectorySpec& t = d.s.trajectory;
   if (!d.opens_files) {
     ctx.fail_at("trajectory.file", "file '" + shown(d.trajectory_file) +
@@ -324,7 +324,7 @@ void read_trajectory_file(Draft& d, const Context& ctx) {
 void validate_trajectory(Draft& d, const Context& ctx, int n) {
   Scenario& s = d.s;
   TrajectorySpec& t = s.trajectory;
-  if (t.kind == TrajectoryKind::kCsv) read_trajectory_file(d, ctx);
+  if (t.kind == TrajectoryKind::kCsv) read_trajectory_file(d, ctx, n);
   if (t.kind == TrajectoryKind::kWaypoints || t.kind == TrajectoryKind::kCsv)
     validate_waypoints(s, ctx, n);
   if (t.kind == TrajectoryKind::kCartesianWaypoints && t.points.size() != t.times.size()) {
