@@ -350,6 +350,13 @@ const ControlOutput& PassivityController::update(double t, const Vector& q_measu
   return out_;
 }
 
+const planning::TrajectorySample* PassivityController::desired_sample(
+    const planning::Trajectory& trajectory, double t) const noexcept {
+  // desired_ and previous_t_ are only written by a good tick, together.
+  const bool same = has_previous_tick_ && previous_t_ == t && &trajectory == trajectory_.get();
+  return same ? &desired_ : nullptr;
+}
+
 std::optional<double> PassivityController::lyapunov(const Vector& q, const Vector& q_dot) const {
   if (!has_previous_tick_) return std::nullopt;
   const Vector z = out_.error + x_c_;

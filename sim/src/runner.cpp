@@ -114,6 +114,7 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
   const double h = settings.control_period;
   LoopClock clock;
   double t = 0.0;
+  planning::TrajectorySample own_sample;  // q_d(t) when the controller hands none out
 
   try {
     if (settings.keep_rows) {
@@ -134,7 +135,14 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       }
       const Vector& q = plant.positions();
       const Vector& v = plant.velocities();
-      const planning::TrajectorySample desired = trajectory.sample(t);
+      // The controller's own sample of q_d(t) when it hands one out (the same trajectory at the
+      // same t: the same numbers), else a sample of ours. Sampled once a tick either way.
+      const planning::TrajectorySample* handed = controller.desired_sample(trajectory, t);
+      if (handed == nullptr) {
+        own_sample = trajectory.sample(t);
+        handed = &own_sample;
+      }
+      const planning::TrajectorySample& desired = *handed;
       const Vector error = q - desired.q;
       const std::optional<double> lyapunov =
           settings.lyapunov ? controller.lyapunov(q, v) : std::nullopt;

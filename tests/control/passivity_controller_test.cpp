@@ -146,6 +146,32 @@ TEST(PassivityController, ResetRestoresTheInitialState) {
   EXPECT_EQ(c.internal_state(), Vector::Zero(3));
 }
 
+// The law hands out the q_d(t) it sampled, for its own trajectory at that tick's t only: the
+// runner records it instead of sampling again, so anything else must get none.
+TEST(PassivityController, HandsOutTheDesiredSampleOfItsLastGoodTick) {
+  const auto model = std::make_shared<PaperModel>();
+  auto circle = std::make_shared<planning::CircleTrajectory>(0.2, 10.0, 0.48);
+  const planning::CircleTrajectory same_circle(0.2, 10.0, 0.48);  // equal, another object
+  PassivityController c(model, circle, paper_gains(), pera_limits(), Vector::Zero(3));
+  EXPECT_EQ(c.desired_sample(*circle, 0.0), nullptr);  // no tick yet
+  c.update(0.0, vec3(0.1, 0.2, 0.3));
+  c.update(0.25, vec3(0.1, 0.2, 0.3));
+  const planning::TrajectorySample* s = c.desired_sample(*circle, 0.25);
+  ASSERT_NE(s, nullptr);
+  const planning::TrajectorySample expected = circle->sample(0.25);
+  EXPECT_EQ(s->q, expected.q);
+  EXPECT_EQ(s->q_dot, expected.q_dot);
+  EXPECT_EQ(s->q_ddot, expected.q_ddot);
+  EXPECT_EQ(c.desired_sample(*circle, 0.0), nullptr);  // an earlier tick's time
+  EXPECT_EQ(c.desired_sample(same_circle, 0.25), nullptr);
+  // A faulting tick keeps no sample of its own time.
+  const Vector nan = Vector::Constant(3, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(is_fault(c.update(0.5, nan).status));
+  EXPECT_EQ(c.desired_sample(*circle, 0.5), nullptr);
+  c.reset();
+  EXPECT_EQ(c.desired_sample(*circle, 0.25), nullptr);
+}
+
 // H_sat's kinetic part 1/2 Pt^T Pt with Pt = Psi^-1 e_dot equals 1/2 e_dot^T M e_dot.
 TEST(Lyapunov, MomentumErrorEnergyIsTheKineticEnergyOfTheVelocityError) {
   const PaperModel model;

@@ -288,6 +288,102 @@ TEST(Runner, ASinkGetsTheRowsTheTableWouldHold) {
   EXPECT_EQ(full.values.size(), 3 * kept.trajectory.cols());
 }
 
+// q_d(t) = (t, -t), q_d_dot = (1, -1), counting its samples.
+class CountingTrajectory final : public planning::Trajectory {
+ public:
+  int dof() const override { return 2; }
+  planning::TrajectorySample sample(double t) const override {
+    ++samples;
+    planning::TrajectorySample s;
+    s.q = Vector::Constant(2, t);
+    s.q(1) = -t;
+    s.q_dot = Vector::Ones(2);
+    s.q_dot(1) = -1.0;
+    s.q_ddot = Vector::Zero(2);
+    return s;
+  }
+  mutable int samples = 0;
+};
+
+// A controller that samples its trajectory every tick and hands the sample out, as the
+// passivity law does (Controller::desired_sample), with a zero torque.
+class SamplingController final : public control::Controller {
+ public:
+  explicit SamplingController(const planning::Trajectory& own) : own_(own) {}
+  int dof() const override { return 2; }
+  void reset() override { sampled_ = false; }
+  const control::ControlOutput& update(double t, const Vector& q) override {
+    desired_ = own_.sample(t);
+    t_ = t;
+    sampled_ = true;
+    out_.command = Vector::Zero(2);
+    out_.torque = out_.command;
+    out_.error = q - desired_.q;
+    return out_;
+  }
+  const planning::TrajectorySample* desired_sample(const planning::Trajectory& trajectory,
+                                                   double t) const noexcept override {
+    return sampled_ && &trajectory == &own_ && t == t_ ? &desired_ : nullptr;
+  }
+  Vector internal_state() const override { return Vector::Zero(2); }
+  std::optional<double> lyapunov(const Vector&, const Vector&) const override {
+    return std::nullopt;
+  }
+
+ private:
+  const planning::Trajectory& own_;
+  planning::TrajectorySample desired_;
+  double t_ = 0.0;
+  bool sampled_ = false;
+  control::ControlOutput out_;
+};
+
+// The tick samples q_d(t) once: the controller's sample is recorded when it hands one out for
+// the runner's trajectory; the runner samples its own when the controller hands none (the echo
+// law) or samples another trajectory. Either way the rows hold the runner's trajectory.
+TEST(Runner, TheDesiredSampleIsTakenOnceATick) {
+  const auto recorded_q_d_is_the_trajectory = [](const sim::Result& r) {
+    ASSERT_EQ(r.trajectory.rows(), 11u);
+    for (std::size_t k = 0; k < r.trajectory.rows(); ++k) {
+      const double t = r.trajectory.at(k, r.trajectory.column_index("t_s"));
+      EXPECT_EQ(r.trajectory.at(k, r.trajectory.column_index("q_d1_rad")), t);
+      EXPECT_EQ(r.trajectory.at(k, r.trajectory.column_index("q_d2_rad")), -t);
+      EXPECT_EQ(r.trajectory.at(k, r.trajectory.column_index("q_d_dot2_rad_s")), -1.0);
+      EXPECT_EQ(r.trajectory.at(k, r.trajectory.column_index("e2_rad")),
+                r.trajectory.at(k, r.trajectory.column_index("q2_rad")) + t);
+    }
+  };
+  {
+    ScriptedPlant plant(1e9);
+    CountingTrajectory trajectory;
+    SamplingController controller(trajectory);
+    const sim::Result r = sim::simulate(plant, controller, trajectory, Vector::Zero(2),
+                                        Vector::Zero(2), settings(10, 1, 0.0));
+    ASSERT_TRUE(r.status.completed);
+    EXPECT_EQ(trajectory.samples, 11);  // the controller's, one a tick; none of the runner's
+    recorded_q_d_is_the_trajectory(r);
+  }
+  {
+    ScriptedPlant plant(1e9);
+    CountingTrajectory trajectory;
+    EchoController controller;
+    const sim::Result r = sim::simulate(plant, controller, trajectory, Vector::Zero(2),
+                                        Vector::Zero(2), settings(10, 1, 0.0));
+    EXPECT_EQ(trajectory.samples, 11);  // the runner's
+    recorded_q_d_is_the_trajectory(r);
+  }
+  {
+    ScriptedPlant plant(1e9);
+    CountingTrajectory trajectory, other;
+    SamplingController controller(other);
+    const sim::Result r = sim::simulate(plant, controller, trajectory, Vector::Zero(2),
+                                        Vector::Zero(2), settings(10, 1, 0.0));
+    EXPECT_EQ(other.samples, 11);       // the controller's own
+    EXPECT_EQ(trajectory.samples, 11);  // the runner's: another object, not taken from the law
+    recorded_q_d_is_the_trajectory(r);
+  }
+}
+
 TEST(Runner, ColumnsCarryUnits) {
   const auto c = sim::trajectory_columns(2);
   EXPECT_EQ(c.front(), "t_s");

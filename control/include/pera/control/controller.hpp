@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "pera/model/types.hpp"
+#include "pera/planning/trajectory.hpp"
 
 namespace pera::control {
 
@@ -81,6 +82,16 @@ class Controller {
   virtual const ControlOutput& update(double t, const Vector& q_measured) = 0;
   /// The controller's internal state at the last tick (x_c for the paper's laws).
   virtual Vector internal_state() const = 0;
+  /// The desired sample the last update took, if it took `trajectory`'s (the same object) at
+  /// exactly time t: whoever runs the loop records that one instead of sampling the trajectory
+  /// a second time in the tick. Null (the default) when the controller samples none, another
+  /// trajectory or another time, or its last update did not keep its sample (a fault); the
+  /// caller then samples the trajectory itself. Never allocates or throws.
+  virtual const planning::TrajectorySample* desired_sample(const planning::Trajectory& trajectory,
+                                                           double t) const noexcept {
+    (void)trajectory, (void)t;
+    return nullptr;
+  }
   /// Diagnostic only: the law's Lyapunov function at the last tick, given the true joint
   /// velocity there. Not part of the control path; empty for laws that have none.
   virtual std::optional<double> lyapunov(const Vector& q, const Vector& q_dot) const = 0;

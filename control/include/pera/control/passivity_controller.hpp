@@ -73,6 +73,9 @@ class PassivityController final : public Controller {
   /// Never throws, never allocates; see the real-time contract above.
   const ControlOutput& update(double t, const Vector& q_measured) noexcept override;
   Vector internal_state() const override { return x_c_; }
+  /// q_d(t) as the last good tick sampled it, when that tick was at t and sampled `trajectory`.
+  const planning::TrajectorySample* desired_sample(const planning::Trajectory& trajectory,
+                                                   double t) const noexcept override;
   std::optional<double> lyapunov(const Vector& q, const Vector& q_dot) const override;
 
   const PassivityGains& gains() const { return gains_; }

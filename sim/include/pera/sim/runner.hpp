@@ -83,7 +83,9 @@ struct Result {
 /// Runs the loop on given parts. The plant is reset to (q0, q_dot0) and the controller reset.
 /// Does not throw for what happens in the loop: an exception thrown by the plant, the
 /// controller or the recording (std::bad_alloc included) ends the run with status failed, the
-/// metrics and rows up to then kept.
+/// metrics and rows up to then kept. `trajectory` is what the rows and metrics compare with:
+/// q_d(t) is sampled once a tick, by the controller when it hands its sample out
+/// (Controller::desired_sample: the same trajectory at the same t), else here.
 Result simulate(plant::Plant& plant, control::Controller& controller,
                 const planning::Trajectory& trajectory, const Vector& q0, const Vector& q_dot0,
                 const RunSettings& settings);
