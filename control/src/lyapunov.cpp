@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "pera/control/cholesky.hpp"
-
 namespace pera::control {
 
 double log_cosh(double x) {
@@ -15,11 +13,10 @@ double log_cosh(double x) {
 
 double momentum_error_energy(const model::RobotModel& model, const Vector& q,
                              const Vector& velocity_error) {
-  // Pt = Psi^-1 e_dot, and Psi^-1 is the reversed Cholesky factor of M: no inverse needed.
-  const Vector pt =
-      reversed_cholesky_lower<double>(model.mass_matrix(q)).triangularView<Eigen::Lower>() *
-      velocity_error;
-  return 0.5 * pt.squaredNorm();
+  // Pt = Psi^-1 e_dot with Psi^-T Psi^-1 = M, so Pt^T Pt = e_dot^T M e_dot exactly: the kinetic
+  // energy of the velocity error, from M alone (no Cholesky factor, which cost as much again).
+  const Matrix m = model.mass_matrix(q);
+  return 0.5 * velocity_error.dot(m * velocity_error);
 }
 
 namespace {

@@ -7,8 +7,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <type_traits>
+#include <vector>
 
+#include "coupled_test_model.hpp"
+#include "pera/control/cholesky.hpp"
 #include "pera/control/lyapunov.hpp"
 #include "pera/control/port_hamiltonian.hpp"
 #include "pera/model/paper_model.hpp"
@@ -172,11 +176,32 @@ TEST(PassivityController, HandsOutTheDesiredSampleOfItsLastGoodTick) {
   EXPECT_EQ(c.desired_sample(*circle, 0.25), nullptr);
 }
 
-// H_sat's kinetic part 1/2 Pt^T Pt with Pt = Psi^-1 e_dot equals 1/2 e_dot^T M e_dot.
-TEST(Lyapunov, MomentumErrorEnergyIsTheKineticEnergyOfTheVelocityError) {
-  const PaperModel model;
-  const Vector q = vec3(0.7, -0.3, 1.9), e_dot = vec3(0.4, -1.1, 0.8);
-  EXPECT_NEAR(momentum_error_energy(model, q, e_dot), kinetic_energy(model, q, e_dot), 1e-14);
+// H_sat's kinetic part is 1/2 Pt^T Pt with Pt = Psi^-1 e_dot; momentum_error_energy computes
+// it as 1/2 e_dot^T M e_dot. The reference is the definition: Pt from the reversed Cholesky
+// factor of M (which is Psi^-1, as H_J was computed before), on random states of the paper's
+// model and of a 5-joint coupled model. Both sum a few products of O(1) terms, so they agree to
+// a few ulps of the energy: 1e-14 relative.
+TEST(Lyapunov, MomentumErrorEnergyIsHalfTheSquaredNormOfPt) {
+  const std::vector<std::shared_ptr<const model::RobotModel>> models = {
+      std::make_shared<PaperModel>(), std::make_shared<testing::CoupledTestModel>(5)};
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), speed(-4.0, 4.0);
+  for (const auto& model : models) {
+    const int n = model->dof();
+    for (int trial = 0; trial < 200; ++trial) {
+      Vector q(n), e_dot(n);
+      for (int i = 0; i < n; ++i) {
+        q(i) = angle(rng);
+        e_dot(i) = speed(rng);
+      }
+      const Vector pt =
+          reversed_cholesky_lower<double>(model->mass_matrix(q)).triangularView<Eigen::Lower>() *
+          e_dot;
+      const double reference = 0.5 * pt.squaredNorm();
+      EXPECT_NEAR(momentum_error_energy(*model, q, e_dot), reference, 1e-14 * reference)
+          << model->name() << " trial " << trial;
+    }
+  }
 }
 
 TEST(Lyapunov, LogCoshIsExactAndDoesNotOverflow) {

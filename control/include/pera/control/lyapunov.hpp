@@ -17,7 +17,8 @@ namespace pera::control {
 /// ln cosh(x), without overflow for large |x|.
 double log_cosh(double x);
 
-/// 1/2 Pt^T Pt with Pt = Psi^-1(q) velocity_error.
+/// 1/2 Pt^T Pt with Pt = Psi^-1(q) velocity_error, computed as 1/2 velocity_error^T M(q)
+/// velocity_error (the same number: Psi^-T Psi^-1 = M), without factoring M.
 double momentum_error_energy(const model::RobotModel& model, const Vector& q,
                              const Vector& velocity_error);
 
