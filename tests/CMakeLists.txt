@@ -52,6 +52,7 @@ pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/potential_gradient_enclosure_test.cpp
   model/mass_changes_test.cpp
+  model/paper_model_dynamics_test.cpp
   model/rigid_chain_inverse_dynamics_test.cpp
   model/robot_description_test.cpp
   model/tool_kinematics_test.cpp

@@ -42,4 +42,21 @@ double PaperModel::potential_derivative_bound(std::span<const int> joints) const
   return std::all_of(joints.begin(), joints.end(), [](int j) { return j == 0; }) ? k1 + k2 : k2;
 }
 
+bool PaperModel::fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
+                                       WithGravity gravity, Vector& torque) const noexcept {
+  if (q.size() != 3 || v.size() != 3 || a.size() != 3) return false;
+  // The header's closed form; ma = (m1 + m2) L1^2 is mass_matrix_impl's a.
+  const double ma = (p_.m1 + p_.m2) * p_.L1 * p_.L1;
+  const double s1 = std::sin(q(0)), c1 = std::cos(q(0));
+  const double m11 = p_.I1 + p_.I2 + p_.I3 + ma * s1 * s1;
+  const double m13 = p_.I3 * c1;
+  const double v1v1 = v(0) * v(0);
+  torque.resize(3);  // within kMaxDof: no allocation
+  torque(0) = m11 * a(0) + m13 * a(2) + ma * s1 * c1 * v1v1;
+  torque(1) = (p_.I2 + p_.I3 + ma) * a(1);
+  torque(2) = m13 * a(0) + p_.I3 * a(2) - p_.I3 * s1 * v1v1;
+  if (gravity == WithGravity::kYes) torque += potential_gradient_impl(q);
+  return true;
+}
+
 }  // namespace pera::model

@@ -38,18 +38,27 @@ pera::scenario::Scenario paper_scenario(std::vector<pera::scenario::Override> ov
   return pera::scenario::load_scenario(kPaper, overrides);
 }
 
-// The feedforward alone (AutoDiff Cholesky, brackets): the costliest part of an update.
+// The paper model's feedforward alone: the closed form the law uses (arg 0) against the
+// port-Hamiltonian formula (AutoDiff derivatives of M, Cholesky, brackets; arg 1), which the law
+// used before and the tests keep as the reference.
 void BM_Feedforward(benchmark::State& state) {
   const pera::model::PaperModel model;
   const pera::planning::CircleTrajectory circle(0.2, 10.0, 0.48);
+  const bool closed_form = state.range(0) == 0;
   double t = 0.0;
   for (auto _ : state) {
     const auto d = circle.sample(t);
-    benchmark::DoNotOptimize(pera::control::feedforward_torque(model, d.q, d.q_dot, d.q_ddot));
+    if (closed_form) {
+      benchmark::DoNotOptimize(pera::control::feedforward_torque(model, d.q, d.q_dot, d.q_ddot));
+    } else {
+      benchmark::DoNotOptimize(
+          pera::control::port_hamiltonian_feedforward_torque(model, d.q, d.q_dot, d.q_ddot));
+    }
     t += 1e-3;
   }
+  state.SetLabel(closed_form ? "closed form" : "port-Hamiltonian (AutoDiff)");
 }
-BENCHMARK(BM_Feedforward);
+BENCHMARK(BM_Feedforward)->Arg(0)->Arg(1);
 
 // u_ff on rigid chains: recursive Newton-Euler (what the law uses on them; arg 0) against the
 // port-Hamiltonian formula from AutoDiff derivatives of M (arg 1), on the PERA URDF's 3-joint

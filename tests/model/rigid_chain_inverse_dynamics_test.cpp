@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "pera/control/port_hamiltonian.hpp"
-#include "pera/model/paper_model.hpp"
 #include "pera/model/rigid_chain_model.hpp"
 #include "pera/model/robot_dynamics.hpp"
 #include "pera/urdf/urdf_robot_model.hpp"
@@ -120,19 +119,6 @@ TEST(RigidChainInverseDynamics, DoublePendulumClosedForm) {
     ASSERT_TRUE(model.fast_inverse_dynamics(q, v, a, WithGravity::kNo, tau));
     EXPECT_LE((tau - expected).norm(), 1e-12 * expected.norm()) << "trial " << trial;
   }
-}
-
-// A model that is not a rigid chain provides none: the paper's analytic M is not a chain's
-// (docs/pera_models.md), so its u_ff stays the port-Hamiltonian one, bit for bit.
-TEST(RigidChainInverseDynamics, ThePapersModelKeepsThePortHamiltonianFeedforward) {
-  const PaperModel paper;
-  Vector untouched = Vector::Constant(3, 7.0);
-  const Vector q = Vector::Constant(3, 0.3), v = Vector::Constant(3, 0.5);
-  const Vector a = Vector::Constant(3, -1.0);
-  EXPECT_FALSE(paper.fast_inverse_dynamics(q, v, a, WithGravity::kNo, untouched));
-  EXPECT_EQ(untouched, Vector::Constant(3, 7.0));
-  EXPECT_EQ(control::feedforward_torque(paper, q, v, a),
-            control::port_hamiltonian_feedforward_torque(paper, q, v, a));
 }
 
 }  // namespace

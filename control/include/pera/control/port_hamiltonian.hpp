@@ -11,8 +11,8 @@
 // The feedforward equals M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (tests check it against
 // Christoffel symbols); with the opposite bracket sign it would be off by 50% on a rigid chain.
 // That identity is also why a rigid chain's feedforward may be computed by recursive
-// Newton-Euler instead (feedforward_torque), in O(n) and without AutoDiff: the tests keep the
-// port-Hamiltonian formula as its reference.
+// Newton-Euler instead (feedforward_torque), in O(n) and without AutoDiff, and the paper's model's
+// in closed form: the tests keep the port-Hamiltonian formula as their reference.
 #pragma once
 
 #include <array>
@@ -67,7 +67,8 @@ std::optional<Vector> try_port_hamiltonian_feedforward_torque(const model::Robot
                                                               const Vector& q_d_ddot);
 
 /// u_ff as the law uses it: the model's fast inverse dynamics without gravity,
-/// M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (recursive Newton-Euler on a rigid chain), when the
+/// M(q_d) q_d_ddot + C(q_d, q_d_dot) q_d_dot (recursive Newton-Euler on a rigid chain, a closed
+/// form on the paper's model), when the
 /// model provides one (RobotModel::fast_inverse_dynamics), since the identity above makes it the
 /// same torque; else port_hamiltonian_feedforward_torque. Throws std::domain_error when M(q_d) is
 /// not positive definite (port-Hamiltonian path only).

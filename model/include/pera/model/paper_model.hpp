@@ -42,6 +42,15 @@ class PaperModel final : public RobotModelBase<PaperModel> {
   /// in magnitude, and of V at most k2, plus k1 when only q1 is differentiated.
   double potential_derivative_bound(std::span<const int> joints) const override;
 
+  /// M(q) a + C(q, v) v (+ dV/dq(q)) in closed form. M depends on q1 alone, through
+  /// M11 = I1 + I2 + I3 + a sin^2 q1 and M13 = M31 = I3 cos q1, so the Christoffel symbols leave
+  ///   (C v)_1 = a sin q1 cos q1 v1^2,  (C v)_2 = 0,  (C v)_3 = -I3 sin q1 v1^2
+  /// (docs/pera_models.md derives them). The same torque as the port-Hamiltonian u_ff of this M
+  /// (control/port_hamiltonian.hpp, which stays the reference in the tests), without AutoDiff.
+  /// False, `torque` untouched, for vectors of another size than 3.
+  bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a, WithGravity gravity,
+                             Vector& torque) const noexcept override;
+
   const PaperModelParameters& parameters() const { return p_; }
 
   template <typename Scalar>

@@ -62,13 +62,14 @@ class RobotModel {
     return false;
   }
 
-  /// Inverse dynamics in O(n), for models that are rigid chains: `torque` = M(q) a + C(q, v) v
-  /// (+ dV/dq(q) with WithGravity::kYes), e.g. by recursive Newton-Euler, without forming M or
-  /// its derivatives. Returns false, `torque` untouched, when the model provides none (the
-  /// default): callers then use derivatives of M (the port-Hamiltonian feedforward of
-  /// control/port_hamiltonian.hpp, model/robot_dynamics.hpp). A model whose M is not a rigid
-  /// chain's (the paper's) must not override it. Called from the control path: an override must
-  /// not allocate or throw, and returns NaN rather than failing for non-finite input.
+  /// Fast inverse dynamics of the model's own M: `torque` = M(q) a + C(q, v) v (+ dV/dq(q) with
+  /// WithGravity::kYes), without AutoDiff derivatives of M: recursive Newton-Euler in O(n) on a
+  /// rigid chain, a closed form for the paper's model. Returns false, `torque` untouched, when
+  /// the model provides none (the default): callers then use derivatives of M (the
+  /// port-Hamiltonian feedforward of control/port_hamiltonian.hpp, model/robot_dynamics.hpp).
+  /// An override must give this model's torque: Newton-Euler only where M is a rigid chain's
+  /// (the paper's M is not one). Called from the control path: an override must not allocate or
+  /// throw, and returns NaN rather than failing for non-finite input.
   virtual bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
                                      WithGravity gravity, Vector& torque) const noexcept {
     (void)q, (void)v, (void)a, (void)gravity, (void)torque;
