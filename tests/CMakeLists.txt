@@ -51,6 +51,7 @@ pera_test(analysis_tests
 pera_test(model_tests
   model/potential_derivative_bound_test.cpp
   model/potential_gradient_enclosure_test.cpp
+  model/fast_mass_matrix_and_bias_test.cpp
   model/mass_changes_test.cpp
   model/paper_model_dynamics_test.cpp
   model/rigid_chain_inverse_dynamics_test.cpp

@@ -17,6 +17,7 @@ Vector EquationsOfMotion::nonlinear_effects(const Vector& q, const Vector& v) co
 }
 
 void EquationsOfMotion::evaluate(const Vector& q, const Vector& v, Matrix& m, Vector& n) const {
+  if (model_->fast_mass_matrix_and_bias(q, v, m, n)) return;
   mass_matrix_and_coriolis_forces(*model_, q, v, m, n);
   n += model_->potential_gradient(q);
 }

@@ -59,4 +59,29 @@ bool PaperModel::fast_inverse_dynamics(const Vector& q, const Vector& v, const V
   return true;
 }
 
+bool PaperModel::fast_mass_matrix_and_bias(const Vector& q, const Vector& v, Matrix& mass_matrix,
+                                           Vector& bias) const noexcept {
+  if (q.size() != 3 || v.size() != 3) return false;
+  // mass_matrix_impl, potential_gradient_impl and fast_inverse_dynamics's C v (the header),
+  // sharing the sines and cosines.
+  const double ma = (p_.m1 + p_.m2) * p_.L1 * p_.L1;
+  const double s1 = std::sin(q(0)), c1 = std::cos(q(0));
+  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
+  const double s3 = std::sin(q(2)), c3 = std::cos(q(2));
+  const double k1 = (p_.m1 / 3.0 + p_.m2) * p_.g * p_.L1;
+  const double k2 = p_.m2 * p_.g * p_.L2 / 3.0;
+  mass_matrix.setZero(3, 3);  // within kMaxDof: no allocation
+  mass_matrix(0, 0) = p_.I1 + p_.I2 + p_.I3 + ma * s1 * s1;
+  mass_matrix(1, 1) = p_.I2 + p_.I3 + ma;
+  mass_matrix(2, 2) = p_.I3;
+  mass_matrix(0, 2) = p_.I3 * c1;
+  mass_matrix(2, 0) = mass_matrix(0, 2);
+  const double v1v1 = v(0) * v(0);
+  bias.resize(3);
+  bias(0) = ma * s1 * c1 * v1v1 + (k1 * s1 + k2 * (c2 * c1 * s3 + s1 * c3));
+  bias(1) = -k2 * s2 * s1 * s3;
+  bias(2) = -p_.I3 * s1 * v1v1 + k2 * (c2 * s1 * c3 + c1 * s3);
+  return true;
+}
+
 }  // namespace pera::model

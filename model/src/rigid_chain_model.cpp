@@ -106,9 +106,23 @@ double RigidChainModel::potential_energy(const Vector& q) const {
 
 bool RigidChainModel::fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
                                             WithGravity gravity, Vector& torque) const noexcept {
+  inverse_dynamics_of(kinematics(q), v, a, gravity, torque);
+  return true;
+}
+
+bool RigidChainModel::fast_mass_matrix_and_bias(const Vector& q, const Vector& v,
+                                                Matrix& mass_matrix, Vector& bias) const noexcept {
+  const Kinematics<double> k = kinematics(q);
+  mass_matrix = mass_matrix_of(k);
+  inverse_dynamics_of(k, v, Vector::Zero(dof()), WithGravity::kYes, bias);
+  return true;
+}
+
+void RigidChainModel::inverse_dynamics_of(const Kinematics<double>& k, const Vector& v,
+                                          const Vector& a, WithGravity gravity,
+                                          Vector& torque) const noexcept {
   using Eigen::Vector3d;
   const int n = dof();
-  const Kinematics<double> k = kinematics(q);
   // Forward pass, base to tip, all in base coordinates. Joint i turns body i about k.axis[i]
   // through k.origin[i], a point fixed in body i-1: so that origin moves with body i-1.
   std::array<Vector3d, kMaxDof> omega, omega_dot, force;
@@ -144,7 +158,6 @@ bool RigidChainModel::fast_inverse_dynamics(const Vector& q, const Vector& v, co
     f += force[u];
     torque(i) = k.axis[u].dot(m);
   }
-  return true;
 }
 
 namespace {

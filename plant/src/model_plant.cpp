@@ -1,6 +1,5 @@
 #include "pera/plant/model_plant.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,11 +36,49 @@ int ModelPlant::substeps_for(double dt) const {
   return std::max(1, static_cast<int>(std::ceil(dt / max_substep_ - 1e-9)));
 }
 
+namespace {
+
+// x with M x = b for a symmetric positive definite M of at most kMaxDof rows: Cholesky
+// M = L L^T and two substitutions, in plain loops on the stack. Eigen's LLT on the
+// run-time-sized matrices took half the plant's arithmetic at three joints (its general
+// blocked code, the triangular solves' dispatch). A pivot that is not positive (M not positive
+// definite, or NaN) makes x NaN, for the runner's divergence check to report (Eigen's LLT
+// left x unspecified there).
+Vector solve_positive_definite(const Matrix& m, const Vector& b) {
+  const Eigen::Index n = m.rows();
+  Matrix l(n, n);
+  Vector x(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double d = m(j, j);
+    for (Eigen::Index k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > 0.0)) return Vector::Constant(n, std::nan(""));
+    l(j, j) = std::sqrt(d);
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = m(i, j);
+      for (Eigen::Index k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s / l(j, j);
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
+    double s = b(i);
+    for (Eigen::Index k = 0; k < i; ++k) s -= l(i, k) * x(k);
+    x(i) = s / l(i, i);
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T x = y
+    double s = x(i);
+    for (Eigen::Index k = i + 1; k < n; ++k) s -= l(k, i) * x(k);
+    x(i) = s / l(i, i);
+  }
+  return x;
+}
+
+}  // namespace
+
 Vector ModelPlant::acceleration(const Vector& q, const Vector& v, const Vector& u) const {
   Matrix m;
   Vector n;
   model_->evaluate(q, v, m, n);
-  return Eigen::LLT<Matrix>(m).solve(u - n);
+  return solve_positive_definite(m, u - n);
 }
 
 void ModelPlant::step(const Vector& u, double dt) {

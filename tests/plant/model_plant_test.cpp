@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "pera/model/equations_of_motion.hpp"
 #include "pera/model/paper_model.hpp"
+#include "pera/model/robot_dynamics.hpp"
+#include "pera/urdf/urdf_robot_model.hpp"
 
 namespace pera::plant {
 
@@ -62,6 +67,50 @@ TEST(ModelPlant, ConvergesWithFourthOrder) {
   EXPECT_LE(e1, 1.5e-5);
   EXPECT_GT(e1 / e2, 12.0);
   EXPECT_LT(e1 / e2, 20.0);
+}
+
+// The plant's stages take M and C v + dV/dq from the model's fast form and solve with their own
+// small Cholesky kernel; before, from AutoDiff derivatives of M and Eigen's LLT. That computation
+// is the reference here, in an RK4 of the test's own: over 3 s of a forced swing (1.6 rad and
+// more on the paper's model) the two stay within 1e-12 rad, the project's bound on how far a
+// rewrite of the plant's arithmetic may move a trajectory (measured: a few 1e-15 rad; a wrong
+// term is off by order one within a step).
+TEST(ModelPlant, StagesEqualTheAutoDiffEquationsOfMotion) {
+  const auto reference_acceleration = [](const RobotModel& m, const Vector& q, const Vector& v,
+                                         const Vector& u) {
+    Matrix mass;
+    Vector coriolis;
+    mass_matrix_and_coriolis_forces(m, q, v, mass, coriolis);
+    return Vector(Eigen::LLT<Matrix>(mass).solve(u - coriolis - m.potential_gradient(q)));
+  };
+  const std::shared_ptr<const RobotModel> models[] = {
+      std::make_shared<PaperModel>(),
+      urdf::make_urdf_robot_model(
+          urdf::RobotDescription::load(std::string(PERA_SOURCE_DIR) + "/assets/pera/pera.urdf"))};
+  for (const auto& m : models) {
+    ModelPlant plant(std::make_shared<EquationsOfMotion>(m), 1e-3);
+    Vector u(3);
+    u << 0.5, -0.2, 0.3;
+    Vector q = start_q(), v = Vector::Zero(3);
+    plant.reset(q, v);
+    double worst = 0.0;
+    const double h = 1e-3;
+    for (int k = 0; k < 3000; ++k) {
+      plant.step(u, h);
+      const Vector a1 = reference_acceleration(*m, q, v, u);
+      const Vector v2 = v + 0.5 * h * a1;
+      const Vector a2 = reference_acceleration(*m, q + 0.5 * h * v, v2, u);
+      const Vector v3 = v + 0.5 * h * a2;
+      const Vector a3 = reference_acceleration(*m, q + 0.5 * h * v2, v3, u);
+      const Vector v4 = v + h * a3;
+      const Vector a4 = reference_acceleration(*m, q + h * v3, v4, u);
+      q += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+      v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+      worst = std::max(worst, (plant.positions() - q).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(worst, 1e-12) << m->name();
+    EXPECT_GT((q - start_q()).norm(), 0.5) << m->name();  // it moved
+  }
 }
 
 // step(u, dt) holds u over dt and takes ceil(dt / substep) equal steps: one step of 4e-3 s is

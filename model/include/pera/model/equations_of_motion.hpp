@@ -1,6 +1,7 @@
 // The equations of motion of a robot model, in the form a model plant integrates:
 //   M(q) q_ddot + n(q, q_dot) = u,   n = C(q, q_dot) q_dot + dV/dq(q),
-// with C from the exact (AutoDiff) derivatives of M (robot_dynamics.hpp).
+// with C v from the model's fast form when it has one, else from the exact (AutoDiff)
+// derivatives of M (robot_dynamics.hpp).
 #pragma once
 
 #include <memory>
@@ -21,8 +22,9 @@ class EquationsOfMotion {
   Matrix mass_matrix(const Vector& q) const { return model_->mass_matrix(q); }
   /// C(q, v) v + dV/dq(q) [N m].
   Vector nonlinear_effects(const Vector& q, const Vector& v) const;
-  /// Both of the above from one AutoDiff evaluation of M (every stage of an integrator step
-  /// needs both).
+  /// Both of the above from one evaluation of the model (every stage of an integrator step
+  /// needs both): RobotModel::fast_mass_matrix_and_bias when the model has it (the paper's
+  /// model, rigid chains), else one AutoDiff evaluation of M.
   void evaluate(const Vector& q, const Vector& v, Matrix& m, Vector& n) const;
   /// Kinetic plus potential energy [J], for conservation checks.
   double energy(const Vector& q, const Vector& v) const;

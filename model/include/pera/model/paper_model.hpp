@@ -51,6 +51,11 @@ class PaperModel final : public RobotModelBase<PaperModel> {
   bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a, WithGravity gravity,
                              Vector& torque) const noexcept override;
 
+  /// M(q) and C(q, v) v + dV/dq(q) in closed form, from one sine and cosine per joint.
+  /// False, outputs untouched, for vectors of another size than 3.
+  bool fast_mass_matrix_and_bias(const Vector& q, const Vector& v, Matrix& mass_matrix,
+                                 Vector& bias) const noexcept override;
+
   const PaperModelParameters& parameters() const { return p_; }
 
   template <typename Scalar>

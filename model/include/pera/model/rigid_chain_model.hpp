@@ -76,6 +76,10 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// moment about each joint origin on its axis. O(n), plain doubles, on the stack; always true.
   bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a, WithGravity gravity,
                              Vector& torque) const noexcept override;
+  /// One kinematics pass for both: M by the composite-rigid-body method (mass_matrix_impl's,
+  /// on doubles) and the bias by Newton-Euler with zero acceleration and gravity. Always true.
+  bool fast_mass_matrix_and_bias(const Vector& q, const Vector& v, Matrix& mass_matrix,
+                                 Vector& bias) const noexcept override;
   const RigidChainParameters& parameters() const { return p_; }
 
   /// Where the bodies are at q: rotation (body axes in the base frame), joint origin and world
@@ -152,10 +156,15 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
   /// joint j gives that composite the momentum whose moment about joint i's axis is M_ij.
   template <typename Scalar>
   MatrixX<Scalar> mass_matrix_impl(const VectorX<Scalar>& q) const {
+    return mass_matrix_of(kinematics(q));
+  }
+
+ private:
+  template <typename Scalar>
+  MatrixX<Scalar> mass_matrix_of(const Kinematics<Scalar>& k) const {
     using Mat3 = typename Kinematics<Scalar>::Mat3;
     using Vec3 = typename Kinematics<Scalar>::Vec3;
     const int n = dof();
-    const Kinematics<Scalar> k = kinematics(q);
     // Composite body j..n-1: mass, COM, inertia about that COM (base axes).
     std::array<double, kMaxDof> mc{};
     std::array<Vec3, kMaxDof> cc;
@@ -190,7 +199,10 @@ class RigidChainModel final : public RobotModelBase<RigidChainModel> {
     return m;
   }
 
- private:
+  /// fast_inverse_dynamics's Newton-Euler passes at given kinematics.
+  void inverse_dynamics_of(const Kinematics<double>& k, const Vector& v, const Vector& a,
+                           WithGravity gravity, Vector& torque) const noexcept;
+
   // Per body, what kinematics() needs besides the parameters.
   struct Frame {
     bool identity_rotation = false;  ///< joint_rotation is exactly I: skip the product

@@ -75,6 +75,18 @@ class RobotModel {
     (void)q, (void)v, (void)a, (void)gravity, (void)torque;
     return false;
   }
+
+  /// M(q) and the bias C(q, v) v + dV/dq(q) together, for models that can form both from one
+  /// evaluation of their kinematics without AutoDiff (the paper's model in closed form; a rigid
+  /// chain by one kinematics pass shared by its composite-rigid-body M and Newton-Euler): what
+  /// each stage of an integrator step needs (model/equations_of_motion.hpp). Returns false,
+  /// outputs untouched, when the model has none (the default): callers then take C v from
+  /// AutoDiff derivatives of M (model/robot_dynamics.hpp). Must not allocate or throw.
+  virtual bool fast_mass_matrix_and_bias(const Vector& q, const Vector& v, Matrix& mass_matrix,
+                                         Vector& bias) const noexcept {
+    (void)q, (void)v, (void)mass_matrix, (void)bias;
+    return false;
+  }
 };
 
 /// Implements mass_matrix, mass_matrix_autodiff, potential_gradient and
