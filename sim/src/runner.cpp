@@ -87,6 +87,18 @@ void fill_row(double* row, const RowValues& x, ColumnGroups groups, int n) {
   if (groups.has(ColumnGroup::kHJ)) *row = x.lyapunov ? *x.lyapunov : std::nan("");
 }
 
+// q_d(t): the controller's own sample when it hands one out (the same trajectory at the same t:
+// the same numbers), else one taken into `own`. Sampled once a tick either way.
+const planning::TrajectorySample& desired_at(const control::Controller& controller,
+                                             const planning::Trajectory& trajectory, double t,
+                                             planning::TrajectorySample& own) {
+  if (const planning::TrajectorySample* handed = controller.desired_sample(trajectory, t)) {
+    return *handed;
+  }
+  own = trajectory.sample(t);
+  return own;
+}
+
 // The run's metrics, with the error's spectrum sized for the ticks k = 0..periods at k h that
 // come at or after the settle time (the metrics' tolerance).
 MetricsAccumulator metrics_for(int n, const RunSettings& settings) {
@@ -135,20 +147,12 @@ Result simulate(plant::Plant& plant, control::Controller& controller,
       }
       const Vector& q = plant.positions();
       const Vector& v = plant.velocities();
-      // The controller's own sample of q_d(t) when it hands one out (the same trajectory at the
-      // same t: the same numbers), else a sample of ours. Sampled once a tick either way.
-      const planning::TrajectorySample* handed = controller.desired_sample(trajectory, t);
-      if (handed == nullptr) {
-        own_sample = trajectory.sample(t);
-        handed = &own_sample;
-      }
-      const planning::TrajectorySample& desired = *handed;
+      const planning::TrajectorySample& desired = desired_at(controller, trajectory, t, own_sample);
       const Vector error = q - desired.q;
       const std::optional<double> lyapunov =
           settings.lyapunov ? controller.lyapunov(q, v) : std::nullopt;
       metrics.add_tick(t, error, out.command, out.torque, out.clamped_joints, lyapunov);
       metrics.add_measured_error(out.error);
-
       if (k % settings.decimation == 0) {
         double* const first =
             settings.keep_rows ? result.trajectory.append_row() : row_buffer.data();
