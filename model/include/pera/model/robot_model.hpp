@@ -62,16 +62,29 @@ class RobotModel {
     return false;
   }
 
-  /// Inverse dynamics in O(n), for models that are rigid chains: `torque` = M(q) a + C(q, v) v
-  /// (+ dV/dq(q) with WithGravity::kYes), e.g. by recursive Newton-Euler, without forming M or
-  /// its derivatives. Returns false, `torque` untouched, when the model provides none (the
-  /// default): callers then use derivatives of M (the port-Hamiltonian feedforward of
-  /// control/port_hamiltonian.hpp, model/robot_dynamics.hpp). A model whose M is not a rigid
-  /// chain's (the paper's) must not override it. Called from the control path: an override must
-  /// not allocate or throw, and returns NaN rather than failing for non-finite input.
+  /// Fast inverse dynamics of the model's own M: `torque` = M(q) a + C(q, v) v (+ dV/dq(q) with
+  /// WithGravity::kYes), without AutoDiff derivatives of M: recursive Newton-Euler in O(n) on a
+  /// rigid chain, a closed form for the paper's model. Returns false, `torque` untouched, when
+  /// the model provides none (the default): callers then use derivatives of M (the
+  /// port-Hamiltonian feedforward of control/port_hamiltonian.hpp, model/robot_dynamics.hpp).
+  /// An override must give this model's torque: Newton-Euler only where M is a rigid chain's
+  /// (the paper's M is not one). Called from the control path: an override must not allocate or
+  /// throw, and returns NaN rather than failing for non-finite input.
   virtual bool fast_inverse_dynamics(const Vector& q, const Vector& v, const Vector& a,
                                      WithGravity gravity, Vector& torque) const noexcept {
     (void)q, (void)v, (void)a, (void)gravity, (void)torque;
+    return false;
+  }
+
+  /// M(q) and the bias C(q, v) v + dV/dq(q) together, for models that can form both from one
+  /// evaluation of their kinematics without AutoDiff (the paper's model in closed form; a rigid
+  /// chain by one kinematics pass shared by its composite-rigid-body M and Newton-Euler): what
+  /// each stage of an integrator step needs (model/equations_of_motion.hpp). Returns false,
+  /// outputs untouched, when the model has none (the default): callers then take C v from
+  /// AutoDiff derivatives of M (model/robot_dynamics.hpp). Must not allocate or throw.
+  virtual bool fast_mass_matrix_and_bias(const Vector& q, const Vector& v, Matrix& mass_matrix,
+                                         Vector& bias) const noexcept {
+    (void)q, (void)v, (void)mass_matrix, (void)bias;
     return false;
   }
 };
