@@ -206,7 +206,10 @@ CoupledLoop coupled_loop(std::shared_ptr<const model::RobotModel> controller_mod
     first = std::min(last - 1, static_cast<long>(std::ceil(r.settle_time / r.period - 1e-9)));
     out.ticks = last - first;
     s = map.start();
-    for (long k = 0; k < first; ++k) s = map(s, k);
+    for (long k = 0; k < first; ++k) {
+      if (!walk.tick(k)) return stopped();
+      s = map(s, k);
+    }
   }
   Jacobian q = Jacobian::Identity(map.dim(), map.dim());
   State log_growth = State::Zero(map.dim());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "pera/analysis/joint_loop_stability.hpp"
@@ -38,7 +39,13 @@ std::optional<analysis::CoupledLoop> coupled_loop(const Setup& setup, const std:
   r.settle_time = s.settle_time;
   r.plant_substep = is_physics_engine(s.plant.kind) ? s.plant.bullet.physics_step : s.plant.substep;
   r.viscous = viscous_of(s);
-  r.delay_ticks = std::min(s.plant.sensors.delay_ticks, analysis::kMaxAnalysedDelayTicks);
+  // Beyond the analysed delay the figure would be another loop's than the plant's: none.
+  if (s.plant.sensors.delay_ticks > analysis::kMaxAnalysedDelayTicks) {
+    throw std::invalid_argument("a sensor delay beyond " +
+                                std::to_string(analysis::kMaxAnalysedDelayTicks) +
+                                " ticks is not analysed");
+  }
+  r.delay_ticks = s.plant.sensors.delay_ticks;
   r.stop = stop;
   r.progress = progress;
   const TrajectoryKind kind = s.trajectory.kind;

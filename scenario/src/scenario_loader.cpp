@@ -162,7 +162,10 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
   }
   spec.urdf = resolve_input_path(written, ctx);
   for (const auto& [path, description] : cache) {
-    if (path == spec.urdf) spec.description = description;
+    if (path == spec.urdf) {
+      spec.description = description;
+      break;
+    }
   }
   if (spec.description) return;
   std::error_code ec;
@@ -179,10 +182,16 @@ void resolve_model(ModelSpec& spec, const std::string& written, const std::strin
 void resolve_stage(Draft& d, const Context& ctx, const UrdfReader& read_urdf) {
   DescriptionCache cache;
   // A variation reads no URDF its earlier spec read: the same resolved path is the same file.
-  if (d.previous != nullptr) {
-    for (const ModelSpec* m : {&d.previous->plant.model, &d.previous->controller.model}) {
-      if (m->kind == ModelKind::kUrdf && m->description)
-        cache.emplace_back(m->urdf, m->description);
+  // Only a description as the file gives it: a plant whose masses were changed
+  // (plant.mass_scale, plant.payload) holds a changed copy under the file's path, which the
+  // validate stage would change again.
+  if (const Scenario* p = d.previous) {
+    if (p->plant.model.kind == ModelKind::kUrdf && p->plant.model.description &&
+        p->plant.masses.empty()) {
+      cache.emplace_back(p->plant.model.urdf, p->plant.model.description);
+    }
+    if (p->controller.model.kind == ModelKind::kUrdf && p->controller.model.description) {
+      cache.emplace_back(p->controller.model.urdf, p->controller.model.description);
     }
   }
   resolve_model(d.s.plant.model, d.plant_urdf, "plant.urdf", ctx, read_urdf, cache);

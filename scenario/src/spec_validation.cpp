@@ -301,7 +301,8 @@ void read_trajectory_file(Draft& d, const Context& ctx, int n) {
   // against the same plant URDF (the same description object), so they are taken as they are.
   if (const Scenario* p = d.previous;
       p != nullptr && p->trajectory.kind == TrajectoryKind::kCsv && p->trajectory.file == t.file &&
-      p->plant.model.description == d.s.plant.model.description && p->dof() == n) {
+      p->plant.model.description == d.s.plant.model.description && p->dof() == n &&
+      joint_names(*p) == joint_names(d.s)) {  // the columns map to the same joints
     t.times = p->trajectory.times;
     t.waypoints = p->trajectory.waypoints;
     return;

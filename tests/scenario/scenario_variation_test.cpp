@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "pera/scenario/scenario_loader.hpp"
 #include "test_files.hpp"
@@ -47,6 +48,41 @@ TEST(ScenarioVariation, IsTheSpecOfAllTheOverridesWithTheEarlierUrdf) {
       scenario::parse_variation(text, path, {{"plant.urdf=" + (dir / "copy.urdf").string()}}, base);
   EXPECT_NE(other.plant.model.description, base.plant.model.description);
   EXPECT_EQ(other.plant.model.urdf, (dir / "copy.urdf").string());
+}
+
+// The plant's masses changed (plant.mass_scale, plant.payload): the variation's plant gets them
+// once, from the file's description, not again on top of its earlier spec's changed copy (the
+// controller here is the paper model, so nothing else names the file).
+TEST(ScenarioVariation, ChangesThePlantsMassesOnceFromTheFile) {
+  const std::string path = kSource + "/configs/bullet_experiment.yaml";
+  const std::string text = testing::slurp(path);
+  const std::vector<scenario::Override> masses = {{"plant.mass_scale=[1.2, 1.2, 1.2]"},
+                                                  {"plant.payload.mass=0.2"}};
+  const scenario::Scenario base = scenario::parse_spec(text, path, masses);
+  auto more = masses;
+  more.push_back({"controller.beta=[50,35,35]"});
+  const scenario::Scenario varied = scenario::parse_variation(text, path, more, base);
+  const scenario::Scenario direct = scenario::parse_spec(text, path, more);
+  const auto& v = varied.plant.model.description->links();
+  const auto& d = direct.plant.model.description->links();
+  ASSERT_EQ(v.size(), d.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    ASSERT_EQ(v[i].inertial.has_value(), d[i].inertial.has_value()) << v[i].name;
+    if (!v[i].inertial) continue;
+    EXPECT_EQ(v[i].inertial->mass, d[i].inertial->mass) << v[i].name;  // the same arithmetic
+    total += v[i].inertial->mass;
+  }
+  EXPECT_GT(total, 0.0);
+  // Back to the file's masses: none of the earlier changes remain.
+  const scenario::Scenario plain = scenario::parse_variation(text, path, {}, base);
+  const auto& f = scenario::parse_spec(text, path).plant.model.description->links();
+  const auto& p = plain.plant.model.description->links();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i].inertial) {
+      EXPECT_EQ(p[i].inertial->mass, f[i].inertial->mass) << f[i].name;
+    }
+  }
 }
 
 TEST(ScenarioVariation, KeepsTheCsvRowsItsEarlierSpecRead) {

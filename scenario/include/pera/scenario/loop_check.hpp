@@ -21,9 +21,9 @@ std::optional<analysis::LoopAnalysis> loop_analysis(const Setup& setup);
 /// The coupled loop's growth a tick (analysis/coupled_loop.hpp) along the run's orbit: over one
 /// period for a circle, at the held point for a hold, after the settle time otherwise (a
 /// finite-time estimate), with the plant's sensor delay in the state (up to
-/// kMaxAnalysedDelayTicks, as loop_analysis). None for a baseline. Seconds of CPU for a 10 s
-/// circle: on demand (pera check --coupled, metrics.coupled_loop). Throws what coupled_loop
-/// throws.
+/// kMaxAnalysedDelayTicks; beyond it, std::invalid_argument). None for a baseline. Seconds of CPU
+/// for a 10 s circle: on demand (pera check --coupled, metrics.coupled_loop). Throws what
+/// coupled_loop throws.
 std::optional<analysis::CoupledLoop> coupled_loop(
     const Setup& setup, const std::atomic<bool>* stop = nullptr,
     const analysis::CoupledLoopProgress& progress = {});
