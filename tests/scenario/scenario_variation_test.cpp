@@ -76,7 +76,8 @@ TEST(ScenarioVariation, ChangesThePlantsMassesOnceFromTheFile) {
   EXPECT_GT(total, 0.0);
   // Back to the file's masses: none of the earlier changes remain.
   const scenario::Scenario plain = scenario::parse_variation(text, path, {}, base);
-  const auto& f = scenario::parse_spec(text, path).plant.model.description->links();
+  const scenario::Scenario file = scenario::parse_spec(text, path);
+  const auto& f = file.plant.model.description->links();
   const auto& p = plain.plant.model.description->links();
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (f[i].inertial) {
